@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.16)
+project(perpgyro VERSION 0.1.0
+        DESCRIPTION "Eigenfrequencies of the perpendicular gyroscope (Madine & Colquitt 2024)"
+        LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(PERPGYRO_TOP_LEVEL ON)
+else()
+  set(PERPGYRO_TOP_LEVEL OFF)
+endif()
+
+option(PERPGYRO_BUILD_TESTS "Build the test suite" ${PERPGYRO_TOP_LEVEL})
+option(PERPGYRO_BUILD_CLI "Build the perpgyro command-line tool" ${PERPGYRO_TOP_LEVEL})
+option(PERPGYRO_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ${PERPGYRO_TOP_LEVEL})
+
+if(PERPGYRO_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The one version source: project(VERSION) above.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/perpgyro/version.hpp @ONLY)
+
+add_library(perpgyro INTERFACE)
+add_library(perpgyro::perpgyro ALIAS perpgyro)
+target_include_directories(perpgyro INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(perpgyro INTERFACE Eigen3::Eigen)
+target_compile_features(perpgyro INTERFACE cxx_std_17)
+
+# Tests, CLI and benchmarks use OpenMP for the parallel sweep when the compiler has it;
+# the library itself does not require it (serial without).
+find_package(OpenMP COMPONENTS CXX)
+
+if(PERPGYRO_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+if(PERPGYRO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PERPGYRO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Installation and the exported package
+include(CMakePackageConfigHelpers)
+set(PERPGYRO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/perpgyro)
+install(TARGETS perpgyro EXPORT perpgyroTargets)
+install(DIRECTORY include/perpgyro DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/perpgyro/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/perpgyro)
+install(EXPORT perpgyroTargets NAMESPACE perpgyro:: DESTINATION ${PERPGYRO_CMAKE_DIR})
+configure_package_config_file(cmake/perpgyroConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/perpgyroConfig.cmake INSTALL_DESTINATION ${PERPGYRO_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/perpgyroConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/perpgyroConfig.cmake
+              ${PROJECT_BINARY_DIR}/perpgyroConfigVersion.cmake
+        DESTINATION ${PERPGYRO_CMAKE_DIR})

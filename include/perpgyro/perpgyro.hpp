@@ -1,0 +1,13 @@
+// perpgyro: eigenfrequency branches of the perpendicular gyroscope (Madine & Colquitt,
+// Phil. Trans. R. Soc. A 382 (2024) 20230358). Umbrella header.
+#pragma once
+
+#include "base.hpp"
+#include "junction.hpp"
+#include "parameters.hpp"
+#include "q_matrix.hpp"
+#include "roots.hpp"
+#include "spinner.hpp"
+#include "status.hpp"
+#include "sweep.hpp"
+#include "version.hpp"

@@ -1,0 +1,31 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(perpgyro_test_main STATIC main.cpp)
+target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::perpgyro)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(perpgyro_test_main PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+# One test executable per library header: tests/test_<header>.cpp
+file(GLOB PERPGYRO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS PERPGYRO_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE perpgyro_test_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endforeach()
+
+# The installed package must be usable through find_package(perpgyro).
+add_test(NAME cmake_import
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_import_work
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_import
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_import/run.cmake)
+
+if(PERPGYRO_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(perpgyro_consumer LANGUAGES CXX)
+find_package(perpgyro 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE perpgyro::perpgyro)

@@ -26,12 +26,6 @@ double route_tolerance(const std::array<double, 6>& w, int k) {
   return std::max(1e-10, 200 * 2.2e-16 * w[5] / w[k]);
 }
 
-std::array<double, 6> omegas(const Spectrum<double>& s) {
-  std::array<double, 6> w;
-  for (int k = 0; k < 6; ++k) w[k] = s.roots[k].omega;
-  return w;
-}
-
 }  // namespace
 
 TEST_CASE("reference roots of det Q", "[roots]") {

@@ -10,4 +10,4 @@
 #include "spinner.hpp"
 #include "status.hpp"
 #include "sweep.hpp"
-#include "version.hpp"
+#include <perpgyro/version.hpp>

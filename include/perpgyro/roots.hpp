@@ -79,25 +79,27 @@ Parameters<W> cast_parameters(const Parameters<T>& p) {
 
 /// Ascending eigenvalues of the pencil (K, diag(mass)) for the DOFs in `keep`, each taken from
 /// the form that resolves it to full relative precision: the large ones from M^{-1/2} K M^{-1/2},
-/// the small ones from the inverse of that matrix.
+/// the small ones from the inverse of that matrix. Dynamic-size matrices: this runs once per
+/// parameter set, and one instantiation of the eigensolver serves every size.
 template <int N, class W>
 std::array<W, N> pencil_eigenvalues(const Matrix6<W>& K, const Vector6<W>& mass,
                                     const std::array<int, N>& keep) {
-  using MatN = Eigen::Matrix<W, N, N>;
-  MatN Kt;
+  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
+  MatX Kt(N, N);
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j)
       Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
   Kt = (Kt + Kt.transpose()).eval() / 2;
-  const MatN Ft = Kt.llt().solve(MatN::Identity());
-  Eigen::SelfAdjointEigenSolver<MatN> ek(Kt, Eigen::EigenvaluesOnly);
-  Eigen::SelfAdjointEigenSolver<MatN> ef((Ft + Ft.transpose()) / 2, Eigen::EigenvaluesOnly);
+  MatX Ft = Kt.llt().solve(MatX::Identity(N, N));
+  Ft = (Ft + Ft.transpose()).eval() / 2;
+  Eigen::SelfAdjointEigenSolver<MatX> ek(Kt, Eigen::EigenvaluesOnly);
   const W lo = ek.eigenvalues()(0), hi = ek.eigenvalues()(N - 1);
   std::array<W, N> out;
+  for (int i = 0; i < N; ++i) out[i] = ek.eigenvalues()(i);
+  ek.compute(Ft, Eigen::EigenvaluesOnly);
   for (int i = 0; i < N; ++i) {
-    const W from_k = ek.eigenvalues()(i);
-    const W from_f = 1 / ef.eigenvalues()(N - 1 - i);
-    out[i] = (from_k * from_k > lo * hi) ? from_k : from_f;
+    const W from_f = 1 / ek.eigenvalues()(N - 1 - i);
+    if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -145,7 +147,10 @@ template <class T>
 class CharacteristicFunction {
  public:
   CharacteristicFunction(const SpectralData<T>& d, T gyricity)
-      : d_(d), c2_(d.c * gyricity * gyricity) {}
+      : d_(d), c2_(d.c * gyricity * gyricity) {
+    for (int i = 0; i < 6; ++i) inv_lambda_[i] = 1 / d.lambda[i];
+    for (int j = 0; j < 4; ++j) inv_mu_[j] = 1 / d.mu[j];
+  }
 
   struct Value {
     T f;      ///< f(s)
@@ -157,19 +162,42 @@ class CharacteristicFunction {
     // prefix/suffix products give the derivative without dividing by (s − λ_i)
     T p1 = 1, dp1 = 0;
     for (int i = 0; i < 6; ++i) {
-      const T fac = 1 - s / d_.lambda[i];
-      dp1 = dp1 * fac - p1 / d_.lambda[i];
+      const T fac = 1 - s * inv_lambda_[i];
+      dp1 = dp1 * fac - p1 * inv_lambda_[i];
       p1 *= fac;
     }
     T q = 1, dq = 0;
     for (int j = 0; j < 4; ++j) {
-      const T fac = 1 - s / d_.mu[j];
-      dq = dq * fac - q / d_.mu[j];
+      const T fac = 1 - s * inv_mu_[j];
+      dq = dq * fac - q * inv_mu_[j];
       q *= fac;
     }
     const T p2 = c2_ * s * q;
     const T dp2 = c2_ * (q + s * dq);
     return {p1 - p2, dp1 - dp2, std::abs(p1) + std::abs(p2)};
+  }
+
+  struct Value2 {
+    T f, df, d2f, scale;
+  };
+
+  /// f, f′ and f″ (for Laguerre's method), by the product rule over the linear factors.
+  Value2 with_curvature(T s) const {
+    T p = 1, dp = 0, d2p = 0;
+    for (int i = 0; i < 6; ++i) {
+      const T fac = 1 - s * inv_lambda_[i], slope = -inv_lambda_[i];
+      d2p = d2p * fac + 2 * slope * dp;
+      dp = dp * fac + slope * p;
+      p *= fac;
+    }
+    T q = s, dq = 1, d2q = 0;  // s Π(1 − s/μ_j)
+    for (int j = 0; j < 4; ++j) {
+      const T fac = 1 - s * inv_mu_[j], slope = -inv_mu_[j];
+      d2q = d2q * fac + 2 * slope * dq;
+      dq = dq * fac + slope * q;
+      q *= fac;
+    }
+    return {p - c2_ * q, dp - c2_ * dq, d2p - c2_ * d2q, std::abs(p) + std::abs(c2_ * q)};
   }
 
   /// Number of eigenfrequencies ω with ω² < s (the inertia count of P(√s)), s > 0.
@@ -198,6 +226,8 @@ class CharacteristicFunction {
  private:
   const SpectralData<T>& d_;
   T c2_;
+  std::array<T, 6> inv_lambda_;
+  std::array<T, 4> inv_mu_;
 };
 
 /// Eigenfrequencies of the perpendicular gyroscope for one parameter set, at any gyricity.
@@ -229,7 +259,7 @@ class Solver {
     const CharacteristicFunction<T> f(d_, std::abs(gyricity));
     if (gyricity == 0) {
       at_rest(out);
-    } else {
+    } else if (!laguerre(f, out)) {
       Work work{f, out, 0};
       T top = std::max(d_.lambda[5], d_.mu[3]);
       top = std::max(top, std::pow(d_.I1_over_I0 * gyricity, 2)) * 2;
@@ -282,6 +312,75 @@ class Solver {
       }
       k += n;
     }
+  }
+
+  // Fast path. f is a real polynomial of degree 6 in s whose roots are all real and positive,
+  // so Laguerre's iteration started left of all remaining roots climbs monotonically to the
+  // nearest one; deflating the roots already found makes that the next root. The result is
+  // accepted only if the inertia count then certifies one root between consecutive midpoints;
+  // otherwise the bisection path takes over.
+  bool laguerre(const CharacteristicFunction<T>& f, Spectrum<T>& out) const {
+    const T tol = T(opt_.rel_tol) / 4;
+    std::array<T, branches> s{};
+    std::array<int, branches> its{};
+    std::array<Status, branches> st{};
+    for (int k = 0; k < branches; ++k) {
+      // start clear of the deflated root: closer, 1/(x − s_j) cancels digits of G
+      T x = k ? s[k - 1] * (1 + T(1e-3)) : T(0);
+      const T degree = T(branches - k);
+      st[k] = Status::not_converged;
+      for (its[k] = 1; its[k] <= opt_.max_iterations; ++its[k]) {
+        const auto v = f.with_curvature(x);
+        if (v.f == 0) {
+          st[k] = Status::ok;
+          break;
+        }
+        T G = v.df / v.f, H = G * G - v.d2f / v.f;
+        for (int j = 0; j < k; ++j) {
+          const T r = 1 / (x - s[j]);
+          G -= r;
+          H -= r * r;
+        }
+        const T R = std::sqrt(std::max(T(0), (degree - 1) * (degree * H - G * G)));
+        const T step = degree / (G < 0 ? G - R : G + R);
+        if (!std::isfinite(step)) break;
+        x -= step;
+        if (std::abs(step) <= tol * x) {
+          st[k] = Status::ok;
+          break;
+        }
+        if (std::abs(step) <= 4 * eps() * x) {
+          st[k] = Status::ill_conditioned;
+          break;
+        }
+      }
+      if (st[k] == Status::not_converged || !(x > (k ? s[k - 1] : T(0)))) return false;
+      s[k] = x;
+    }
+    // certificate: exactly k roots below each point between root k and root k + 1
+    if (f.count_below(s[0] / 2) != 0 || f.count_below(2 * s[branches - 1]) != branches)
+      return false;
+    for (int k = 0; k + 1 < branches; ++k)
+      if (f.count_below(split(s[k], s[k + 1])) != k + 1) return false;
+    for (int k = 0; k < branches; ++k)
+      finish(f, out.roots[k], s[k], st[k], its[k] + (k == 0 ? 2 : 1));
+    return true;
+  }
+
+  // Fills a simple root at s, estimating from the rounding in f whether `st` can stand.
+  void finish(const CharacteristicFunction<T>& f, Root<T>& r, T x, Status st, int iterations) const {
+    const auto v = f(x);
+    const T tol = T(opt_.rel_tol);
+    r.omega = std::sqrt(x);
+    r.iterations = iterations;
+    r.multiplicity = 1;
+    const T slope = std::max(std::abs(v.df * x), std::numeric_limits<T>::min());
+    r.residual = std::abs(v.f) / slope;
+    // rounding in f bounds the attainable relative accuracy in s by about 8 ε scale / |s f'|
+    const T attainable = 8 * eps() * v.scale / slope;
+    if (st == Status::ok && attainable / 2 > tol) st = Status::ill_conditioned;
+    if (st == Status::ill_conditioned && attainable / 2 <= tol) st = Status::ok;
+    r.status = st;
   }
 
   static T split(T lo, T hi) {
@@ -367,19 +466,7 @@ class Solver {
       }
     }
     if (st == Status::not_converged) x = split(lo, hi);
-    v = work.f(x);
-    Root<T>& r = work.out.roots[k];
-    r.omega = std::sqrt(x);
-    r.iterations = it + 1;
-    r.multiplicity = 1;
-    const T slope = std::abs(v.df * x);
-    r.residual = std::abs(v.f) / std::max(slope, std::numeric_limits<T>::min());
-    // rounding in f bounds the attainable relative accuracy in s by about 8 ε scale / |s f'|
-    const T attainable = 8 * eps() * v.scale / std::max(slope, std::numeric_limits<T>::min());
-    if (st == Status::ok && attainable / 2 > tol) st = Status::ill_conditioned;
-    if (st == Status::ill_conditioned && attainable / 2 <= tol && hi - lo <= 2 * tol * x)
-      st = Status::ok;
-    r.status = st;
+    finish(work.f, work.out.roots[k], x, st, it + 1);
   }
 
   Parameters<T> p_;

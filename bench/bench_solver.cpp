@@ -1,0 +1,117 @@
+// Per-Ω-point cost of the determinant solver against the frame + Hermitian route, measured in
+// one run, with the two routes' agreement over the same grid. Default parameters (the paper's
+// clamped case, L = 0.5 m), Ω over 0..1600 rad/s, requested accuracy 1e-12.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <perpgyro/frame.hpp>
+#include <perpgyro/hermitian.hpp>
+#include <perpgyro/perpgyro.hpp>
+
+namespace {
+
+using namespace perpgyro;
+
+const Parameters<double>& params() {
+  static const Parameters<double> p = [] {
+    Parameters<double> q;
+    if (const char* base = std::getenv("PERPGYRO_BENCH_BASE"))
+      if (auto b = parse_base(base)) q.base = *b;
+    return q;
+  }();
+  return p;
+}
+
+constexpr int grid_points = 1601;  // Ω = 0, 1, ..., 1600
+double omega_at(int i) { return static_cast<double>(i % grid_points); }
+
+void det_solver(benchmark::State& state) {
+  const Solver<double> solver(params());
+  int i = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.solve(omega_at(i++)));
+  }
+  state.counters["per_point"] = benchmark::Counter(
+      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate |
+                                                   benchmark::Counter::kInvert);
+}
+
+void hermitian_route(benchmark::State& state) {
+  const Matrix6<double> K = frame_tip_stiffness(params());
+  int i = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(hermitian_eigenfrequencies(K, params(), omega_at(i++)));
+  }
+}
+
+void solver_setup(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(Solver<double>(params()).spectral());
+}
+
+void sweep_threads(benchmark::State& state) {
+  const Solver<double> solver(params());
+  Grid<double> grid;
+  grid.omax = 100000;
+  for (auto _ : state) benchmark::DoNotOptimize(sweep(solver, grid, static_cast<int>(state.range(0))));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(grid.size()));
+}
+
+BENCHMARK(det_solver);
+BENCHMARK(hermitian_route);
+BENCHMARK(solver_setup);
+BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Keeps each benchmark's time per iteration to print the ratios after the table.
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> ns;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      ns[r.benchmark_name()] = r.GetAdjustedRealTime() *
+                               (r.time_unit == benchmark::kMillisecond ? 1e6 : 1.0);
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+// Largest relative gap between the two routes over the benchmark grid, allowing for nothing.
+double max_route_gap() {
+  const Solver<double> solver(params());
+  const Matrix6<double> K = frame_tip_stiffness(params());
+  double gap = 0;
+  for (int i = 0; i < grid_points; ++i) {
+    const Spectrum<double> s = solver.solve(omega_at(i));
+    const std::array<double, 6> h = hermitian_eigenfrequencies(K, params(), omega_at(i));
+    for (int k = 0; k < 6; ++k) gap = std::max(gap, std::abs(s.roots[k].omega / h[k] - 1));
+  }
+  return gap;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  const auto& t = collector.ns;
+  auto get = [&](const std::string& name) {
+    auto it = t.find(name);
+    return it == t.end() ? std::nan("") : it->second;
+  };
+  const double det = get("det_solver"), herm = get("hermitian_route");
+  const double s1 = get("sweep_threads/1/real_time"), s2 = get("sweep_threads/2/real_time");
+  std::printf("\nbase %s, Omega 0..1600 rad/s, rel_tol 1e-12\n", to_string(params().base));
+  std::printf("det solver       %8.3f us per Omega point\n", det / 1e3);
+  std::printf("Hermitian route  %8.3f us per Omega point\n", herm / 1e3);
+  std::printf("ratio            %8.1f x (Hermitian / det solver)\n", herm / det);
+  std::printf("solver setup     %8.3f us per parameter set\n", get("solver_setup") / 1e3);
+  std::printf("sweep of 100001 points: %.1f ms on 1 thread, %.1f ms on 2 (scaling %.2f x)\n",
+              s1 / 1e6, s2 / 1e6, s1 / s2);
+  std::printf("max relative gap between the routes over the grid: %.2e\n", max_route_gap());
+  return 0;
+}

@@ -1,0 +1,282 @@
+// Formulation B of the model notes (§5): the two massless beams as standard 3-D Euler–Bernoulli
+// frame elements, assembled with the base conditions of §3 and reduced to the 6x6 tip stiffness
+// K seen by the spinner, in the tip unknowns [u, v, w, θx, θy, θz] of §2. This route shares
+// nothing with the polynomial fields of §4 and the junction closed forms, so it can check them.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "base.hpp"
+#include "junction.hpp"
+#include "parameters.hpp"
+#include "spinner.hpp"
+
+namespace perpgyro {
+namespace detail {
+
+template <class T>
+using Matrix3 = Eigen::Matrix<T, 3, 3>;
+template <class T>
+using Vector3 = Eigen::Matrix<T, 3, 1>;
+template <class T>
+using Matrix12 = Eigen::Matrix<T, 12, 12>;
+
+// The assembled system mixes EA/ℓ with EI/ℓ³, whose ratio (ℓ/radius)² reaches 1e5-1e6 for
+// slender beams; extended precision keeps the soft directions at full double accuracy.
+template <class T>
+using frame_work_t = std::conditional_t<std::is_same_v<T, double>, long double, T>;
+
+/// Local stiffness of a frame element lying along its local x' axis, node DOFs
+/// [u', v', w', θx', θy', θz'] (Przemieniecki's element, no shear deformation).
+template <class T>
+Matrix12<T> frame_element_stiffness(const Section<T>& s, T length) {
+  const T l = length;
+  Matrix12<T> k = Matrix12<T>::Zero();
+  const T ka = s.EA / l;
+  const T kt = s.GJ / l;
+  k(0, 0) = k(6, 6) = ka;
+  k(0, 6) = k(6, 0) = -ka;
+  k(3, 3) = k(9, 9) = kt;
+  k(3, 9) = k(9, 3) = -kt;
+  // One bending plane in the order (deflection, rotation) at node 1 then node 2, written for
+  // x'-y' where the rotation θz' = +v'. In x'-z' the rotation is θy' = -w', hence sign -1.
+  const T b[4][4] = {{12 / (l * l), 6 / l, -12 / (l * l), 6 / l},
+                     {6 / l, 4, -6 / l, 2},
+                     {-12 / (l * l), -6 / l, 12 / (l * l), -6 / l},
+                     {6 / l, 2, -6 / l, 4}};
+  const T EI_l = s.EI / l;
+  const auto plane = [&](int d1, int r1, int d2, int r2, T sign) {
+    const int idx[4] = {d1, r1, d2, r2};
+    const T sg[4] = {1, sign, 1, sign};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) k(idx[i], idx[j]) = EI_l * b[i][j] * sg[i] * sg[j];
+  };
+  plane(1, 5, 7, 11, T(1));   // v', θz'
+  plane(2, 4, 8, 10, T(-1));  // w', θy'
+  return k;
+}
+
+/// Direction cosines of an element: rows are the local axes x' (along `axis`), y' (the part of
+/// `ref` normal to the axis) and z' = x' × y', in global components.
+template <class T>
+Matrix3<T> frame_rotation(const Vector3<T>& axis, const Vector3<T>& ref) {
+  const Vector3<T> e1 = axis.normalized();
+  const Vector3<T> e2 = (ref - ref.dot(e1) * e1).normalized();
+  Matrix3<T> R;
+  R.row(0) = e1.transpose();
+  R.row(1) = e2.transpose();
+  R.row(2) = e1.cross(e2).transpose();
+  return R;
+}
+
+/// The element's stiffness in global DOFs: Λᵀ k Λ with Λ = diag(R, R, R, R).
+template <class T>
+Matrix12<T> frame_element_global(const Section<T>& s, T length, const Matrix3<T>& R) {
+  Matrix12<T> Lam = Matrix12<T>::Zero();
+  for (int b = 0; b < 4; ++b) Lam.template block<3, 3>(3 * b, 3 * b) = R;
+  return Lam.transpose() * frame_element_stiffness(s, length) * Lam;
+}
+
+/// Copy of `p` in another scalar type, so that section and spring constants are formed at the
+/// working precision rather than rounded to T first.
+template <class W, class T>
+Parameters<W> convert_parameters(const Parameters<T>& p) {
+  Parameters<W> q;
+  q.H = W(p.H);
+  q.a_x = W(p.a_x);
+  q.E_x = W(p.E_x);
+  q.G_x = W(p.G_x);
+  q.L = W(p.L);
+  q.a_z = W(p.a_z);
+  q.E_z = W(p.E_z);
+  q.G_z = W(p.G_z);
+  q.m = W(p.m);
+  q.I0 = W(p.I0);
+  q.I1 = W(p.I1);
+  if (p.I_z) q.I_z = W(*p.I_z);
+  q.R = W(p.R);
+  q.h = W(p.h);
+  q.E_p = W(p.E_p);
+  q.nu_p = W(p.nu_p);
+  q.base = p.base;
+  return q;
+}
+
+// A displacement carried to about twice the working precision as hi + lo. The flexibility
+// solve needs it: where a stiff beam meets a soft one, the stiff beam's deformation is a tiny
+// difference of large end displacements, and one rounding of those ends already spoils the
+// forces it transmits.
+template <class W>
+struct Split6 {
+  Vector6<W> hi, lo;
+};
+
+// l·θ − (d2 − d1) for θ, d1, d2 each given as hi + lo: l times an end rotation relative to the
+// chord. The hi parts nearly cancel for a nearly rigid element, so they are combined exactly
+// (fma, two-sum) and rounded once. Relies on IEEE arithmetic: not valid under -ffast-math.
+template <class W>
+W chord_relative(W theta, W theta_lo, W d1, W d1_lo, W d2, W d2_lo, W l) {
+  using std::fma;
+  const W p = l * theta;
+  const W p_err = fma(l, theta, -p);
+  const W d = d2 - d1;
+  const W bv = d - d2;
+  const W d_err = (d2 - (d - bv)) + (-d1 - bv);  // two-sum: d2 - d1 = d + d_err exactly
+  return (p - d) + ((p_err - d_err) + (l * theta_lo - (d2_lo - d1_lo)));
+}
+
+/// Global end forces k·[x1; x2] of a frame element, from its deformations rather than its
+/// matrix, so that the rigid-body part of the motion cancels exactly: a stiff element on a
+/// nearly rigid motion still gives forces with small relative error (the solve's residual).
+template <class W>
+Eigen::Matrix<W, 12, 1> frame_element_forces(const Section<W>& s, W l, const Matrix3<W>& R,
+                                             const Split6<W>& x1, const Split6<W>& x2) {
+  const auto local = [&R](const Vector6<W>& x) {
+    Vector6<W> y;
+    y << R * x.template head<3>(), R * x.template tail<3>();
+    return y;
+  };
+  const Vector6<W> a = local(x1.hi), al = local(x1.lo), b = local(x2.hi), bl = local(x2.lo);
+  const auto diff = [&](int i) { return (b(i) - a(i)) + (bl(i) - al(i)); };
+  Vector6<W> f1 = Vector6<W>::Zero(), f2 = Vector6<W>::Zero();
+  const W N = s.EA / l * diff(0);
+  const W Mt = s.GJ / l * diff(3);
+  f1(0) = -N;
+  f2(0) = N;
+  f1(3) = -Mt;
+  f2(3) = Mt;
+  const W EI_l2 = s.EI / (l * l);
+  // Plane x'-y': rotation θz' = +v'. Plane x'-z': rotation θy' = -w', hence the sign.
+  const auto plane = [&](int d, int r, W sign) {
+    const W r1 = chord_relative(sign * a(r), sign * al(r), a(d), al(d), b(d), bl(d), l);
+    const W r2 = chord_relative(sign * b(r), sign * bl(r), a(d), al(d), b(d), bl(d), l);
+    const W m1 = EI_l2 * (4 * r1 + 2 * r2);
+    const W m2 = EI_l2 * (2 * r1 + 4 * r2);
+    const W V = (m1 + m2) / l;
+    f1(d) = V;
+    f2(d) = -V;
+    f1(r) = sign * m1;
+    f2(r) = sign * m2;
+  };
+  plane(1, 5, W(1));
+  plane(2, 4, W(-1));
+  Eigen::Matrix<W, 12, 1> f;
+  f << R.transpose() * f1.template head<3>(), R.transpose() * f1.template tail<3>(),
+      R.transpose() * f2.template head<3>(), R.transpose() * f2.template tail<3>();
+  return f;
+}
+
+/// Tip flexibility at the working precision W; NaN if the assembled system is not positive
+/// definite (non-physical parameters).
+template <class W>
+Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
+  using Matrix18 = Eigen::Matrix<W, 18, 18>;
+  using Vector18 = Eigen::Matrix<W, 18, 1>;
+  constexpr int base = 0, junction = 6, tip = 12;  // first DOF of each node
+  const Matrix3<W> R_x = frame_rotation<W>(Vector3<W>::UnitX(), Vector3<W>::UnitY());
+  const Matrix3<W> R_z = frame_rotation<W>(Vector3<W>::UnitZ(), Vector3<W>::UnitY());
+  const Section<W> X = p.x_section(), Z = p.z_section();
+
+  Matrix18 K = Matrix18::Zero();
+  K.template block<12, 12>(base, base) += frame_element_global(X, p.H, R_x);
+  K.template block<12, 12>(junction, junction) += frame_element_global(Z, p.L, R_z);
+
+  const BaseSprings<W> s = base_springs(p);
+  bool held[18] = {};
+  held[base + dof::v] = held[base + dof::w] = held[base + dof::theta_x] = true;
+  Vector18 spring = Vector18::Zero();
+  if (s.clamped) {
+    held[base + dof::u] = held[base + dof::theta_y] = held[base + dof::theta_z] = true;
+  } else {
+    spring(base + dof::u) = s.k_axial;
+    spring(base + dof::theta_y) = spring(base + dof::theta_z) = s.k_tilt;
+  }
+  K.diagonal() += spring;
+  // A held DOF becomes a decoupled unit equation with zero load: the size stays fixed (no heap)
+  // and the solution there is exactly zero.
+  for (int i = 0; i < 18; ++i) {
+    if (!held[i]) continue;
+    K.row(i).setZero();
+    K.col(i).setZero();
+    K(i, i) = 1;
+  }
+
+  Matrix6<W> F;
+  const Eigen::LLT<Matrix18> llt(K);
+  if (llt.info() != Eigen::Success) {
+    F.setConstant(std::numeric_limits<W>::quiet_NaN());
+    return F;
+  }
+  // Load case j: unit load on tip DOF j. The first solve is only as good as the rounded entries
+  // of K allow (the junction diagonal adds a stiff beam's terms to a soft one's). Iterative
+  // refinement with residuals formed element by element from deformations of the hi + lo
+  // iterate recovers the accuracy the data carry; the factorisation only has to shrink the
+  // error on each pass, which it does while cond(K)·ε < 1.
+  const auto node = [](const Vector18& hi, const Vector18& lo, int first) {
+    return Split6<W>{hi.template segment<6>(first), lo.template segment<6>(first)};
+  };
+  const auto residual = [&](const Vector18& hi, const Vector18& lo, int j) {
+    Vector18 r = Vector18::Zero();
+    r(tip + j) = 1;
+    r.template segment<12>(base) -=
+        frame_element_forces(X, p.H, R_x, node(hi, lo, base), node(hi, lo, junction));
+    r.template segment<12>(junction) -=
+        frame_element_forces(Z, p.L, R_z, node(hi, lo, junction), node(hi, lo, tip));
+    r -= spring.cwiseProduct(hi) + spring.cwiseProduct(lo);
+    for (int i = 0; i < 18; ++i)
+      if (held[i]) r(i) = 0;
+    return r;
+  };
+  for (int j = 0; j < 6; ++j) {
+    Vector18 hi = llt.solve(Vector18::Unit(tip + j));
+    Vector18 lo = Vector18::Zero();
+    Vector18 r = residual(hi, lo, j);
+    W r_norm = r.cwiseAbs().maxCoeff();
+    for (int pass = 0; pass < 5 && r_norm > 0; ++pass) {
+      const Vector18 delta = llt.solve(r);
+      Vector18 hi_new = hi + delta;
+      Vector18 lo_new = lo + ((hi - hi_new) + delta);  // |delta| << |hi|: exact rounding error
+      const Vector18 r_new = residual(hi_new, lo_new, j);
+      const W n_new = r_new.cwiseAbs().maxCoeff();
+      if (!(n_new < r_norm)) break;  // at rounding level, or diverging: keep the best
+      hi = hi_new;
+      lo = lo_new;
+      r = r_new;
+      r_norm = n_new;
+    }
+    F.col(j) = hi.template segment<6>(tip) + lo.template segment<6>(tip);
+  }
+  return (F + F.transpose()) / 2;
+}
+
+}  // namespace detail
+
+/// Tip flexibility F = K⁻¹ (tip displacements per unit tip load) of the frame model, §5 of the
+/// model notes. Expects validated parameters; NaN entries signal a non-positive-definite system.
+template <class T>
+Matrix6<T> frame_tip_flexibility(const Parameters<T>& p) {
+  using W = detail::frame_work_t<T>;
+  return detail::frame_tip_flexibility_work(detail::convert_parameters<W>(p)).template cast<T>();
+}
+
+/// Tip stiffness K of the frame model. Formed as the inverse of the tip flexibility rather than
+/// by static condensation: condensation subtracts large axial terms and loses the soft
+/// directions' relative accuracy, the flexibility adds positive terms and does not.
+template <class T>
+Matrix6<T> frame_tip_stiffness(const Parameters<T>& p) {
+  using W = detail::frame_work_t<T>;
+  const Matrix6<W> F = detail::frame_tip_flexibility_work(detail::convert_parameters<W>(p));
+  const Eigen::LLT<Matrix6<W>> llt(F);
+  if (llt.info() != Eigen::Success)
+    return Matrix6<T>::Constant(std::numeric_limits<T>::quiet_NaN());
+  const Matrix6<W> K = llt.solve(Matrix6<W>::Identity());
+  return ((K + K.transpose()) / 2).template cast<T>();
+}
+
+}  // namespace perpgyro

@@ -1,0 +1,68 @@
+// The eigenfrequencies of the spinner on any symmetric positive definite tip stiffness K as the
+// eigenvalues of a 12x12 Hermitian linearisation of P(ω) = K − ω²M + iωΩG (the model notes §5),
+// and the inertia count of P (§6) that tells how many eigenfrequencies lie below a given ω.
+#pragma once
+
+#include <array>
+#include <complex>
+#include <type_traits>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "junction.hpp"
+#include "parameters.hpp"
+#include "spinner.hpp"
+
+namespace perpgyro {
+namespace detail {
+
+// The eigenvalues carry absolute errors of order ε·ω_max, which on the lowest branch at high
+// gyricity is a large relative error; extended precision buys three decades of it.
+template <class T>
+using hermitian_work_t = std::conditional_t<std::is_same_v<T, double>, long double, T>;
+
+}  // namespace detail
+
+/// The six positive eigenfrequencies [rad/s], ascending, of det(K − ω²M + iΩωG) = 0 for a tip
+/// stiffness `K_tip` (symmetric positive definite) and the spinner of `p` at gyricity Ω.
+/// With K̃ = M^{-1/2} K M^{-1/2}, S = K̃^{1/2} and G̃ = M^{-1/2} G M^{-1/2}, the eigenvalues of
+/// H = [[0, S], [S, iΩG̃]] are ±ω: H [x; y] = ω [x; y] gives (K̃ − ω² + iωΩG̃) y = 0.
+/// Absolute accuracy is about ε·ω_max (the model notes §5): polish tiny roots elsewhere.
+template <class T>
+std::array<T, 6> hermitian_eigenfrequencies(const Matrix6<T>& K_tip, const Parameters<T>& p,
+                                            T gyricity) {
+  using W = detail::hermitian_work_t<T>;
+  using C = std::complex<W>;
+  using std::sqrt;
+  const Vector6<W> mass = spinner_mass(p).template cast<W>();
+  Vector6<W> scale;
+  for (int i = 0; i < 6; ++i) scale(i) = 1 / sqrt(mass(i));
+  const Matrix6<W> K = K_tip.template cast<W>();
+  const Matrix6<W> Kt = scale.asDiagonal() * ((K + K.transpose()) / 2) * scale.asDiagonal();
+  const Matrix6<W> Gt =
+      scale.asDiagonal() * gyroscopic_matrix(p).template cast<W>() * scale.asDiagonal();
+  const Matrix6<W> S = Eigen::SelfAdjointEigenSolver<Matrix6<W>>(Kt).operatorSqrt();
+
+  Eigen::Matrix<C, 12, 12> Hm = Eigen::Matrix<C, 12, 12>::Zero();
+  Hm.template topRightCorner<6, 6>() = S.template cast<C>();
+  Hm.template bottomLeftCorner<6, 6>() = S.template cast<C>();
+  Hm.template bottomRightCorner<6, 6>() = C(0, W(gyricity)) * Gt.template cast<C>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<C, 12, 12>> es(Hm, Eigen::EigenvaluesOnly);
+
+  std::array<T, 6> omega;
+  for (int i = 0; i < 6; ++i) omega[i] = T(es.eigenvalues()(6 + i));  // ascending: ±ω pairs
+  return omega;
+}
+
+/// Number of negative eigenvalues of the Hermitian 6x6 matrix `P`. For P = P(ω) with ω > 0 this
+/// is the number of eigenfrequencies in (0, ω) (the model notes §6): a root-free oracle.
+template <class T>
+int inertia_count(const Matrix6<std::complex<T>>& P) {
+  const Eigen::SelfAdjointEigenSolver<Matrix6<std::complex<T>>> es(P, Eigen::EigenvaluesOnly);
+  int n = 0;
+  for (int i = 0; i < 6; ++i) n += es.eigenvalues()(i) < 0 ? 1 : 0;
+  return n;
+}
+
+}  // namespace perpgyro

@@ -1,0 +1,63 @@
+// perpgyro: command-line front end of the perpgyro library. Parsing, validation and output
+// only; all the physics is in the library.
+#include <exception>
+#include <iostream>
+#include <perpgyro/version.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace {
+
+constexpr const char* usage =
+    "Usage: perpgyro <command> [options]\n"
+    "Eigenfrequency branches omega(Omega) of the perpendicular gyroscope\n"
+    "(Madine & Colquitt, Phil. Trans. R. Soc. A 382 (2024) 20230358).\n"
+    "\n"
+    "Commands:\n"
+    "  sweep    sweep the gyricity Omega; CSV to stdout or -o FILE, SVG with --plot FILE\n"
+    "  params   print the effective parameters as an INI file (for --config)\n"
+    "\n"
+    "Options:\n"
+    "  -h [ --help ]   show this help; 'perpgyro <command> --help' lists a command's options\n"
+    "  --version       print the version\n";
+
+int run(const std::vector<std::string>& argv) {
+  using namespace perpgyro::cli;
+  if (argv.empty()) throw UsageError("no command given; try 'perpgyro --help'");
+  const std::string& first = argv.front();
+  const std::vector<std::string> rest(argv.begin() + 1, argv.end());
+  if (first == "--help" || first == "-h" || first == "help") {
+    std::cout << usage;
+    return exit_ok;
+  }
+  if (first == "--version") {
+    std::cout << "perpgyro " << perpgyro::version << "\n";
+    return exit_ok;
+  }
+  if (first == "sweep") return run_sweep(rest);
+  if (first == "params") return run_params(rest);
+  if (first.rfind('-', 0) == 0)
+    throw UsageError("expected a command (sweep or params) before option '" + first + "'");
+  throw UsageError("unknown command '" + first + "'" + suggestion(first, {"sweep", "params"}) +
+                   " (commands: sweep, params)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace perpgyro::cli;
+  install_cleanup_handlers();
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_usage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_io_error;
+  }
+}

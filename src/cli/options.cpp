@@ -1,0 +1,381 @@
+#include "options.hpp"
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "csv.hpp"
+
+namespace perpgyro::cli {
+
+namespace po = boost::program_options;
+using P = Parameters<double>;
+
+constexpr unsigned help_width = 100;
+
+const std::vector<ParamOption>& param_options() {
+  static const std::vector<ParamOption> table = {
+      {"X-beam (vertical, from the base to the junction)", "H", "H", "X-beam length [m]", &P::H},
+      {"", "ax", "a_x", "X-beam radius [m]", &P::a_x},
+      {"", "Ex", "E_x", "X-beam Young's modulus [Pa]", &P::E_x},
+      {"", "Gx", "G_x", "X-beam shear modulus [Pa]", &P::G_x},
+      {"Z-beam (horizontal, from the junction to the spinner)", "L", "L", "Z-beam length [m]",
+       &P::L},
+      {"", "az", "a_z", "Z-beam radius [m]", &P::a_z},
+      {"", "Ez", "E_z", "Z-beam Young's modulus [Pa]", &P::E_z},
+      {"", "Gz", "G_z", "Z-beam shear modulus [Pa]", &P::G_z},
+      {"Spinner (at the Z-beam's tip, spin axis along the Z-beam)", "m", "m", "spinner mass [kg]",
+       &P::m},
+      {"", "I0", "I0", "spinner inertia about the transverse axes [kg m^2]", &P::I0},
+      {"", "I1", "I1", "spinner inertia about the spin axis [kg m^2]", &P::I1},
+      {"", "Iz", "I_z", "torsional inertia turned by the tip's twist [kg m^2]", nullptr},
+      {"Plate (used by the plate bases, checked on every base)", "R", "R", "plate radius [m]",
+       &P::R},
+      {"", "thickness", "h", "plate thickness [m]", &P::h},
+      {"", "Ep", "E_p", "plate Young's modulus [Pa]", &P::E_p},
+      {"", "nu", "nu_p", "plate Poisson ratio [-]", &P::nu_p},
+  };
+  return table;
+}
+
+namespace {
+
+const std::vector<std::string> models = {"perpendicular"};
+const std::vector<std::string> bases = {"clamped", "log-plate", "circular-plate"};
+const std::vector<std::string> formats = {"wide", "long"};
+
+std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+// Optimal-string-alignment distance, case-insensitive, so transpositions ("wdie") count once.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  auto eq = [](char x, char y) {
+    return std::tolower(static_cast<unsigned char>(x)) ==
+           std::tolower(static_cast<unsigned char>(y));
+  };
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (eq(a[i - 1], b[j - 1]) ? 0 : 1)});
+      if (i > 1 && j > 1 && eq(a[i - 1], b[j - 2]) && eq(a[i - 2], b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// Strict decimal number: the whole text must parse and the value must be finite.
+double parse_number(const std::string& option, const std::string& text, const char* what) {
+  double x = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, x);
+  if (ec == std::errc() && ptr == end && std::isfinite(x)) return x;
+  throw UsageError("--" + option + " (" + what + ") must be a finite number, got " + quoted(text));
+}
+
+int parse_threads(const std::string& text) {
+  int n = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, n);
+  if (ec == std::errc() && ptr == end && n >= 0 && n <= 4096) return n;
+  throw UsageError("--threads must be an integer in [0, 4096] (0: all cores), got " + quoted(text));
+}
+
+// One of a fixed set of names, with a suggestion when the value is near one of them.
+const std::string& parse_name(const std::string& option, const std::string& text,
+                              const std::vector<std::string>& valid) {
+  const auto it = std::find(valid.begin(), valid.end(), text);
+  if (it != valid.end()) return *it;
+  std::string list;
+  for (const std::string& v : valid) list += (list.empty() ? "" : "|") + v;
+  const std::string note = option == "model" ? " (the only model so far)" : "";
+  throw UsageError("--" + option + " must be " + list + note + ", got " + quoted(text) +
+                   suggestion(text, valid));
+}
+
+// The Ω grid, in help and INI order.
+struct GridOption {
+  const char* option;
+  const char* what;
+  const char* range;
+  double Grid<double>::*field;
+};
+constexpr const char* grid_heading = "Gyricity grid (Omega = omin, omin + step, ..., up to omax)";
+const GridOption grid_options[] = {
+    {"omin", "first Omega [rad/s]", "any finite value", &Grid<double>::omin},
+    {"omax", "last Omega [rad/s]", ">= omin; included when on the grid", &Grid<double>::omax},
+    {"step", "Omega step [rad/s]", "> 0; at most 1e8 grid points", &Grid<double>::step},
+};
+
+// Every physical parameter must be finite and positive, except the Poisson ratio.
+std::string valid_range(std::string_view member) {
+  return member == "nu_p" ? "in (-1, 0.5)" : "> 0";
+}
+
+po::typed_value<std::string>* text(const char* name) {
+  return po::value<std::string>()->value_name(name);
+}
+po::typed_value<std::string>* number(double default_value) {
+  return text("N")->default_value(shortest(default_value));
+}
+
+// Options that describe the computation: accepted on the command line and in --config files.
+po::options_description model_options() {
+  po::options_description all(help_width);
+  po::options_description model("Model", help_width);
+  model.add_options()("model", text("NAME")->default_value(models.front()),
+                      "model; only 'perpendicular' so far")(
+      "base", text("NAME")->default_value(to_string(BaseKind::clamped)),
+      "X-beam base: clamped | log-plate | circular-plate");
+  all.add(model);
+  const Grid<double> g;
+  po::options_description grid(grid_heading, help_width);
+  for (const GridOption& o : grid_options) {
+    const std::string help = std::string(o.what) + ", " + o.range;
+    grid.add_options()(o.option, number(g.*o.field), help.c_str());
+  }
+  all.add(grid);
+
+  const P defaults;
+  std::optional<po::options_description> group;
+  for (const ParamOption& o : param_options()) {
+    if (*o.group) {
+      if (group) all.add(*group);
+      group.emplace(o.group, help_width);
+    }
+    const std::string help =
+        std::string(o.what) + ", " + valid_range(o.member) + (o.field ? "" : " (default: = I1)");
+    group->add_options()(o.option, o.field ? number(defaults.*o.field) : text("N"), help.c_str());
+  }
+  all.add(*group);
+  return all;
+}
+
+po::options_description io_options(Command command) {
+  po::options_description io(command == Command::sweep ? "Input and output" : "Input", help_width);
+  io.add_options()("config", text("FILE"),
+                   "INI file with any of the options above (key = value); the command line wins");
+  if (command == Command::sweep)
+    io.add_options()("output,o", text("FILE"),
+                     "write the CSV to FILE (atomically) instead of stdout")(
+        "format", text("NAME")->default_value("wide"),
+        "CSV layout: wide (Omega,omega_1..omega_6,status) | long (Omega,branch,omega,status)")(
+        "plot", text("FILE"), "also draw the Campbell diagram omega(Omega) as SVG to FILE")(
+        "threads", text("N"), "worker threads (default: all cores)")(
+        "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
+  io.add_options()("help,h", "show this help");
+  return io;
+}
+
+std::string command_name(Command command) {
+  return command == Command::sweep ? "perpgyro sweep" : "perpgyro params";
+}
+
+po::options_description all_options(Command command) {
+  po::options_description all(help_width);
+  all.add(model_options()).add(io_options(command));
+  return all;
+}
+
+std::vector<std::string> option_names(const po::options_description& d) {
+  std::vector<std::string> names;
+  for (const auto& o : d.options()) names.push_back(o->long_name());
+  return names;
+}
+
+// Rewrites a library ParameterError in the CLI's terms (option names, valid range).
+[[noreturn]] void rethrow_as_usage(const ParameterError& e, const Settings& s) {
+  const std::string& name = e.parameter();
+  const P& p = s.params;
+  if (name == "omax")
+    throw UsageError("--omax must be >= --omin (" + shortest(s.grid.omin) + "), got " +
+                     shortest(s.grid.omax));
+  if (name == "step")
+    throw UsageError(s.grid.step > 0 ? "--step " + shortest(s.grid.step) +
+                                           " gives more than 1e8 grid points from --omin " +
+                                           shortest(s.grid.omin) + " to --omax " +
+                                           shortest(s.grid.omax) + "; use a larger step"
+                                     : "--step must be > 0, got " + shortest(s.grid.step));
+  for (const ParamOption& o : param_options()) {
+    if (name != o.member) continue;
+    const double value = o.field ? p.*o.field : p.Iz();
+    const std::string range = name == "a_x" && value > 0 ? "< --R (" + shortest(p.R) + ") on a " +
+                                                               to_string(p.base) + " base"
+                                                         : valid_range(name);
+    throw UsageError("--" + std::string(o.option) + " (" + o.what + ") must be " + range +
+                     ", got " + shortest(value));
+  }
+  throw UsageError(e.what());  // a check this table does not know: the library's own words
+}
+
+void validate(const Settings& s) {
+  try {
+    s.params.validate();
+    // Plate values are checked on a clamped base too, so that a typo never passes silently;
+    // a_x >= R only matters where there is a plate.
+    if (!is_plate(s.params.base)) {
+      P plate = s.params;
+      plate.base = BaseKind::circular_plate;
+      try {
+        plate.validate();
+      } catch (const ParameterError& e) {
+        if (e.parameter() != "a_x") throw;
+      }
+    }
+    s.grid.validate();
+  } catch (const ParameterError& e) {
+    rethrow_as_usage(e, s);
+  }
+}
+
+Settings settings_from(const po::variables_map& vm, Command command) {
+  auto get = [&](const char* key) { return vm[key].as<std::string>(); };
+  Settings s;
+  s.model = parse_name("model", get("model"), models);
+  s.params.base = *parse_base(parse_name("base", get("base"), bases));
+  for (const GridOption& o : grid_options)
+    s.grid.*o.field = parse_number(o.option, get(o.option), o.what);
+  for (const ParamOption& o : param_options()) {
+    if (!vm.count(o.option)) continue;
+    const double x = parse_number(o.option, get(o.option), o.what);
+    if (o.field)
+      s.params.*o.field = x;
+    else
+      s.params.I_z = x;
+  }
+  if (command == Command::sweep) {
+    if (vm.count("output")) s.output = get("output");
+    if (vm.count("plot")) s.plot = get("plot");
+    s.format =
+        parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
+    if (vm.count("threads")) s.threads = parse_threads(get("threads"));
+    s.quiet = vm["quiet"].as<bool>();
+  }
+  return s;
+}
+
+void read_config(const std::string& path, const po::options_description& keys,
+                 po::variables_map& vm) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("--config: cannot read " + quoted(path));
+  try {
+    po::store(po::parse_config_file(in, keys), vm);
+  } catch (const po::unknown_option& e) {
+    const std::string key = e.get_option_name();
+    throw UsageError("--config " + quoted(path) + ": unknown key " + quoted(key) +
+                     suggestion(key, option_names(keys)));
+  } catch (const po::error& e) {
+    throw UsageError("--config " + quoted(path) + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::string closest(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = word.size() / 4 + 2;  // anything farther is not a plausible typo
+  for (const std::string& c : candidates) {
+    std::size_t d = edit_distance(word, c);
+    if (word.size() >= 2 && c.size() > word.size() &&
+        edit_distance(word, c.substr(0, word.size())) == 0)
+      d = 1;  // an unfinished name
+    else if (d >= word.size())
+      continue;  // nothing in common but the length
+    if (d < best_d) best = c, best_d = d;
+  }
+  return best;
+}
+
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates,
+                       std::string_view prefix) {
+  const std::string c = closest(word, candidates);
+  return c.empty() ? "" : "; did you mean " + quoted(std::string(prefix) + c) + "?";
+}
+
+std::string to_ini(const Settings& s) {
+  auto entry = [](const std::string& key, const std::string& value, const char* what) {
+    std::string line = key + " = " + value;
+    line.resize(std::max<std::size_t>(line.size() + 2, 22), ' ');
+    return line + "# " + what + "\n";
+  };
+  std::string out = "model = " + s.model + "\nbase = " + to_string(s.params.base) + "\n\n# " +
+                    grid_heading + "\n";
+  for (const GridOption& o : grid_options)
+    out += entry(o.option, shortest(s.grid.*o.field), o.what);
+  for (const ParamOption& o : param_options()) {
+    if (*o.group) out += std::string("\n# ") + o.group + "\n";
+    if (o.field)
+      out += entry(o.option, shortest(s.params.*o.field), o.what);
+    else if (s.params.I_z)
+      out += entry(o.option, shortest(*s.params.I_z), o.what);
+    else  // left unset, so that it keeps following I1 when the file is read back
+      out += "# " + entry(o.option, shortest(s.params.Iz()),
+                          (std::string(o.what) + "; unset: follows I1").c_str());
+  }
+  return out;
+}
+
+std::string help_text(Command command) {
+  std::ostringstream s;
+  if (command == Command::sweep)
+    s << "Usage: perpgyro sweep [options]\n"
+         "Computes the six eigenfrequency branches omega(Omega) of the perpendicular gyroscope\n"
+         "over a grid of gyricities Omega and writes them as CSV; optionally draws them as SVG.\n";
+  else
+    s << "Usage: perpgyro params [options]\n"
+         "Prints the effective parameters (defaults, --config file and options combined) as an\n"
+         "INI file that 'perpgyro sweep --config FILE' reads back.\n";
+  std::ostringstream table;
+  table << all_options(command);
+  std::string options = table.str();
+  // Nested option groups each open with a blank line; keep one.
+  for (std::size_t at; (at = options.find("\n\n\n")) != std::string::npos;) options.erase(at, 1);
+  s << "Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.\n" << options;
+  if (command == Command::sweep)
+    s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
+         "3 sweep incomplete (some rows have a status other than ok, multiple or\n"
+         "ill_conditioned; see the status column and stderr).\n";
+  return s.str();
+}
+
+std::optional<Settings> parse(Command command, const std::vector<std::string>& args) {
+  const po::options_description options = all_options(command);
+  po::variables_map vm;
+  try {
+    // No abbreviations: a shortened name would silently change meaning as options are added.
+    const int style =
+        po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+    po::store(po::command_line_parser(args)
+                  .options(options)
+                  .positional(po::positional_options_description())
+                  .style(style)
+                  .run(),
+              vm);
+  } catch (const po::unknown_option& e) {
+    const std::string name = e.get_option_name();
+    const std::string bare = name.substr(name.find_first_not_of('-'));
+    const std::string hint = suggestion(bare, option_names(options), "--");
+    throw UsageError("unknown option " + quoted(name) +
+                     (hint.empty() ? "; see '" + command_name(command) + " --help'" : hint));
+  } catch (const po::too_many_positional_options_error&) {
+    throw UsageError("unexpected argument; options are written --name VALUE");
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << help_text(command);
+    return std::nullopt;
+  }
+  if (vm.count("config")) read_config(vm["config"].as<std::string>(), model_options(), vm);
+  Settings s = settings_from(vm, command);
+  validate(s);
+  return s;
+}
+
+}  // namespace perpgyro::cli

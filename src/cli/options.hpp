@@ -1,0 +1,74 @@
+// Command-line and config-file options of the perpgyro tool: the option table, parsing,
+// and the translation of library validation errors into messages that name CLI options.
+#pragma once
+
+#include <optional>
+#include <perpgyro/sweep.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace perpgyro::cli {
+
+/// Process exit codes, documented in the README.
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_io_error = 1,    ///< writing the output failed after the sweep started
+  exit_usage = 2,       ///< bad input; nothing was written
+  exit_incomplete = 3,  ///< the sweep ran, but some Ω points have no usable values
+};
+
+/// Bad input: reported as "error: <message>" on one line, exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Command { sweep, params };
+enum class Format { wide, long_ };
+
+/// One physical parameter: its option (and INI key) and the Parameters member behind it.
+struct ParamOption {
+  const char* group;   ///< help section and INI comment heading
+  const char* option;  ///< CLI option without "--", also the config-file key
+  const char* member;  ///< Parameters member name, as ParameterError::parameter() reports it
+  const char* what;    ///< description with unit, for --help and INI comments
+  double Parameters<double>::*field;  ///< nullptr for I_z, which is optional
+};
+
+/// The physical parameters in help and INI order.
+const std::vector<ParamOption>& param_options();
+
+/// Everything a command needs, after parsing and validation.
+struct Settings {
+  std::string model = "perpendicular";
+  Parameters<double> params;
+  Grid<double> grid;
+  // sweep output (command line only)
+  std::string output;  ///< empty or "-": stdout
+  Format format = Format::wide;
+  std::string plot;  ///< empty: no plot
+  int threads = 0;   ///< 0: all cores
+  bool quiet = false;
+};
+
+/// Parses the arguments after the command word, then the --config file. Returns nullopt when
+/// --help was given (the help text has been printed to stdout). Throws UsageError on any bad
+/// input, including values the library rejects, so a returned Settings is safe to run.
+std::optional<Settings> parse(Command command, const std::vector<std::string>& args);
+
+/// The model, grid and physical parameters as an INI file that --config reads back.
+std::string to_ini(const Settings& s);
+
+/// The option reference printed by `perpgyro <command> --help`.
+std::string help_text(Command command);
+
+/// The candidate nearest to `word` by edit distance, or "" when none is plausibly meant.
+std::string closest(std::string_view word, const std::vector<std::string>& candidates);
+
+/// ", did you mean 'x'?" for the nearest candidate, or "" when there is none.
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates,
+                       std::string_view prefix = "");
+
+}  // namespace perpgyro::cli

@@ -1,0 +1,127 @@
+#include "output.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "options.hpp"
+
+namespace perpgyro::cli {
+
+namespace {
+
+// Temporary files in progress, for the signal handler (at most --output and --plot).
+std::array<std::atomic<const char*>, 4> pending{};
+
+void track(const char* p) {
+  for (auto& slot : pending) {
+    const char* empty = nullptr;
+    if (slot.compare_exchange_strong(empty, p)) return;
+  }
+}
+void untrack(const char* p) {
+  for (auto& slot : pending) {
+    const char* expected = p;
+    slot.compare_exchange_strong(expected, nullptr);
+  }
+}
+
+extern "C" void remove_pending_and_exit(int sig) {
+  for (auto& slot : pending)
+    if (const char* p = slot.load()) ::unlink(p);  // async-signal-safe
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+std::string error_text(int err) { return std::strerror(err); }
+
+}  // namespace
+
+void install_cleanup_handlers() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP})  // a signal ignored by the parent (nohup) stays so
+    if (std::signal(sig, remove_pending_and_exit) == SIG_IGN) std::signal(sig, SIG_IGN);
+}
+
+OutputFile::OutputFile(const std::string& path, const char* option) : path_(path) {
+  if (path.empty() || path == "-") {
+    file_ = stdout;
+    return;
+  }
+  auto fail = [&](int err) {
+    throw UsageError(std::string(option) + ": cannot write '" + path + "': " + error_text(err));
+  };
+  target_ = path;
+  struct stat st {};
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) fail(EISDIR);
+  if (exists && !S_ISREG(st.st_mode)) {  // a device or pipe: write in place
+    file_ = std::fopen(path.c_str(), "w");
+    if (!file_) fail(errno);
+    return;
+  }
+  // Replace the file a symbolic link points to, not the link itself.
+  if (exists) {
+    if (char* real = ::realpath(path.c_str(), nullptr)) {
+      target_ = real;
+      std::free(real);
+    }
+  }
+  temp_ = target_ + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(temp_.data());
+  if (fd < 0) {
+    const int err = errno;
+    temp_.clear();
+    fail(err);
+  }
+  track(temp_.c_str());
+  // mkstemp makes the file private; give it the permissions a plain create (or the old file)
+  // would have.
+  mode_t mode = st.st_mode & 07777;
+  if (!exists) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  ::fchmod(fd, mode);
+  file_ = ::fdopen(fd, "w");
+  if (!file_) {
+    const int err = errno;
+    ::close(fd);
+    fail(err);
+  }
+}
+
+OutputFile::~OutputFile() {
+  if (file_ && file_ != stdout) std::fclose(file_);
+  if (!temp_.empty() && !committed_) {
+    ::unlink(temp_.c_str());
+    untrack(temp_.c_str());
+  }
+}
+
+void OutputFile::write(std::string_view data) { std::fwrite(data.data(), 1, data.size(), file_); }
+
+void OutputFile::commit() {
+  const std::string where = is_stdout() ? std::string("stdout") : "'" + path_ + "'";
+  if (std::fflush(file_) != 0 || std::ferror(file_))
+    throw std::runtime_error("writing " + where + " failed: " + error_text(errno));
+  if (is_stdout()) return;
+  const int closed = std::fclose(file_);
+  file_ = nullptr;
+  if (closed != 0) throw std::runtime_error("writing " + where + " failed: " + error_text(errno));
+  if (temp_.empty()) return;
+  if (std::rename(temp_.c_str(), target_.c_str()) != 0)
+    throw std::runtime_error("cannot replace " + where + ": " + error_text(errno));
+  committed_ = true;
+  untrack(temp_.c_str());
+}
+
+}  // namespace perpgyro::cli

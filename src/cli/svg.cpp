@@ -1,0 +1,170 @@
+#include "svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace perpgyro::cli {
+
+namespace {
+
+// Colour-blind-safe palette (Okabe and Ito), one colour per branch.
+constexpr std::array<const char*, Solver<double>::branches> colours = {
+    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#000000"};
+
+// Canvas and plot area in SVG user units.
+constexpr double width = 760, height = 500;
+constexpr double left = 80, right = 610, top = 50, bottom = 440;
+
+struct Axis {
+  double lo, hi, step;
+  double to(double x, double a, double b) const { return a + (x - lo) / (hi - lo) * (b - a); }
+};
+
+// A tick step of 1, 2 or 5 times a power of ten giving about six intervals.
+double tick_step(double span) {
+  const double raw = span / 6;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * mag;
+}
+
+std::string num(const char* format, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string text(double x, double y, const std::string& anchor, const std::string& body,
+                 const std::string& extra = "") {
+  return "<text x=\"" + num("%.1f", x) + "\" y=\"" + num("%.1f", y) + "\" text-anchor=\"" + anchor +
+         "\"" + extra + ">" + escape(body) + "</text>\n";
+}
+
+std::string line(double x1, double y1, double x2, double y2, const std::string& style) {
+  return "<line x1=\"" + num("%.1f", x1) + "\" y1=\"" + num("%.1f", y1) + "\" x2=\"" +
+         num("%.1f", x2) + "\" y2=\"" + num("%.1f", y2) + "\" " + style + "/>\n";
+}
+
+// The plot area as a <rect>, with extra attributes.
+std::string plot_rect(const std::string& extra) {
+  return "<rect x=\"" + num("%g", left) + "\" y=\"" + num("%g", top) + "\" width=\"" +
+         num("%g", right - left) + "\" height=\"" + num("%g", bottom - top) + "\"" + extra + "/>";
+}
+
+// Grid lines, ticks and labels of one axis; `vertical` is the ω axis.
+std::string ticks(const Axis& a, bool vertical) {
+  std::string out;
+  const double first = std::ceil(a.lo / a.step - 1e-9);
+  for (double k = first; k * a.step <= a.hi + 1e-9 * a.step; ++k) {
+    double v = k * a.step;
+    if (std::abs(v) < 1e-9 * a.step) v = 0;  // no "-0" or "1e-17" labels
+    const std::string label = num("%g", v);
+    if (vertical) {
+      const double y = a.to(v, bottom, top);
+      out += line(left, y, right, y, "class=\"grid\"");
+      out += line(left - 5, y, left, y, "class=\"axis\"");
+      out += text(left - 8, y + 4, "end", label);
+    } else {
+      const double x = a.to(v, left, right);
+      out += line(x, top, x, bottom, "class=\"grid\"");
+      out += line(x, bottom, x, bottom + 5, "class=\"axis\"");
+      out += text(x, bottom + 20, "middle", label);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+CampbellPlot::CampbellPlot(std::size_t points, std::size_t max_samples)
+    : points_(points), stride_(std::max<std::size_t>(1, (points + max_samples - 1) / max_samples)) {
+  samples_.reserve(points_ / stride_ + 2);
+}
+
+void CampbellPlot::add(const Spectrum<double>* first, std::size_t n) {
+  for (const Spectrum<double>* s = first; s != first + n; ++s, ++seen_) {
+    if (seen_ % stride_ != 0 && seen_ + 1 != points_) continue;
+    Sample sample{s->gyricity, {}};
+    for (int k = 0; k < Solver<double>::branches; ++k)
+      sample.omega[k] =
+          usable(s->roots[k].status) ? s->roots[k].omega : std::numeric_limits<double>::quiet_NaN();
+    samples_.push_back(sample);
+  }
+}
+
+std::string CampbellPlot::svg(const std::string& title, const std::string& desc) const {
+  Axis x{0, 1, 1}, y{0, 1, 1};
+  if (!samples_.empty()) x = {samples_.front().gyricity, samples_.back().gyricity, 1};
+  if (!(x.hi > x.lo)) x = {x.lo - 1, x.lo + 1, 1};  // a single Ω point
+  x.step = tick_step(x.hi - x.lo);
+  double top_omega = 0;
+  for (const Sample& s : samples_)
+    for (double w : s.omega)
+      if (std::isfinite(w)) top_omega = std::max(top_omega, w);
+  if (!(top_omega > 0)) top_omega = 1;
+  y.step = tick_step(top_omega);
+  y.hi = std::ceil(top_omega / y.step) * y.step;  // end the axis on a tick
+
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num("%g", width) + "\" height=\"" +
+         num("%g", height) + "\" viewBox=\"0 0 " + num("%g", width) + " " + num("%g", height) +
+         "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\">\n";
+  out += "<title>" + escape(title) + "</title>\n";
+  out += "<desc>" + escape(desc) + "</desc>\n";
+  out +=
+      "<style>.grid{stroke:#e4e4e4;stroke-width:1}.axis{stroke:#000;stroke-width:1}"
+      ".branch{fill:none;stroke-width:1.8;stroke-linejoin:round;stroke-linecap:round}"
+      "</style>\n";
+  out += "<defs><clipPath id=\"plot-area\">" + plot_rect("") + "</clipPath></defs>\n";
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
+  out += text(width / 2, 28, "middle", title, " font-size=\"16\"");
+  out += ticks(x, false) + ticks(y, true);
+  out += plot_rect(" fill=\"none\" class=\"axis\"") + "\n";
+  out += text((left + right) / 2, bottom + 45, "middle", "gyricity \u03a9 [rad/s]");
+  const double mid = (top + bottom) / 2;
+  out += text(22, mid, "middle", "eigenfrequency \u03c9 [rad/s]",
+              " transform=\"rotate(-90 22 " + num("%.1f", mid) + ")\"");
+
+  // One <path> per branch; a point without a usable value starts a new subpath.
+  for (int k = 0; k < Solver<double>::branches; ++k) {
+    out += "<path class=\"branch\" stroke=\"" + std::string(colours[k]) +
+           "\" clip-path=\"url(#plot-area)\" d=\"";
+    std::size_t run = 0;  // points so far in the current subpath
+    for (const Sample& s : samples_) {
+      if (!std::isfinite(s.omega[k])) {
+        run = 0;
+        continue;
+      }
+      out += run == 0 ? "M" : run == 1 ? "L" : " ";
+      out += num("%.1f", x.to(s.gyricity, left, right)) + "," +
+             num("%.1f", y.to(s.omega[k], bottom, top));
+      ++run;
+    }
+    out += "\"/>\n";
+    const double ly = top + 10 + 22 * k;
+    out += line(right + 20, ly, right + 50, ly,
+                "stroke=\"" + std::string(colours[k]) + "\" stroke-width=\"2.5\"");
+    out += text(right + 58, ly + 4, "start", "branch " + std::to_string(k + 1));
+  }
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace perpgyro::cli

@@ -1,0 +1,83 @@
+# CLI tests: every one runs the real perpgyro binary.
+find_program(BASH bash REQUIRED)
+set(cli $<TARGET_FILE:perpgyro_cli>)
+
+# Values: the binary's CSV parsed back and compared with the library's own solve.
+add_executable(cli_values cli_values.cpp)
+target_link_libraries(cli_values PRIVATE perpgyro_test_main)
+target_compile_definitions(cli_values PRIVATE PERPGYRO_CLI="${cli}")
+target_compile_options(cli_values PRIVATE -Wall -Wextra)
+add_dependencies(cli_values perpgyro_cli)
+catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
+
+# Good input, one test per case in cases.sh.
+foreach(case header_rows decimal_step long_format output_file config_precedence table1
+             params_roundtrip threads svg help_version incomplete)
+  add_test(NAME cli.${case}
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
+                   ${case})
+endforeach()
+
+# Bad input: exit code 2, one line on stderr containing the expected text, nothing on stdout,
+# existing output files untouched (bad_input.sh). @SRC@ stands for the source directory. The
+# expected text must not contain ';' (CMake's list separator).
+function(cli_bad name expect)
+  add_test(NAME cli.bad.${name}
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${cli} ${PROJECT_SOURCE_DIR}
+                   ${expect} ${ARGN})
+endfunction()
+set(data @SRC@/tests/cli/data)
+cli_bad(non_numeric "--H (X-beam length [m]) must be a finite number, got 'abc'" sweep --H abc)
+cli_bad(trailing_garbage "--L" sweep --L 0.5m)
+cli_bad(empty_value "--ax" sweep --ax=)
+cli_bad(non_numeric_threads "--threads" sweep --threads two)
+cli_bad(negative_threads "--threads" sweep --threads -1)
+cli_bad(zero_size "--ax (X-beam radius [m]) must be > 0, got 0" sweep --ax 0)
+cli_bad(negative_size "--L (Z-beam length [m]) must be > 0, got -0.5" sweep --L -0.5)
+cli_bad(negative_plate_size "--thickness" sweep --thickness -0.01)
+cli_bad(zero_radius_plate "--R" sweep --base log-plate --R 0)
+cli_bad(zero_modulus "--Gx" sweep --Gx 0)
+cli_bad(negative_modulus "--Ez" sweep --Ez -70e9)
+cli_bad(negative_plate_modulus "--Ep" sweep --Ep -1)
+cli_bad(zero_mass "--m" sweep --m 0)
+cli_bad(zero_inertia "--I0" sweep --I0 0)
+cli_bad(negative_spin_inertia "--I1" sweep --I1 -2)
+cli_bad(zero_torsional_inertia "--Iz" sweep --Iz 0)
+cli_bad(ax_at_R_log_plate "--ax (X-beam radius [m]) must be < --R (1) on a log-plate base"
+        sweep --base log-plate --ax 1)
+cli_bad(ax_above_R_circular_plate "--ax (X-beam radius [m]) must be < --R (0.4)"
+        sweep --base circular-plate --ax 0.5 --R 0.4)
+cli_bad(nu_at_half "--nu (plate Poisson ratio [-]) must be in (-1, 0.5), got 0.5" sweep --nu 0.5)
+cli_bad(nu_at_minus_one "--nu (plate Poisson ratio [-]) must be in (-1, 0.5)" sweep --nu -1)
+cli_bad(nan "--Ep (plate Young's modulus [Pa]) must be a finite number" sweep --Ep nan)
+cli_bad(inf "--omax" sweep --omax inf)
+cli_bad(minus_inf "--H" sweep --H -inf)
+cli_bad(overflow "--Ex" sweep --Ex 1e400)
+cli_bad(omax_below_omin "--omax must be >= --omin (10), got 5" sweep --omin 10 --omax 5)
+cli_bad(zero_step "--step must be > 0, got 0" sweep --step 0)
+cli_bad(negative_step "--step must be > 0, got -1" sweep --step -1)
+cli_bad(too_many_points "--step 1e-06 gives more than 1e8 grid points"
+        sweep --omax 1000 --step 1e-6)
+cli_bad(unknown_model "--model must be perpendicular" sweep --model parallel)
+cli_bad(unknown_base "did you mean 'circular-plate'?" sweep --base circular)
+cli_bad(unknown_format "did you mean 'wide'?" sweep --format wdie)
+cli_bad(unknown_option "did you mean '--thickness'?" sweep --thicknes 0.01)
+cli_bad(unknown_short_option "unknown option '-x'" sweep -x)
+cli_bad(output_option_on_params "unknown option '--plot'" params --plot p.svg)
+cli_bad(unknown_command "did you mean 'sweep'?" swep)
+cli_bad(no_command "no command given")
+cli_bad(missing_value "--H" sweep --H)
+cli_bad(repeated_option "--H" sweep --H 1 --H 2)
+cli_bad(stray_argument "unexpected argument" sweep 0.5)
+cli_bad(missing_config "--config: cannot read 'none.ini'" sweep --config none.ini)
+cli_bad(malformed_config "invalid line" sweep --config ${data}/malformed.ini)
+cli_bad(unknown_config_key "did you mean 'H'?" sweep --config ${data}/unknown_key.ini)
+cli_bad(non_numeric_config_value "--L" sweep --config ${data}/non_numeric.ini)
+cli_bad(bad_config_value "--nu" sweep --config ${data}/bad_value.ini)
+cli_bad(unwritable_output "--output: cannot write 'no-such-dir/x.csv'"
+        sweep -o no-such-dir/x.csv --plot out.svg)
+cli_bad(unwritable_plot "--plot: cannot write 'no-such-dir/x.svg'"
+        sweep -o out.csv --plot no-such-dir/x.svg)
+cli_bad(output_is_directory "Is a directory" sweep -o .)
+cli_bad(plot_is_output "--plot and --output name the same file" sweep -o out.csv --plot out.csv)
+cli_bad(params_bad_value "--nu" params --nu 0.7)

@@ -1,0 +1,110 @@
+// The CSV written by the perpgyro binary holds exactly the library's values: every number,
+// read back, is the same double that Solver::solve returns.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <perpgyro/sweep.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace perpgyro;
+
+namespace {
+
+using Table = std::vector<std::vector<std::string>>;
+
+// Runs `perpgyro ARGS`, returning its exit code and its stdout split into CSV cells.
+int run(const std::string& args, Table& rows) {
+  const std::string command = std::string("'") + PERPGYRO_CLI + "' " + args;
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::string out;
+  char buf[1 << 16];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  std::istringstream lines(out);
+  rows.clear();
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream cells(line);
+    rows.emplace_back();
+    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+double number(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+
+// Exact equality, NaN equal to NaN.
+bool same(double a, double b) { return a == b || (a != a && b != b); }
+
+struct Case {
+  std::string args;
+  Parameters<double> params;
+  Grid<double> grid;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  c.push_back({"--omax 400 --step 0.5", {}, {0, 400, 0.5}});
+  Parameters<double> log_plate;
+  log_plate.base = BaseKind::log_plate;
+  log_plate.L = 0.1;
+  c.push_back(
+      {"--base log-plate --L 0.1 --omin -50 --omax 50 --step 0.25", log_plate, {-50, 50, 0.25}});
+  Parameters<double> plate;
+  plate.base = BaseKind::circular_plate;
+  plate.I_z = 0.5;
+  plate.a_x = 0.03;
+  plate.nu_p = 0.25;
+  plate.E_z = 2e11;
+  c.push_back({"--base circular-plate --Iz 0.5 --ax 0.03 --nu 0.25 --Ez 2e11 --omax 3000 --step 3",
+               plate,
+               {0, 3000, 3}});
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("wide CSV values are the library's, bit for bit") {
+  for (const Case& c : cases()) {
+    INFO("perpgyro sweep " << c.args);
+    Table rows;
+    REQUIRE(run("sweep " + c.args, rows) == 0);
+    REQUIRE(rows.size() == c.grid.size() + 1);
+    const Solver<double> solver(c.params);
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < c.grid.size(); ++i) {
+      const std::vector<std::string>& row = rows[i + 1];
+      REQUIRE(row.size() == 8);
+      const Spectrum<double> s = solver.solve(c.grid.at(i));
+      bool ok = number(row[0]) == c.grid.at(i) && row[7] == to_string(s.status);
+      for (int k = 0; k < Solver<double>::branches; ++k)
+        ok = ok && same(number(row[k + 1]), s.roots[k].omega);
+      if (!ok && mismatches++ == 0) FAIL_CHECK("first mismatch at Omega = " << row[0]);
+    }
+    CHECK(mismatches == 0);
+  }
+}
+
+TEST_CASE("long CSV values are the library's, one row per branch") {
+  const Case c = cases()[1];
+  Table rows;
+  REQUIRE(run("sweep --format long " + c.args, rows) == 0);
+  REQUIRE(rows.size() == 6 * c.grid.size() + 1);
+  const Solver<double> solver(c.params);
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < c.grid.size(); ++i) {
+    const Spectrum<double> s = solver.solve(c.grid.at(i));
+    for (int k = 0; k < Solver<double>::branches; ++k) {
+      const std::vector<std::string>& row = rows[1 + 6 * i + k];
+      REQUIRE(row.size() == 4);
+      mismatches +=
+          !(number(row[0]) == c.grid.at(i) && row[1] == std::to_string(k + 1) &&
+            same(number(row[2]), s.roots[k].omega) && row[3] == to_string(s.roots[k].status));
+    }
+  }
+  CHECK(mismatches == 0);
+}

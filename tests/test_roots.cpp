@@ -119,7 +119,7 @@ TEST_CASE("inertia count brackets every root", "[roots]") {
       const double Om = perpgyro_test::log_uniform(g, 1, 1e4) * (n % 2 ? 1 : -1);
       const Spectrum<double> s = solver.solve(Om);
       REQUIRE(s.status == Status::ok);
-      const CharacteristicFunction<double> f(solver.spectral(), std::abs(Om));
+      const CharacteristicFunction<double, 6> f(solver.spectral(), std::abs(Om));
       INFO("sample " << n << " base " << to_string(base) << " Omega " << Om);
       // 0 just above zero, 6 above the top root
       REQUIRE(inertia_count(dynamic_stiffness(K, p, s.roots[0].omega * 1e-3, Om)) == 0);

@@ -3,6 +3,9 @@
 #pragma once
 
 #include "base.hpp"
+#include "frame.hpp"
+#include "gyroscopic.hpp"
+#include "hermitian.hpp"
 #include "junction.hpp"
 #include "parameters.hpp"
 #include "q_matrix.hpp"

@@ -1,69 +1,13 @@
-// The determinant solver (MODEL.md §6): every eigenfrequency ω > 0 of Q(ω, Ω) r = 0 at a given
-// gyricity Ω, each isolated by the inertia count of P(ω) and polished by safeguarded Newton.
-//
-// det Q = det A · det P with P = K − ω²M + iωΩG (EQUATIONS.md §7.2), K = B A⁻¹ taken from the
-// paper's Q. Since G has rank 2, with s = ω²
-//     det P / det K = f(s) = Π_i (1 − s/λ_i) − c Ω² s Π_j (1 − s/μ_j),   c = I1² det K_r / det K,
-// where λ_1..6 are the squared frequencies at Ω = 0 and μ_1..4 those with the tip's θx and θy
-// locked; both are Ω-independent and computed once. The count of negative eigenvalues of P(ω)
-// (= the number of eigenfrequencies below ω) follows from Haynsworth's inertia additivity over
-// the θx/θy block: N(s) = #{μ_j < s} + the negative count of the 2×2 Hermitian Schur complement,
-// whose determinant has the sign of f(s)·(−1)^{#μ<s} and whose diagonal entry S_xx has the sign
-// (−1)^{#ν<s + #μ<s}, ν_1..5 being the squared frequencies with θy alone locked.
+// The perpendicular gyroscope's eigenfrequencies (MODEL.md §4-§6): the tip stiffness implied by
+// the paper's Q (det Q = det A · det P with P = K − ω²M + iωΩG, EQUATIONS.md §7.2) handed to the
+// gyroscopic determinant solver, whose roots are therefore the roots of det Q.
 #pragma once
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <limits>
-
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-
+#include "gyroscopic.hpp"
 #include "q_matrix.hpp"
-#include "status.hpp"
 
 namespace perpgyro {
-
-struct SolverOptions {
-  double rel_tol = 1e-12;    ///< requested relative accuracy of every ω
-  int max_iterations = 200;  ///< per root, Newton and bisection steps together
-};
-
-/// One eigenfrequency.
-template <class T>
-struct Root {
-  T omega = std::numeric_limits<T>::quiet_NaN();  ///< [rad/s]
-  Status status = Status::failed;
-  int multiplicity = 1;  ///< > 1 when the inertia count could not separate a cluster
-  int iterations = 0;    ///< count and Newton evaluations spent on this root
-  T residual = std::numeric_limits<T>::quiet_NaN();  ///< |det| / |ω d det/dω| at the root
-};
-
-/// All eigenfrequencies at one gyricity, ascending: branch k is roots[k − 1].
-template <class T>
-struct Spectrum {
-  static constexpr int branches = 6;
-  T gyricity = 0;  ///< Ω [rad/s]
-  std::array<Root<T>, branches> roots{};
-  Status status = Status::failed;  ///< the worst status of the roots
-};
-
 namespace detail {
-
-/// Precision for the once-per-parameter-set precomputation.
-template <class T>
-struct work_precision {
-  using type = T;
-};
-template <>
-struct work_precision<double> {
-  using type = long double;
-};
-template <>
-struct work_precision<float> {
-  using type = long double;
-};
 
 template <class W, class T>
 Parameters<W> cast_parameters(const Parameters<T>& p) {
@@ -77,406 +21,43 @@ Parameters<W> cast_parameters(const Parameters<T>& p) {
   return q;
 }
 
-/// Ascending eigenvalues of the pencil (K, diag(mass)) for the DOFs in `keep`, each taken from
-/// the form that resolves it to full relative precision: the large ones from M^{-1/2} K M^{-1/2},
-/// the small ones from the inverse of that matrix. Dynamic-size matrices: this runs once per
-/// parameter set, and one instantiation of the eigensolver serves every size.
-template <int N, class W>
-std::array<W, N> pencil_eigenvalues(const Matrix6<W>& K, const Vector6<W>& mass,
-                                    const std::array<int, N>& keep) {
-  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
-  MatX Kt(N, N);
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j)
-      Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
-  Kt = (Kt + Kt.transpose()).eval() / 2;
-  MatX Ft = Kt.llt().solve(MatX::Identity(N, N));
-  Ft = (Ft + Ft.transpose()).eval() / 2;
-  Eigen::SelfAdjointEigenSolver<MatX> ek(Kt, Eigen::EigenvaluesOnly);
-  const W lo = ek.eigenvalues()(0), hi = ek.eigenvalues()(N - 1);
-  std::array<W, N> out;
-  for (int i = 0; i < N; ++i) out[i] = ek.eigenvalues()(i);
-  ek.compute(Ft, Eigen::EigenvaluesOnly);
-  for (int i = 0; i < N; ++i) {
-    const W from_f = 1 / ek.eigenvalues()(N - 1 - i);
-    if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 }  // namespace detail
 
-/// The Ω-independent data that turn each Ω point into a real degree-6 equation in s = ω².
+/// Spectral data of the perpendicular gyroscope, from the flexibility A B⁻¹ of the paper's Q,
+/// computed in extended precision.
 template <class T>
-struct SpectralData {
-  std::array<T, 6> lambda;  ///< squared frequencies of the non-spinning structure, ascending
-  std::array<T, 4> mu;      ///< the same with the tip's θx and θy locked
-  std::array<T, 5> nu;      ///< the same with θy alone locked
-  T c;                      ///< I1² det K_r / det K = I1² det F_θθ  [s⁴]
-  T I1_over_I0;             ///< ratio of the nutation asymptote ω ~ (I1/I0) Ω
-};
-
-/// Computes the spectral data from the tip stiffness implied by the paper's Q.
-template <class T>
-SpectralData<T> spectral_data(const Parameters<T>& p) {
+SpectralData<T, 6> spectral_data(const Parameters<T>& p) {
   using W = typename detail::work_precision<T>::type;
-  using namespace dof;
   const Parameters<W> pw = detail::cast_parameters<W>(p);
-  const QMatrix<W> q = assemble_q(pw);
-  Matrix6<W> F = q.tip_flexibility();
-  F = (F + F.transpose()).eval() / 2;
-  Matrix6<W> K = F.llt().solve(Matrix6<W>::Identity());
-  K = (K + K.transpose()).eval() / 2;
-  const Vector6<W> mass = spinner_mass(pw);
-  const auto lambda = detail::pencil_eigenvalues<6>(K, mass, {u, v, w, theta_x, theta_y, theta_z});
-  const auto mu = detail::pencil_eigenvalues<4>(K, mass, {u, v, w, theta_z});
-  const auto nu = detail::pencil_eigenvalues<5>(K, mass, {u, v, w, theta_x, theta_z});
-  SpectralData<T> d;
-  for (int i = 0; i < 6; ++i) d.lambda[i] = static_cast<T>(lambda[i]);
-  for (int i = 0; i < 4; ++i) d.mu[i] = static_cast<T>(mu[i]);
-  for (int i = 0; i < 5; ++i) d.nu[i] = static_cast<T>(nu[i]);
-  const W det_F_tt = F(theta_x, theta_x) * F(theta_y, theta_y) - F(theta_x, theta_y) * F(theta_y, theta_x);
-  d.c = static_cast<T>(pw.I1 * pw.I1 * det_F_tt);
-  d.I1_over_I0 = p.I1 / p.I0;
-  return d;
+  return gyroscopic_spectral_data<T, 6, W>(assemble_q(pw).tip_flexibility(), spinner_mass(pw),
+                                           dof::theta_x, dof::theta_y, pw.I1);
 }
 
-/// The characteristic function f(s) at one gyricity, its derivative and the inertia count.
-template <class T>
-class CharacteristicFunction {
- public:
-  CharacteristicFunction(const SpectralData<T>& d, T gyricity)
-      : d_(d), c2_(d.c * gyricity * gyricity) {
-    for (int i = 0; i < 6; ++i) inv_lambda_[i] = 1 / d.lambda[i];
-    for (int j = 0; j < 4; ++j) inv_mu_[j] = 1 / d.mu[j];
-  }
-
-  struct Value {
-    T f;      ///< f(s)
-    T df;     ///< f'(s)
-    T scale;  ///< |Π(1 − s/λ)| + |cΩ² s Π(1 − s/μ)|: the size of the terms that cancel
-  };
-
-  Value operator()(T s) const {
-    // prefix/suffix products give the derivative without dividing by (s − λ_i)
-    T p1 = 1, dp1 = 0;
-    for (int i = 0; i < 6; ++i) {
-      const T fac = 1 - s * inv_lambda_[i];
-      dp1 = dp1 * fac - p1 * inv_lambda_[i];
-      p1 *= fac;
-    }
-    T q = 1, dq = 0;
-    for (int j = 0; j < 4; ++j) {
-      const T fac = 1 - s * inv_mu_[j];
-      dq = dq * fac - q * inv_mu_[j];
-      q *= fac;
-    }
-    const T p2 = c2_ * s * q;
-    const T dp2 = c2_ * (q + s * dq);
-    return {p1 - p2, dp1 - dp2, std::abs(p1) + std::abs(p2)};
-  }
-
-  struct Value2 {
-    T f, df, d2f, scale;
-  };
-
-  /// f, f′ and f″ (for Laguerre's method), by the product rule over the linear factors.
-  Value2 with_curvature(T s) const {
-    T p = 1, dp = 0, d2p = 0;
-    for (int i = 0; i < 6; ++i) {
-      const T fac = 1 - s * inv_lambda_[i], slope = -inv_lambda_[i];
-      d2p = d2p * fac + 2 * slope * dp;
-      dp = dp * fac + slope * p;
-      p *= fac;
-    }
-    T q = s, dq = 1, d2q = 0;  // s Π(1 − s/μ_j)
-    for (int j = 0; j < 4; ++j) {
-      const T fac = 1 - s * inv_mu_[j], slope = -inv_mu_[j];
-      d2q = d2q * fac + 2 * slope * dq;
-      dq = dq * fac + slope * q;
-      q *= fac;
-    }
-    return {p - c2_ * q, dp - c2_ * dq, d2p - c2_ * d2q, std::abs(p) + std::abs(c2_ * q)};
-  }
-
-  /// Number of eigenfrequencies ω with ω² < s (the inertia count of P(√s)), s > 0.
-  int count_below(T s) const {
-    for (int pass = 0; pass < 2; ++pass) {
-      bool on_pole = false;
-      for (T x : d_.mu) on_pole |= (x == s);
-      for (T x : d_.nu) on_pole |= (x == s);
-      if (!on_pole) break;
-      s *= 1 + 4 * std::numeric_limits<T>::epsilon();  // A_r singular exactly there
-    }
-    int n_mu = 0, n_nu = 0;
-    for (T x : d_.mu) n_mu += (x < s);
-    for (T x : d_.nu) n_nu += (x < s);
-    const T f = (*this)(s).f;
-    const int sign_det = (f > 0) - (f < 0);
-    const int det_c = (n_mu % 2) ? -sign_det : sign_det;
-    const bool s_xx_negative = ((n_mu + n_nu) % 2) != 0;
-    if (det_c < 0) return n_mu + 1;
-    if (det_c > 0) return n_mu + (s_xx_negative ? 2 : 0);
-    return n_mu + (s_xx_negative ? 1 : 0);
-  }
-
-  T c2() const { return c2_; }
-
- private:
-  const SpectralData<T>& d_;
-  T c2_;
-  std::array<T, 6> inv_lambda_;
-  std::array<T, 4> inv_mu_;
-};
-
 /// Eigenfrequencies of the perpendicular gyroscope for one parameter set, at any gyricity.
-/// Construction validates the parameters and does the Ω-independent work; `solve` is const,
-/// allocation-free and safe to call from many threads.
+/// Construction validates the parameters and does the Ω-independent work once.
 template <class T = double>
-class Solver {
+class Solver : public GyroscopicSolver<T, 6> {
  public:
-  static constexpr int branches = 6;
-
   explicit Solver(const Parameters<T>& p, SolverOptions options = {})
-      : p_((p.validate(), p)), opt_(options) {
-    if (!(options.rel_tol > 0) || !std::isfinite(options.rel_tol))
-      throw ParameterError("rel_tol", "rel_tol must be finite and > 0");
-    if (options.max_iterations < 1)
-      throw ParameterError("max_iterations", "max_iterations must be >= 1");
-    d_ = spectral_data(p_);
-  }
+      : GyroscopicSolver<T, 6>(checked(p, options), options), p_(p) {}
 
   const Parameters<T>& parameters() const noexcept { return p_; }
-  const SolverOptions& options() const noexcept { return opt_; }
-  const SpectralData<T>& spectral() const noexcept { return d_; }
-
-  /// All six eigenfrequencies at gyricity Ω [rad/s], ascending, with per-root status.
-  Spectrum<T> solve(T gyricity) const noexcept {
-    Spectrum<T> out;
-    out.gyricity = gyricity;
-    if (!std::isfinite(static_cast<double>(gyricity))) return out;
-    const CharacteristicFunction<T> f(d_, std::abs(gyricity));
-    if (gyricity == 0) {
-      at_rest(out);
-    } else if (!laguerre(f, out)) {
-      Work work{f, out, 0};
-      T top = std::max(d_.lambda[5], d_.mu[3]);
-      top = std::max(top, std::pow(d_.I1_over_I0 * gyricity, 2)) * 2;
-      int n_top = f.count_below(top);
-      for (int i = 0; n_top < branches && i < 4096 && std::isfinite(top); ++i)
-        n_top = f.count_below(top *= 2);
-      if (n_top != branches) return out;  // status failed
-      // Counts at the Ω = 0 frequencies split the axis; clusters are bisected further.
-      T lo = 0;
-      int n_lo = 0;
-      for (int i = 0; i <= branches; ++i) {
-        const T hi = (i < branches) ? d_.lambda[i] : top;
-        if (hi <= lo) continue;
-        const int n_hi = (i < branches) ? f.count_below(hi) : n_top;
-        isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
-        if (n_hi > n_lo) lo = hi, n_lo = n_hi;
-        else if (n_hi == n_lo) lo = hi;
-      }
-    }
-    Status st = Status::ok;
-    for (const Root<T>& r : out.roots) st = worst(st, r.status);
-    for (int k = 1; k < branches; ++k)
-      if (!(out.roots[k].omega >= out.roots[k - 1].omega)) st = Status::failed;
-    out.status = st;
-    return out;
-  }
 
  private:
-  struct Work {
-    const CharacteristicFunction<T>& f;
-    Spectrum<T>& out;
-    int bisections;  ///< count evaluations spent isolating, charged to the next root found
-  };
-
-  static constexpr T eps() { return std::numeric_limits<T>::epsilon(); }
-
-  // Ω = 0: f(s) = Π(1 − s/λ_i) exactly, the roots are the λ_i.
-  void at_rest(Spectrum<T>& out) const {
-    for (int k = 0; k < branches;) {
-      int n = 1;
-      while (k + n < branches && d_.lambda[k + n] - d_.lambda[k] <= 16 * eps() * d_.lambda[k + n])
-        ++n;
-      for (int j = k; j < k + n; ++j) {
-        Root<T>& r = out.roots[j];
-        r.omega = std::sqrt(d_.lambda[j]);
-        r.multiplicity = n;
-        r.status = n > 1 ? Status::multiple : Status::ok;
-        r.iterations = 0;
-        r.residual = 0;
-      }
-      k += n;
-    }
-  }
-
-  // Fast path. f is a real polynomial of degree 6 in s whose roots are all real and positive,
-  // so Laguerre's iteration started left of all remaining roots climbs monotonically to the
-  // nearest one; deflating the roots already found makes that the next root. The result is
-  // accepted only if the inertia count then certifies one root between consecutive midpoints;
-  // otherwise the bisection path takes over.
-  bool laguerre(const CharacteristicFunction<T>& f, Spectrum<T>& out) const {
-    const T tol = T(opt_.rel_tol) / 4;
-    std::array<T, branches> s{};
-    std::array<int, branches> its{};
-    std::array<Status, branches> st{};
-    for (int k = 0; k < branches; ++k) {
-      // start clear of the deflated root: closer, 1/(x − s_j) cancels digits of G
-      T x = k ? s[k - 1] * (1 + T(1e-3)) : T(0);
-      const T degree = T(branches - k);
-      st[k] = Status::not_converged;
-      for (its[k] = 1; its[k] <= opt_.max_iterations; ++its[k]) {
-        const auto v = f.with_curvature(x);
-        if (v.f == 0) {
-          st[k] = Status::ok;
-          break;
-        }
-        T G = v.df / v.f, H = G * G - v.d2f / v.f;
-        for (int j = 0; j < k; ++j) {
-          const T r = 1 / (x - s[j]);
-          G -= r;
-          H -= r * r;
-        }
-        const T R = std::sqrt(std::max(T(0), (degree - 1) * (degree * H - G * G)));
-        const T step = degree / (G < 0 ? G - R : G + R);
-        if (!std::isfinite(step)) break;
-        x -= step;
-        if (std::abs(step) <= tol * x) {
-          st[k] = Status::ok;
-          break;
-        }
-        if (std::abs(step) <= 4 * eps() * x) {
-          st[k] = Status::ill_conditioned;
-          break;
-        }
-      }
-      if (st[k] == Status::not_converged || !(x > (k ? s[k - 1] : T(0)))) return false;
-      s[k] = x;
-    }
-    // certificate: exactly k roots below each point between root k and root k + 1
-    if (f.count_below(s[0] / 2) != 0 || f.count_below(2 * s[branches - 1]) != branches)
-      return false;
-    for (int k = 0; k + 1 < branches; ++k)
-      if (f.count_below(split(s[k], s[k + 1])) != k + 1) return false;
-    for (int k = 0; k < branches; ++k)
-      finish(f, out.roots[k], s[k], st[k], its[k] + (k == 0 ? 2 : 1));
-    return true;
-  }
-
-  // Fills a simple root at s, estimating from the rounding in f whether `st` can stand.
-  void finish(const CharacteristicFunction<T>& f, Root<T>& r, T x, Status st, int iterations) const {
-    const auto v = f(x);
-    const T tol = T(opt_.rel_tol);
-    r.omega = std::sqrt(x);
-    r.iterations = iterations;
-    r.multiplicity = 1;
-    const T slope = std::max(std::abs(v.df * x), std::numeric_limits<T>::min());
-    r.residual = std::abs(v.f) / slope;
-    // rounding in f bounds the attainable relative accuracy in s by about 8 ε scale / |s f'|
-    const T attainable = 8 * eps() * v.scale / slope;
-    if (st == Status::ok && attainable / 2 > tol) st = Status::ill_conditioned;
-    if (st == Status::ill_conditioned && attainable / 2 <= tol) st = Status::ok;
-    r.status = st;
-  }
-
-  static T split(T lo, T hi) {
-    if (lo > 0 && hi > 4 * lo) return std::sqrt(lo * hi);
-    return lo + (hi - lo) / 2;
-  }
-
-  // Splits (lo, hi], holding roots n_lo+1 .. n_hi, until each part holds one root.
-  void isolate(Work& work, T lo, int n_lo, T hi, int n_hi, int depth) const {
-    if (n_hi <= n_lo) return;
-    if (n_hi - n_lo == 1) {
-      refine(work, lo, hi, n_lo);
-      return;
-    }
-    const T width_floor = std::max(T(opt_.rel_tol), 16 * eps()) * hi;
-    const T mid = split(lo, hi);
-    const int n_mid = (hi - lo > width_floor && depth < 400) ? work.f.count_below(mid) : -1;
-    ++work.bisections;
-    if (n_mid < n_lo || n_mid > n_hi) {
-      // Unresolvable cluster: too close to separate, or counts inconsistent through rounding.
-      cluster(work, lo, hi, n_lo, n_hi, n_mid < 0 ? Status::multiple : Status::ill_conditioned);
-      return;
-    }
-    isolate(work, lo, n_lo, mid, n_mid, depth + 1);
-    isolate(work, mid, n_mid, hi, n_hi, depth + 1);
-  }
-
-  void cluster(Work& work, T lo, T hi, int n_lo, int n_hi, Status st) const {
-    const T s = lo + (hi - lo) / 2;
-    const auto v = work.f(s);
-    for (int k = n_lo; k < n_hi; ++k) {
-      Root<T>& r = work.out.roots[k];
-      r.omega = std::sqrt(s);
-      r.multiplicity = n_hi - n_lo;
-      r.status = st;
-      r.iterations = work.bisections;
-      r.residual = std::abs(v.f) / std::max(std::abs(v.df * s), v.scale * eps());
-    }
-    work.bisections = 0;
-  }
-
-  // One simple root in (lo, hi): f has sign (−1)^k at lo and (−1)^(k+1) at hi.
-  void refine(Work& work, T lo, T hi, int k) const {
-    const T sign_lo = (k % 2) ? T(-1) : T(1);
-    const T tol = T(opt_.rel_tol);
-    int it = work.bisections;
-    work.bisections = 0;
-    // first iterate: a Newton step from whichever end lands inside the bracket
-    T x = split(lo, hi);
-    {
-      const auto vl = work.f(lo), vh = work.f(hi);
-      const T xl = lo - vl.f / vl.df, xh = hi - vh.f / vh.df;
-      const bool l_in = xl > lo && xl < hi, h_in = xh > lo && xh < hi;
-      if (l_in && (!h_in || xl - lo < hi - xh)) x = xl;
-      else if (h_in) x = xh;
-      it += 2;
-    }
-    T step = hi - lo, step_before = step;
-    typename CharacteristicFunction<T>::Value v{};
-    Status st = Status::not_converged;
-    for (; it < opt_.max_iterations; ++it) {
-      v = work.f(x);
-      if (v.f == 0) {
-        st = Status::ok;
-        step = 0;
-        break;
-      }
-      if ((v.f > 0) == (sign_lo > 0)) lo = x; else hi = x;
-      T xn = x - v.f / v.df;
-      const bool outside = !(xn > lo && xn < hi);
-      const bool slow = std::abs(xn - x) > step_before / 2;
-      if (outside || slow) xn = split(lo, hi);
-      step_before = step;
-      step = std::abs(xn - x);
-      x = xn;
-      if (step <= tol * x || hi - lo <= tol * x) {
-        st = Status::ok;
-        break;
-      }
-      if (hi - lo <= 4 * eps() * x) {  // the bracket cannot shrink further in this precision
-        st = Status::ill_conditioned;
-        break;
-      }
-    }
-    if (st == Status::not_converged) x = split(lo, hi);
-    finish(work.f, work.out.roots[k], x, st, it + 1);
+  static SpectralData<T, 6> checked(const Parameters<T>& p, const SolverOptions& o) {
+    p.validate();
+    if (!(o.rel_tol > 0) || !std::isfinite(o.rel_tol))
+      throw ParameterError("rel_tol", "rel_tol must be finite and > 0");
+    if (o.max_iterations < 1) throw ParameterError("max_iterations", "max_iterations must be >= 1");
+    return spectral_data(p);
   }
 
   Parameters<T> p_;
-  SolverOptions opt_;
-  SpectralData<T> d_;
 };
 
 /// Convenience: the six eigenfrequencies of `p` at gyricity Ω [rad/s].
 template <class T>
-Spectrum<T> eigenfrequencies(const Parameters<T>& p, T gyricity, SolverOptions options = {}) {
+Spectrum<T, 6> eigenfrequencies(const Parameters<T>& p, T gyricity, SolverOptions options = {}) {
   return Solver<T>(p, options).solve(gyricity);
 }
 

@@ -53,10 +53,11 @@ struct Grid {
   T at(std::size_t i) const { return omin + static_cast<T>(i) * step; }
 };
 
-/// Solves the grid points [first, first + count) into out[0 .. count), in parallel.
-template <class T>
-void solve_range(const Solver<T>& solver, const Grid<T>& grid, std::size_t first,
-                 std::size_t count, Spectrum<T>* out, int threads = 0) {
+/// Solves the grid points [first, first + count) into out[0 .. count), in parallel. Works with
+/// any solver of this library (`Solver`, `GyroscopicSolver<T, N>`, ...).
+template <class SolverT, class T = typename SolverT::real_type>
+void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
+                 std::size_t count, typename SolverT::spectrum_type* out, int threads = 0) {
   const long long n = static_cast<long long>(count);
 #if defined(_OPENMP)
   const int nt = threads > 0 ? threads : omp_get_max_threads();
@@ -68,26 +69,28 @@ void solve_range(const Solver<T>& solver, const Grid<T>& grid, std::size_t first
 }
 
 /// Sweeps the whole grid in blocks of `block` points, handing each finished block, in order,
-/// to sink(const Spectrum<T>* first, std::size_t n) on the calling thread. Memory stays flat
+/// to sink(const spectrum_type* first, std::size_t n) on the calling thread. Memory stays flat
 /// in the number of points. `threads` = 0 means all available.
-template <class T, class Sink>
-void sweep_blocks(const Solver<T>& solver, const Grid<T>& grid, Sink&& sink, int threads = 0,
+template <class SolverT, class Sink, class T = typename SolverT::real_type>
+void sweep_blocks(const SolverT& solver, const Grid<T>& grid, Sink&& sink, int threads = 0,
                   std::size_t block = 16384) {
+  using S = typename SolverT::spectrum_type;
   grid.validate();
   const std::size_t n = grid.size();
-  std::vector<Spectrum<T>> buf(std::min(block, n));
+  std::vector<S> buf(std::min(block, n));
   for (std::size_t first = 0; first < n; first += buf.size()) {
     const std::size_t count = std::min(buf.size(), n - first);
     solve_range(solver, grid, first, count, buf.data(), threads);
-    sink(static_cast<const Spectrum<T>*>(buf.data()), count);
+    sink(static_cast<const S*>(buf.data()), count);
   }
 }
 
 /// The whole sweep in memory.
-template <class T>
-std::vector<Spectrum<T>> sweep(const Solver<T>& solver, const Grid<T>& grid, int threads = 0) {
+template <class SolverT, class T = typename SolverT::real_type>
+std::vector<typename SolverT::spectrum_type> sweep(const SolverT& solver, const Grid<T>& grid,
+                                                   int threads = 0) {
   grid.validate();
-  std::vector<Spectrum<T>> out(grid.size());
+  std::vector<typename SolverT::spectrum_type> out(grid.size());
   solve_range(solver, grid, 0, out.size(), out.data(), threads);
   return out;
 }

@@ -1,0 +1,499 @@
+// The determinant solver for any gyroscopic system with a rank-2 gyroscopic term (MODEL.md §6):
+// every eigenfrequency ω > 0 of K − ω²M + iωΩG at a given gyricity Ω, each certified by the
+// inertia count and polished to the requested accuracy.
+//
+// With s = ω², det P / det K = f(s) = Π_i (1 − s/λ_i) − c Ω² s Π_j (1 − s/μ_j), where λ are the
+// squared frequencies at Ω = 0 and μ those with the two gyroscopic DOFs a, b locked; both are
+// Ω-independent and computed once. The number of negative eigenvalues of P(ω) (= the number of
+// eigenfrequencies below ω) follows from Haynsworth's inertia additivity over the (a, b) block:
+// N(s) = #{μ_j < s} + the negative count of the 2×2 Hermitian Schur complement, whose
+// determinant has the sign of f(s)·(−1)^{#μ<s} and whose entry S_aa has the sign
+// (−1)^{#ν<s + #μ<s}, ν being the squared frequencies with b alone locked.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "status.hpp"
+
+namespace perpgyro {
+
+struct SolverOptions {
+  double rel_tol = 1e-12;    ///< requested relative accuracy of every ω
+  int max_iterations = 200;  ///< per root, Newton and bisection steps together
+};
+
+/// One eigenfrequency.
+template <class T>
+struct Root {
+  T omega = std::numeric_limits<T>::quiet_NaN();  ///< [rad/s]
+  Status status = Status::failed;
+  int multiplicity = 1;  ///< > 1 when the inertia count could not separate a cluster
+  int iterations = 0;    ///< count and Newton evaluations spent on this root
+  T residual = std::numeric_limits<T>::quiet_NaN();  ///< |det| / |ω d det/dω| at the root
+};
+
+/// All eigenfrequencies at one gyricity, ascending: branch k is roots[k − 1].
+template <class T, int N = 6>
+struct Spectrum {
+  static constexpr int branches = N;
+  T gyricity = 0;  ///< Ω [rad/s]
+  std::array<Root<T>, branches> roots{};
+  Status status = Status::failed;  ///< the worst status of the roots
+};
+
+namespace detail {
+
+/// Precision for the once-per-parameter-set precomputation.
+template <class T>
+struct work_precision {
+  using type = T;
+};
+template <>
+struct work_precision<double> {
+  using type = long double;
+};
+template <>
+struct work_precision<float> {
+  using type = long double;
+};
+
+/// Ascending eigenvalues of the pencil (K, diag(mass)) for the DOFs in `keep`, each taken from
+/// the form that resolves it to full relative precision: the large ones from M^{-1/2} K M^{-1/2},
+/// the small ones from the inverse of that matrix. Dynamic-size matrices: this runs once per
+/// parameter set, and one instantiation of the eigensolver serves every size.
+template <int N, class W, int M>
+std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
+                                    const Eigen::Matrix<W, M, 1>& mass,
+                                    const std::array<int, N>& keep) {
+  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
+  MatX Kt(N, N);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j)
+      Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
+  Kt = (Kt + Kt.transpose()).eval() / 2;
+  MatX Ft = Kt.llt().solve(MatX::Identity(N, N));
+  Ft = (Ft + Ft.transpose()).eval() / 2;
+  Eigen::SelfAdjointEigenSolver<MatX> ek(Kt, Eigen::EigenvaluesOnly);
+  const W lo = ek.eigenvalues()(0), hi = ek.eigenvalues()(N - 1);
+  std::array<W, N> out;
+  for (int i = 0; i < N; ++i) out[i] = ek.eigenvalues()(i);
+  ek.compute(Ft, Eigen::EigenvaluesOnly);
+  for (int i = 0; i < N; ++i) {
+    const W from_f = 1 / ek.eigenvalues()(N - 1 - i);
+    if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace detail
+
+/// The Ω-independent data of an N-DOF gyroscopic system K − ω²M + iωΩG (M diagonal, G of rank
+/// 2 coupling DOFs a and b) that turn each Ω point into a real degree-N equation in s = ω².
+template <class T, int N>
+struct SpectralData {
+  static_assert(N >= 3, "the gyroscopic pair and at least one other DOF");
+  std::array<T, N> lambda;   ///< squared frequencies of the non-spinning system, ascending
+  std::array<T, N - 2> mu;   ///< the same with DOFs a and b locked
+  std::array<T, N - 1> nu;   ///< the same with b alone locked
+  T c;                       ///< I1² det K_r / det K = I1² det F_ab  [s⁴]
+  T I1_over_I0;              ///< I1 / M_aa: slope of the nutation asymptote ω ~ (I1/I0) Ω
+};
+
+/// Spectral data of K − ω²M + iωΩG with G(a, b) = I1 = −G(b, a), from the flexibility F = K⁻¹
+/// (symmetric positive definite) and the diagonal of M, computed in the precision W.
+template <class T, int N, class W>
+SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
+                                            const Eigen::Matrix<W, N, 1>& mass, int a, int b,
+                                            W I1) {
+  using MatN = Eigen::Matrix<W, N, N>;
+  F = (F + F.transpose()).eval() / 2;
+  MatN K = F.llt().solve(MatN::Identity());
+  K = (K + K.transpose()).eval() / 2;
+  std::array<int, N> all{};
+  std::array<int, N - 2> locked{};
+  std::array<int, N - 1> b_locked{};
+  for (int i = 0, l = 0, m = 0; i < N; ++i) {
+    all[i] = i;
+    if (i != a && i != b) locked[l++] = i;
+    if (i != b) b_locked[m++] = i;
+  }
+  const auto lambda = detail::pencil_eigenvalues<N>(K, mass, all);
+  const auto mu = detail::pencil_eigenvalues<N - 2>(K, mass, locked);
+  const auto nu = detail::pencil_eigenvalues<N - 1>(K, mass, b_locked);
+  SpectralData<T, N> d;
+  for (int i = 0; i < N; ++i) d.lambda[i] = static_cast<T>(lambda[i]);
+  for (int i = 0; i < N - 2; ++i) d.mu[i] = static_cast<T>(mu[i]);
+  for (int i = 0; i < N - 1; ++i) d.nu[i] = static_cast<T>(nu[i]);
+  d.c = static_cast<T>(I1 * I1 * (F(a, a) * F(b, b) - F(a, b) * F(b, a)));
+  d.I1_over_I0 = static_cast<T>(I1 / mass(a));
+  return d;
+}
+
+/// The characteristic function f(s) at one gyricity, its derivative and the inertia count.
+template <class T, int N>
+class CharacteristicFunction {
+ public:
+  CharacteristicFunction(const SpectralData<T, N>& d, T gyricity)
+      : d_(d), c2_(d.c * gyricity * gyricity) {
+    for (int i = 0; i < N; ++i) inv_lambda_[i] = 1 / d.lambda[i];
+    for (int j = 0; j < N - 2; ++j) inv_mu_[j] = 1 / d.mu[j];
+  }
+
+  struct Value {
+    T f;      ///< f(s)
+    T df;     ///< f'(s)
+    T scale;  ///< |Π(1 − s/λ)| + |cΩ² s Π(1 − s/μ)|: the size of the terms that cancel
+  };
+
+  Value operator()(T s) const {
+    // prefix/suffix products give the derivative without dividing by (s − λ_i)
+    T p1 = 1, dp1 = 0;
+    for (int i = 0; i < N; ++i) {
+      const T fac = 1 - s * inv_lambda_[i];
+      dp1 = dp1 * fac - p1 * inv_lambda_[i];
+      p1 *= fac;
+    }
+    T q = 1, dq = 0;
+    for (int j = 0; j < N - 2; ++j) {
+      const T fac = 1 - s * inv_mu_[j];
+      dq = dq * fac - q * inv_mu_[j];
+      q *= fac;
+    }
+    const T p2 = c2_ * s * q;
+    const T dp2 = c2_ * (q + s * dq);
+    return {p1 - p2, dp1 - dp2, std::abs(p1) + std::abs(p2)};
+  }
+
+  struct Value2 {
+    T f, df, d2f, scale;
+  };
+
+  /// f, f′ and f″ (for Laguerre's method), by the product rule over the linear factors.
+  Value2 with_curvature(T s) const {
+    T p = 1, dp = 0, d2p = 0;
+    for (int i = 0; i < N; ++i) {
+      const T fac = 1 - s * inv_lambda_[i], slope = -inv_lambda_[i];
+      d2p = d2p * fac + 2 * slope * dp;
+      dp = dp * fac + slope * p;
+      p *= fac;
+    }
+    T q = s, dq = 1, d2q = 0;  // s Π(1 − s/μ_j)
+    for (int j = 0; j < N - 2; ++j) {
+      const T fac = 1 - s * inv_mu_[j], slope = -inv_mu_[j];
+      d2q = d2q * fac + 2 * slope * dq;
+      dq = dq * fac + slope * q;
+      q *= fac;
+    }
+    return {p - c2_ * q, dp - c2_ * dq, d2p - c2_ * d2q, std::abs(p) + std::abs(c2_ * q)};
+  }
+
+  /// A starting point for root k (0 < k < N − 1), which lies between λ_k and μ_{k−1}: with every
+  /// factor but (1 − s/λ_k) and (1 − s/μ_{k−1}) frozen, f is linear in s; freezing them at the
+  /// bracket's end and then at that first estimate gives a close second estimate.
+  T middle_guess(int k) const {
+    const T a = std::min(d_.lambda[k], d_.mu[k - 1]), b = std::max(d_.lambda[k], d_.mu[k - 1]);
+    T x = a;
+    for (int pass = 0; pass < 2; ++pass) {
+      T A = 1, B = c2_ * x;
+      for (int i = 0; i < N; ++i)
+        if (i != k) A *= 1 - x * inv_lambda_[i];
+      for (int j = 0; j < N - 2; ++j)
+        if (j != k - 1) B *= 1 - x * inv_mu_[j];
+      // A (1 − s/λ_k) = B (1 − s/μ_{k−1})
+      const T s = (B - A) / (B * inv_mu_[k - 1] - A * inv_lambda_[k]);
+      if (!(s > a && s < b)) break;
+      x = s;
+    }
+    return x;
+  }
+
+  /// A starting point for the lowest root: f ≈ (1 − s/λ_0) − cΩ² s near s = 0.
+  T lowest_guess() const { return 1 / (inv_lambda_[0] + c2_); }
+
+  /// Number of eigenfrequencies ω with ω² < s (the inertia count of P(√s)), s > 0.
+  int count_below(T s) const {
+    for (int pass = 0; pass < 2; ++pass) {
+      bool on_pole = false;
+      for (T x : d_.mu) on_pole |= (x == s);
+      for (T x : d_.nu) on_pole |= (x == s);
+      if (!on_pole) break;
+      s *= 1 + 4 * std::numeric_limits<T>::epsilon();  // A_r singular exactly there
+    }
+    int n_mu = 0, n_nu = 0;
+    for (T x : d_.mu) n_mu += (x < s);
+    for (T x : d_.nu) n_nu += (x < s);
+    const T f = (*this)(s).f;
+    const int sign_det = (f > 0) - (f < 0);
+    const int det_c = (n_mu % 2) ? -sign_det : sign_det;
+    const bool s_xx_negative = ((n_mu + n_nu) % 2) != 0;
+    if (det_c < 0) return n_mu + 1;
+    if (det_c > 0) return n_mu + (s_xx_negative ? 2 : 0);
+    return n_mu + (s_xx_negative ? 1 : 0);
+  }
+
+  T c2() const { return c2_; }
+
+ private:
+  const SpectralData<T, N>& d_;
+  T c2_;
+  std::array<T, N> inv_lambda_;
+  std::array<T, N - 2> inv_mu_;
+};
+
+/// Eigenfrequencies of an N-DOF gyroscopic system at any gyricity, from its spectral data.
+/// `solve` is const, allocation-free and safe to call from many threads.
+template <class T, int N>
+class GyroscopicSolver {
+ public:
+  static constexpr int branches = N;
+  using spectrum_type = Spectrum<T, N>;
+  using real_type = T;
+
+  GyroscopicSolver(const SpectralData<T, N>& d, SolverOptions options) : opt_(options), d_(d) {
+    if (!(options.rel_tol > 0) || !std::isfinite(options.rel_tol))
+      throw std::invalid_argument("rel_tol must be finite and > 0");
+    if (options.max_iterations < 1) throw std::invalid_argument("max_iterations must be >= 1");
+  }
+
+  const SolverOptions& options() const noexcept { return opt_; }
+  const SpectralData<T, N>& spectral() const noexcept { return d_; }
+
+  /// All six eigenfrequencies at gyricity Ω [rad/s], ascending, with per-root status.
+  Spectrum<T, N> solve(T gyricity) const noexcept {
+    Spectrum<T, N> out;
+    out.gyricity = gyricity;
+    if (!std::isfinite(static_cast<double>(gyricity))) return out;
+    const CharacteristicFunction<T, N> f(d_, std::abs(gyricity));
+    if (gyricity == 0) {
+      at_rest(out);
+    } else if (!laguerre(f, out)) {
+      Work work{f, out, 0};
+      T top = std::max(d_.lambda[N - 1], d_.mu[N - 3]);
+      top = std::max(top, std::pow(d_.I1_over_I0 * gyricity, 2)) * 2;
+      int n_top = f.count_below(top);
+      for (int i = 0; n_top < branches && i < 4096 && std::isfinite(top); ++i)
+        n_top = f.count_below(top *= 2);
+      if (n_top != branches) return out;  // status failed
+      // Counts at the Ω = 0 frequencies split the axis; clusters are bisected further.
+      T lo = 0;
+      int n_lo = 0;
+      for (int i = 0; i <= branches; ++i) {
+        const T hi = (i < branches) ? d_.lambda[i] : top;
+        if (hi <= lo) continue;
+        const int n_hi = (i < branches) ? f.count_below(hi) : n_top;
+        isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
+        if (n_hi > n_lo) lo = hi, n_lo = n_hi;
+        else if (n_hi == n_lo) lo = hi;
+      }
+    }
+    Status st = Status::ok;
+    for (const Root<T>& r : out.roots) st = worst(st, r.status);
+    for (int k = 1; k < branches; ++k)
+      if (!(out.roots[k].omega >= out.roots[k - 1].omega)) st = Status::failed;
+    out.status = st;
+    return out;
+  }
+
+ private:
+  struct Work {
+    const CharacteristicFunction<T, N>& f;
+    Spectrum<T, N>& out;
+    int bisections;  ///< count evaluations spent isolating, charged to the next root found
+  };
+
+  static constexpr T eps() { return std::numeric_limits<T>::epsilon(); }
+
+  // Ω = 0: f(s) = Π(1 − s/λ_i) exactly, the roots are the λ_i.
+  void at_rest(Spectrum<T, N>& out) const {
+    for (int k = 0; k < branches;) {
+      int n = 1;
+      while (k + n < branches && d_.lambda[k + n] - d_.lambda[k] <= 16 * eps() * d_.lambda[k + n])
+        ++n;
+      for (int j = k; j < k + n; ++j) {
+        Root<T>& r = out.roots[j];
+        r.omega = std::sqrt(d_.lambda[j]);
+        r.multiplicity = n;
+        r.status = n > 1 ? Status::multiple : Status::ok;
+        r.iterations = 0;
+        r.residual = 0;
+      }
+      k += n;
+    }
+  }
+
+  // Fast path. f is a real polynomial of degree 6 in s whose roots are all real and positive,
+  // so Laguerre's iteration started left of all remaining roots climbs monotonically to the
+  // nearest one; deflating the roots already found makes that the next root. The result is
+  // accepted only if the inertia count then certifies one root between consecutive midpoints;
+  // otherwise the bisection path takes over.
+  bool laguerre(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out) const {
+    const T tol = T(opt_.rel_tol) / 4;
+    std::array<T, branches> s{};
+    std::array<int, branches> its{};
+    std::array<Status, branches> st{};
+    for (int k = 0; k < branches; ++k) {
+      // Start left of root k: root k moves from λ_k (Ω = 0) towards μ_{k−1} (Ω → ∞), so it is
+      // not below min(λ_k, μ_{k−1}) (a heuristic; the certificate below does not rely on it).
+      // Stay clear of the deflated root: closer, 1/(x − s_j) cancels the digits of G.
+      T x = f.lowest_guess();
+      if (k > 0) {
+        x = s[k - 1] * (1 + T(1e-3));
+        if (k < branches - 1) x = std::max(x, f.middle_guess(k));
+        else x = std::max(x, d_.lambda[k]);
+      }
+      const T degree = T(branches - k);
+      st[k] = Status::not_converged;
+      for (its[k] = 1; its[k] <= opt_.max_iterations; ++its[k]) {
+        const auto v = f.with_curvature(x);
+        if (v.f == 0) {
+          st[k] = Status::ok;
+          break;
+        }
+        T G = v.df / v.f, H = G * G - v.d2f / v.f;
+        for (int j = 0; j < k; ++j) {
+          const T r = 1 / (x - s[j]);
+          G -= r;
+          H -= r * r;
+        }
+        const T R = std::sqrt(std::max(T(0), (degree - 1) * (degree * H - G * G)));
+        const T step = degree / (G < 0 ? G - R : G + R);
+        if (!std::isfinite(step)) break;
+        x -= step;
+        if (std::abs(step) <= tol * x) {
+          st[k] = Status::ok;
+          break;
+        }
+        if (std::abs(step) <= 4 * eps() * x) {
+          st[k] = Status::ill_conditioned;
+          break;
+        }
+      }
+      if (st[k] == Status::not_converged || !(x > (k ? s[k - 1] : T(0)))) return false;
+      s[k] = x;
+    }
+    // certificate: exactly k roots below each point between root k and root k + 1
+    if (f.count_below(s[0] / 2) != 0 || f.count_below(2 * s[branches - 1]) != branches)
+      return false;
+    for (int k = 0; k + 1 < branches; ++k)
+      if (f.count_below(split(s[k], s[k + 1])) != k + 1) return false;
+    for (int k = 0; k < branches; ++k)
+      finish(f, out.roots[k], s[k], st[k], its[k] + (k == 0 ? 2 : 1));
+    return true;
+  }
+
+  // Fills a simple root at s, estimating from the rounding in f whether `st` can stand.
+  void finish(const CharacteristicFunction<T, N>& f, Root<T>& r, T x, Status st, int iterations) const {
+    const auto v = f(x);
+    const T tol = T(opt_.rel_tol);
+    r.omega = std::sqrt(x);
+    r.iterations = iterations;
+    r.multiplicity = 1;
+    const T slope = std::max(std::abs(v.df * x), std::numeric_limits<T>::min());
+    r.residual = std::abs(v.f) / slope;
+    // rounding in f bounds the attainable relative accuracy in s by about 8 ε scale / |s f'|
+    const T attainable = 8 * eps() * v.scale / slope;
+    if (st == Status::ok && attainable / 2 > tol) st = Status::ill_conditioned;
+    if (st == Status::ill_conditioned && attainable / 2 <= tol) st = Status::ok;
+    r.status = st;
+  }
+
+  static T split(T lo, T hi) {
+    if (lo > 0 && hi > 4 * lo) return std::sqrt(lo * hi);
+    return lo + (hi - lo) / 2;
+  }
+
+  // Splits (lo, hi], holding roots n_lo+1 .. n_hi, until each part holds one root.
+  void isolate(Work& work, T lo, int n_lo, T hi, int n_hi, int depth) const {
+    if (n_hi <= n_lo) return;
+    if (n_hi - n_lo == 1) {
+      refine(work, lo, hi, n_lo);
+      return;
+    }
+    const T width_floor = std::max(T(opt_.rel_tol), 16 * eps()) * hi;
+    const T mid = split(lo, hi);
+    const int n_mid = (hi - lo > width_floor && depth < 400) ? work.f.count_below(mid) : -1;
+    ++work.bisections;
+    if (n_mid < n_lo || n_mid > n_hi) {
+      // Unresolvable cluster: too close to separate, or counts inconsistent through rounding.
+      cluster(work, lo, hi, n_lo, n_hi, n_mid < 0 ? Status::multiple : Status::ill_conditioned);
+      return;
+    }
+    isolate(work, lo, n_lo, mid, n_mid, depth + 1);
+    isolate(work, mid, n_mid, hi, n_hi, depth + 1);
+  }
+
+  void cluster(Work& work, T lo, T hi, int n_lo, int n_hi, Status st) const {
+    const T s = lo + (hi - lo) / 2;
+    const auto v = work.f(s);
+    for (int k = n_lo; k < n_hi; ++k) {
+      Root<T>& r = work.out.roots[k];
+      r.omega = std::sqrt(s);
+      r.multiplicity = n_hi - n_lo;
+      r.status = st;
+      r.iterations = work.bisections;
+      r.residual = std::abs(v.f) / std::max(std::abs(v.df * s), v.scale * eps());
+    }
+    work.bisections = 0;
+  }
+
+  // One simple root in (lo, hi): f has sign (−1)^k at lo and (−1)^(k+1) at hi.
+  void refine(Work& work, T lo, T hi, int k) const {
+    const T sign_lo = (k % 2) ? T(-1) : T(1);
+    const T tol = T(opt_.rel_tol);
+    int it = work.bisections;
+    work.bisections = 0;
+    // first iterate: a Newton step from whichever end lands inside the bracket
+    T x = split(lo, hi);
+    {
+      const auto vl = work.f(lo), vh = work.f(hi);
+      const T xl = lo - vl.f / vl.df, xh = hi - vh.f / vh.df;
+      const bool l_in = xl > lo && xl < hi, h_in = xh > lo && xh < hi;
+      if (l_in && (!h_in || xl - lo < hi - xh)) x = xl;
+      else if (h_in) x = xh;
+      it += 2;
+    }
+    T step = hi - lo, step_before = step;
+    typename CharacteristicFunction<T, N>::Value v{};
+    Status st = Status::not_converged;
+    for (; it < opt_.max_iterations; ++it) {
+      v = work.f(x);
+      if (v.f == 0) {
+        st = Status::ok;
+        step = 0;
+        break;
+      }
+      if ((v.f > 0) == (sign_lo > 0)) lo = x; else hi = x;
+      T xn = x - v.f / v.df;
+      const bool outside = !(xn > lo && xn < hi);
+      const bool slow = std::abs(xn - x) > step_before / 2;
+      if (outside || slow) xn = split(lo, hi);
+      step_before = step;
+      step = std::abs(xn - x);
+      x = xn;
+      if (step <= tol * x || hi - lo <= tol * x) {
+        st = Status::ok;
+        break;
+      }
+      if (hi - lo <= 4 * eps() * x) {  // the bracket cannot shrink further in this precision
+        st = Status::ill_conditioned;
+        break;
+      }
+    }
+    if (st == Status::not_converged) x = split(lo, hi);
+    finish(work.f, work.out.roots[k], x, st, it + 1);
+  }
+
+  SolverOptions opt_;
+  SpectralData<T, N> d_;
+};
+
+}  // namespace perpgyro

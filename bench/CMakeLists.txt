@@ -10,3 +10,7 @@ target_link_libraries(bench_solver PRIVATE perpgyro::perpgyro benchmark::benchma
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bench_solver PRIVATE OpenMP::OpenMP_CXX)
 endif()
+
+# prints the tip stiffness for the NumPy peer (bench/peer_numpy.py, bench/compare_peer.sh)
+add_executable(tip_stiffness tip_stiffness.cpp)
+target_link_libraries(tip_stiffness PRIVATE perpgyro::perpgyro)

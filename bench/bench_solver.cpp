@@ -37,9 +37,6 @@ void det_solver(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(solver.solve(omega_at(i++)));
   }
-  state.counters["per_point"] = benchmark::Counter(
-      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate |
-                                                   benchmark::Counter::kInvert);
 }
 
 void hermitian_route(benchmark::State& state) {

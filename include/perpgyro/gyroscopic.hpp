@@ -173,6 +173,14 @@ class CharacteristicFunction {
     return {p1 - p2, dp1 - dp2, std::abs(p1) + std::abs(p2)};
   }
 
+  /// f(s) alone.
+  T value(T s) const {
+    T p = 1, q = s;
+    for (int i = 0; i < N; ++i) p *= 1 - s * inv_lambda_[i];
+    for (int j = 0; j < N - 2; ++j) q *= 1 - s * inv_mu_[j];
+    return p - c2_ * q;
+  }
+
   struct Value2 {
     T f, df, d2f, scale;
   };
@@ -219,19 +227,26 @@ class CharacteristicFunction {
   /// A starting point for the lowest root: f ≈ (1 − s/λ_0) − cΩ² s near s = 0.
   T lowest_guess() const { return 1 / (inv_lambda_[0] + c2_); }
 
-  /// Number of eigenfrequencies ω with ω² < s (the inertia count of P(√s)), s > 0.
-  int count_below(T s) const {
+  /// s, or a point a few ulps above it when s is exactly some μ or ν (where A_r is singular):
+  /// the point at which `count_below(s)` counts.
+  T off_pole(T s) const {
     for (int pass = 0; pass < 2; ++pass) {
       bool on_pole = false;
       for (T x : d_.mu) on_pole |= (x == s);
       for (T x : d_.nu) on_pole |= (x == s);
       if (!on_pole) break;
-      s *= 1 + 4 * std::numeric_limits<T>::epsilon();  // A_r singular exactly there
+      s *= 1 + 4 * std::numeric_limits<T>::epsilon();
     }
+    return s;
+  }
+
+  /// Number of eigenfrequencies ω with ω² < s (the inertia count of P(√s)), s > 0.
+  int count_below(T s) const {
+    s = off_pole(s);
     int n_mu = 0, n_nu = 0;
     for (T x : d_.mu) n_mu += (x < s);
     for (T x : d_.nu) n_nu += (x < s);
-    const T f = (*this)(s).f;
+    const T f = value(s);
     const int sign_det = (f > 0) - (f < 0);
     const int det_c = (n_mu % 2) ? -sign_det : sign_det;
     const bool s_xx_negative = ((n_mu + n_nu) % 2) != 0;
@@ -287,7 +302,9 @@ class GyroscopicSolver {
       T lo = 0;
       int n_lo = 0;
       for (int i = 0; i <= branches; ++i) {
-        const T hi = (i < branches) ? d_.lambda[i] : top;
+        // A DOF the gyroscopic pair does not reach has λ_i = μ_j: a root at every Ω, on the
+        // split point itself. The bracket must end where the count is taken, just above it.
+        const T hi = (i < branches) ? f.off_pole(d_.lambda[i]) : top;
         if (hi <= lo) continue;
         const int n_hi = (i < branches) ? f.count_below(hi) : n_top;
         isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
@@ -352,13 +369,15 @@ class GyroscopicSolver {
       }
       const T degree = T(branches - k);
       st[k] = Status::not_converged;
+      T previous = std::numeric_limits<T>::infinity();
       for (its[k] = 1; its[k] <= opt_.max_iterations; ++its[k]) {
         const auto v = f.with_curvature(x);
         if (v.f == 0) {
           st[k] = Status::ok;
           break;
         }
-        T G = v.df / v.f, H = G * G - v.d2f / v.f;
+        const T inv_f = 1 / v.f;
+        T G = v.df * inv_f, H = G * G - v.d2f * inv_f;
         for (int j = 0; j < k; ++j) {
           const T r = 1 / (x - s[j]);
           G -= r;
@@ -368,10 +387,16 @@ class GyroscopicSolver {
         const T step = degree / (G < 0 ? G - R : G + R);
         if (!std::isfinite(step)) break;
         x -= step;
-        if (std::abs(step) <= tol * x) {
+        // Laguerre converges cubically: with the rate measured from the last two steps, the
+        // error left after this one is about rate·|step|³, so a confirming iteration is rarely
+        // needed.
+        const T a = std::abs(step), rate = a / (previous * previous * previous);
+        const bool predicted = previous < T(1e-2) * x && rate * a * a * a <= T(0.01) * tol * x;
+        if (a <= tol * x || predicted) {
           st[k] = Status::ok;
           break;
         }
+        previous = a;
         if (std::abs(step) <= 4 * eps() * x) {
           st[k] = Status::ill_conditioned;
           break;
@@ -385,13 +410,13 @@ class GyroscopicSolver {
       return false;
     for (int k = 0; k + 1 < branches; ++k)
       if (f.count_below(split(s[k], s[k + 1])) != k + 1) return false;
-    for (int k = 0; k < branches; ++k)
-      finish(f, out.roots[k], s[k], st[k], its[k] + (k == 0 ? 2 : 1));
+    for (int k = 0; k < branches; ++k) finish(f, out.roots[k], s[k], st[k], its[k] + 1);
     return true;
   }
 
-  // Fills a simple root at s, estimating from the rounding in f whether `st` can stand.
-  void finish(const CharacteristicFunction<T, N>& f, Root<T>& r, T x, Status st, int iterations) const {
+  // Fills a simple root at x, estimating from the rounding in f whether `st` can stand.
+  void finish(const CharacteristicFunction<T, N>& f, Root<T>& r, T x, Status st,
+              int iterations) const {
     const auto v = f(x);
     const T tol = T(opt_.rel_tol);
     r.omega = std::sqrt(x);

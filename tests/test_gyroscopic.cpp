@@ -1,0 +1,101 @@
+// The generic gyroscopic solver on synthetic systems of several sizes, against a direct
+// Hermitian eigensolve written here, with and without coincident frequencies.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include <Eigen/Dense>
+
+#include <perpgyro/gyroscopic.hpp>
+
+using namespace perpgyro;
+
+namespace {
+
+// Positive eigenfrequencies of K − ω²M + iωΩG with G(a, b) = I1: the 2N×2N Hermitian matrix
+// [[0, S], [S, iΩ M^-1/2 G M^-1/2]], S = (M^-1/2 K M^-1/2)^1/2, has eigenvalues ±ω.
+template <int N>
+std::array<double, N> direct(const Eigen::Matrix<double, N, N>& K,
+                             const Eigen::Matrix<double, N, 1>& m, int a, int b, double I1,
+                             double Omega) {
+  using C = std::complex<double>;
+  const Eigen::Matrix<double, N, 1> d = m.cwiseSqrt().cwiseInverse();
+  const Eigen::Matrix<double, N, N> Kt = d.asDiagonal() * K * d.asDiagonal();
+  const Eigen::Matrix<double, N, N> S =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(Kt).operatorSqrt();
+  Eigen::Matrix<C, 2 * N, 2 * N> H = Eigen::Matrix<C, 2 * N, 2 * N>::Zero();
+  H.template topRightCorner<N, N>() = S.template cast<C>();
+  H.template bottomLeftCorner<N, N>() = S.template cast<C>();
+  H(N + a, N + b) = C(0, Omega * I1 * d(a) * d(b));
+  H(N + b, N + a) = C(0, -Omega * I1 * d(a) * d(b));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<C, 2 * N, 2 * N>> es(H, Eigen::EigenvaluesOnly);
+  std::array<double, N> w;
+  for (int i = 0; i < N; ++i) w[i] = es.eigenvalues()(N + i);
+  return w;
+}
+
+template <int N>
+void check_random_systems(unsigned seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> u(0.2, 5);
+  for (int n = 0; n < 30; ++n) {
+    Eigen::Matrix<double, N, N> X;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) X(i, j) = n01(g);
+    const Eigen::Matrix<double, N, N> K =
+        X * X.transpose() + 0.1 * Eigen::Matrix<double, N, N>::Identity();
+    Eigen::Matrix<double, N, 1> m;
+    for (int i = 0; i < N; ++i) m(i) = u(g);
+    const int a = n % N, b = (n + 1 + n % (N - 1)) % N == a ? (a + 1) % N : (n + 1 + n % (N - 1)) % N;
+    m(b) = m(a);  // a symmetric spinner: equal transverse inertias
+    const double I1 = m(a) * u(g) / 2;
+    const GyroscopicSolver<double, N> solver(
+        gyroscopic_spectral_data<double, N, long double>(
+            K.template cast<long double>().inverse(), m.template cast<long double>(), a, b, I1),
+        SolverOptions{});
+    for (double Omega : {0.0, 0.3, 3.0, 30.0, 300.0}) {
+      const auto s = solver.solve(Omega);
+      const auto w = direct<N>(K, m, a, b, I1, Omega);
+      INFO("N = " << N << " sample " << n << " Omega " << Omega);
+      REQUIRE(usable(s.status));
+      for (int k = 0; k < N; ++k)
+        REQUIRE(s.roots[k].omega == Approx(w[k]).epsilon(1e-13 * w[N - 1] / w[k] + 1e-12));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("generic solver matches a direct Hermitian eigensolve", "[gyroscopic]") {
+  check_random_systems<3>(1);
+  check_random_systems<4>(2);
+  check_random_systems<5>(3);
+  check_random_systems<6>(4);
+}
+
+TEST_CASE("repeated frequencies of a symmetric system", "[gyroscopic]") {
+  // Two identical uncoupled 2-DOF oscillators (DOFs 0, 2 and 1, 3), spinner pair (2, 3): at
+  // Ω = 0 every frequency is double; any Ω splits the pairs.
+  Eigen::Matrix4d K;
+  K << 5, 0, -1, 0, 0, 5, 0, -1, -1, 0, 2, 0, 0, -1, 0, 2;
+  const Eigen::Vector4d m(1, 1, 0.5, 0.5);
+  const GyroscopicSolver<double, 4> solver(
+      gyroscopic_spectral_data<double, 4, long double>(K.cast<long double>().inverse(),
+                                                       m.cast<long double>(), 2, 3, 0.4),
+      SolverOptions{});
+  const auto at_rest = solver.solve(0.0);
+  const auto w0 = direct<4>(K, m, 2, 3, 0.4, 0.0);
+  REQUIRE(at_rest.status == Status::multiple);
+  for (int k = 0; k < 4; ++k) {
+    CHECK(at_rest.roots[k].multiplicity == 2);
+    CHECK(at_rest.roots[k].omega == Approx(w0[k]).epsilon(1e-14));
+  }
+  CHECK(at_rest.roots[0].omega == at_rest.roots[1].omega);
+  CHECK(at_rest.roots[2].omega == at_rest.roots[3].omega);
+  const auto spun = solver.solve(0.7);
+  const auto w = direct<4>(K, m, 2, 3, 0.4, 0.7);
+  REQUIRE(spun.status == Status::ok);
+  for (int k = 0; k < 4; ++k) CHECK(spun.roots[k].omega == Approx(w[k]).epsilon(1e-13));
+  CHECK(spun.roots[1].omega > spun.roots[0].omega * (1 + 1e-3));
+}

@@ -1,0 +1,83 @@
+// Ω grids and the parallel sweep: grid arithmetic, validation, thread-count independence and
+// block streaming.
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include <perpgyro/sweep.hpp>
+
+using namespace perpgyro;
+
+TEST_CASE("grid sizes: omax included when it lies on the grid", "[sweep]") {
+  CHECK(Grid<double>{0, 1600, 1}.size() == 1601);
+  CHECK(Grid<double>{0, 1, 0.1}.size() == 11);  // decimal steps do not lose the last point
+  CHECK(Grid<double>{0, 10.5, 1}.size() == 11);  // omax between grid points: not included
+  CHECK(Grid<double>{5, 5, 1}.size() == 1);      // a single point
+  CHECK(Grid<double>{-3, 3, 3}.size() == 3);
+  const Grid<double> g{100, 200, 0.25};
+  CHECK(g.at(0) == 100);
+  CHECK(g.at(g.size() - 1) == 200);
+}
+
+TEST_CASE("grid validation names the bad value", "[sweep]") {
+  auto rejected = [](Grid<double> g, const std::string& name) {
+    try {
+      g.validate();
+      return false;
+    } catch (const ParameterError& e) {
+      INFO(e.what());
+      return e.parameter() == name;
+    }
+  };
+  CHECK(rejected({0, 10, 0}, "step"));
+  CHECK(rejected({0, 10, -1}, "step"));
+  CHECK(rejected({0, 10, std::nan("")}, "step"));
+  CHECK(rejected({10, 0, 1}, "omax"));
+  CHECK(rejected({std::nan(""), 10, 1}, "omin"));
+  CHECK(rejected({0, HUGE_VAL, 1}, "omax"));
+  CHECK(rejected({0, 1e9, 1}, "step"));  // more than 1e8 points
+  CHECK_NOTHROW(Grid<double>{0, 1e8 - 1, 1}.validate());
+}
+
+TEST_CASE("sweep results do not depend on the thread count", "[sweep]") {
+  Parameters<double> p;
+  p.base = BaseKind::circular_plate;
+  const Solver<double> solver(p);
+  const Grid<double> grid{0, 3000, 0.5};
+  const auto one = sweep(solver, grid, 1), two = sweep(solver, grid, 2);
+  REQUIRE(one.size() == grid.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    REQUIRE(one[i].gyricity == grid.at(i));
+    REQUIRE(one[i].status == two[i].status);
+    for (int k = 0; k < 6; ++k) REQUIRE(one[i].roots[k].omega == two[i].roots[k].omega);
+  }
+}
+
+TEST_CASE("block streaming hands over every point once, in order", "[sweep]") {
+  const Solver<double> solver(Parameters<double>{});
+  const Grid<double> grid{0, 1000, 1};
+  const auto whole = sweep(solver, grid);
+  std::vector<double> seen;
+  std::size_t calls = 0;
+  sweep_blocks(
+      solver, grid,
+      [&](const Spectrum<double>* first, std::size_t n) {
+        ++calls;
+        for (std::size_t i = 0; i < n; ++i) {
+          REQUIRE(first[i].roots[2].omega == whole[seen.size()].roots[2].omega);
+          seen.push_back(first[i].gyricity);
+        }
+      },
+      2, 64);
+  REQUIRE(seen.size() == grid.size());
+  REQUIRE(calls == (grid.size() + 63) / 64);
+  for (std::size_t i = 0; i < seen.size(); ++i) REQUIRE(seen[i] == grid.at(i));
+}
+
+TEST_CASE("branch k is the k-th eigenfrequency in increasing order", "[sweep]") {
+  const Solver<double> solver(Parameters<double>{});
+  for (const auto& s : sweep(solver, Grid<double>{0, 1600, 10})) {
+    REQUIRE(s.status == Status::ok);
+    for (int k = 1; k < 6; ++k) REQUIRE(s.roots[k].omega > s.roots[k - 1].omega);
+  }
+}

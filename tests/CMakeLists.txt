@@ -1,4 +1,5 @@
 find_package(Catch2 2 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 include(Catch)
 
 add_library(perpgyro_test_main STATIC main.cpp)
@@ -13,6 +14,10 @@ foreach(src IN LISTS PERPGYRO_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE perpgyro_test_main)
+  if(name STREQUAL "test_properties")  # 50-digit reference that arbitrates disagreements
+    target_sources(${name} PRIVATE support/mp_reference.cpp)
+    target_link_libraries(${name} PRIVATE Boost::headers)
+  endif()
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -106,14 +107,64 @@ struct SpectralData {
   std::array<T, N - 1> nu;   ///< the same with b alone locked
   T c;                       ///< I1² det K_r / det K = I1² det F_ab  [s⁴]
   T I1_over_I0;              ///< I1 / M_aa: slope of the nutation asymptote ω ~ (I1/I0) Ω
+  // A mode in which DOFs a and b do not move is a mode of all three pencils (λ = μ = ν): its
+  // frequency does not change with Ω and f(s) has the factor (1 − s/λ) in both terms. Such
+  // modes are taken out, and the solver works on the reduced sets below (the first
+  // N − decoupled, N − 2 − decoupled and N − 1 − decoupled entries).
+  int decoupled = 0;            ///< how many modes the gyroscopic pair does not reach
+  std::array<T, N> fixed{};     ///< their squared frequencies, ascending
+  std::array<T, N> lambda_r{};  ///< λ without them
+  std::array<T, N> mu_r{};      ///< μ without them
+  std::array<T, N> nu_r{};      ///< ν without them
+  bool valid = true;  ///< every value finite and positive (false: the data could not be formed)
+  T accuracy = 0;     ///< estimated relative error of the data, from a lower-precision rerun
 };
+
+namespace detail {
+
+// Takes out the modes with λ = μ = ν (to a relative 1e-12, far below any accidental match of
+// three spectra) and records the reduced sets.
+template <class T, int N>
+void take_out_decoupled(SpectralData<T, N>& d) {
+  std::array<bool, N> used_mu{}, used_nu{};
+  int nl = 0;
+  d.decoupled = 0;
+  for (int i = 0; i < N; ++i) {
+    const T x = d.lambda[i], tol = T(1e-12) * x;
+    int j = -1, k = -1;
+    for (int m = 0; m < N - 2 && j < 0; ++m)
+      if (!used_mu[m] && std::abs(d.mu[m] - x) <= tol) j = m;
+    for (int m = 0; m < N - 1 && k < 0; ++m)
+      if (!used_nu[m] && std::abs(d.nu[m] - x) <= tol) k = m;
+    if (j >= 0 && k >= 0) {
+      used_mu[j] = used_nu[k] = true;
+      d.fixed[d.decoupled++] = x;
+    } else {
+      d.lambda_r[nl++] = x;
+    }
+  }
+  for (int m = 0, j = 0; m < N - 2; ++m)
+    if (!used_mu[m]) d.mu_r[j++] = d.mu[m];
+  for (int m = 0, k = 0; m < N - 1; ++m)
+    if (!used_nu[m]) d.nu_r[k++] = d.nu[m];
+  bool ok = std::isfinite(d.c) && d.c >= 0;
+  for (T x : d.lambda) ok &= std::isfinite(x) && x > 0;
+  for (T x : d.mu) ok &= std::isfinite(x) && x > 0;
+  for (T x : d.nu) ok &= std::isfinite(x) && x > 0;
+  d.valid = ok;
+}
+
+}  // namespace detail
 
 /// Spectral data of K − ω²M + iωΩG with G(a, b) = I1 = −G(b, a), from the flexibility F = K⁻¹
 /// (symmetric positive definite) and the diagonal of M, computed in the precision W.
+/// `F_double`, the same flexibility formed in double, lets the accuracy estimate see the
+/// rounding in F's own formation; without it only the eigenvalue step is rerun.
 template <class T, int N, class W>
 SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
                                             const Eigen::Matrix<W, N, 1>& mass, int a, int b,
-                                            W I1) {
+                                            W I1,
+                                            const Eigen::Matrix<double, N, N>* F_double = nullptr) {
   using MatN = Eigen::Matrix<W, N, N>;
   F = (F + F.transpose()).eval() / 2;
   MatN K = F.llt().solve(MatN::Identity());
@@ -135,6 +186,27 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
   for (int i = 0; i < N - 1; ++i) d.nu[i] = static_cast<T>(nu[i]);
   d.c = static_cast<T>(I1 * I1 * (F(a, a) * F(b, b) - F(a, b) * F(b, a)));
   d.I1_over_I0 = static_cast<T>(I1 / mass(a));
+  detail::take_out_decoupled(d);
+  // The rounding loss grows with the stiffness contrast; rerunning in double measures it, and
+  // the loss in W is smaller by about the ratio of the two machine epsilons.
+  if constexpr (!std::is_same_v<W, double>) {
+    using MatD = Eigen::Matrix<double, N, N>;
+    const MatD Fd = F_double ? MatD((*F_double + F_double->transpose()) / 2)
+                             : MatD(F.template cast<double>());
+    MatD Kd = Fd.llt().solve(MatD::Identity());
+    Kd = (Kd + Kd.transpose()).eval() / 2;
+    const Eigen::Matrix<double, N, 1> md = mass.template cast<double>();
+    const auto ld = detail::pencil_eigenvalues<N>(Kd, md, all);
+    const double ratio = double(std::numeric_limits<W>::epsilon()) /
+                         std::numeric_limits<double>::epsilon();
+    double gap = 0;
+    for (int i = 0; i < N; ++i) {
+      const double g = std::abs(ld[i] / double(lambda[i]) - 1);
+      gap = std::max(gap, std::isfinite(g) ? g : 1.0);
+    }
+    // 16: a margin, since rounding errors do not scale with ε exactly
+    d.accuracy = static_cast<T>(16 * std::max(gap, 4 * std::numeric_limits<double>::epsilon()) * ratio);
+  }
   return d;
 }
 
@@ -143,10 +215,14 @@ template <class T, int N>
 class CharacteristicFunction {
  public:
   CharacteristicFunction(const SpectralData<T, N>& d, T gyricity)
-      : d_(d), c2_(d.c * gyricity * gyricity) {
-    for (int i = 0; i < N; ++i) inv_lambda_[i] = 1 / d.lambda[i];
-    for (int j = 0; j < N - 2; ++j) inv_mu_[j] = 1 / d.mu[j];
+      : d_(d), c2_(d.c * gyricity * gyricity), nl_(N - d.decoupled), nm_(N - 2 - d.decoupled),
+        nn_(N - 1 - d.decoupled) {
+    for (int i = 0; i < nl_; ++i) inv_lambda_[i] = 1 / d.lambda_r[i];
+    for (int j = 0; j < nm_; ++j) inv_mu_[j] = 1 / d.mu_r[j];
   }
+
+  /// Degree of f in s: the branches that move with Ω.
+  int degree() const { return nl_; }
 
   struct Value {
     T f;      ///< f(s)
@@ -157,13 +233,13 @@ class CharacteristicFunction {
   Value operator()(T s) const {
     // prefix/suffix products give the derivative without dividing by (s − λ_i)
     T p1 = 1, dp1 = 0;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < nl_; ++i) {
       const T fac = 1 - s * inv_lambda_[i];
       dp1 = dp1 * fac - p1 * inv_lambda_[i];
       p1 *= fac;
     }
     T q = 1, dq = 0;
-    for (int j = 0; j < N - 2; ++j) {
+    for (int j = 0; j < nm_; ++j) {
       const T fac = 1 - s * inv_mu_[j];
       dq = dq * fac - q * inv_mu_[j];
       q *= fac;
@@ -176,8 +252,8 @@ class CharacteristicFunction {
   /// f(s) alone.
   T value(T s) const {
     T p = 1, q = s;
-    for (int i = 0; i < N; ++i) p *= 1 - s * inv_lambda_[i];
-    for (int j = 0; j < N - 2; ++j) q *= 1 - s * inv_mu_[j];
+    for (int i = 0; i < nl_; ++i) p *= 1 - s * inv_lambda_[i];
+    for (int j = 0; j < nm_; ++j) q *= 1 - s * inv_mu_[j];
     return p - c2_ * q;
   }
 
@@ -188,14 +264,14 @@ class CharacteristicFunction {
   /// f, f′ and f″ (for Laguerre's method), by the product rule over the linear factors.
   Value2 with_curvature(T s) const {
     T p = 1, dp = 0, d2p = 0;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < nl_; ++i) {
       const T fac = 1 - s * inv_lambda_[i], slope = -inv_lambda_[i];
       d2p = d2p * fac + 2 * slope * dp;
       dp = dp * fac + slope * p;
       p *= fac;
     }
     T q = s, dq = 1, d2q = 0;  // s Π(1 − s/μ_j)
-    for (int j = 0; j < N - 2; ++j) {
+    for (int j = 0; j < nm_; ++j) {
       const T fac = 1 - s * inv_mu_[j], slope = -inv_mu_[j];
       d2q = d2q * fac + 2 * slope * dq;
       dq = dq * fac + slope * q;
@@ -208,13 +284,14 @@ class CharacteristicFunction {
   /// factor but (1 − s/λ_k) and (1 − s/μ_{k−1}) frozen, f is linear in s; freezing them at the
   /// bracket's end and then at that first estimate gives a close second estimate.
   T middle_guess(int k) const {
-    const T a = std::min(d_.lambda[k], d_.mu[k - 1]), b = std::max(d_.lambda[k], d_.mu[k - 1]);
+    const T a = std::min(d_.lambda_r[k], d_.mu_r[k - 1]);
+    const T b = std::max(d_.lambda_r[k], d_.mu_r[k - 1]);
     T x = a;
     for (int pass = 0; pass < 2; ++pass) {
       T A = 1, B = c2_ * x;
-      for (int i = 0; i < N; ++i)
+      for (int i = 0; i < nl_; ++i)
         if (i != k) A *= 1 - x * inv_lambda_[i];
-      for (int j = 0; j < N - 2; ++j)
+      for (int j = 0; j < nm_; ++j)
         if (j != k - 1) B *= 1 - x * inv_mu_[j];
       // A (1 − s/λ_k) = B (1 − s/μ_{k−1})
       const T s = (B - A) / (B * inv_mu_[k - 1] - A * inv_lambda_[k]);
@@ -232,8 +309,8 @@ class CharacteristicFunction {
   T off_pole(T s) const {
     for (int pass = 0; pass < 2; ++pass) {
       bool on_pole = false;
-      for (T x : d_.mu) on_pole |= (x == s);
-      for (T x : d_.nu) on_pole |= (x == s);
+      for (int j = 0; j < nm_; ++j) on_pole |= (d_.mu_r[j] == s);
+      for (int j = 0; j < nn_; ++j) on_pole |= (d_.nu_r[j] == s);
       if (!on_pole) break;
       s *= 1 + 4 * std::numeric_limits<T>::epsilon();
     }
@@ -242,10 +319,17 @@ class CharacteristicFunction {
 
   /// Number of eigenfrequencies ω with ω² < s (the inertia count of P(√s)), s > 0.
   int count_below(T s) const {
+    int n = count_moving(s);
+    for (int i = 0; i < d_.decoupled; ++i) n += d_.fixed[i] < s;
+    return n;
+  }
+
+  /// The same count for the roots of f alone (the modes the gyroscopic pair reaches).
+  int count_moving(T s) const {
     s = off_pole(s);
     int n_mu = 0, n_nu = 0;
-    for (T x : d_.mu) n_mu += (x < s);
-    for (T x : d_.nu) n_nu += (x < s);
+    for (int j = 0; j < nm_; ++j) n_mu += (d_.mu_r[j] < s);
+    for (int j = 0; j < nn_; ++j) n_nu += (d_.nu_r[j] < s);
     const T f = value(s);
     const int sign_det = (f > 0) - (f < 0);
     const int det_c = (n_mu % 2) ? -sign_det : sign_det;
@@ -260,8 +344,9 @@ class CharacteristicFunction {
  private:
   const SpectralData<T, N>& d_;
   T c2_;
+  int nl_, nm_, nn_;  // sizes of the reduced sets
   std::array<T, N> inv_lambda_;
-  std::array<T, N - 2> inv_mu_;
+  std::array<T, N> inv_mu_;
 };
 
 /// Eigenfrequencies of an N-DOF gyroscopic system at any gyricity, from its spectral data.
@@ -282,40 +367,31 @@ class GyroscopicSolver {
   const SolverOptions& options() const noexcept { return opt_; }
   const SpectralData<T, N>& spectral() const noexcept { return d_; }
 
-  /// All six eigenfrequencies at gyricity Ω [rad/s], ascending, with per-root status.
+  /// All N eigenfrequencies at gyricity Ω [rad/s], ascending, with per-root status.
   Spectrum<T, N> solve(T gyricity) const noexcept {
     Spectrum<T, N> out;
     out.gyricity = gyricity;
-    if (!std::isfinite(static_cast<double>(gyricity))) return out;
+    if (!std::isfinite(static_cast<double>(gyricity)) || !d_.valid) return out;
     const CharacteristicFunction<T, N> f(d_, std::abs(gyricity));
     if (gyricity == 0) {
       at_rest(out);
-    } else if (!laguerre(f, out)) {
-      Work work{f, out, 0};
-      T top = std::max(d_.lambda[N - 1], d_.mu[N - 3]);
-      top = std::max(top, std::pow(d_.I1_over_I0 * gyricity, 2)) * 2;
-      int n_top = f.count_below(top);
-      for (int i = 0; n_top < branches && i < 4096 && std::isfinite(top); ++i)
-        n_top = f.count_below(top *= 2);
-      if (n_top != branches) return out;  // status failed
-      // Counts at the Ω = 0 frequencies split the axis; clusters are bisected further.
-      T lo = 0;
-      int n_lo = 0;
-      for (int i = 0; i <= branches; ++i) {
-        // A DOF the gyroscopic pair does not reach has λ_i = μ_j: a root at every Ω, on the
-        // split point itself. The bracket must end where the count is taken, just above it.
-        const T hi = (i < branches) ? f.off_pole(d_.lambda[i]) : top;
-        if (hi <= lo) continue;
-        const int n_hi = (i < branches) ? f.count_below(hi) : n_top;
-        isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
-        if (n_hi > n_lo) lo = hi, n_lo = n_hi;
-        else if (n_hi == n_lo) lo = hi;
-      }
+    } else {
+      // the roots of f (the modes that move with Ω), then the decoupled ones merged in
+      Spectrum<T, N> moving;
+      if (!laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
+      merge(moving, f.degree(), out);
     }
     Status st = Status::ok;
     for (const Root<T>& r : out.roots) st = worst(st, r.status);
     for (int k = 1; k < branches; ++k)
       if (!(out.roots[k].omega >= out.roots[k - 1].omega)) st = Status::failed;
+    // Data that rounding has spoilt beyond the request cannot give an accurate root; beyond
+    // 1e-6 (what ill_conditioned still promises) the values are not to be used at all.
+    if (d_.accuracy > T(opt_.rel_tol)) {
+      const Status flag = d_.accuracy > T(1e-6) ? Status::failed : Status::ill_conditioned;
+      st = worst(st, flag);
+      for (Root<T>& r : out.roots) r.status = worst(r.status, flag);
+    }
     out.status = st;
     return out;
   }
@@ -328,6 +404,48 @@ class GyroscopicSolver {
   };
 
   static constexpr T eps() { return std::numeric_limits<T>::epsilon(); }
+
+  // Robust path: counts at the Ω = 0 frequencies split the axis; clusters are bisected further.
+  void bisection(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out, T gyricity) const {
+    const int n = f.degree();
+    Work work{f, out, 0};
+    T top = d_.lambda_r[n - 1];
+    if (n > 2) top = std::max(top, d_.mu_r[n - 3]);
+    top = std::max(top, std::pow(d_.I1_over_I0 * gyricity, 2)) * 2;
+    int n_top = f.count_moving(top);
+    for (int i = 0; n_top < n && i < 4096 && std::isfinite(top); ++i)
+      n_top = f.count_moving(top *= 2);
+    if (n_top != n) return;  // status failed
+    T lo = 0;
+    int n_lo = 0;
+    for (int i = 0; i <= n; ++i) {
+      const T hi = (i < n) ? f.off_pole(d_.lambda_r[i]) : top;
+      if (hi <= lo) continue;
+      const int n_hi = (i < n) ? f.count_moving(hi) : n_top;
+      isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
+      if (n_hi >= n_lo) lo = hi, n_lo = n_hi;
+    }
+  }
+
+  // The first n roots of `moving` and the decoupled modes, ascending, into out.
+  void merge(const Spectrum<T, N>& moving, int n, Spectrum<T, N>& out) const {
+    int i = 0, j = 0;
+    for (int k = 0; k < branches; ++k) {
+      const bool take_fixed =
+          j < d_.decoupled && (i >= n || !(moving.roots[i].omega * moving.roots[i].omega <
+                                           d_.fixed[j]));
+      if (take_fixed) {
+        Root<T>& r = out.roots[k];
+        r.omega = std::sqrt(d_.fixed[j++]);
+        r.status = Status::ok;
+        r.multiplicity = 1;
+        r.iterations = 0;
+        r.residual = 0;
+      } else {
+        out.roots[k] = moving.roots[i++];
+      }
+    }
+  }
 
   // Ω = 0: f(s) = Π(1 − s/λ_i) exactly, the roots are the λ_i.
   void at_rest(Spectrum<T, N>& out) const {
@@ -354,20 +472,21 @@ class GyroscopicSolver {
   // otherwise the bisection path takes over.
   bool laguerre(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out) const {
     const T tol = T(opt_.rel_tol) / 4;
+    const int n = f.degree();
     std::array<T, branches> s{};
     std::array<int, branches> its{};
     std::array<Status, branches> st{};
-    for (int k = 0; k < branches; ++k) {
+    for (int k = 0; k < n; ++k) {
       // Start left of root k: root k moves from λ_k (Ω = 0) towards μ_{k−1} (Ω → ∞), so it is
       // not below min(λ_k, μ_{k−1}) (a heuristic; the certificate below does not rely on it).
       // Stay clear of the deflated root: closer, 1/(x − s_j) cancels the digits of G.
       T x = f.lowest_guess();
       if (k > 0) {
         x = s[k - 1] * (1 + T(1e-3));
-        if (k < branches - 1) x = std::max(x, f.middle_guess(k));
-        else x = std::max(x, d_.lambda[k]);
+        if (k < n - 1) x = std::max(x, f.middle_guess(k));
+        else x = std::max(x, d_.lambda_r[k]);
       }
-      const T degree = T(branches - k);
+      const T degree = T(n - k);
       st[k] = Status::not_converged;
       T previous = std::numeric_limits<T>::infinity();
       for (its[k] = 1; its[k] <= opt_.max_iterations; ++its[k]) {
@@ -406,11 +525,10 @@ class GyroscopicSolver {
       s[k] = x;
     }
     // certificate: exactly k roots below each point between root k and root k + 1
-    if (f.count_below(s[0] / 2) != 0 || f.count_below(2 * s[branches - 1]) != branches)
-      return false;
-    for (int k = 0; k + 1 < branches; ++k)
-      if (f.count_below(split(s[k], s[k + 1])) != k + 1) return false;
-    for (int k = 0; k < branches; ++k) finish(f, out.roots[k], s[k], st[k], its[k] + 1);
+    if (f.count_moving(s[0] / 2) != 0 || f.count_moving(2 * s[n - 1]) != n) return false;
+    for (int k = 0; k + 1 < n; ++k)
+      if (f.count_moving(split(s[k], s[k + 1])) != k + 1) return false;
+    for (int k = 0; k < n; ++k) finish(f, out.roots[k], s[k], st[k], its[k] + 1);
     return true;
   }
 
@@ -445,7 +563,7 @@ class GyroscopicSolver {
     }
     const T width_floor = std::max(T(opt_.rel_tol), 16 * eps()) * hi;
     const T mid = split(lo, hi);
-    const int n_mid = (hi - lo > width_floor && depth < 400) ? work.f.count_below(mid) : -1;
+    const int n_mid = (hi - lo > width_floor && depth < 400) ? work.f.count_moving(mid) : -1;
     ++work.bisections;
     if (n_mid < n_lo || n_mid > n_hi) {
       // Unresolvable cluster: too close to separate, or counts inconsistent through rounding.

@@ -8,9 +8,9 @@ namespace perpgyro {
 enum class Status {
   ok,              ///< converged to the requested accuracy
   multiple,        ///< a root of multiplicity > 1 (inertia count jumps by more than one)
-  ill_conditioned, ///< converged, but rounding limits the accuracy below the request
+  ill_conditioned, ///< converged, but rounding limits the accuracy below the request (to 1e-6)
   not_converged,   ///< iteration limit reached; the value is the best bracket midpoint
-  failed           ///< no usable result (non-finite data or an internal error)
+  failed           ///< no usable result (non-finite or badly rounded data, internal error)
 };
 
 /// Stable lower-case name, used in CSV status columns.

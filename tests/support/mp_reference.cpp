@@ -1,0 +1,60 @@
+#include "mp_reference.hpp"
+
+#include <algorithm>
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <boost/multiprecision/eigen.hpp>
+
+using mp = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50>,
+                                         boost::multiprecision::et_off>;
+
+// Eigen 3.4's hypot needs NumTraits<T>::infinity(), which Boost 1.74's Eigen traits lack.
+namespace Eigen::internal {
+template <>
+struct hypot_impl<mp> {
+  using RealScalar = mp;
+  static mp run(const mp& x, const mp& y) { return boost::multiprecision::sqrt(x * x + y * y); }
+};
+}  // namespace Eigen::internal
+
+#include <Eigen/Eigenvalues>
+#include <perpgyro/frame.hpp>
+#include <perpgyro/spinner.hpp>
+
+namespace perpgyro_test {
+
+bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Omega,
+                                std::array<double, 6>& omega) {
+  using namespace perpgyro;
+  using M6 = Eigen::Matrix<mp, 6, 6>;
+  using M24 = Eigen::Matrix<mp, 24, 24>;
+  const Parameters<mp> q = detail::convert_parameters<mp>(p);
+  const M6 F = detail::frame_tip_flexibility_work(q);
+  if (!F.allFinite()) return false;
+  const Eigen::LLT<M6> llt(F);
+  if (llt.info() != Eigen::Success) return false;
+  const M6 K = llt.solve(M6::Identity());
+  const Vector6<mp> mass = spinner_mass(q);
+  Vector6<mp> scale;
+  for (int i = 0; i < 6; ++i) scale(i) = 1 / boost::multiprecision::sqrt(mass(i));
+  const M6 Kt = scale.asDiagonal() * ((K + K.transpose()) / 2) * scale.asDiagonal();
+  const M6 S = Eigen::SelfAdjointEigenSolver<M6>(Kt).operatorSqrt();
+  const M6 Gt = scale.asDiagonal() * gyroscopic_matrix(q) * scale.asDiagonal();
+  // H = A + iB with A = [[0, S], [S, 0]], B = [[0, 0], [0, Ω G̃]] (skew); the real symmetric
+  // [[A, −B], [B, A]] has the eigenvalues of H, each twice.
+  M24 R = M24::Zero();
+  for (int half = 0; half < 2; ++half) {
+    const int o = 12 * half;
+    R.block<6, 6>(o, o + 6) = S;
+    R.block<6, 6>(o + 6, o) = S;
+  }
+  const M6 B = mp(Omega) * Gt;
+  R.block<6, 6>(6, 12 + 6) = -B;
+  R.block<6, 6>(12 + 6, 6) = B;
+  const Eigen::SelfAdjointEigenSolver<M24> es(R, Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) return false;
+  for (int i = 0; i < 6; ++i) omega[i] = static_cast<double>(es.eigenvalues()(12 + 2 * i));
+  return true;
+}
+
+}  // namespace perpgyro_test

@@ -1,0 +1,380 @@
+// Property tests over random parameter sets far outside Table 1 (fixed seeds). At every point:
+// the solver's statuses are usable or honestly flagged; every value is finite and the roots are
+// ascending; the inertia count of P(ω) from the frame model's tip stiffness (an independent
+// assembly) equals the number of returned roots below ω, between every pair of consecutive roots
+// and at random ω; and the determinant solver agrees with the frame + Hermitian route within what
+// the Hermitian route can resolve (absolute error ~ ε·ω_max).
+//
+// The CI run tries a few thousand sets. PERPGYRO_PROPERTY_SETS=N scales the count (tests/README.md
+// has the offline command); PERPGYRO_PROPERTY_SEED=S shifts the seeds, so that offline runs can be
+// split into independent parts. A failing point is printed with a `perpgyro sweep` command line
+// that reproduces it.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <perpgyro/frame.hpp>
+#include <perpgyro/hermitian.hpp>
+#include <perpgyro/roots.hpp>
+
+#include "support/mp_reference.hpp"
+
+using namespace perpgyro;
+using P = Parameters<double>;
+
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+std::uint64_t env_count(const char* name, std::uint64_t fallback) {
+  const char* s = std::getenv(name);
+  if (!s || !*s) return fallback;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(s, &end, 10);
+  return (end && *end == 0) ? v : fallback;
+}
+
+double log_uniform(std::mt19937_64& g, double lo, double hi) {
+  std::uniform_real_distribution<double> d(std::log(lo), std::log(hi));
+  return std::exp(d(g));
+}
+
+double uniform(std::mt19937_64& g, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(g);
+}
+
+// Every input over its whole plausible range and beyond: lengths 1e-3..10 m, slenderness
+// (length / radius) 1..1e4, moduli over four decades, mass 1e-3..1e3 kg, radius of gyration
+// 1e-3..3 m, I1/I0 from 0.05 to 2 (disc-like above 1) and sometimes far beyond, which the library
+// accepts; the plate's tilt stiffness from 1e-6 to 1e6 times the X-beam's bending stiffness EI/H.
+P wide_parameters(std::mt19937_64& g, BaseKind base) {
+  P p;
+  p.base = base;
+  p.H = log_uniform(g, 1e-3, 10);
+  p.L = log_uniform(g, 1e-3, 10);
+  p.a_x = p.H / log_uniform(g, 1, 1e4);
+  p.a_z = p.L / log_uniform(g, 1, 1e4);
+  p.E_x = log_uniform(g, 1e8, 1e12);
+  p.E_z = log_uniform(g, 1e8, 1e12);
+  p.G_x = log_uniform(g, 1e8, 1e12);
+  p.G_z = log_uniform(g, 1e8, 1e12);
+  p.m = log_uniform(g, 1e-3, 1e3);
+  const double r_g = log_uniform(g, 1e-3, 3);
+  p.I0 = p.m * r_g * r_g;
+  p.I1 = p.I0 * (uniform(g, 0, 1) < 0.1 ? log_uniform(g, 2, 50) : log_uniform(g, 0.05, 2));
+  if (uniform(g, 0, 1) < 0.5) p.I_z = p.I1 * log_uniform(g, 0.1, 10);
+  // Plate: radius above the X-beam's, rigidity from the requested stiffness ratio.
+  p.R = p.a_x * log_uniform(g, 1.5, 1e4);
+  p.nu_p = uniform(g, -0.5, 0.49);
+  p.E_p = log_uniform(g, 1e8, 1e12);
+  const double ratio = log_uniform(g, 1e-6, 1e6);
+  const double pi = 3.14159265358979323846;
+  const double D = ratio * p.x_section().EI / p.H * std::abs(std::log(p.a_x / p.R)) / (4 * pi);
+  p.h = std::cbrt(12 * (1 - p.nu_p * p.nu_p) * D / p.E_p);
+  return p;
+}
+
+std::string reproducer(const P& p, double Omega) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "perpgyro sweep --base " << to_string(p.base) << " --H " << p.H << " --ax " << p.a_x
+    << " --Ex " << p.E_x << " --Gx " << p.G_x << " --L " << p.L << " --az " << p.a_z << " --Ez "
+    << p.E_z << " --Gz " << p.G_z << " --m " << p.m << " --I0 " << p.I0 << " --I1 " << p.I1;
+  if (p.I_z) s << " --Iz " << *p.I_z;
+  s << " --R " << p.R << " --thickness " << p.h << " --Ep " << p.E_p << " --nu " << p.nu_p
+    << " --omin " << Omega << " --omax " << Omega;
+  return s.str();
+}
+
+struct Tally {
+  std::uint64_t sets = 0, points = 0, roots = 0, counts = 0, counts_skipped = 0;
+  std::uint64_t compared = 0, not_comparable = 0, arbitrated_points = 0;
+  std::uint64_t hermitian_limited = 0;  // Hermitian route off, the solver right (50-digit check)
+  std::uint64_t oracle_limited = 0;     // inertia count of the double P off, the solver right
+  std::uint64_t ok_above_rel_tol = 0;   // ok roots, error in (1e-12, 1e-9] against the reference
+  std::uint64_t flagged_ill = 0, flagged_multiple = 0, unusable = 0;
+  std::uint64_t frame_failed = 0;  // frame model's assembly not positive definite in long double
+  double worst_full_accuracy = 0;  // max gap to the Hermitian route where it is at full accuracy
+  double worst_ok_vs_reference = 0;
+  std::vector<std::string> failures;
+  std::uint64_t failure_total = 0;
+
+  void fail(const std::string& what, const P& p, double Omega) {
+    static const std::uint64_t keep = env_count("PERPGYRO_PROPERTY_REPORT", 20);
+    ++failure_total;
+    if (failures.size() < keep) failures.push_back(what + "\n    " + reproducer(p, Omega));
+  }
+};
+
+// Relative tolerance between the determinant solver and the Hermitian route for branch k: the
+// Hermitian eigenvalues carry absolute errors ~ε·ω_max. Beyond it, K itself (assembled in long
+// double, rounded to double) can be off for extreme stiffness contrasts: then the 50-digit
+// reference decides which route is wrong.
+double route_tolerance(const std::array<double, 6>& h, int k) {
+  return std::max(1e-9, 1000 * eps * h[5] / h[k]);
+}
+
+// What a usable status promises: ok the requested accuracy (1e-12; 1e-9 allowed here), the
+// flagged ones less, but not an arbitrary value.
+double promised(Status st) { return st == Status::ok ? 1e-9 : 1e-6; }
+
+// Counts with P(ω) scaled by M^{-1/2} on both sides (a congruence: same inertia) and in long
+// double: the arbiter when the plain double count disagrees.
+int careful_count(const Matrix6<double>& K, const P& p, double omega, double Omega) {
+  using LD = long double;
+  const Parameters<LD> q = detail::convert_parameters<LD>(p);
+  const Vector6<LD> scale = spinner_mass(q).cwiseSqrt().cwiseInverse();
+  const Matrix6<LD> Ks = scale.asDiagonal() * K.cast<LD>() * scale.asDiagonal();
+  Matrix6<std::complex<LD>> Pm = Ks.cast<std::complex<LD>>();
+  for (int i = 0; i < 6; ++i) Pm(i, i) -= LD(omega) * LD(omega);
+  const std::complex<LD> gy(0, LD(omega) * LD(Omega) * q.I1 * scale(dof::theta_x) *
+                                   scale(dof::theta_y));
+  Pm(dof::theta_x, dof::theta_y) += gy;
+  Pm(dof::theta_y, dof::theta_x) -= gy;
+  return inertia_count(Pm);
+}
+
+std::string list(const std::array<double, 6>& x) {
+  std::ostringstream m;
+  m.precision(17);
+  for (double v : x) m << " " << v;
+  return m.str();
+}
+
+// One gyricity point, with the 50-digit reference computed on first use.
+class Reference {
+ public:
+  Reference(const P& p, double Omega, Tally& t) : p_(p), Omega_(Omega), t_(t) {}
+  const std::array<double, 6>* get() {
+    if (!tried_) {
+      tried_ = true;
+      ++t_.arbitrated_points;
+      have_ = perpgyro_test::reference_eigenfrequencies(p_, Omega_, ref_);
+    }
+    return have_ ? &ref_ : nullptr;
+  }
+
+ private:
+  const P& p_;
+  double Omega_;
+  Tally& t_;
+  bool tried_ = false, have_ = false;
+  std::array<double, 6> ref_{};
+};
+
+template <class Spec>
+std::string statuses(const Spec& s) {
+  std::string out = " (statuses";
+  for (const auto& r : s.roots) out += std::string(" ") + to_string(r.status);
+  return out + ")";
+}
+
+void check_point(const Solver<double>& solver, const Matrix6<double>& K, const P& p,
+                 double Omega, std::mt19937_64& g, Tally& t) {
+  ++t.points;
+  const auto s = solver.solve(Omega);
+  std::ostringstream where;
+  where.precision(17);
+  where << to_string(p.base) << " Omega " << Omega << ": ";
+
+  // Statuses: usable, or flagged; values finite, positive, ascending.
+  bool all_usable = true, sane = true;
+  for (int k = 0; k < 6; ++k) {
+    const Root<double>& r = s.roots[k];
+    all_usable &= usable(r.status);
+    if (usable(r.status) && !(std::isfinite(r.omega) && r.omega > 0)) {
+      std::ostringstream m;
+      m << where.str() << "branch " << k + 1 << " has status " << to_string(r.status)
+        << " but omega = " << r.omega;
+      t.fail(m.str(), p, Omega);
+      sane = false;
+    }
+    if (r.status == Status::not_converged && !std::isfinite(r.omega))
+      t.fail(where.str() + "branch " + std::to_string(k + 1) + " not_converged and not finite",
+             p, Omega);
+    if (k > 0 && usable(r.status) && usable(s.roots[k - 1].status) &&
+        !(r.omega >= s.roots[k - 1].omega))
+      t.fail(where.str() + "roots not ascending at branch " + std::to_string(k + 1), p, Omega);
+  }
+  if (s.status == Status::ill_conditioned) ++t.flagged_ill;
+  if (s.status == Status::multiple) ++t.flagged_multiple;
+  if (!all_usable) {
+    ++t.unusable;
+    return;  // honestly flagged: nothing to compare
+  }
+  if (!sane) return;
+  t.roots += 6;
+
+  std::array<double, 6> w;
+  for (int k = 0; k < 6; ++k) w[k] = s.roots[k].omega;
+  const std::array<double, 6> h = hermitian_eigenfrequencies(K, p, Omega);
+  for (double x : h)
+    if (!std::isfinite(x)) {
+      t.fail(where.str() + "Hermitian route not finite", p, Omega);
+      return;
+    }
+  Reference reference(p, Omega, t);
+  bool reported = false;  // one report per point
+
+  // The two routes, and the reference where they disagree.
+  for (int k = 0; k < 6 && !reported; ++k) {
+    const double tol = route_tolerance(h, k);
+    const double rel = std::abs(w[k] / h[k] - 1);
+    if (tol >= 1e-2) {
+      ++t.not_comparable;
+      continue;
+    }
+    ++t.compared;
+    if (tol == 1e-9) t.worst_full_accuracy = std::max(t.worst_full_accuracy, rel);
+    if (rel <= std::max(tol, s.roots[k].status == Status::ok ? 0.0 : 1e-6)) continue;
+    const std::array<double, 6>* ref = reference.get();
+    if (!ref) {
+      t.fail(where.str() + "routes disagree and the 50-digit reference is unavailable", p, Omega);
+      reported = true;
+      continue;
+    }
+    bool solver_right = true;
+    for (int j = 0; j < 6; ++j) {
+      const double e = std::abs(w[j] / (*ref)[j] - 1);
+      if (s.roots[j].status == Status::ok) {
+        t.worst_ok_vs_reference = std::max(t.worst_ok_vs_reference, e);
+        if (e > 1e-12 && e <= 1e-9) ++t.ok_above_rel_tol;
+      }
+      solver_right &= e <= promised(s.roots[j].status);
+    }
+    if (solver_right) {
+      ++t.hermitian_limited;
+      break;
+    }
+    t.fail(where.str() + "solver differs from the 50-digit reference; solver" + list(w) +
+               statuses(s) + "; reference" + list(*ref) + "; Hermitian route" + list(h),
+           p, Omega);
+    reported = true;
+  }
+
+  // Inertia count: between consecutive roots, below the lowest, above the top, and at random ω.
+  std::vector<double> probes;
+  probes.push_back(w[0] / 2);
+  for (int k = 0; k + 1 < 6; ++k) probes.push_back(std::sqrt(w[k] * w[k + 1]));
+  probes.push_back(w[5] * 1.5);
+  for (int i = 0; i < 2; ++i)
+    probes.push_back(w[0] * std::pow(2 * w[5] / w[0], uniform(g, 0, 1)) / 2);
+  for (double om : probes) {
+    int below = 0;
+    bool near = false;
+    for (int k = 0; k < 6; ++k) {
+      below += w[k] < om;
+      // within what either route can resolve of a root (or of a cluster): not a valid probe
+      near |= std::abs(om / w[k] - 1) <= std::max(1e-6, 10 * route_tolerance(h, k));
+    }
+    if (near) {
+      ++t.counts_skipped;
+      continue;
+    }
+    ++t.counts;
+    if (inertia_count(dynamic_stiffness(K, p, om, Omega)) == below) continue;
+    const int careful = careful_count(K, p, om, Omega);
+    if (careful == below) continue;
+    // The oracle's K may be too coarse this close to a root: ask the reference.
+    const std::array<double, 6>* ref = reference.get();
+    int below_ref = -1;
+    if (ref)
+      below_ref = int(std::count_if(ref->begin(), ref->end(), [om](double r) { return r < om; }));
+    if (below_ref == below) {
+      ++t.oracle_limited;
+      continue;
+    }
+    if (reported) continue;
+    std::ostringstream m;
+    m.precision(17);
+    m << where.str() << "at omega " << om << " the solver has " << below
+      << " roots below, the inertia count says " << careful << ", the 50-digit reference "
+      << below_ref << "; solver" << list(w) << statuses(s) << "; Hermitian route" << list(h);
+    if (ref) m << "; reference" << list(*ref);
+    t.fail(m.str(), p, Omega);
+    reported = true;
+  }
+}
+
+void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
+  const BaseKind bases[] = {BaseKind::clamped, BaseKind::log_plate, BaseKind::circular_plate};
+  std::mt19937_64 g(seed);
+  for (std::uint64_t n = 0; n < total_sets; ++n) {
+    const BaseKind base = bases[n % 3];
+    const P p = wide_parameters(g, base);
+    ++t.sets;
+    std::ostringstream where;
+    where << "set " << n << " (" << to_string(base) << ")";
+    try {
+      const Solver<double> solver(p);
+      const Matrix6<double> K = frame_tip_stiffness(p);
+      if (!K.allFinite()) {
+        // The frame model's 18x18 assembly loses positive definiteness in long double for
+        // extreme stiffness contrasts: only the 50-digit reference can check the solver here.
+        ++t.frame_failed;
+        for (double Om : {0.0, 1.0, 1e3}) {
+          const auto s = solver.solve(Om);
+          ++t.points;
+          Reference reference(p, Om, t);
+          const std::array<double, 6>* ref = reference.get();
+          std::array<double, 6> w;
+          bool right = ref != nullptr;
+          for (int k = 0; k < 6; ++k) {
+            w[k] = s.roots[k].omega;
+            if (usable(s.roots[k].status) && ref)
+              right &= std::abs(w[k] / (*ref)[k] - 1) <= promised(s.roots[k].status);
+          }
+          if (!usable(s.status)) ++t.unusable;
+          else t.roots += 6;
+          if (!right)
+            t.fail(where.str() + ": frame model unavailable; solver" + list(w) + statuses(s) +
+                       (ref ? "; reference" + list(*ref) : std::string("; no reference")),
+                   p, Om);
+        }
+        continue;
+      }
+      const double top = std::sqrt(solver.spectral().lambda[5]);
+      const double sign = (n / 3) % 2 ? 1 : -1;
+      const double gyricities[] = {
+          0.0, sign * std::min(1e7, top * log_uniform(g, 1e-3, 1e3)), log_uniform(g, 1, 1e7)};
+      for (double Om : gyricities) check_point(solver, K, p, Om, g, t);
+    } catch (const std::exception& e) {
+      t.fail(where.str() + ": threw " + e.what(), p, 0);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("properties over wide random parameter sets", "[properties]") {
+  const std::uint64_t sets = env_count("PERPGYRO_PROPERTY_SETS", 3000);
+  const std::uint64_t seed = 20240358 + env_count("PERPGYRO_PROPERTY_SEED", 0);
+  Tally t;
+  run_properties(sets, seed, t);
+  for (const std::string& f : t.failures) FAIL_CHECK(f);
+  WARN("property run (seed " << seed << "): " << t.sets << " parameter sets, " << t.points
+       << " gyricity points, " << t.roots << " roots in usable spectra; " << t.compared
+       << " roots compared with the Hermitian route (" << t.not_comparable
+       << " below its resolution), worst gap where it is at full accuracy "
+       << t.worst_full_accuracy << "; " << t.counts << " inertia counts checked ("
+       << t.counts_skipped << " probes too close to a root skipped); "
+       << t.arbitrated_points << " points arbitrated by the 50-digit reference: "
+       << t.hermitian_limited << " Hermitian-route and " << t.oracle_limited
+       << " inertia-count limits, " << t.ok_above_rel_tol
+       << " ok roots off by 1e-12..1e-9, worst ok root off by " << t.worst_ok_vs_reference
+       << "; frame model unavailable for " << t.frame_failed << " sets; spectra flagged "
+       << "ill_conditioned " << t.flagged_ill << ", multiple " << t.flagged_multiple
+       << ", unusable " << t.unusable << "; failures " << t.failure_total);
+  REQUIRE(t.failure_total == 0);
+  REQUIRE(t.sets == sets);
+}

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "base.hpp"
+#include "ex_ctbc.hpp"
 #include "frame.hpp"
 #include "gyroscopic.hpp"
 #include "hermitian.hpp"
 #include "junction.hpp"
+#include "parallel.hpp"
 #include "parameters.hpp"
 #include "q_matrix.hpp"
 #include "roots.hpp"

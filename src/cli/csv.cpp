@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <utility>
 
 namespace perpgyro::cli {
 
@@ -17,38 +18,48 @@ std::string shortest(double x) {
   return s;
 }
 
-CsvWriter::CsvWriter(OutputFile& out, Format format) : out_(out), format_(format) {
+CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> families)
+    : out_(out), format_(format), families_(std::move(families)), named_(families_.size() > 1) {
   std::string header = "Omega";
   if (format_ == Format::long_) {
-    header += ",branch,omega";
+    header += named_ ? ",model,branch,omega" : ",branch,omega";
+    header += ",status";
   } else {
-    for (int k = 1; k <= Solver<double>::branches; ++k) header += ",omega_" + std::to_string(k);
+    for (const Family& f : families_)
+      for (int k = 1; k <= f.branches; ++k)
+        header += "," + (named_ ? f.name + "_" : "") + "omega_" + std::to_string(k);
+    for (const Family& f : families_) header += "," + (named_ ? f.name + "_" : "") + "status";
   }
-  out_.write(header + ",status\n");
+  out_.write(header + "\n");
 }
 
-void CsvWriter::write(const Spectrum<double>* first, std::size_t n) {
-  buf_.clear();
-  for (const Spectrum<double>* s = first; s != first + n; ++s) {
-    if (format_ == Format::long_) {
-      for (int k = 0; k < Solver<double>::branches; ++k) {
-        append_number(buf_, s->gyricity);
+void CsvWriter::add(double gyricity, const RootsView* views) {
+  const std::size_t n = families_.size();
+  if (format_ == Format::long_) {
+    for (std::size_t f = 0; f < n; ++f)
+      for (int k = 0; k < views[f].branches; ++k) {
+        append_number(buf_, gyricity);
+        if (named_) (buf_ += ',') += families_[f].name;
         buf_ += ',' + std::to_string(k + 1) + ',';
-        append_number(buf_, s->roots[k].omega);
-        (buf_ += ',') += to_string(s->roots[k].status);
+        append_number(buf_, views[f].roots[k].omega);
+        (buf_ += ',') += to_string(views[f].roots[k].status);
         buf_ += '\n';
       }
-    } else {
-      append_number(buf_, s->gyricity);
-      for (const Root<double>& r : s->roots) {
-        buf_ += ',';
-        append_number(buf_, r.omega);
-      }
-      (buf_ += ',') += to_string(s->status);
-      buf_ += '\n';
-    }
+    return;
   }
+  append_number(buf_, gyricity);
+  for (std::size_t f = 0; f < n; ++f)
+    for (int k = 0; k < views[f].branches; ++k) {
+      buf_ += ',';
+      append_number(buf_, views[f].roots[k].omega);
+    }
+  for (std::size_t f = 0; f < n; ++f) (buf_ += ',') += to_string(views[f].status);
+  buf_ += '\n';
+}
+
+void CsvWriter::flush() {
   out_.write(buf_);
+  buf_.clear();
 }
 
 }  // namespace perpgyro::cli

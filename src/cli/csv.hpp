@@ -4,9 +4,11 @@
 #include <cstddef>
 #include <perpgyro/sweep.hpp>
 #include <string>
+#include <vector>
 
 #include "options.hpp"
 #include "output.hpp"
+#include "table.hpp"
 
 namespace perpgyro::cli {
 
@@ -14,15 +16,23 @@ namespace perpgyro::cli {
 void append_number(std::string& out, double x);
 std::string shortest(double x);
 
-/// Writes the header on construction and one or six rows per Spectrum, as the format says.
+/// Writes the header on construction, then the rows of each Ω point added. Wide layout: one
+/// row per Ω, the ω columns of every family, then one status column per family (the worst of
+/// its roots). Long layout: one row per Ω, family and branch. Columns of a named family carry
+/// its name as prefix (wide) or in a `model` column (long).
 class CsvWriter {
  public:
-  CsvWriter(OutputFile& out, Format format);
-  void write(const Spectrum<double>* first, std::size_t n);
+  CsvWriter(OutputFile& out, Format format, std::vector<Family> families);
+  /// The rows of one Ω point; views[f] holds family f's roots.
+  void add(double gyricity, const RootsView* views);
+  /// Hands the rows added so far to the output.
+  void flush();
 
  private:
   OutputFile& out_;
   Format format_;
+  std::vector<Family> families_;
+  bool named_;       // more than one family: prefixed columns
   std::string buf_;  // reused between blocks
 };
 

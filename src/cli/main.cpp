@@ -19,6 +19,9 @@ constexpr const char* usage =
     "\n"
     "Commands:\n"
     "  sweep    sweep the gyricity Omega; CSV to stdout or -o FILE, SVG with --plot FILE\n"
+    "           (--model perpendicular | ex-ctbc | parallel)\n"
+    "  compare  sweep the perpendicular and the parallel gyroscope on the same base and grid\n"
+    "           into one CSV (and one SVG with --plot FILE)\n"
     "  params   print the effective parameters as an INI file (for --config)\n"
     "\n"
     "Options:\n"
@@ -39,11 +42,14 @@ int run(const std::vector<std::string>& argv) {
     return exit_ok;
   }
   if (first == "sweep") return run_sweep(rest);
+  if (first == "compare") return run_compare(rest);
   if (first == "params") return run_params(rest);
   if (first.rfind('-', 0) == 0)
-    throw UsageError("expected a command (sweep or params) before option '" + first + "'");
-  throw UsageError("unknown command '" + first + "'" + suggestion(first, {"sweep", "params"}) +
-                   " (commands: sweep, params)");
+    throw UsageError("expected a command (sweep, compare or params) before option '" + first +
+                     "'");
+  throw UsageError("unknown command '" + first + "'" +
+                   suggestion(first, {"sweep", "compare", "params"}) +
+                   " (commands: sweep, compare, params)");
 }
 
 }  // namespace

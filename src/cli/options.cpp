@@ -45,7 +45,7 @@ const std::vector<ParamOption>& param_options() {
 
 namespace {
 
-const std::vector<std::string> models = {"perpendicular"};
+const std::vector<std::string> models = {"perpendicular", "ex-ctbc", "parallel"};
 const std::vector<std::string> bases = {"clamped", "log-plate", "circular-plate"};
 const std::vector<std::string> formats = {"wide", "long"};
 
@@ -94,8 +94,7 @@ const std::string& parse_name(const std::string& option, const std::string& text
   if (it != valid.end()) return *it;
   std::string list;
   for (const std::string& v : valid) list += (list.empty() ? "" : "|") + v;
-  const std::string note = option == "model" ? " (the only model so far)" : "";
-  throw UsageError("--" + option + " must be " + list + note + ", got " + quoted(text) +
+  throw UsageError("--" + option + " must be " + list + ", got " + quoted(text) +
                    suggestion(text, valid));
 }
 
@@ -126,13 +125,17 @@ po::typed_value<std::string>* number(double default_value) {
 }
 
 // Options that describe the computation: accepted on the command line and in --config files.
-po::options_description model_options() {
+// `compare` runs fixed models and has no --model (a config file's model key is read, unused).
+po::options_description model_options(bool with_model = true) {
   po::options_description all(help_width);
   po::options_description model("Model", help_width);
-  model.add_options()("model", text("NAME")->default_value(models.front()),
-                      "model; only 'perpendicular' so far")(
-      "base", text("NAME")->default_value(to_string(BaseKind::clamped)),
-      "X-beam base: clamped | log-plate | circular-plate");
+  if (with_model)
+    model.add_options()("model", text("NAME")->default_value(models.front()),
+                        "perpendicular (two beams) | ex-ctbc (the X-beam with the paper's "
+                        "extended tip conditions; same branches) | parallel (spinner on the "
+                        "X-beam's top, spin axis along it; 5 branches, no Z-beam)");
+  model.add_options()("base", text("NAME")->default_value(to_string(BaseKind::clamped)),
+                      "X-beam base: clamped | log-plate | circular-plate");
   all.add(model);
   const Grid<double> g;
   po::options_description grid(grid_heading, help_width);
@@ -158,15 +161,23 @@ po::options_description model_options() {
 }
 
 po::options_description io_options(Command command) {
-  po::options_description io(command == Command::sweep ? "Input and output" : "Input", help_width);
+  const bool writes = command != Command::params;
+  po::options_description io(writes ? "Input and output" : "Input", help_width);
   io.add_options()("config", text("FILE"),
                    "INI file with any of the options above (key = value); the command line wins");
-  if (command == Command::sweep)
+  if (writes)
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "format", text("NAME")->default_value("wide"),
-        "CSV layout: wide (Omega,omega_1..omega_6,status) | long (Omega,branch,omega,status)")(
-        "plot", text("FILE"), "also draw the Campbell diagram omega(Omega) as SVG to FILE")(
+        command == Command::compare
+            ? "CSV layout: wide (Omega,perpendicular_omega_1..6,parallel_omega_1..5,"
+              "perpendicular_status,parallel_status) | long (Omega,model,branch,omega,status)"
+            : "CSV layout: wide (Omega,omega_1..omega_N,status; N branches of the model) | "
+              "long (Omega,branch,omega,status)")(
+        "plot", text("FILE"),
+        command == Command::compare
+            ? "also draw both models' branches as one SVG to FILE (perpendicular dashed)"
+            : "also draw the Campbell diagram omega(Omega) as SVG to FILE")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
   io.add_options()("help,h", "show this help");
@@ -174,12 +185,14 @@ po::options_description io_options(Command command) {
 }
 
 std::string command_name(Command command) {
-  return command == Command::sweep ? "perpgyro sweep" : "perpgyro params";
+  return command == Command::sweep     ? "perpgyro sweep"
+         : command == Command::compare ? "perpgyro compare"
+                                       : "perpgyro params";
 }
 
 po::options_description all_options(Command command) {
   po::options_description all(help_width);
-  all.add(model_options()).add(io_options(command));
+  all.add(model_options(command != Command::compare)).add(io_options(command));
   return all;
 }
 
@@ -237,7 +250,7 @@ void validate(const Settings& s) {
 Settings settings_from(const po::variables_map& vm, Command command) {
   auto get = [&](const char* key) { return vm[key].as<std::string>(); };
   Settings s;
-  s.model = parse_name("model", get("model"), models);
+  s.model = command == Command::compare ? "" : parse_name("model", get("model"), models);
   s.params.base = *parse_base(parse_name("base", get("base"), bases));
   for (const GridOption& o : grid_options)
     s.grid.*o.field = parse_number(o.option, get(o.option), o.what);
@@ -249,7 +262,7 @@ Settings settings_from(const po::variables_map& vm, Command command) {
     else
       s.params.I_z = x;
   }
-  if (command == Command::sweep) {
+  if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
     s.format =
@@ -304,8 +317,8 @@ std::string to_ini(const Settings& s) {
     line.resize(std::max<std::size_t>(line.size() + 2, 22), ' ');
     return line + "# " + what + "\n";
   };
-  std::string out = "model = " + s.model + "\nbase = " + to_string(s.params.base) + "\n\n# " +
-                    grid_heading + "\n";
+  std::string out = (s.model.empty() ? "" : "model = " + s.model + "\n") + "base = " +
+                    to_string(s.params.base) + "\n\n# " + grid_heading + "\n";
   for (const GridOption& o : grid_options)
     out += entry(o.option, shortest(s.grid.*o.field), o.what);
   for (const ParamOption& o : param_options()) {
@@ -325,8 +338,16 @@ std::string help_text(Command command) {
   std::ostringstream s;
   if (command == Command::sweep)
     s << "Usage: perpgyro sweep [options]\n"
-         "Computes the six eigenfrequency branches omega(Omega) of the perpendicular gyroscope\n"
-         "over a grid of gyricities Omega and writes them as CSV; optionally draws them as SVG.\n";
+         "Computes the eigenfrequency branches omega(Omega) of a model (the perpendicular\n"
+         "gyroscope's six by default) over a grid of gyricities Omega and writes them as CSV;\n"
+         "optionally draws them as SVG.\n";
+  else if (command == Command::compare)
+    s << "Usage: perpgyro compare [options]\n"
+         "Sweeps the perpendicular gyroscope (six branches) and the parallel gyroscope (five;\n"
+         "the spinner on the X-beam's top, no Z-beam) on the same base and Omega grid and\n"
+         "writes both as one CSV, columns prefixed by the model; --plot overlays them in one\n"
+         "SVG, the perpendicular dashed and the parallel solid. A 'model' key in a --config\n"
+         "file is ignored.\n";
   else
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
@@ -337,7 +358,7 @@ std::string help_text(Command command) {
   // Nested option groups each open with a blank line; keep one.
   for (std::size_t at; (at = options.find("\n\n\n")) != std::string::npos;) options.erase(at, 1);
   s << "Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.\n" << options;
-  if (command == Command::sweep)
+  if (command != Command::params)
     s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
          "3 sweep incomplete (some rows have a status other than ok, multiple or\n"
          "ill_conditioned; see the status column and stderr).\n";

@@ -25,7 +25,7 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Command { sweep, params };
+enum class Command { sweep, compare, params };
 enum class Format { wide, long_ };
 
 /// One physical parameter: its option (and INI key) and the Parameters member behind it.
@@ -42,7 +42,7 @@ const std::vector<ParamOption>& param_options();
 
 /// Everything a command needs, after parsing and validation.
 struct Settings {
-  std::string model = "perpendicular";
+  std::string model = "perpendicular";  ///< empty for compare, which runs two models
   Parameters<double> params;
   Grid<double> grid;
   // sweep output (command line only)

@@ -4,14 +4,16 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 namespace perpgyro::cli {
 
 namespace {
 
-// Colour-blind-safe palette (Okabe and Ito), one colour per branch.
-constexpr std::array<const char*, Solver<double>::branches> colours = {
-    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#000000"};
+// Colour-blind-safe palette (Okabe and Ito): one colour per branch, or per family.
+constexpr std::array<const char*, 7> colours = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                                "#E69F00", "#000000", "#56B4E9"};
+const char* colour(std::size_t i) { return colours[i % colours.size()]; }
 
 // Canvas and plot area in SVG user units.
 constexpr double width = 760, height = 500;
@@ -93,31 +95,34 @@ std::string ticks(const Axis& a, bool vertical) {
 
 }  // namespace
 
-CampbellPlot::CampbellPlot(std::size_t points, std::size_t max_samples)
-    : points_(points), stride_(std::max<std::size_t>(1, (points + max_samples - 1) / max_samples)) {
-  samples_.reserve(points_ / stride_ + 2);
+CampbellPlot::CampbellPlot(std::size_t points, std::vector<Family> families,
+                           std::size_t max_samples)
+    : families_(std::move(families)),
+      points_(points),
+      stride_(std::max<std::size_t>(1, (points + max_samples - 1) / max_samples)) {
+  for (const Family& f : families_) columns_ += static_cast<std::size_t>(f.branches);
+  gyricity_.reserve(points_ / stride_ + 2);
+  omega_.reserve((points_ / stride_ + 2) * columns_);
 }
 
-void CampbellPlot::add(const Spectrum<double>* first, std::size_t n) {
-  for (const Spectrum<double>* s = first; s != first + n; ++s, ++seen_) {
-    if (seen_ % stride_ != 0 && seen_ + 1 != points_) continue;
-    Sample sample{s->gyricity, {}};
-    for (int k = 0; k < Solver<double>::branches; ++k)
-      sample.omega[k] =
-          usable(s->roots[k].status) ? s->roots[k].omega : std::numeric_limits<double>::quiet_NaN();
-    samples_.push_back(sample);
-  }
+void CampbellPlot::add(double gyricity, const RootsView* views) {
+  const std::size_t seen = seen_++;
+  if (seen % stride_ != 0 && seen + 1 != points_) return;
+  gyricity_.push_back(gyricity);
+  for (std::size_t f = 0; f < families_.size(); ++f)
+    for (int k = 0; k < views[f].branches; ++k)
+      omega_.push_back(usable(views[f].roots[k].status) ? views[f].roots[k].omega
+                                                        : std::numeric_limits<double>::quiet_NaN());
 }
 
 std::string CampbellPlot::svg(const std::string& title, const std::string& desc) const {
   Axis x{0, 1, 1}, y{0, 1, 1};
-  if (!samples_.empty()) x = {samples_.front().gyricity, samples_.back().gyricity, 1};
+  if (!gyricity_.empty()) x = {gyricity_.front(), gyricity_.back(), 1};
   if (!(x.hi > x.lo)) x = {x.lo - 1, x.lo + 1, 1};  // a single Ω point
   x.step = tick_step(x.hi - x.lo);
   double top_omega = 0;
-  for (const Sample& s : samples_)
-    for (double w : s.omega)
-      if (std::isfinite(w)) top_omega = std::max(top_omega, w);
+  for (double w : omega_)
+    if (std::isfinite(w)) top_omega = std::max(top_omega, w);
   if (!(top_omega > 0)) top_omega = 1;
   y.step = tick_step(top_omega);
   y.hi = std::ceil(top_omega / y.step) * y.step;  // end the axis on a tick
@@ -142,26 +147,40 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
   out += text(22, mid, "middle", "eigenfrequency \u03c9 [rad/s]",
               " transform=\"rotate(-90 22 " + num("%.1f", mid) + ")\"");
 
-  // One <path> per branch; a point without a usable value starts a new subpath.
-  for (int k = 0; k < Solver<double>::branches; ++k) {
-    out += "<path class=\"branch\" stroke=\"" + std::string(colours[k]) +
-           "\" clip-path=\"url(#plot-area)\" d=\"";
-    std::size_t run = 0;  // points so far in the current subpath
-    for (const Sample& s : samples_) {
-      if (!std::isfinite(s.omega[k])) {
-        run = 0;
-        continue;
-      }
-      out += run == 0 ? "M" : run == 1 ? "L" : " ";
-      out += num("%.1f", x.to(s.gyricity, left, right)) + "," +
-             num("%.1f", y.to(s.omega[k], bottom, top));
-      ++run;
-    }
-    out += "\"/>\n";
-    const double ly = top + 10 + 22 * k;
+  // One <path> per branch; a point without a usable value starts a new subpath. The legend
+  // names the branches of a single family, or the families.
+  const bool by_family = families_.size() > 1;
+  std::size_t column = 0;
+  int legend_row = 0;
+  auto legend = [&](const std::string& stroke, const std::string& dash, const std::string& label) {
+    const double ly = top + 10 + 22 * legend_row++;
     out += line(right + 20, ly, right + 50, ly,
-                "stroke=\"" + std::string(colours[k]) + "\" stroke-width=\"2.5\"");
-    out += text(right + 58, ly + 4, "start", "branch " + std::to_string(k + 1));
+                "stroke=\"" + stroke + "\" stroke-width=\"2.5\"" + dash);
+    out += text(right + 58, ly + 4, "start", label);
+  };
+  for (std::size_t f = 0; f < families_.size(); ++f) {
+    const Family& fam = families_[f];
+    const std::string dash = fam.dashed ? " stroke-dasharray=\"6,4\"" : "";
+    for (int k = 0; k < fam.branches; ++k, ++column) {
+      const std::string stroke = colour(by_family ? f : static_cast<std::size_t>(k));
+      out += "<path class=\"branch\" stroke=\"" + stroke + "\"" + dash +
+             " clip-path=\"url(#plot-area)\" d=\"";
+      std::size_t run = 0;  // points so far in the current subpath
+      for (std::size_t i = 0; i < gyricity_.size(); ++i) {
+        const double w = omega_[i * columns_ + column];
+        if (!std::isfinite(w)) {
+          run = 0;
+          continue;
+        }
+        out += run == 0 ? "M" : run == 1 ? "L" : " ";
+        out += num("%.1f", x.to(gyricity_[i], left, right)) + "," +
+               num("%.1f", y.to(w, bottom, top));
+        ++run;
+      }
+      out += "\"/>\n";
+      if (!by_family) legend(stroke, dash, "branch " + std::to_string(k + 1));
+    }
+    if (by_family) legend(colour(f), dash, fam.name);
   }
   out += "</svg>\n";
   return out;

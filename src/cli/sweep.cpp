@@ -1,11 +1,16 @@
 #include <unistd.h>
 
-#include <cctype>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <perpgyro/ex_ctbc.hpp>
+#include <perpgyro/parallel.hpp>
 #include <perpgyro/version.hpp>
+#include <tuple>
+#include <vector>
 
 #include "commands.hpp"
 #include "csv.hpp"
@@ -58,14 +63,27 @@ class Report {
  public:
   static constexpr std::size_t max_lines = 5;
 
-  void add(const Spectrum<double>& s, Progress& progress) {
-    if (usable(s.status)) {
-      flagged_ += s.status != Status::ok;
+  explicit Report(const std::vector<Family>& families) : families_(families) {}
+
+  void add(double gyricity, const RootsView* views, Progress& progress) {
+    std::string bad;
+    bool flagged = false;
+    for (std::size_t f = 0; f < families_.size(); ++f) {
+      if (usable(views[f].status)) {
+        flagged |= views[f].status != Status::ok;
+        continue;
+      }
+      if (!bad.empty()) bad += ", ";
+      if (families_.size() > 1) bad += families_[f].name + " ";
+      bad += to_string(views[f].status);
+    }
+    if (bad.empty()) {
+      flagged_ += flagged;
       return;
     }
     if (++failed_ > max_lines) return;
     progress.clear();
-    std::cerr << "error: Omega = " << shortest(s.gyricity) << " rad/s: " << to_string(s.status)
+    std::cerr << "error: Omega = " << shortest(gyricity) << " rad/s: " << bad
               << " (written, with that status, to its row)\n";
   }
 
@@ -82,22 +100,19 @@ class Report {
   }
 
  private:
+  const std::vector<Family>& families_;
   std::size_t failed_ = 0, flagged_ = 0;
 };
 
-std::string plot_title(const Settings& s) {
-  std::string model = s.model;
-  model[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(model[0])));
-  return model + " gyroscope, " + to_string(s.params.base) + " base, L = " + shortest(s.params.L) +
-         " m";
-}
+std::string base_text(const Settings& s) { return std::string(to_string(s.params.base)) + " base"; }
+std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L) + " m"; }
 
-}  // namespace
-
-int run_sweep(const std::vector<std::string>& args) {
-  const std::optional<Settings> parsed = parse(Command::sweep, args);
-  if (!parsed) return exit_ok;  // --help
-  const Settings& s = *parsed;
+// Sweeps the grid with every solver at once, block by block, and writes one table (and plot)
+// whose families are the solvers' results in the order given.
+template <class... Solvers>
+int run_families(const Settings& s, const char* command, const std::vector<Family>& families,
+                 const std::string& title, const Solvers&... solvers) {
+  static_assert(sizeof...(Solvers) >= 1);
   if (!s.plot.empty() && s.plot == s.output)
     throw UsageError("--plot and --output name the same file '" + s.plot + "'");
 
@@ -106,29 +121,68 @@ int run_sweep(const std::vector<std::string>& args) {
   std::optional<OutputFile> svg_file;
   if (!s.plot.empty()) svg_file.emplace(s.plot, "--plot");
 
-  const Solver<double> solver(s.params);
-  const std::size_t points = s.grid.size();
-  CsvWriter csv(csv_file, s.format);
+  const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
+  CsvWriter csv(csv_file, s.format, families);
   std::optional<CampbellPlot> plot;
-  if (svg_file) plot.emplace(points);
+  if (svg_file) plot.emplace(points, families);
   Progress progress(!s.quiet, points);
-  Report report;
-  auto sink = [&](const Spectrum<double>* first, std::size_t n) {
-    csv.write(first, n);
-    if (plot) plot->add(first, n);
-    for (std::size_t i = 0; i < n; ++i) report.add(first[i], progress);
-    progress.advance(n);
-  };
-  sweep_blocks(solver, s.grid, sink, s.threads, 4096);
+  Report report(families);
+  std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers;
+  std::apply([&](auto&... b) { (b.resize(block), ...); }, buffers);
+  for (std::size_t first = 0; first < points; first += block) {
+    const std::size_t count = std::min(block, points - first);
+    std::apply(
+        [&](auto&... b) { (solve_range(solvers, s.grid, first, count, b.data(), s.threads), ...); },
+        buffers);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double gyricity = s.grid.at(first + i);
+      using Views = std::array<RootsView, sizeof...(Solvers)>;
+      const Views views = std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
+      csv.add(gyricity, views.data());
+      if (plot) plot->add(gyricity, views.data());
+      report.add(gyricity, views.data(), progress);
+    }
+    csv.flush();
+    progress.advance(count);
+  }
   progress.clear();
 
   if (svg_file) {
-    svg_file->write(plot->svg(
-        plot_title(s), "perpgyro " + std::string(version) + " sweep, parameters:\n" + to_ini(s)));
+    svg_file->write(plot->svg(title, "perpgyro " + std::string(version) + " " + command +
+                                         ", parameters:\n" + to_ini(s)));
     svg_file->commit();
   }
   csv_file.commit();
   return report.finish(points, s.quiet);
+}
+
+}  // namespace
+
+int run_sweep(const std::vector<std::string>& args) {
+  const std::optional<Settings> parsed = parse(Command::sweep, args);
+  if (!parsed) return exit_ok;  // --help
+  const Settings& s = *parsed;
+  const std::string where = base_text(s) + ", " + length_text(s);
+  if (s.model == "parallel")
+    return run_families(s, "sweep", {{"", ParallelSolver<double>::branches}},
+                        "Parallel gyroscope, " + base_text(s), ParallelSolver<double>(s.params));
+  if (s.model == "ex-ctbc")
+    return run_families(s, "sweep", {{"", ExCtbcSolver<double>::branches}},
+                        "Ex-CTBC model, " + where, ExCtbcSolver<double>(s.params));
+  return run_families(s, "sweep", {{"", Solver<double>::branches}},
+                      "Perpendicular gyroscope, " + where, Solver<double>(s.params));
+}
+
+int run_compare(const std::vector<std::string>& args) {
+  const std::optional<Settings> parsed = parse(Command::compare, args);
+  if (!parsed) return exit_ok;  // --help
+  const Settings& s = *parsed;
+  const std::vector<Family> families = {{"perpendicular", Solver<double>::branches, true},
+                                        {"parallel", ParallelSolver<double>::branches, false}};
+  const std::string title = "Perpendicular (dashed, " + length_text(s) +
+                            ") and parallel (solid) gyroscopes, " + base_text(s);
+  return run_families(s, "compare", families, title, Solver<double>(s.params),
+                      ParallelSolver<double>(s.params));
 }
 
 }  // namespace perpgyro::cli

@@ -12,7 +12,8 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 
 # Good input, one test per case in cases.sh.
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
-             params_roundtrip threads svg help_version incomplete)
+             params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
+             compare_csv compare_svg)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -58,7 +59,17 @@ cli_bad(zero_step "--step must be > 0, got 0" sweep --step 0)
 cli_bad(negative_step "--step must be > 0, got -1" sweep --step -1)
 cli_bad(too_many_points "--step 1e-06 gives more than 1e8 grid points"
         sweep --omax 1000 --step 1e-6)
-cli_bad(unknown_model "--model must be perpendicular" sweep --model parallel)
+cli_bad(unknown_model "--model must be perpendicular|ex-ctbc|parallel, got 'twin'"
+        sweep --model twin)
+cli_bad(misspelt_model "did you mean 'parallel'?" sweep --model paralel)
+cli_bad(misspelt_model_params "did you mean 'ex-ctbc'?" params --model ex_ctbc)
+cli_bad(compare_has_no_model "unknown option '--model'" compare --model parallel)
+cli_bad(compare_bad_value "--L (Z-beam length [m]) must be > 0" compare --L -1)
+cli_bad(compare_bad_base "did you mean 'log-plate'?" compare --base log)
+cli_bad(compare_unwritable "--output: cannot write 'no-such-dir/x.csv'"
+        compare -o no-such-dir/x.csv --plot out.svg)
+cli_bad(compare_plot_is_output "--plot and --output name the same file"
+        compare -o out.csv --plot out.csv)
 cli_bad(unknown_base "did you mean 'circular-plate'?" sweep --base circular)
 cli_bad(unknown_format "did you mean 'wide'?" sweep --format wdie)
 cli_bad(unknown_option "did you mean '--thickness'?" sweep --thicknes 0.01)

@@ -36,8 +36,9 @@ check() {
 }
 
 check "${args[@]}"
-# A sweep that names no output file is run a second time writing to the existing files.
-if [ "${args[0]:-}" = sweep ]; then
+# A sweep or compare that names no output file is run a second time writing to the existing
+# files.
+if [ "${args[0]:-}" = sweep ] || [ "${args[0]:-}" = compare ]; then
   for a in "${args[@]}"; do
     case $a in -o | --output | --output=* | --plot | --plot=*) exit 0 ;; esac
   done

@@ -99,7 +99,8 @@ assert len({p.getAttribute("stroke") for p in paths}) == len(paths), "colours re
 title = doc.getElementsByTagName("title")[0].firstChild.data
 assert title == sys.argv[3], title
 texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
-for label in ["gyricity \u03a9 [rad/s]", "eigenfrequency \u03c9 [rad/s]", "branch 1", "branch 6",
+for label in ["gyricity \u03a9 [rad/s]", "eigenfrequency \u03c9 [rad/s]", "branch 1",
+              f"branch {len(paths)}",
               "0", "1500"]:
     assert label in texts, label
 assert sum(t.replace(".", "").isdigit() for t in texts) >= 8, "too few tick labels"
@@ -118,6 +119,8 @@ case_help_version() {  # --help and --version exit 0; sweep --help lists every o
   "$bin" --help | grep -q '^Usage: perpgyro' || fail "--help"
   "$bin" --version | grep -Eq '^perpgyro [0-9]+\.[0-9]+\.[0-9]+$' || fail "--version"
   "$bin" params --help | grep -q -- '--config' || fail "params --help"
+  "$bin" compare --help | grep -q -- '--plot' || fail "compare --help"
+  "$bin" --help | grep -q -- 'compare' || fail "--help lacks compare"
   "$bin" sweep --help > help.txt
   for o in model base omin omax step H ax Ex Gx L az Ez Gz m I0 I1 Iz R thickness Ep nu \
            config output format plot threads quiet help; do
@@ -134,6 +137,75 @@ case_incomplete() {  # an Omega the solver cannot handle: status column, stderr,
   expect_eq "$rc" 3 "exit code"
   expect_eq "$(tail -n 1 out.csv | cut -d, -f8)" failed "status column"
   grep -q 'sweep incomplete' err.txt || fail "no 'sweep incomplete' on stderr"
+}
+
+case_model_parallel() {  # five branches; the Omega = 0 row holds the double roots
+  "$bin" sweep --model parallel > out.csv 2> err.txt
+  expect_eq "$(head -n 1 out.csv)" "Omega,omega_1,omega_2,omega_3,omega_4,omega_5,status" "header"
+  expect_eq "$(wc -l < out.csv)" 1602 "line count"
+  expect_eq "$(sed -n 2p out.csv | cut -d, -f7)" multiple "status at Omega = 0"
+  expect_eq "$(tail -n +3 out.csv | cut -d, -f7 | sort -u)" ok "statuses for Omega > 0"
+  sed -n 2p out.csv | awk -F, '$2 != $3 || $4 != $5 { exit 1 }' || fail "Omega = 0 pairs differ"
+  grep -q '^note: 1 Omega points carry a multiple' err.txt || fail "no note on the double roots"
+  "$bin" sweep --model parallel --base log-plate --plot p.svg -o /dev/null
+  svg_check p.svg 5 "Parallel gyroscope, log-plate base"
+}
+
+case_model_ex_ctbc() {  # the same branches as the two-beam model, to 1e-10
+  "$bin" sweep --model ex-ctbc --base circular-plate --L 0.1 --omax 800 --step 2 > ex.csv
+  "$bin" sweep --base circular-plate --L 0.1 --omax 800 --step 2 > two.csv
+  expect_eq "$(head -n 1 ex.csv)" "$wide_header" "header"
+  expect_eq "$(wc -l < ex.csv)" 402 "line count"
+  paste -d, ex.csv two.csv | awk -F, 'NR > 1 { for (k = 2; k <= 7; ++k) {
+      d = $k / $(k + 8) - 1; if (d < 0) d = -d; if (d > 1e-10) exit 1 } }' ||
+    fail "ex-ctbc branches differ from the perpendicular ones"
+  "$bin" sweep --model ex-ctbc --plot p.svg -o /dev/null
+  svg_check p.svg 6 "Ex-CTBC model, clamped base, L = 0.5 m"
+}
+
+compare_header="Omega,perpendicular_omega_1,perpendicular_omega_2,perpendicular_omega_3"
+compare_header+=",perpendicular_omega_4,perpendicular_omega_5,perpendicular_omega_6"
+compare_header+=",parallel_omega_1,parallel_omega_2,parallel_omega_3,parallel_omega_4"
+compare_header+=",parallel_omega_5,perpendicular_status,parallel_status"
+
+case_compare_csv() {  # one table holding exactly the two models' own sweeps
+  local opts=(--base log-plate --L 0.1 --omax 300 --step 0.5)
+  "$bin" compare "${opts[@]}" > c.csv 2> err.txt
+  expect_eq "$(head -n 1 c.csv)" "$compare_header" "header"
+  expect_eq "$(wc -l < c.csv)" 602 "line count"
+  "$bin" sweep "${opts[@]}" > perp.csv
+  "$bin" sweep --model parallel "${opts[@]}" > par.csv
+  cut -d, -f1-7,13 c.csv | tail -n +2 | cmp -s - <(tail -n +2 perp.csv) ||
+    fail "perpendicular columns differ from sweep"
+  cut -d, -f1,8-12,14 c.csv | tail -n +2 | cmp -s - <(tail -n +2 par.csv) ||
+    fail "parallel columns differ from sweep --model parallel"
+  "$bin" compare "${opts[@]}" --format long -o long.csv
+  expect_eq "$(head -n 1 long.csv)" "Omega,model,branch,omega,status" "long header"
+  expect_eq "$(wc -l < long.csv)" $((601 * 11 + 1)) "long line count"
+  expect_eq "$(cut -d, -f2 long.csv | tail -n +2 | sort | uniq -c | awk '{print $1}' | tr '\n' ' ')" \
+    "3005 3606 " "rows per model"
+}
+
+case_compare_svg() {  # both families in one plot: 6 dashed paths, 5 solid
+  "$bin" compare --L 0.1 --plot c.svg -o /dev/null
+  python3 - c.svg <<'PY' || fail "compare SVG check failed"
+import sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+paths = doc.getElementsByTagName("path")
+assert len(paths) == 11, f"{len(paths)} paths"
+assert all(p.getAttribute("class") == "branch" and p.getAttribute("d") for p in paths)
+dashed = [p for p in paths if p.getAttribute("stroke-dasharray")]
+assert len(dashed) == 6, f"{len(dashed)} dashed paths"
+assert len({p.getAttribute("stroke") for p in dashed}) == 1
+assert len({p.getAttribute("stroke") for p in paths}) == 2, "one colour per model"
+title = doc.getElementsByTagName("title")[0].firstChild.data
+assert title == "Perpendicular (dashed, L = 0.1 m) and parallel (solid) gyroscopes, clamped base", title
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+for label in ["perpendicular", "parallel", "gyricity \u03a9 [rad/s]"]:
+    assert label in texts, label
+legend = [l for l in doc.getElementsByTagName("line") if l.getAttribute("stroke-width") == "2.5"]
+assert [bool(l.getAttribute("stroke-dasharray")) for l in legend] == [True, False], "legend"
+PY
 }
 
 "case_$name"

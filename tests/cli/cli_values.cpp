@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <perpgyro/ex_ctbc.hpp>
+#include <perpgyro/parallel.hpp>
 #include <perpgyro/sweep.hpp>
 #include <sstream>
 #include <string>
@@ -107,4 +109,58 @@ TEST_CASE("long CSV values are the library's, one row per branch") {
     }
   }
   CHECK(mismatches == 0);
+}
+
+namespace {
+
+// Mismatches between a table's cells [first, first + N) plus its status cell and the solver.
+template <class SolverT>
+std::size_t mismatches(const Table& rows, const SolverT& solver, const Grid<double>& grid,
+                       std::size_t first, std::size_t status) {
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const std::vector<std::string>& row = rows[i + 1];
+    const auto s = solver.solve(grid.at(i));
+    bool ok = number(row[0]) == grid.at(i) && row[status] == to_string(s.status);
+    for (int k = 0; k < SolverT::branches; ++k)
+      ok = ok && same(number(row[first + k]), s.roots[k].omega);
+    bad += !ok;
+  }
+  return bad;
+}
+
+}  // namespace
+
+TEST_CASE("sweep with the parallel and ex-ctbc models writes their solvers' values") {
+  Parameters<double> p;
+  p.base = BaseKind::circular_plate;
+  p.L = 0.2;
+  const Grid<double> grid{-100, 500, 0.5};
+  const std::string args = " --base circular-plate --L 0.2 --omin -100 --omax 500 --step 0.5";
+  Table rows;
+  REQUIRE(run("sweep --model parallel" + args, rows) == 0);
+  REQUIRE(rows.size() == grid.size() + 1);
+  REQUIRE(rows[0].size() == 7);
+  CHECK(mismatches(rows, ParallelSolver<double>(p), grid, 1, 6) == 0);
+  REQUIRE(run("sweep --model ex-ctbc" + args, rows) == 0);
+  REQUIRE(rows.size() == grid.size() + 1);
+  REQUIRE(rows[0].size() == 8);
+  CHECK(mismatches(rows, ExCtbcSolver<double>(p), grid, 1, 7) == 0);
+}
+
+TEST_CASE("compare writes both models' values in one table") {
+  Parameters<double> p;
+  p.base = BaseKind::log_plate;
+  p.L = 0.1;
+  const Grid<double> grid{0, 1600, 2};
+  Table rows;
+  REQUIRE(run("compare --base log-plate --L 0.1 --step 2", rows) == 0);
+  REQUIRE(rows.size() == grid.size() + 1);
+  REQUIRE(rows[0].size() == 14);
+  CHECK(rows[0][1] == "perpendicular_omega_1");
+  CHECK(rows[0][7] == "parallel_omega_1");
+  CHECK(rows[0][12] == "perpendicular_status");
+  CHECK(rows[0][13] == "parallel_status");
+  CHECK(mismatches(rows, Solver<double>(p), grid, 1, 12) == 0);
+  CHECK(mismatches(rows, ParallelSolver<double>(p), grid, 7, 13) == 0);
 }

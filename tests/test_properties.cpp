@@ -218,12 +218,21 @@ void check_point(const Solver<double>& solver, const Matrix6<double>& K, const P
   std::array<double, 6> w;
   for (int k = 0; k < 6; ++k) w[k] = s.roots[k].omega;
   const std::array<double, 6> h = hermitian_eigenfrequencies(K, p, Omega);
+  Reference reference(p, Omega, t);
   for (double x : h)
     if (!std::isfinite(x)) {
-      t.fail(where.str() + "Hermitian route not finite", p, Omega);
+      // K rounded to double is not quite positive definite for the square root: only the
+      // 50-digit reference can judge the solver here
+      const std::array<double, 6>* ref = reference.get();
+      bool right = ref != nullptr;
+      for (int k = 0; k < 6 && right; ++k)
+        right = std::abs(w[k] / (*ref)[k] - 1) <= promised(s.roots[k].status);
+      if (!right)
+        t.fail(where.str() + "Hermitian route not finite; solver" + list(w) + statuses(s) +
+                   (ref ? "; reference" + list(*ref) : std::string("; no reference")),
+               p, Omega);
       return;
     }
-  Reference reference(p, Omega, t);
   bool reported = false;  // one report per point
 
   // The two routes, and the reference where they disagree.

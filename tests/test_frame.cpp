@@ -169,7 +169,7 @@ TEST_CASE("frame tip stiffness in long double matches the closed form to long do
   for (BaseKind base : kBases) {
     for (int n = 0; n < 5; ++n) {
       const Parameters<double> pd = random_parameters(rng, base);
-      const Parameters<LD> pl = detail::convert_parameters<LD>(pd);
+      const Parameters<LD> pl = detail::cast_parameters<LD>(pd);
       const Matrix6<LD> K = frame_tip_stiffness(pl);
       const LD d = max_scaled_difference(K, closed_form_stiffness(pd));
       INFO("base " << to_string(base) << " set " << n << ": " << double(d));

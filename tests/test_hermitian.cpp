@@ -234,7 +234,7 @@ TEST_CASE("hermitian: the paper's reference cases", "[hermitian]") {
     REQUIRE(d < 1e-9);
 
     // The same in long double throughout.
-    Parameters<LD> q = detail::convert_parameters<LD>(p);
+    Parameters<LD> q = detail::cast_parameters<LD>(p);
     const std::array<LD, 6> wl = hermitian_eigenfrequencies(frame_tip_stiffness(q), q, LD(c.Omega));
     for (int i = 0; i < 6; ++i) {
       const LD rel = std::abs(wl[i] - LD(c.roots[i])) / LD(c.roots[i]);

@@ -31,7 +31,7 @@ namespace {
 // two tilts on the base springs (or held when clamped), then the base condensed out. Returned on
 // the five DOFs [u, v, w, θy, θz]; the twist is decoupled and dropped.
 Matrix5<LD> own_top_stiffness(const P& p) {
-  const Parameters<LD> q = detail::convert_parameters<LD>(p);
+  const Parameters<LD> q = detail::cast_parameters<LD>(p);
   const auto R = detail::frame_rotation<LD>(detail::Vector3<LD>::UnitX(),
                                             detail::Vector3<LD>::UnitY());
   const detail::Matrix12<LD> k = detail::frame_element_global(q.x_section(), q.H, R);

@@ -132,7 +132,7 @@ double promised(Status st) { return st == Status::ok ? 1e-9 : 1e-6; }
 // double: the arbiter when the plain double count disagrees.
 int careful_count(const Matrix6<double>& K, const P& p, double omega, double Omega) {
   using LD = long double;
-  const Parameters<LD> q = detail::convert_parameters<LD>(p);
+  const Parameters<LD> q = detail::cast_parameters<LD>(p);
   const Vector6<LD> scale = spinner_mass(q).cwiseSqrt().cwiseInverse();
   const Matrix6<LD> Ks = scale.asDiagonal() * K.cast<LD>() * scale.asDiagonal();
   Matrix6<std::complex<LD>> Pm = Ks.cast<std::complex<LD>>();

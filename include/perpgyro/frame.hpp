@@ -83,30 +83,6 @@ Matrix12<T> frame_element_global(const Section<T>& s, T length, const Matrix3<T>
   return Lam.transpose() * frame_element_stiffness(s, length) * Lam;
 }
 
-/// Copy of `p` in another scalar type, so that section and spring constants are formed at the
-/// working precision rather than rounded to T first.
-template <class W, class T>
-Parameters<W> convert_parameters(const Parameters<T>& p) {
-  Parameters<W> q;
-  q.H = W(p.H);
-  q.a_x = W(p.a_x);
-  q.E_x = W(p.E_x);
-  q.G_x = W(p.G_x);
-  q.L = W(p.L);
-  q.a_z = W(p.a_z);
-  q.E_z = W(p.E_z);
-  q.G_z = W(p.G_z);
-  q.m = W(p.m);
-  q.I0 = W(p.I0);
-  q.I1 = W(p.I1);
-  if (p.I_z) q.I_z = W(*p.I_z);
-  q.R = W(p.R);
-  q.h = W(p.h);
-  q.E_p = W(p.E_p);
-  q.nu_p = W(p.nu_p);
-  q.base = p.base;
-  return q;
-}
 
 // A displacement carried to about twice the working precision as hi + lo. The flexibility
 // solve needs it: where a stiff beam meets a soft one, the stiff beam's deformation is a tiny
@@ -262,7 +238,7 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
 template <class T>
 Matrix6<T> frame_tip_flexibility(const Parameters<T>& p) {
   using W = detail::frame_work_t<T>;
-  return detail::frame_tip_flexibility_work(detail::convert_parameters<W>(p)).template cast<T>();
+  return detail::frame_tip_flexibility_work(detail::cast_parameters<W>(p)).template cast<T>();
 }
 
 /// Tip stiffness K of the frame model. Formed as the inverse of the tip flexibility rather than
@@ -271,7 +247,7 @@ Matrix6<T> frame_tip_flexibility(const Parameters<T>& p) {
 template <class T>
 Matrix6<T> frame_tip_stiffness(const Parameters<T>& p) {
   using W = detail::frame_work_t<T>;
-  const Matrix6<W> F = detail::frame_tip_flexibility_work(detail::convert_parameters<W>(p));
+  const Matrix6<W> F = detail::frame_tip_flexibility_work(detail::cast_parameters<W>(p));
   const Eigen::LLT<Matrix6<W>> llt(F);
   if (llt.info() != Eigen::Success)
     return Matrix6<T>::Constant(std::numeric_limits<T>::quiet_NaN());

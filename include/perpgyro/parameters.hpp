@@ -138,4 +138,33 @@ struct Parameters {
   }
 };
 
+namespace detail {
+
+/// Copy of `p` in another scalar type, so that section and spring constants are formed at the
+/// working precision rather than rounded to T first.
+template <class W, class T>
+Parameters<W> cast_parameters(const Parameters<T>& p) {
+  Parameters<W> q;
+  q.H = W(p.H);
+  q.a_x = W(p.a_x);
+  q.E_x = W(p.E_x);
+  q.G_x = W(p.G_x);
+  q.L = W(p.L);
+  q.a_z = W(p.a_z);
+  q.E_z = W(p.E_z);
+  q.G_z = W(p.G_z);
+  q.m = W(p.m);
+  q.I0 = W(p.I0);
+  q.I1 = W(p.I1);
+  if (p.I_z) q.I_z = W(*p.I_z);
+  q.R = W(p.R);
+  q.h = W(p.h);
+  q.E_p = W(p.E_p);
+  q.nu_p = W(p.nu_p);
+  q.base = p.base;
+  return q;
+}
+
+}  // namespace detail
+
 }  // namespace perpgyro

@@ -7,21 +7,6 @@
 #include "q_matrix.hpp"
 
 namespace perpgyro {
-namespace detail {
-
-template <class W, class T>
-Parameters<W> cast_parameters(const Parameters<T>& p) {
-  Parameters<W> q;
-  q.H = p.H, q.a_x = p.a_x, q.E_x = p.E_x, q.G_x = p.G_x;
-  q.L = p.L, q.a_z = p.a_z, q.E_z = p.E_z, q.G_z = p.G_z;
-  q.m = p.m, q.I0 = p.I0, q.I1 = p.I1;
-  if (p.I_z) q.I_z = static_cast<W>(*p.I_z);
-  q.R = p.R, q.h = p.h, q.E_p = p.E_p, q.nu_p = p.nu_p;
-  q.base = p.base;
-  return q;
-}
-
-}  // namespace detail
 
 /// The solver of one model of this library: construction validates the parameters and the
 /// options (ParameterError naming the culprit), then computes the model's spectral data once

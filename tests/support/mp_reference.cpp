@@ -28,7 +28,7 @@ bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Om
   using namespace perpgyro;
   using M6 = Eigen::Matrix<mp, 6, 6>;
   using M24 = Eigen::Matrix<mp, 24, 24>;
-  const Parameters<mp> q = detail::convert_parameters<mp>(p);
+  const Parameters<mp> q = detail::cast_parameters<mp>(p);
   const M6 F = detail::frame_tip_flexibility_work(q);
   if (!F.allFinite()) return false;
   const Eigen::LLT<M6> llt(F);

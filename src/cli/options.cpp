@@ -190,9 +190,11 @@ std::string command_name(Command command) {
                                        : "perpgyro params";
 }
 
-po::options_description all_options(Command command) {
+po::options_description all_options(Command command, const po::options_description* extra) {
   po::options_description all(help_width);
-  all.add(model_options(command != Command::compare)).add(io_options(command));
+  all.add(model_options(command != Command::compare));
+  if (extra) all.add(*extra);
+  all.add(io_options(command));
   return all;
 }
 
@@ -334,7 +336,7 @@ std::string to_ini(const Settings& s) {
   return out;
 }
 
-std::string help_text(Command command) {
+std::string help_text(Command command, const po::options_description* extra) {
   std::ostringstream s;
   if (command == Command::sweep)
     s << "Usage: perpgyro sweep [options]\n"
@@ -353,7 +355,7 @@ std::string help_text(Command command) {
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
          "INI file that 'perpgyro sweep --config FILE' reads back.\n";
   std::ostringstream table;
-  table << all_options(command);
+  table << all_options(command, extra);
   std::string options = table.str();
   // Nested option groups each open with a blank line; keep one.
   for (std::size_t at; (at = options.find("\n\n\n")) != std::string::npos;) options.erase(at, 1);
@@ -365,8 +367,9 @@ std::string help_text(Command command) {
   return s.str();
 }
 
-std::optional<Settings> parse(Command command, const std::vector<std::string>& args) {
-  const po::options_description options = all_options(command);
+std::optional<Settings> parse(Command command, const std::vector<std::string>& args,
+                              const po::options_description* extra) {
+  const po::options_description options = all_options(command, extra);
   po::variables_map vm;
   try {
     // No abbreviations: a shortened name would silently change meaning as options are added.
@@ -390,12 +393,13 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
     throw UsageError(e.what());
   }
   if (vm.count("help")) {
-    std::cout << help_text(command);
+    std::cout << help_text(command, extra);
     return std::nullopt;
   }
   if (vm.count("config")) read_config(vm["config"].as<std::string>(), model_options(), vm);
   Settings s = settings_from(vm, command);
   validate(s);
+  s.values = std::move(vm);
   return s;
 }
 

@@ -2,6 +2,8 @@
 // and the translation of library validation errors into messages that name CLI options.
 #pragma once
 
+#include <boost/program_options/options_description.hpp>
+#include <boost/program_options/variables_map.hpp>
 #include <optional>
 #include <perpgyro/sweep.hpp>
 #include <stdexcept>
@@ -51,18 +53,24 @@ struct Settings {
   std::string plot;  ///< empty: no plot
   int threads = 0;   ///< 0: all cores
   bool quiet = false;
+  /// Everything parsed, for the command's own options (the `extra` of `parse`).
+  boost::program_options::variables_map values;
 };
 
 /// Parses the arguments after the command word, then the --config file. Returns nullopt when
 /// --help was given (the help text has been printed to stdout). Throws UsageError on any bad
 /// input, including values the library rejects, so a returned Settings is safe to run.
-std::optional<Settings> parse(Command command, const std::vector<std::string>& args);
+/// `extra`: the command's own options (command line only), listed in its --help and read back
+/// from Settings::values; the command checks their values.
+std::optional<Settings> parse(Command command, const std::vector<std::string>& args,
+                              const boost::program_options::options_description* extra = nullptr);
 
 /// The model, grid and physical parameters as an INI file that --config reads back.
 std::string to_ini(const Settings& s);
 
 /// The option reference printed by `perpgyro <command> --help`.
-std::string help_text(Command command);
+std::string help_text(Command command,
+                      const boost::program_options::options_description* extra = nullptr);
 
 /// The candidate nearest to `word` by edit distance, or "" when none is plausibly meant.
 std::string closest(std::string_view word, const std::vector<std::string>& candidates);

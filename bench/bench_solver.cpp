@@ -39,6 +39,19 @@ void det_solver(benchmark::State& state) {
   }
 }
 
+// The same grid swept as the library sweeps it: runs of points continued from the previous ones.
+void det_solver_sweep(benchmark::State& state) {
+  const Solver<double> solver(params());
+  const Grid<double> grid{0, grid_points - 1, 1};
+  std::vector<Spectrum<double>> out(grid.size());
+  for (auto _ : state) {
+    solve_range(solver, grid, 0, grid.size(), out.data(), 1);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(grid.size()));
+}
+
 void hermitian_route(benchmark::State& state) {
   const Matrix6<double> K = frame_tip_stiffness(params());
   int i = 1;
@@ -60,6 +73,7 @@ void sweep_threads(benchmark::State& state) {
 }
 
 BENCHMARK(det_solver);
+BENCHMARK(det_solver_sweep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(hermitian_route);
 BENCHMARK(solver_setup);
 BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -71,20 +85,27 @@ class Collector : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
       ns[r.benchmark_name()] = r.GetAdjustedRealTime() *
-                               (r.time_unit == benchmark::kMillisecond ? 1e6 : 1.0);
+                               (r.time_unit == benchmark::kMillisecond   ? 1e6
+                                : r.time_unit == benchmark::kMicrosecond ? 1e3
+                                                                         : 1.0);
     ConsoleReporter::ReportRuns(runs);
   }
 };
 
-// Largest relative gap between the two routes over the benchmark grid, allowing for nothing.
-double max_route_gap() {
+// Largest relative gap between the Hermitian route and the det solver, point by point and
+// swept, over the benchmark grid, allowing for nothing.
+std::array<double, 2> max_route_gap() {
   const Solver<double> solver(params());
   const Matrix6<double> K = frame_tip_stiffness(params());
-  double gap = 0;
+  const auto swept = sweep(solver, Grid<double>{0, grid_points - 1, 1}, 1);
+  std::array<double, 2> gap{};
   for (int i = 0; i < grid_points; ++i) {
     const Spectrum<double> s = solver.solve(omega_at(i));
     const std::array<double, 6> h = hermitian_eigenfrequencies(K, params(), omega_at(i));
-    for (int k = 0; k < 6; ++k) gap = std::max(gap, std::abs(s.roots[k].omega / h[k] - 1));
+    for (int k = 0; k < 6; ++k) {
+      gap[0] = std::max(gap[0], std::abs(s.roots[k].omega / h[k] - 1));
+      gap[1] = std::max(gap[1], std::abs(swept[i].roots[k].omega / h[k] - 1));
+    }
   }
   return gap;
 }
@@ -101,14 +122,20 @@ int main(int argc, char** argv) {
     return it == t.end() ? std::nan("") : it->second;
   };
   const double det = get("det_solver"), herm = get("hermitian_route");
+  const double swept = get("det_solver_sweep") / grid_points;
   const double s1 = get("sweep_threads/1/real_time"), s2 = get("sweep_threads/2/real_time");
   std::printf("\nbase %s, Omega 0..1600 rad/s, rel_tol 1e-12\n", to_string(params().base));
-  std::printf("det solver       %8.3f us per Omega point\n", det / 1e3);
+  std::printf("det solver       %8.3f us per Omega point (each point solved alone)\n", det / 1e3);
+  std::printf("det solver sweep %8.3f us per Omega point (continued from point to point)\n",
+              swept / 1e3);
   std::printf("Hermitian route  %8.3f us per Omega point\n", herm / 1e3);
   std::printf("ratio            %8.1f x (Hermitian / det solver)\n", herm / det);
+  std::printf("ratio            %8.1f x (Hermitian / det solver sweep)\n", herm / swept);
   std::printf("solver setup     %8.3f us per parameter set\n", get("solver_setup") / 1e3);
   std::printf("sweep of 100001 points: %.1f ms on 1 thread, %.1f ms on 2 (scaling %.2f x)\n",
               s1 / 1e6, s2 / 1e6, s1 / s2);
-  std::printf("max relative gap between the routes over the grid: %.2e\n", max_route_gap());
+  const std::array<double, 2> gap = max_route_gap();
+  std::printf("max relative gap between the routes over the grid: %.2e (swept: %.2e)\n", gap[0],
+              gap[1]);
   return 0;
 }

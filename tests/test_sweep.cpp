@@ -2,9 +2,14 @@
 // block streaming.
 #include <catch2/catch.hpp>
 
+#include <random>
 #include <vector>
 
+#include <perpgyro/ex_ctbc.hpp>
+#include <perpgyro/parallel.hpp>
 #include <perpgyro/sweep.hpp>
+
+#include "random_parameters.hpp"
 
 using namespace perpgyro;
 
@@ -80,4 +85,53 @@ TEST_CASE("branch k is the k-th eigenfrequency in increasing order", "[sweep]") 
     REQUIRE(s.status == Status::ok);
     for (int k = 1; k < 6; ++k) REQUIRE(s.roots[k].omega > s.roots[k - 1].omega);
   }
+}
+
+// The sweep continues each run of points from the previous ones; every point must still agree
+// with an independent cold solve of the same Ω, to the requested accuracy, with the same status.
+template <class SolverT>
+void check_continuation(const SolverT& solver, const Grid<double>& grid, const std::string& what) {
+  constexpr int N = SolverT::branches;
+  const auto swept = sweep(solver, grid, 1);
+  REQUIRE(swept.size() == grid.size());
+  for (std::size_t i = 0; i < swept.size(); ++i) {
+    const auto cold = solver.solve(grid.at(i));
+    INFO(what << ", Omega = " << grid.at(i));
+    REQUIRE(swept[i].status == cold.status);
+    if (!usable(cold.status)) continue;
+    for (int k = 0; k < N; ++k) {
+      const double tol = cold.roots[k].status == Status::ok ? 4e-12 : 2e-6;
+      INFO("branch " << k + 1);
+      REQUIRE(swept[i].roots[k].omega == Approx(cold.roots[k].omega).epsilon(tol).margin(0));
+    }
+  }
+}
+
+TEST_CASE("continued sweeps agree with independent solves at every point", "[sweep]") {
+  std::mt19937_64 g(20261213);
+  const BaseKind bases[] = {BaseKind::clamped, BaseKind::log_plate, BaseKind::circular_plate};
+  // fine, coarse, through Ω = 0 from below, and far into the high-spin regime
+  const Grid<double> grids[] = {{0, 2000, 0.5}, {0, 1e5, 97}, {-300, 300, 1.5}, {1e5, 1e7, 4.9e4}};
+  for (int set = 0; set < 12; ++set) {
+    const Parameters<double> p =
+        set == 0 ? Parameters<double>{} : perpgyro_test::random_parameters(g, bases[set % 3]);
+    for (const Grid<double>& grid : grids) {
+      const std::string what = "set " + std::to_string(set) + ", grid from " +
+                               std::to_string(grid.omin) + " step " + std::to_string(grid.step);
+      check_continuation(Solver<double>(p), grid, what);
+    }
+    check_continuation(ParallelSolver<double>(p), grids[0], "parallel, set " + std::to_string(set));
+    check_continuation(ExCtbcSolver<double>(p), grids[2], "ex-ctbc, set " + std::to_string(set));
+  }
+}
+
+TEST_CASE("a point's sweep value depends on its grid index only", "[sweep]") {
+  const Solver<double> solver(Parameters<double>{});
+  const Grid<double> grid{0, 3000, 1};
+  const auto whole = sweep(solver, grid, 2);
+  // a range starting inside a run of continued points reproduces the whole sweep exactly
+  std::vector<Spectrum<double>> part(700);
+  solve_range(solver, grid, 1000, part.size(), part.data(), 1);
+  for (std::size_t i = 0; i < part.size(); ++i)
+    for (int k = 0; k < 6; ++k) REQUIRE(part[i].roots[k].omega == whole[1000 + i].roots[k].omega);
 }

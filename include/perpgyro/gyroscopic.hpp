@@ -280,6 +280,67 @@ class CharacteristicFunction {
     return {p - c2_ * q, dp - c2_ * dq, d2p - c2_ * d2q, std::abs(p) + std::abs(c2_ * q)};
   }
 
+  /// f, f′ and f″ at N points at once: the N product chains are independent, so evaluating
+  /// them side by side hides the latency of each (the continuation path's Halley steps).
+  void with_curvature(const std::array<T, N>& s, std::array<Value2, N>& out) const {
+    std::array<T, N> p, dp, d2p, q, dq, d2q;
+    for (int k = 0; k < N; ++k) p[k] = 1, dp[k] = 0, d2p[k] = 0, q[k] = s[k], dq[k] = 1, d2q[k] = 0;
+    for (int i = 0; i < nl_; ++i) {
+      const T slope = -inv_lambda_[i];
+      for (int k = 0; k < N; ++k) {
+        const T fac = 1 + s[k] * slope;
+        d2p[k] = d2p[k] * fac + 2 * slope * dp[k];
+        dp[k] = dp[k] * fac + slope * p[k];
+        p[k] *= fac;
+      }
+    }
+    for (int j = 0; j < nm_; ++j) {
+      const T slope = -inv_mu_[j];
+      for (int k = 0; k < N; ++k) {
+        const T fac = 1 + s[k] * slope;
+        d2q[k] = d2q[k] * fac + 2 * slope * dq[k];
+        dq[k] = dq[k] * fac + slope * q[k];
+        q[k] *= fac;
+      }
+    }
+    for (int k = 0; k < N; ++k)
+      out[k] = {p[k] - c2_ * q[k], dp[k] - c2_ * dq[k], d2p[k] - c2_ * d2q[k],
+                std::abs(p[k]) + std::abs(c2_ * q[k])};
+  }
+
+  /// f and f′ at N points at once.
+  void values(const std::array<T, N>& s, std::array<Value, N>& out) const {
+    std::array<T, N> p, dp, q, dq;
+    for (int k = 0; k < N; ++k) p[k] = 1, dp[k] = 0, q[k] = s[k], dq[k] = 1;
+    for (int i = 0; i < nl_; ++i)
+      for (int k = 0; k < N; ++k) {
+        const T fac = 1 - s[k] * inv_lambda_[i];
+        dp[k] = dp[k] * fac - p[k] * inv_lambda_[i];
+        p[k] *= fac;
+      }
+    for (int j = 0; j < nm_; ++j)
+      for (int k = 0; k < N; ++k) {
+        const T fac = 1 - s[k] * inv_mu_[j];
+        dq[k] = dq[k] * fac - q[k] * inv_mu_[j];
+        q[k] *= fac;
+      }
+    for (int k = 0; k < N; ++k)
+      out[k] = {p[k] - c2_ * q[k], dp[k] - c2_ * dq[k], std::abs(p[k]) + std::abs(c2_ * q[k])};
+  }
+
+  /// count_moving at M points at once (the certificate of a set of roots).
+  template <std::size_t M>
+  void count_moving(std::array<T, M> s, std::array<int, M>& out) const {
+    std::array<int, M> n_mu, n_nu;
+    std::array<T, M> p, q;
+    for (std::size_t k = 0; k < M; ++k) poles_below(s[k], n_mu[k], n_nu[k]), p[k] = 1, q[k] = s[k];
+    for (int i = 0; i < nl_; ++i)
+      for (std::size_t k = 0; k < M; ++k) p[k] *= 1 - s[k] * inv_lambda_[i];
+    for (int j = 0; j < nm_; ++j)
+      for (std::size_t k = 0; k < M; ++k) q[k] *= 1 - s[k] * inv_mu_[j];
+    for (std::size_t k = 0; k < M; ++k) out[k] = count_from(n_mu[k], n_nu[k], p[k] - c2_ * q[k]);
+  }
+
   /// A starting point for root k (0 < k < N − 1), which lies between λ_k and μ_{k−1}: with every
   /// factor but (1 − s/λ_k) and (1 − s/μ_{k−1}) frozen, f is linear in s; freezing them at the
   /// bracket's end and then at that first estimate gives a close second estimate.
@@ -326,11 +387,28 @@ class CharacteristicFunction {
 
   /// The same count for the roots of f alone (the modes the gyroscopic pair reaches).
   int count_moving(T s) const {
-    s = off_pole(s);
-    int n_mu = 0, n_nu = 0;
-    for (int j = 0; j < nm_; ++j) n_mu += (d_.mu_r[j] < s);
-    for (int j = 0; j < nn_; ++j) n_nu += (d_.nu_r[j] < s);
-    const T f = value(s);
+    int n_mu, n_nu;
+    poles_below(s, n_mu, n_nu);
+    return count_from(n_mu, n_nu, value(s));
+  }
+
+  T c2() const { return c2_; }
+
+ private:
+  // How many μ and ν lie below s, after moving s off any of them as off_pole does.
+  void poles_below(T& s, int& n_mu, int& n_nu) const {
+    for (int pass = 0;; ++pass) {
+      bool on_pole = false;
+      n_mu = n_nu = 0;
+      for (int j = 0; j < nm_; ++j) n_mu += d_.mu_r[j] < s, on_pole |= d_.mu_r[j] == s;
+      for (int j = 0; j < nn_; ++j) n_nu += d_.nu_r[j] < s, on_pole |= d_.nu_r[j] == s;
+      if (!on_pole || pass == 2) return;
+      s *= 1 + 4 * std::numeric_limits<T>::epsilon();
+    }
+  }
+
+  // The inertia count from the pole counts below s and f(s).
+  static int count_from(int n_mu, int n_nu, T f) {
     const int sign_det = (f > 0) - (f < 0);
     const int det_c = (n_mu % 2) ? -sign_det : sign_det;
     const bool s_xx_negative = ((n_mu + n_nu) % 2) != 0;
@@ -339,14 +417,22 @@ class CharacteristicFunction {
     return n_mu + (s_xx_negative ? 1 : 0);
   }
 
-  T c2() const { return c2_; }
-
- private:
   const SpectralData<T, N>& d_;
   T c2_;
   int nl_, nm_, nn_;  // sizes of the reduced sets
   std::array<T, N> inv_lambda_;
   std::array<T, N> inv_mu_;
+};
+
+/// What a sweep carries from one Ω point to the next: the roots of f (s = ω² of the modes that
+/// move with Ω) at the last few points, newest first. Start each run of points with a
+/// default-constructed one; a point whose roots are not all simple and certified resets it.
+template <class T, int N>
+struct Continuation {
+  static constexpr int depth = 3;  ///< quadratic extrapolation in Ω
+  int points = 0;                  ///< filled entries below (0 .. depth)
+  std::array<T, depth> gyricity{};
+  std::array<std::array<T, N>, depth> s{};
 };
 
 /// Eigenfrequencies of an N-DOF gyroscopic system at any gyricity, from its spectral data.
@@ -368,18 +454,44 @@ class GyroscopicSolver {
   const SpectralData<T, N>& spectral() const noexcept { return d_; }
 
   /// All N eigenfrequencies at gyricity Ω [rad/s], ascending, with per-root status.
-  Spectrum<T, N> solve(T gyricity) const noexcept {
+  Spectrum<T, N> solve(T gyricity) const noexcept { return solve(gyricity, nullptr); }
+
+  /// The same, started from the roots at the previous points of a sweep held in `c` (and
+  /// recorded there for the next point): Halley steps from extrapolated guesses, accepted under
+  /// the same inertia-count certificate as `solve(Ω)`, which is the fallback. The result agrees
+  /// with `solve(Ω)` to the requested accuracy, not bit for bit.
+  Spectrum<T, N> solve(T gyricity, Continuation<T, N>& c) const noexcept {
+    return solve(gyricity, &c);
+  }
+
+ private:
+  Spectrum<T, N> solve(T gyricity, Continuation<T, N>* c) const noexcept {
     Spectrum<T, N> out;
     out.gyricity = gyricity;
-    if (!std::isfinite(static_cast<double>(gyricity)) || !d_.valid) return out;
+    if (!std::isfinite(static_cast<double>(gyricity)) || !d_.valid) {
+      if (c) c->points = 0;
+      return out;
+    }
     const CharacteristicFunction<T, N> f(d_, std::abs(gyricity));
     if (gyricity == 0) {
       at_rest(out);
+      if (c) record(*c, gyricity, d_.lambda_r, f.degree(), d_.lambda_r[0] > 0);
     } else {
       // the roots of f (the modes that move with Ω), then the decoupled ones merged in
       Spectrum<T, N> moving;
-      if (!laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
+      const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
+      if (!warm && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
       merge(moving, f.degree(), out);
+      if (c) {
+        std::array<T, N> s{};
+        bool simple = true;
+        for (int k = 0; k < f.degree(); ++k) {
+          const Root<T>& r = moving.roots[k];
+          s[k] = r.omega * r.omega;
+          simple &= r.multiplicity == 1 && usable(r.status);
+        }
+        record(*c, gyricity, s, f.degree(), simple);
+      }
     }
     Status st = Status::ok;
     for (const Root<T>& r : out.roots) st = worst(st, r.status);
@@ -396,7 +508,89 @@ class GyroscopicSolver {
     return out;
   }
 
- private:
+  static void record(Continuation<T, N>& c, T gyricity, const std::array<T, N>& s, int n,
+                     bool simple) {
+    if (!simple || n < 1) {
+      c.points = 0;
+      return;
+    }
+    for (int j = Continuation<T, N>::depth - 1; j > 0; --j) c.gyricity[j] = c.gyricity[j - 1], c.s[j] = c.s[j - 1];
+    c.gyricity[0] = gyricity;
+    c.s[0] = s;
+    c.points = std::min(c.points + 1, Continuation<T, N>::depth);
+  }
+
+  // Continuation path: guesses extrapolated (Lagrange, in Ω) from the recorded points, all
+  // roots refined side by side by Halley's method, then the count certificate.
+  bool continued(const CharacteristicFunction<T, N>& f, const Continuation<T, N>& c, T gyricity,
+                 Spectrum<T, N>& out) const {
+    const int n = f.degree();
+    std::array<T, N> w{};  // Lagrange weights of the recorded points at `gyricity`
+    for (int i = 0; i < c.points; ++i) {
+      w[i] = 1;
+      for (int j = 0; j < c.points; ++j)
+        if (j != i) {
+          const T den = c.gyricity[i] - c.gyricity[j];
+          if (den == 0) return false;
+          w[i] *= (gyricity - c.gyricity[j]) / den;
+        }
+    }
+    std::array<T, N> x{};
+    for (int k = 0; k < n; ++k) {
+      T g = 0;
+      for (int i = 0; i < c.points; ++i) g += w[i] * c.s[i][k];
+      // a wild extrapolation (fast-moving branch, large step) falls back to the last value
+      if (!(g > 0) || (k > 0 && !(g > x[k - 1]))) g = c.s[0][k];
+      if (!(g > 0) || (k > 0 && !(g > x[k - 1]))) return false;
+      x[k] = g;
+    }
+    for (int k = n; k < N; ++k) x[k] = x[n - 1];  // unused lanes: harmless copies
+    const T tol = T(opt_.rel_tol) / 4;
+    std::array<bool, N> done{};
+    std::array<int, N> its{};
+    std::array<typename CharacteristicFunction<T, N>::Value2, N> v;
+    int left = n;
+    for (int it = 1; left > 0; ++it) {
+      if (it > 8 || it > opt_.max_iterations) return false;  // not converging: cold start
+      f.with_curvature(x, v);
+      for (int k = 0; k < n; ++k) {
+        if (done[k]) continue;
+        its[k] = it;
+        const auto& e = v[k];
+        if (e.f == 0) {
+          done[k] = true, --left;
+          continue;
+        }
+        const T den = 2 * e.df * e.df - e.f * e.d2f;
+        T step = den > 0 ? 2 * e.f * e.df / den : e.f / e.df;  // Halley, else Newton
+        if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
+        x[k] -= step;
+        if (std::abs(step) <= tol * x[k]) done[k] = true, --left;
+      }
+    }
+    for (int k = 1; k < n; ++k)
+      if (!(x[k] > x[k - 1])) return false;
+    if (!certified(f, x, n)) return false;
+    std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
+    f.values(x, fin);
+    for (int k = 0; k < n; ++k) finish(out.roots[k], x[k], fin[k], Status::ok, its[k] + 1);
+    return true;
+  }
+
+  // Exactly k roots of f below each point between root k and root k + 1, none below the first
+  // and all n below twice the last.
+  bool certified(const CharacteristicFunction<T, N>& f, const std::array<T, N>& s, int n) const {
+    std::array<T, N + 1> probe;
+    probe[0] = s[0] / 2;
+    for (int k = 0; k + 1 < n; ++k) probe[k + 1] = split(s[k], s[k + 1]);
+    for (int k = n; k <= N; ++k) probe[k] = 2 * s[n - 1];
+    std::array<int, N + 1> count;
+    f.count_moving(probe, count);
+    for (int k = 0; k < n; ++k)
+      if (count[k] != k) return false;
+    return count[n] == n;
+  }
+
   struct Work {
     const CharacteristicFunction<T, N>& f;
     Spectrum<T, N>& out;
@@ -524,18 +718,23 @@ class GyroscopicSolver {
       if (st[k] == Status::not_converged || !(x > (k ? s[k - 1] : T(0)))) return false;
       s[k] = x;
     }
-    // certificate: exactly k roots below each point between root k and root k + 1
-    if (f.count_moving(s[0] / 2) != 0 || f.count_moving(2 * s[n - 1]) != n) return false;
-    for (int k = 0; k + 1 < n; ++k)
-      if (f.count_moving(split(s[k], s[k + 1])) != k + 1) return false;
-    for (int k = 0; k < n; ++k) finish(f, out.roots[k], s[k], st[k], its[k] + 1);
+    for (int k = n; k < N; ++k) s[k] = s[n - 1];
+    if (!certified(f, s, n)) return false;
+    std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
+    f.values(s, fin);
+    for (int k = 0; k < n; ++k) finish(out.roots[k], s[k], fin[k], st[k], its[k] + 1);
     return true;
   }
 
   // Fills a simple root at x, estimating from the rounding in f whether `st` can stand.
   void finish(const CharacteristicFunction<T, N>& f, Root<T>& r, T x, Status st,
               int iterations) const {
-    const auto v = f(x);
+    finish(r, x, f(x), st, iterations);
+  }
+
+  // The same with f evaluated at x already.
+  void finish(Root<T>& r, T x, const typename CharacteristicFunction<T, N>::Value& v, Status st,
+              int iterations) const {
     const T tol = T(opt_.rel_tol);
     r.omega = std::sqrt(x);
     r.iterations = iterations;

@@ -1,10 +1,14 @@
-// Ω grids and the parallel sweep: one independent solve per grid point (OpenMP when the
-// compiler enables it, serial otherwise), results identical whatever the thread count.
+// Ω grids and the parallel sweep: grid points solved in aligned runs that continue from point
+// to point (OpenMP across runs when the compiler enables it, serial otherwise), results
+// identical whatever the thread count or block size.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "roots.hpp"
@@ -53,19 +57,59 @@ struct Grid {
   T at(std::size_t i) const { return omin + static_cast<T>(i) * step; }
 };
 
+namespace detail {
+
+/// Grid points are solved in runs of this many, aligned to the grid index: each run starts cold
+/// and continues from point to point, so a point's result depends on the grid and its index
+/// only, never on the thread count or on how the sweep is cut into blocks.
+constexpr std::size_t continuation_run = 256;
+
+template <class SolverT, class T, class = void>
+struct continuable : std::false_type {};
+template <class SolverT, class T>
+struct continuable<SolverT, T,
+                   std::void_t<decltype(std::declval<const SolverT&>().solve(
+                       T(), std::declval<Continuation<T, SolverT::branches>&>()))>>
+    : std::true_type {};
+
+}  // namespace detail
+
 /// Solves the grid points [first, first + count) into out[0 .. count), in parallel. Works with
-/// any solver of this library (`Solver`, `GyroscopicSolver<T, N>`, ...).
+/// any solver of this library (`Solver`, `GyroscopicSolver<T, N>`, ...); solvers that can
+/// continue from the previous point (all of this library's) do so within aligned runs.
 template <class SolverT, class T = typename SolverT::real_type>
 void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
                  std::size_t count, typename SolverT::spectrum_type* out, int threads = 0) {
-  const long long n = static_cast<long long>(count);
 #if defined(_OPENMP)
   const int nt = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(static) num_threads(nt) if (n > 64)
 #else
   (void)threads;
 #endif
-  for (long long i = 0; i < n; ++i) out[i] = solver.solve(grid.at(first + i));  // noexcept
+  if constexpr (detail::continuable<SolverT, T>::value) {
+    if (count == 0) return;
+    constexpr std::size_t run = detail::continuation_run;
+    const std::size_t r0 = first / run, r1 = (first + count - 1) / run + 1;
+    const long long runs = static_cast<long long>(r1 - r0);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) num_threads(nt) if (runs > 1)
+#endif
+    for (long long r = 0; r < runs; ++r) {
+      const std::size_t begin = (r0 + static_cast<std::size_t>(r)) * run;
+      const std::size_t end = std::min(begin + run, first + count);
+      Continuation<T, SolverT::branches> c;
+      // points before `first` in the first run are solved only to continue from them
+      for (std::size_t i = begin; i < end; ++i) {
+        auto result = solver.solve(grid.at(i), c);  // noexcept
+        if (i >= first) out[i - first] = result;
+      }
+    }
+  } else {
+    const long long n = static_cast<long long>(count);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) num_threads(nt) if (n > 64)
+#endif
+    for (long long i = 0; i < n; ++i) out[i] = solver.solve(grid.at(first + i));  // noexcept
+  }
 }
 
 /// Sweeps the whole grid in blocks of `block` points, handing each finished block, in order,

@@ -362,6 +362,22 @@ class CharacteristicFunction {
     return x;
   }
 
+  /// A starting point for the highest root, above λ_{n−1}: the same freezing as middle_guess
+  /// with only the factor (1 − s/λ_{n−1}) left free.
+  T top_guess() const {
+    const int k = nl_ - 1;
+    T x = d_.lambda_r[k];
+    for (int pass = 0; pass < 3; ++pass) {
+      T A = 1, B = c2_ * x;
+      for (int i = 0; i < k; ++i) A *= 1 - x * inv_lambda_[i];
+      for (int j = 0; j < nm_; ++j) B *= 1 - x * inv_mu_[j];
+      const T s = d_.lambda_r[k] * (1 - B / A);  // A (1 − s/λ) = B
+      if (!(s > x) || !std::isfinite(s)) break;
+      x = s;
+    }
+    return x;
+  }
+
   /// A starting point for the lowest root: f ≈ (1 − s/λ_0) − cΩ² s near s = 0.
   T lowest_guess() const { return 1 / (inv_lambda_[0] + c2_); }
 
@@ -480,7 +496,8 @@ class GyroscopicSolver {
       // the roots of f (the modes that move with Ω), then the decoupled ones merged in
       Spectrum<T, N> moving;
       const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
-      if (!warm && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
+      if (!warm && !estimated(f, moving) && !laguerre(f, moving))
+        bisection(f, moving, std::abs(gyricity));
       merge(moving, f.degree(), out);
       if (c) {
         std::array<T, N> s{};
@@ -544,6 +561,25 @@ class GyroscopicSolver {
       if (!(g > 0) || (k > 0 && !(g > x[k - 1]))) return false;
       x[k] = g;
     }
+    return polish(f, x, out);
+  }
+
+  // Cold start for the side-by-side path: each root's two-factor estimate.
+  bool estimated(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out) const {
+    const int n = f.degree();
+    std::array<T, N> x{};
+    x[0] = f.lowest_guess();
+    for (int k = 1; k < n - 1; ++k) x[k] = f.middle_guess(k);
+    if (n > 1) x[n - 1] = f.top_guess();
+    for (int k = 1; k < n; ++k)
+      if (!(x[k] > x[k - 1])) return false;
+    return x[0] > 0 && polish(f, x, out);
+  }
+
+  // Halley steps on all roots side by side from the increasing guesses x, then the certificate.
+  bool polish(const CharacteristicFunction<T, N>& f, std::array<T, N>& x,
+              Spectrum<T, N>& out) const {
+    const int n = f.degree();
     for (int k = n; k < N; ++k) x[k] = x[n - 1];  // unused lanes: harmless copies
     const T tol = T(opt_.rel_tol) / 4;
     std::array<bool, N> done{};
@@ -561,29 +597,39 @@ class GyroscopicSolver {
           done[k] = true, --left;
           continue;
         }
-        const T den = 2 * e.df * e.df - e.f * e.d2f;
-        T step = den > 0 ? 2 * e.f * e.df / den : e.f / e.df;  // Halley, else Newton
+        const T newton = e.f / e.df, den = 2 * e.df * e.df - e.f * e.d2f;
+        const T step = den > 0 ? 2 * e.f * e.df / den : newton;  // Halley, else Newton
         if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
         x[k] -= step;
-        if (std::abs(step) <= tol * x[k]) done[k] = true, --left;
+        // judged by the Newton step: Halley's also vanishes at an extremum of f, not a root
+        if (std::abs(newton) <= tol * x[k]) done[k] = true, --left;
       }
     }
     for (int k = 1; k < n; ++k)
       if (!(x[k] > x[k - 1])) return false;
-    if (!certified(f, x, n)) return false;
     std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
     f.values(x, fin);
+    if (!certified(f, x, fin, n)) return false;
     for (int k = 0; k < n; ++k) finish(out.roots[k], x[k], fin[k], Status::ok, its[k] + 1);
     return true;
   }
 
-  // Exactly k roots of f below each point between root k and root k + 1, none below the first
-  // and all n below twice the last.
-  bool certified(const CharacteristicFunction<T, N>& f, const std::array<T, N>& s, int n) const {
+  // The certificate of n increasing approximations s with f and f′ there (fin). The count
+  // puts exactly one root of f in each interval between consecutive probes (midpoints between
+  // the s, below the first, above the last). f has only real roots, so f′/f = Σ 1/(s − r_i)
+  // puts a root within n |f/f′| of s (rounding in f included); that neighbourhood must lie
+  // inside s's own interval, so the root there is the one s stands for, and none is taken twice.
+  bool certified(const CharacteristicFunction<T, N>& f, const std::array<T, N>& s,
+                 const std::array<typename CharacteristicFunction<T, N>::Value, N>& fin,
+                 int n) const {
     std::array<T, N + 1> probe;
     probe[0] = s[0] / 2;
     for (int k = 0; k + 1 < n; ++k) probe[k + 1] = split(s[k], s[k + 1]);
     for (int k = n; k <= N; ++k) probe[k] = 2 * s[n - 1];
+    for (int k = 0; k < n; ++k) {
+      const T reach = n * (std::abs(fin[k].f) + 8 * eps() * fin[k].scale) / std::abs(fin[k].df);
+      if (!(s[k] - reach > probe[k] && s[k] + reach < probe[k + 1])) return false;
+    }
     std::array<int, N + 1> count;
     f.count_moving(probe, count);
     for (int k = 0; k < n; ++k)
@@ -719,9 +765,9 @@ class GyroscopicSolver {
       s[k] = x;
     }
     for (int k = n; k < N; ++k) s[k] = s[n - 1];
-    if (!certified(f, s, n)) return false;
     std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
     f.values(s, fin);
+    if (!certified(f, s, fin, n)) return false;
     for (int k = 0; k < n; ++k) finish(out.roots[k], s[k], fin[k], st[k], its[k] + 1);
     return true;
   }

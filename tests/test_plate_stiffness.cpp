@@ -1,0 +1,151 @@
+// The plate-stiffness solver (Trefftz/Michell series): appendix B's exact circle, convergence,
+// the published point-load coefficient of a clamped square, the 1/|ln a| tilt asymptote, the
+// mirror symmetries, and which tilt is stiffer on an elongated plate.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <perpgyro/plate_stiffness.hpp>
+
+using namespace perpgyro;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+const double D = 70e9 * 0.01 * 0.01 * 0.01 / (12 * (1 - 0.3 * 0.3));  // Table 1
+
+double rel(double a, double b) { return std::abs(a / b - 1); }
+
+}  // namespace
+
+TEST_CASE("plate solver on a clamped circle reproduces appendix B (B5, B8)", "[plate_stiffness]") {
+  // B5/B6/B8 written out here: γ = 1 − ε² + (1 + ε²) ln ε, k_φ = 4πD(1 + ε²)/|γ|,
+  // k_u = 16πD(1 − ε²) / (R²[(1 − ε²)² − 4ε² ln²ε]).
+  for (double R : {0.7, 1.0, 3.0})
+    for (double eps : {0.005, 0.02, 0.1, 0.3, 0.6}) {
+      const double a = eps * R, e2 = eps * eps, le = std::log(eps);
+      const double k_tilt = 4 * pi * D * (1 + e2) / std::abs(1 - e2 + (1 + e2) * le);
+      const double k_u = 16 * pi * D * (1 - e2) / (R * R * ((1 - e2) * (1 - e2) - 4 * e2 * le * le));
+      const PlateStiffness<double> k = circular_plate_stiffness_trefftz(R, a, D);
+      INFO("R = " << R << ", eps = " << eps);
+      CHECK(k.status == Status::ok);
+      CHECK(rel(k.k_axial, k_u) < 1e-10);
+      CHECK(rel(k.k_tilt_y, k_tilt) < 1e-10);
+      CHECK(rel(k.k_tilt_z, k_tilt) < 1e-10);
+    }
+}
+
+TEST_CASE("plate stiffnesses converge: default and finer discretisation agree to 1e-8",
+          "[plate_stiffness]") {
+  const double a = 0.02, R = 1;
+  const double sides[][2] = {{3 * a, 3 * a},   {2 * R, 2 * R}, {std::sqrt(pi) * R, std::sqrt(pi) * R},
+                             {10 * R, 10 * R}, {100 * R, 100 * R}, {2 * R, 1 * R},
+                             {1 * R, 0.25 * R}};
+  for (const auto& s : sides) {
+    const PlateStiffness<double> k = rectangular_plate_stiffness(s[0], s[1], a, D);
+    PlateStiffnessOptions finer;
+    finer.max_order = k.max_order * 3 / 2;
+    const PlateStiffness<double> f = rectangular_plate_stiffness(s[0], s[1], a, D, finer);
+    INFO("sides " << s[0] << " x " << s[1] << ", orders " << k.max_order << " and "
+                  << f.max_order);
+    CHECK(k.status == Status::ok);
+    CHECK(rel(k.k_axial, f.k_axial) < 1e-8);
+    CHECK(rel(k.k_tilt_y, f.k_tilt_y) < 1e-8);
+    CHECK(rel(k.k_tilt_z, f.k_tilt_z) < 1e-8);
+    // the reported error estimate is honest: it bounds the change seen with the finer solve
+    CHECK(std::abs(k.k_axial - f.k_axial) < 10 * k.error_axial + 1e-12 * k.k_axial);
+    CHECK(std::abs(k.k_tilt_z - f.k_tilt_z) < 10 * k.error_tilt_z + 1e-12 * k.k_tilt_z);
+  }
+}
+
+TEST_CASE("small inclusion in a clamped square: the central point-load deflection",
+          "[plate_stiffness]") {
+  // Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells (2nd ed., 1959), §44 (clamped
+  // rectangular plate under a central load), table 35, b/a = 1: w_max = α P a²/D with
+  // α = 0.00560. A rigid inclusion of radius a_x → 0 carries that point load, so
+  // k_u = P / w → D / (α s²). The table's three digits bound the comparison (0.5 %).
+  const double side = 1;
+  for (double a : {1e-6, 1e-8}) {
+    const PlateStiffness<double> k = rectangular_plate_stiffness(side, side, a, D);
+    const double alpha = D / (k.k_axial * side * side);
+    INFO("a = " << a << ", alpha = " << alpha);
+    CHECK(rel(alpha, 0.00560) < 5e-3);
+  }
+  // the limit exists: the inclusion's own correction is O(ε² ln² ε), ε = 2a/side, as for the
+  // circle (B5): about 3e-9 at a = 1e-6
+  const double k6 = rectangular_plate_stiffness(side, side, 1e-6, D).k_axial;
+  const double k8 = rectangular_plate_stiffness(side, side, 1e-8, D).k_axial;
+  CHECK(rel(k6, k8) < 1e-8);
+  // and the inclusion stiffens the plate: a larger one gives a larger k_u
+  CHECK(rectangular_plate_stiffness(side, side, 1e-2, D).k_axial > k6);
+}
+
+TEST_CASE("small inclusion: the tilt stiffness vanishes like 4πD / |ln a|", "[plate_stiffness]") {
+  // 4πD / k_φ = |ln a| + C + O(a²): each factor 100 in a adds exactly ln 100.
+  const double side = 2;
+  double previous = 0;
+  for (double a : {1e-5, 1e-7, 1e-9}) {
+    const PlateStiffness<double> k = rectangular_plate_stiffness(side, side, a, D);
+    const double f = 4 * pi * D / k.k_tilt_z;
+    if (previous != 0) {
+      INFO("a = " << a);
+      CHECK(f - previous == Approx(std::log(100.0)).epsilon(1e-8));
+    }
+    previous = f;
+  }
+}
+
+TEST_CASE("plate mirror symmetries: square tilts equal, rectangle sides swap the tilts",
+          "[plate_stiffness]") {
+  const double a = 0.02;
+  const PlateStiffness<double> sq = rectangular_plate_stiffness(2.0, 2.0, a, D);
+  // the two tilts come from different harmonics (sin nθ and cos nθ): equal only by symmetry
+  CHECK(rel(sq.k_tilt_y, sq.k_tilt_z) < 1e-10);
+  const PlateStiffness<double> yz = rectangular_plate_stiffness(2.0, 1.0, a, D);
+  const PlateStiffness<double> zy = rectangular_plate_stiffness(1.0, 2.0, a, D);
+  CHECK(rel(yz.k_tilt_y, yz.k_tilt_z) > 0.05);
+  CHECK(rel(yz.k_tilt_y, zy.k_tilt_z) < 1e-9);
+  CHECK(rel(yz.k_tilt_z, zy.k_tilt_y) < 1e-9);
+  CHECK(rel(yz.k_axial, zy.k_axial) < 1e-9);
+  // a square cut out of the rectangle family (no n ≡ 0 mod 4 shortcut) gives the same k_u
+  const PlateStiffness<double> near = rectangular_plate_stiffness(2.0, 2.0 * (1 + 1e-12), a, D);
+  CHECK(rel(near.k_axial, sq.k_axial) < 1e-9);
+}
+
+TEST_CASE("a plate narrow in z resists the tilt about y more than the tilt about z",
+          "[plate_stiffness]") {
+  // Tilting about y moves the inclusion's rim by ±φ a at z = ±a, right where the clamped edges
+  // z = ±B/2 are closest: a short, steep deflection, so a stiff spring. Tilting about z moves
+  // those rim points not at all. Narrowing the plate in z therefore stiffens the tilt about y
+  // much more than the tilt about z, and both more than the circle that fits inside.
+  const double a = 0.02, A = 2;
+  double previous_ratio = 1;
+  for (double B : {2.0, 1.0, 0.5}) {
+    const PlateStiffness<double> k = rectangular_plate_stiffness(A, B, a, D);
+    const double ratio = k.k_tilt_y / k.k_tilt_z;
+    INFO("side_z = " << B << ": k_tilt_y / k_tilt_z = " << ratio);
+    if (B < A) CHECK(ratio > previous_ratio);
+    previous_ratio = ratio;
+  }
+  CHECK(previous_ratio > 1.1);
+  // bounds by inclusion of outlines (a field clamped on a smaller outline, extended by zero, is
+  // admissible on a larger one, so the larger plate is softer): the inscribed circle of radius
+  // B/2 is stiffer than the rectangle, the circumscribed one (its half-diagonal) softer
+  const double B = 0.5;
+  const PlateStiffness<double> rect = rectangular_plate_stiffness(A, B, a, D);
+  const PlateStiffness<double> inner = circular_plate_stiffness_trefftz(B / 2, a, D);
+  const PlateStiffness<double> outer =
+      circular_plate_stiffness_trefftz(std::hypot(A, B) / 2, a, D);
+  for (auto get : {&PlateStiffness<double>::k_axial, &PlateStiffness<double>::k_tilt_y,
+                   &PlateStiffness<double>::k_tilt_z}) {
+    CHECK(rect.*get < inner.*get);
+    CHECK(rect.*get > outer.*get);
+  }
+}
+
+TEST_CASE("plate solver refuses an inclusion that does not fit", "[plate_stiffness]") {
+  CHECK_THROWS_AS(rectangular_plate_stiffness(1.0, 0.04, 0.02, D), std::invalid_argument);
+  CHECK_THROWS_AS(rectangular_plate_stiffness(1.0, 1.0, 0.0, D), std::invalid_argument);
+  CHECK_THROWS_AS(rectangular_plate_stiffness(1.0, 1.0, 0.02, -D), std::invalid_argument);
+  CHECK_THROWS_AS(circular_plate_stiffness_trefftz(0.02, 0.02, D), std::invalid_argument);
+}

@@ -7,6 +7,8 @@
 #include <Eigen/Dense>
 
 #include <perpgyro/base.hpp>
+#include <perpgyro/junction.hpp>
+#include <perpgyro/roots.hpp>
 
 using namespace perpgyro;
 using P = Parameters<double>;
@@ -15,7 +17,8 @@ TEST_CASE("clamped base has infinite springs", "[base]") {
   const auto s = base_springs(P{});
   REQUIRE(s.clamped);
   REQUIRE(std::isinf(s.k_axial));
-  REQUIRE(std::isinf(s.k_tilt));
+  REQUIRE(std::isinf(s.k_tilt_y));
+  REQUIRE(std::isinf(s.k_tilt_z));
 }
 
 TEST_CASE("Table-1 plate springs", "[base]") {
@@ -24,11 +27,13 @@ TEST_CASE("Table-1 plate springs", "[base]") {
   p.base = BaseKind::log_plate;
   auto s = base_springs(p);
   REQUIRE_FALSE(s.clamped);
-  CHECK(s.k_tilt == Approx(20591.304722).epsilon(1e-9));
+  CHECK(s.k_tilt_y == Approx(20591.304722).epsilon(1e-9));
+  CHECK(s.k_tilt_z == s.k_tilt_y);
   CHECK(s.k_axial == Approx(322214.631137).epsilon(1e-11));
   p.base = BaseKind::circular_plate;
   s = base_springs(p);
-  CHECK(s.k_tilt == Approx(27654.84428).epsilon(1e-9));
+  CHECK(s.k_tilt_y == Approx(27654.84428).epsilon(1e-9));
+  CHECK(s.k_tilt_z == s.k_tilt_y);
   CHECK(s.k_axial == Approx(330441.323718).epsilon(1e-11));
 }
 
@@ -41,7 +46,7 @@ TEST_CASE("exact and logarithmic springs converge as a_x/R -> 0, like 1/|ln eps|
     const auto lg = base_springs(p);
     p.base = BaseKind::circular_plate;
     const auto ex = base_springs(p);
-    const double tilt = std::abs(ex.k_tilt / lg.k_tilt - 1);
+    const double tilt = std::abs(ex.k_tilt_y / lg.k_tilt_y - 1);
     const double axial = std::abs(ex.k_axial / lg.k_axial - 1);
     INFO("eps = " << eps << " tilt gap " << tilt << " axial gap " << axial);
     CHECK(tilt < previous);
@@ -77,4 +82,109 @@ TEST_CASE("axial spring matches the clamped-annulus solution of the biharmonic e
     INFO("eps = " << eps);
     CHECK(base_springs(p).k_axial == Approx(k).epsilon(1e-9));
   }
+}
+
+TEST_CASE("square plate springs lie between the inscribed and circumscribed circles", "[base]") {
+  // A field clamped on a smaller outline, extended by zero, is admissible on a larger one, so
+  // the larger plate is softer: circle(R) ⊂ square(2R) ⊂ circle(√2 R). The circles' springs are
+  // appendix B's closed forms.
+  P p;
+  p.base = BaseKind::square_plate;  // default side: 2R
+  const auto sq = base_springs(p);
+  REQUIRE_FALSE(sq.clamped);
+  CHECK(sq.status == Status::ok);
+  CHECK(sq.k_tilt_y == Approx(sq.k_tilt_z).epsilon(1e-10));
+  CHECK(sq.error_axial < 1e-8 * sq.k_axial);
+  p.base = BaseKind::circular_plate;
+  const auto inner = base_springs(p);
+  p.R = std::sqrt(2.0);
+  const auto outer = base_springs(p);
+  CHECK(sq.k_axial < inner.k_axial);
+  CHECK(sq.k_axial > outer.k_axial);
+  CHECK(sq.k_tilt_y < inner.k_tilt_y);
+  CHECK(sq.k_tilt_y > outer.k_tilt_y);
+  // --side follows R when unset
+  P q;
+  q.base = BaseKind::square_plate;
+  q.R = 0.5;
+  P r = q;
+  r.side_y = 1.0;
+  CHECK(base_springs(q).k_axial == base_springs(r).k_axial);
+}
+
+TEST_CASE("plate sides: validation names the parameter", "[base]") {
+  auto param = [](const P& p) {
+    try {
+      p.validate();
+    } catch (const ParameterError& e) {
+      return e.parameter();
+    }
+    return std::string();
+  };
+  P p;
+  p.base = BaseKind::square_plate;
+  p.side_y = 0.04;  // 2 a_x: the inclusion touches the edge
+  CHECK(param(p) == "a_x");
+  p.side_y = 1.0;
+  p.side_z = 0.8;  // a square needs equal sides
+  CHECK(param(p) == "side_z");
+  p.base = BaseKind::rectangular_plate;
+  CHECK(param(p).empty());
+  p.side_z = 0.2;  // aspect 5 > 4
+  CHECK(param(p) == "side_y");
+  p.side_z = -1;
+  CHECK(param(p) == "side_z");
+  p.side_z.reset();
+  p.side_y = 9;  // unset side_z = 2R = 2: aspect 4.5
+  CHECK(param(p) == "side_y");
+}
+
+TEST_CASE("a plate narrow in z stiffens the beam's (w, θy) plane, not its (v, θz) plane",
+          "[base]") {
+  // The tilt about y (deflection ∝ z) is the stiff one on a plate narrow in z (see
+  // test_plate_stiffness); the base's rotation about y is the beam's θy = −w′, so the junction's
+  // (w, θy) block must come out stiffer than its (v, θz) block, and swapping the sides swaps them.
+  P p;
+  p.base = BaseKind::rectangular_plate;
+  p.side_y = 2.0;
+  p.side_z = 0.5;
+  const auto s = base_springs(p);
+  CHECK(s.k_tilt_y > 1.1 * s.k_tilt_z);
+  const Matrix6<double> K = junction_stiffness(p);
+  CHECK(K(dof::w, dof::w) > K(dof::v, dof::v));
+  CHECK(K(dof::theta_y, dof::theta_y) > K(dof::theta_z, dof::theta_z));
+  std::swap(p.side_y, p.side_z);
+  const Matrix6<double> Ks = junction_stiffness(p);
+  CHECK(Ks(dof::v, dof::v) == Approx(K(dof::w, dof::w)).epsilon(1e-9));
+  CHECK(Ks(dof::theta_z, dof::theta_z) == Approx(K(dof::theta_y, dof::theta_y)).epsilon(1e-9));
+}
+
+TEST_CASE("paper §6c: plate shape moves only the plate-dominated branch", "[base]") {
+  // Figure 7, L = 0.5 m, Ω = 0: the square of side 2R, the circle of radius R and the square of
+  // equal area (side √π R). The paper: the lower five branches agree closely whatever the
+  // shape and area; the sixth (plate-dominated before the avoided crossing) does not, and the
+  // equal-area square and circle differ there, so shape matters, not only area.
+  P p;
+  p.base = BaseKind::circular_plate;
+  const auto circle = Solver<double>(p).solve(0.0);
+  p.base = BaseKind::square_plate;
+  const auto square = Solver<double>(p).solve(0.0);
+  p.side_y = std::sqrt(3.14159265358979323846);
+  const auto equal_area = Solver<double>(p).solve(0.0);
+  auto rel = [](double a, double b) { return std::abs(a / b - 1); };
+  for (int k = 0; k < 5; ++k) {
+    INFO("branch " << k + 1 << ": " << circle.roots[k].omega << ", " << square.roots[k].omega
+                   << ", " << equal_area.roots[k].omega);
+    CHECK(rel(square.roots[k].omega, circle.roots[k].omega) < 0.01);
+    CHECK(rel(equal_area.roots[k].omega, circle.roots[k].omega) < 0.01);
+  }
+  const double c6 = circle.roots[5].omega, s6 = square.roots[5].omega,
+               e6 = equal_area.roots[5].omega;
+  INFO("branch 6: circle " << c6 << ", square 2R " << s6 << ", square sqrt(pi) R " << e6);
+  CHECK(rel(s6, c6) > 0.02);
+  CHECK(rel(e6, c6) > 0.02);
+  CHECK(rel(e6, s6) > 0.02);
+  // the bigger square is the softest plate, the equal-area square the stiffest
+  CHECK(s6 < c6);
+  CHECK(e6 > c6);
 }

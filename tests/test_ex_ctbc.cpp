@@ -59,6 +59,21 @@ TEST_CASE("Q_ex equals the two-beam Q entry by entry", "[ex_ctbc]") {
   WARN("max row-relative gap between Q_ex and Q: " << worst);
 }
 
+TEST_CASE("Q_ex equals Q on a rectangular plate, where the two tilt springs differ",
+          "[ex_ctbc]") {
+  // Ex-CTBC applies the springs through its own base rows (phi_y, phi_z), Q through
+  // junction.hpp: a swapped tilt pairing in either would show here, not on a square.
+  for (double side_z : {0.6, 3.0}) {
+    P p;
+    p.base = BaseKind::rectangular_plate;
+    p.side_y = 1.5;
+    p.side_z = side_z;
+    const QMatrix<double> ex = assemble_ex_ctbc(p), q = assemble_q(p);
+    INFO("side_z = " << side_z);
+    CHECK(row_relative_gap(ex.B, ex.Q2, q.B, q.Q2) < 1e-12);
+  }
+}
+
 TEST_CASE("Q_ex at (omega, Omega) is Hermitian up to the constant factor A", "[ex_ctbc]") {
   // Q_ex = (K_tip − ω²M + iωΩG) A with K_tip = B A⁻¹ symmetric: the flexibility A B⁻¹ is.
   std::mt19937_64 g(52);

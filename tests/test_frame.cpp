@@ -13,6 +13,7 @@
 #include "perpgyro/base.hpp"
 #include "perpgyro/frame.hpp"
 #include "perpgyro/parameters.hpp"
+#include "perpgyro/q_matrix.hpp"
 
 using namespace perpgyro;
 using LD = long double;
@@ -67,19 +68,20 @@ Matrix6<LD> closed_form_stiffness(const Parameters<double>& p) {
   const Section<LD> Z = circular_section<LD>(p.a_z, p.E_z, p.G_z);
   const BaseSprings<double> s = base_springs(p);
   const LD ka = s.clamped ? 0 : 1 / LD(s.k_axial);
-  const LD kr = s.clamped ? 0 : 1 / LD(s.k_tilt);
+  const LD kz = s.clamped ? 0 : 1 / LD(s.k_tilt_z);  // the base rotation about z
+  const LD ky = s.clamped ? 0 : 1 / LD(s.k_tilt_y);  // the base rotation about y
   const LD H = p.H, L = p.L;
   enum { u, v, w, tx, ty, tz };
   Matrix6<LD> CX = Matrix6<LD>::Zero();
   CX(u, u) = H / X.EA + ka;
   CX(tx, tx) = H / X.GJ;
   // (v0, θz) with g = [H, 1]; (w0, θy) with g = [H, -1]
-  CX(v, v) = H * H * H / (3 * X.EI) + kr * H * H;
-  CX(v, tz) = CX(tz, v) = H * H / (2 * X.EI) + kr * H;
-  CX(tz, tz) = H / X.EI + kr;
-  CX(w, w) = H * H * H / (3 * X.EI) + kr * H * H;
-  CX(w, ty) = CX(ty, w) = -H * H / (2 * X.EI) - kr * H;
-  CX(ty, ty) = H / X.EI + kr;
+  CX(v, v) = H * H * H / (3 * X.EI) + kz * H * H;
+  CX(v, tz) = CX(tz, v) = H * H / (2 * X.EI) + kz * H;
+  CX(tz, tz) = H / X.EI + kz;
+  CX(w, w) = H * H * H / (3 * X.EI) + ky * H * H;
+  CX(w, ty) = CX(ty, w) = -H * H / (2 * X.EI) - ky * H;
+  CX(ty, ty) = H / X.EI + ky;
 
   Matrix6<LD> CZ = Matrix6<LD>::Zero();
   CZ(u, u) = L * L * L / (3 * Z.EI);
@@ -161,6 +163,32 @@ TEST_CASE("frame tip stiffness equals the closed form (T C_X Tᵀ + C_Z)⁻¹", 
     }
   }
   WARN("frame vs closed form, worst scaled entry difference: " << double(worst_all));
+}
+
+TEST_CASE("rectangular plate: frame, closed form and the paper's Q agree on the tilt pairing",
+          "[frame]") {
+  // On a rectangle the two tilt springs differ. The frame model puts k_tilt_y on the base's
+  // rotation about y (its own DOF); junction.hpp, which Q uses, pairs it with the (w, θy)
+  // block through φ_y = w′. A swapped pairing would show here and nowhere on a square.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> aspect(1.5, 3.5);
+  for (int n = 0; n < 3; ++n) {
+    Parameters<double> p = random_parameters(rng, BaseKind::rectangular_plate);
+    p.side_y = 2 * p.R;
+    p.side_z = *p.side_y / aspect(rng);
+    if (n == 1) std::swap(p.side_y, p.side_z);
+    p.validate();
+    const BaseSprings<double> s = base_springs(p);
+    REQUIRE(std::abs(s.k_tilt_y / s.k_tilt_z - 1) > 0.05);
+    const Matrix6<double> K = frame_tip_stiffness(p);
+    const LD d_closed = max_scaled_difference(K, closed_form_stiffness(p));
+    const LD d_q = max_scaled_difference(assemble_q(detail::cast_parameters<LD>(p)).tip_stiffness(),
+                                         K);
+    INFO("set " << n << ": sides " << *p.side_y << " x " << *p.side_z << ", frame vs closed form "
+                << double(d_closed) << ", Q vs frame " << double(d_q));
+    CHECK(d_closed <= 1e-12L);
+    CHECK(d_q <= 1e-11L);
+  }
 }
 
 TEST_CASE("frame tip stiffness in long double matches the closed form to long double accuracy",

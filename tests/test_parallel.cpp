@@ -47,8 +47,8 @@ Matrix5<LD> own_top_stiffness(const P& p) {
       for (int j = 0; j < 6; ++j) Kbt(i, j) = k(free_base[i], top + j);
     }
     Kbb(0, 0) += s.k_axial;
-    Kbb(1, 1) += s.k_tilt;
-    Kbb(2, 2) += s.k_tilt;
+    Kbb(1, 1) += s.k_tilt_y;  // free_base[1] is the base rotation about y
+    Kbb(2, 2) += s.k_tilt_z;
     K -= Kbt.transpose() * Kbb.ldlt().solve(Kbt);
   }
   Matrix5<LD> out;
@@ -143,6 +143,26 @@ TEST_CASE("the frame element's top stiffness is the restricted junction stiffnes
       const Matrix5<double> F = parallel_flexibility(p);
       CHECK((F * K - Matrix5<double>::Identity()).cwiseAbs().maxCoeff() < 1e-9);
     }
+}
+
+TEST_CASE("parallel on a rectangular plate: the two tilt springs go to their own planes",
+          "[parallel]") {
+  // own_top_stiffness puts k_tilt_y on the base rotation about y, k_tilt_z on that about z;
+  // junction.hpp pairs them with the (w, θy) and (v, θz) blocks. Unequal springs split the two
+  // bending planes, so at Ω = 0 the double roots of the square become four single ones.
+  P p;
+  p.base = BaseKind::rectangular_plate;
+  p.side_y = 2.0;
+  p.side_z = 0.8;
+  const Matrix5<LD> own = own_top_stiffness(p);
+  const Matrix5<double> K = parallel_stiffness(p);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      CHECK(std::abs(K(i, j) - static_cast<double>(own(i, j))) <=
+            1e-12 * std::sqrt(std::abs(K(i, i) * K(j, j))));
+  const auto s = ParallelSolver<double>(p).solve(0.0);
+  CHECK(s.status == Status::ok);
+  for (int k = 0; k + 1 < 5; ++k) CHECK(s.roots[k + 1].omega > s.roots[k].omega * (1 + 1e-4));
 }
 
 TEST_CASE("parallel solver against the closed form and the Hermitian route", "[parallel]") {

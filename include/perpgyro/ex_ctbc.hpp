@@ -73,7 +73,7 @@ XBeamEnd<T> x_beam_end(const Parameters<T>& p) {
 /// The 9×6 map r ↦ c: the three base rows (zero right-hand side) stacked on the six end
 /// kinematics. The base rows are written in flexibility form, spring flexibility × spring load
 /// = spring displacement, so that a clamped base (zero flexibility) needs no special case:
-///   (EA/k_a) U1 = Up,  (2EI/k_r) V2 = phi_z,  (2EI/k_r) W2 = phi_y.
+///   (EA/k_a) U1 = Up,  (2EI/k_φz) V2 = phi_z,  (2EI/k_φy) W2 = phi_y.
 template <class T>
 Eigen::Matrix<T, xcoef::count, 6> x_beam_coefficients(const Parameters<T>& p,
                                                       const XBeamEnd<T>& e) {
@@ -82,11 +82,12 @@ Eigen::Matrix<T, xcoef::count, 6> x_beam_coefficients(const Parameters<T>& p,
   const Section<T> X = p.x_section();
   const BaseSprings<T> s = base_springs(p);
   const T flex_axial = s.clamped ? T(0) : 1 / s.k_axial;
-  const T flex_tilt = s.clamped ? T(0) : 1 / s.k_tilt;
+  const T flex_tilt_z = s.clamped ? T(0) : 1 / s.k_tilt_z;  // phi_z: the (v, θz) plane
+  const T flex_tilt_y = s.clamped ? T(0) : 1 / s.k_tilt_y;  // phi_y: the (w, θy) plane
   Square E = Square::Zero();
   E(0, U1) = X.EA * flex_axial, E(0, Up) = -1;
-  E(1, V2) = 2 * X.EI * flex_tilt, E(1, phi_z) = -1;
-  E(2, W2) = 2 * X.EI * flex_tilt, E(2, phi_y) = -1;
+  E(1, V2) = 2 * X.EI * flex_tilt_z, E(1, phi_z) = -1;
+  E(2, W2) = 2 * X.EI * flex_tilt_y, E(2, phi_y) = -1;
   E.row(3) = e.u, E.row(4) = e.v, E.row(5) = e.w;
   E.row(6) = e.tau, E.row(7) = e.theta_y, E.row(8) = e.theta_z;
   Eigen::Matrix<T, count, 6> rhs = Eigen::Matrix<T, count, 6>::Zero();

@@ -171,7 +171,8 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
     held[base + dof::u] = held[base + dof::theta_y] = held[base + dof::theta_z] = true;
   } else {
     spring(base + dof::u) = s.k_axial;
-    spring(base + dof::theta_y) = spring(base + dof::theta_z) = s.k_tilt;
+    spring(base + dof::theta_y) = s.k_tilt_y;
+    spring(base + dof::theta_z) = s.k_tilt_z;
   }
   K.diagonal() += spring;
   // A held DOF becomes a decoupled unit equation with zero load: the size stays fixed (no heap)

@@ -24,21 +24,27 @@ Matrix6<T> junction_stiffness(const Parameters<T>& p) {
   using namespace dof;
   const BaseSprings<T> s = base_springs(p);
   const T H = p.H;
-  // beta = EI / (k_tilt H): zero for a clamped base
-  const T beta = s.clamped ? T(0) : X.EI / (s.k_tilt * H);
   const T k_u = s.clamped ? X.EA / H : X.EA * s.k_axial / (X.EA + s.k_axial * H);
-  const T den = 1 + 4 * beta;
-  const T a = 12 * X.EI * (1 + beta) / (H * H * H * den);
-  const T b = 6 * X.EI * (1 + 2 * beta) / (H * H * den);
-  const T c = 4 * X.EI * (1 + 3 * beta) / (H * den);
+  // one bending plane with tilt spring k: beta = EI / (k H), zero for a clamped base
+  struct Plane {
+    T a, b, c;
+  };
+  const auto plane = [&](T k_tilt) {
+    const T beta = s.clamped ? T(0) : X.EI / (k_tilt * H);
+    const T den = 1 + 4 * beta;
+    return Plane{12 * X.EI * (1 + beta) / (H * H * H * den),
+                 6 * X.EI * (1 + 2 * beta) / (H * H * den), 4 * X.EI * (1 + 3 * beta) / (H * den)};
+  };
+  const Plane vz = plane(s.k_tilt_z);  // (v0, θz): the base tilt about z
+  const Plane wy = plane(s.k_tilt_y);  // (w0, θy): the base tilt about y
   Matrix6<T> K = Matrix6<T>::Zero();
   K(u, u) = k_u;
-  K(v, v) = a;
-  K(v, theta_z) = K(theta_z, v) = -b;
-  K(theta_z, theta_z) = c;
-  K(w, w) = a;
-  K(w, theta_y) = K(theta_y, w) = b;
-  K(theta_y, theta_y) = c;
+  K(v, v) = vz.a;
+  K(v, theta_z) = K(theta_z, v) = -vz.b;
+  K(theta_z, theta_z) = vz.c;
+  K(w, w) = wy.a;
+  K(w, theta_y) = K(theta_y, w) = wy.b;
+  K(theta_y, theta_y) = wy.c;
   K(theta_x, theta_x) = X.GJ / H;
   return K;
 }
@@ -52,18 +58,19 @@ Matrix6<T> junction_flexibility(const Parameters<T>& p) {
   const BaseSprings<T> s = base_springs(p);
   const T H = p.H;
   const T ka = s.clamped ? T(0) : 1 / s.k_axial;  // spring flexibilities
-  const T kr = s.clamped ? T(0) : 1 / s.k_tilt;
+  const T kz = s.clamped ? T(0) : 1 / s.k_tilt_z;
+  const T ky = s.clamped ? T(0) : 1 / s.k_tilt_y;
   Matrix6<T> C = Matrix6<T>::Zero();
   C(u, u) = H / X.EA + ka;
   C(theta_x, theta_x) = H / X.GJ;
-  // (v0, θz): cantilever plus tilt spring along g = [H, 1]
-  C(v, v) = H * H * H / (3 * X.EI) + kr * H * H;
-  C(v, theta_z) = C(theta_z, v) = H * H / (2 * X.EI) + kr * H;
-  C(theta_z, theta_z) = H / X.EI + kr;
-  // (w0, θy): the same with g = [H, -1]
-  C(w, w) = C(v, v);
-  C(w, theta_y) = C(theta_y, w) = -C(v, theta_z);
-  C(theta_y, theta_y) = C(theta_z, theta_z);
+  // (v0, θz): cantilever plus the tilt-about-z spring along g = [H, 1]
+  C(v, v) = H * H * H / (3 * X.EI) + kz * H * H;
+  C(v, theta_z) = C(theta_z, v) = H * H / (2 * X.EI) + kz * H;
+  C(theta_z, theta_z) = H / X.EI + kz;
+  // (w0, θy): the same with the tilt-about-y spring and g = [H, -1]
+  C(w, w) = H * H * H / (3 * X.EI) + ky * H * H;
+  C(w, theta_y) = C(theta_y, w) = -(H * H / (2 * X.EI) + ky * H);
+  C(theta_y, theta_y) = H / X.EI + ky;
   return C;
 }
 

@@ -2,6 +2,7 @@
 // and their validation (MODEL.md §1).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -15,7 +16,9 @@ namespace perpgyro {
 enum class BaseKind {
   clamped,        ///< all base motion held
   log_plate,      ///< Kirchhoff plate, leading-order logarithmic springs (paper 2.13-2.15)
-  circular_plate  ///< Kirchhoff plate, exact rigid-inclusion springs (paper B5, B6, B8)
+  circular_plate,  ///< Kirchhoff plate, exact rigid-inclusion springs (paper B5, B6, B8)
+  square_plate,    ///< plate clamped along a square of side side_y (springs computed numerically)
+  rectangular_plate  ///< plate clamped along a side_y × side_z rectangle (computed numerically)
 };
 
 constexpr const char* to_string(BaseKind b) noexcept {
@@ -23,19 +26,33 @@ constexpr const char* to_string(BaseKind b) noexcept {
     case BaseKind::clamped: return "clamped";
     case BaseKind::log_plate: return "log-plate";
     case BaseKind::circular_plate: return "circular-plate";
+    case BaseKind::square_plate: return "square-plate";
+    case BaseKind::rectangular_plate: return "rectangular-plate";
   }
   return "clamped";
 }
 
-/// Parses "clamped", "log-plate" or "circular-plate"; empty on anything else.
+/// Parses "clamped", "log-plate", "circular-plate", "square-plate" or "rectangular-plate";
+/// empty on anything else.
 inline std::optional<BaseKind> parse_base(std::string_view s) noexcept {
   if (s == "clamped") return BaseKind::clamped;
   if (s == "log-plate") return BaseKind::log_plate;
   if (s == "circular-plate") return BaseKind::circular_plate;
+  if (s == "square-plate") return BaseKind::square_plate;
+  if (s == "rectangular-plate") return BaseKind::rectangular_plate;
   return std::nullopt;
 }
 
 constexpr bool is_plate(BaseKind b) noexcept { return b != BaseKind::clamped; }
+
+/// Plates clamped along straight edges, whose springs come from plate_stiffness.hpp.
+constexpr bool is_polygon_plate(BaseKind b) noexcept {
+  return b == BaseKind::square_plate || b == BaseKind::rectangular_plate;
+}
+
+/// The longest side over the shortest up to which the rectangular plate's solver converges to
+/// 1e-8 (the Michell series is centred on the inclusion, so elongated outlines converge slowly).
+inline constexpr double max_plate_aspect = 4;
 
 /// Thrown by `Parameters::validate`; `parameter()` is the member's name (e.g. "a_x").
 class ParameterError : public std::invalid_argument {
@@ -86,6 +103,8 @@ struct Parameters {
   T h = T(0.01);    ///< plate thickness [m]
   T E_p = 70e9;     ///< plate Young's modulus [Pa]
   T nu_p = T(0.3);  ///< plate Poisson ratio [-]
+  std::optional<T> side_y;  ///< square/rectangular plate: side along y [m]; unset = 2R
+  std::optional<T> side_z;  ///< rectangular plate: side along z [m]; unset = 2R
   BaseKind base = BaseKind::clamped;
 
   /// Torsional inertia in the tip's twist condition (MODEL.md §4): I_z if set, else I1.
@@ -93,6 +112,13 @@ struct Parameters {
 
   Section<T> x_section() const { return circular_section(a_x, E_x, G_x); }
   Section<T> z_section() const { return circular_section(a_z, E_z, G_z); }
+
+  /// Sides of the square or rectangular plate [m]: side_y / side_z if set, else 2R. A square
+  /// plate has both sides equal to plate_side_y().
+  T plate_side_y() const { return side_y ? *side_y : 2 * R; }
+  T plate_side_z() const {
+    return base == BaseKind::square_plate ? plate_side_y() : side_z ? *side_z : 2 * R;
+  }
 
   /// Plate flexural rigidity D = E_p h^3 / (12 (1 - nu_p^2)) [Pa m^3].
   T plate_rigidity() const { return E_p * h * h * h / (12 * (1 - nu_p * nu_p)); }
@@ -117,10 +143,34 @@ struct Parameters {
     positive("E_p", "plate Young's modulus [Pa]", E_p);
     if (!std::isfinite(static_cast<double>(nu_p)) || !(nu_p > -1 && nu_p < T(0.5)))
       fail("nu_p", "plate Poisson ratio", "in (-1, 0.5)", nu_p);
-    if (!(a_x < R)) {
+    if (side_y) positive("side_y", "plate side along y [m]", *side_y);
+    if (side_z) positive("side_z", "plate side along z [m]", *side_z);
+    if (!is_polygon_plate(base)) {
+      if (!(a_x < R)) {
+        std::ostringstream range;
+        range << "below the plate radius R = " << static_cast<double>(R) << " on a plate base";
+        fail("a_x", "X-beam radius [m]", range.str(), a_x);
+      }
+      return;
+    }
+    if (base == BaseKind::square_plate && side_z && !(*side_z == plate_side_y()))
+      fail("side_z", "plate side along z [m]",
+           "unset or equal to side_y on a square-plate base (use rectangular-plate)", *side_z);
+    const T sy = plate_side_y(), sz = plate_side_z();
+    if (!(2 * a_x < std::min(sy, sz))) {
       std::ostringstream range;
-      range << "below the plate radius R = " << static_cast<double>(R) << " on a plate base";
+      range << "below half the plate's shorter side, " << static_cast<double>(std::min(sy, sz) / 2)
+            << ", on a " << to_string(base) << " base";
       fail("a_x", "X-beam radius [m]", range.str(), a_x);
+    }
+    if (!(std::max(sy, sz) <= T(max_plate_aspect) * std::min(sy, sz))) {
+      std::ostringstream range;
+      range << "at most " << max_plate_aspect << " times the other side, "
+            << static_cast<double>(T(max_plate_aspect) * std::min(sy, sz));
+      const bool y_long = sy > sz;
+      fail(y_long ? "side_y" : "side_z",
+           y_long ? "plate side along y [m]" : "plate side along z [m]", range.str(),
+           y_long ? sy : sz);
     }
   }
 
@@ -161,6 +211,8 @@ Parameters<W> cast_parameters(const Parameters<T>& p) {
   q.h = W(p.h);
   q.E_p = W(p.E_p);
   q.nu_p = W(p.nu_p);
+  if (p.side_y) q.side_y = W(*p.side_y);
+  if (p.side_z) q.side_z = W(*p.side_z);
   q.base = p.base;
   return q;
 }

@@ -10,6 +10,7 @@
 #include "junction.hpp"
 #include "parallel.hpp"
 #include "parameters.hpp"
+#include "plate_stiffness.hpp"
 #include "q_matrix.hpp"
 #include "roots.hpp"
 #include "spinner.hpp"

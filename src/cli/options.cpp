@@ -33,12 +33,17 @@ const std::vector<ParamOption>& param_options() {
        &P::m},
       {"", "I0", "I0", "spinner inertia about the transverse axes [kg m^2]", &P::I0},
       {"", "I1", "I1", "spinner inertia about the spin axis [kg m^2]", &P::I1},
-      {"", "Iz", "I_z", "torsional inertia turned by the tip's twist [kg m^2]", nullptr},
+      {"", "Iz", "I_z", "torsional inertia turned by the tip's twist [kg m^2]", nullptr, &P::I_z,
+       &P::Iz, "follows I1"},
       {"Plate (used by the plate bases, checked on every base)", "R", "R", "plate radius [m]",
        &P::R},
       {"", "thickness", "h", "plate thickness [m]", &P::h},
       {"", "Ep", "E_p", "plate Young's modulus [Pa]", &P::E_p},
       {"", "nu", "nu_p", "plate Poisson ratio [-]", &P::nu_p},
+      {"", "side-y", "side_y", "square/rectangular plate: side along y [m]", nullptr, &P::side_y,
+       &P::plate_side_y, "2R"},
+      {"", "side-z", "side_z", "rectangular plate: side along z [m]", nullptr, &P::side_z,
+       &P::plate_side_z, "2R"},
   };
   return table;
 }
@@ -46,7 +51,8 @@ const std::vector<ParamOption>& param_options() {
 namespace {
 
 const std::vector<std::string> models = {"perpendicular", "ex-ctbc", "parallel"};
-const std::vector<std::string> bases = {"clamped", "log-plate", "circular-plate"};
+const std::vector<std::string> bases = {"clamped", "log-plate", "circular-plate", "square-plate",
+                                        "rectangular-plate"};
 const std::vector<std::string> formats = {"wide", "long"};
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
@@ -135,7 +141,9 @@ po::options_description model_options(bool with_model = true) {
                         "extended tip conditions; same branches) | parallel (spinner on the "
                         "X-beam's top, spin axis along it; 5 branches, no Z-beam)");
   model.add_options()("base", text("NAME")->default_value(to_string(BaseKind::clamped)),
-                      "X-beam base: clamped | log-plate | circular-plate");
+                      "X-beam base: clamped | log-plate | circular-plate | square-plate | "
+                      "rectangular-plate (the last two: springs computed numerically)")(
+      "side", text("N"), "square or rectangular plate: both sides [m] (--side-y and --side-z)");
   all.add(model);
   const Grid<double> g;
   po::options_description grid(grid_heading, help_width);
@@ -152,8 +160,8 @@ po::options_description model_options(bool with_model = true) {
       if (group) all.add(*group);
       group.emplace(o.group, help_width);
     }
-    const std::string help =
-        std::string(o.what) + ", " + valid_range(o.member) + (o.field ? "" : " (default: = I1)");
+    const std::string help = std::string(o.what) + ", " + valid_range(o.member) +
+                             (o.field ? "" : std::string(" (default: ") + o.unset + ")");
     group->add_options()(o.option, o.field ? number(defaults.*o.field) : text("N"), help.c_str());
   }
   all.add(*group);
@@ -219,10 +227,23 @@ std::vector<std::string> option_names(const po::options_description& d) {
                                      : "--step must be > 0, got " + shortest(s.grid.step));
   for (const ParamOption& o : param_options()) {
     if (name != o.member) continue;
-    const double value = o.field ? p.*o.field : p.Iz();
-    const std::string range = name == "a_x" && value > 0 ? "< --R (" + shortest(p.R) + ") on a " +
-                                                               to_string(p.base) + " base"
-                                                         : valid_range(name);
+    const double value = o.field                ? p.*o.field
+                         : (p.*o.optional) ? *(p.*o.optional)
+                                           : (p.*o.effective)();
+    const double shorter = std::min(p.plate_side_y(), p.plate_side_z());
+    std::string range = valid_range(name);
+    if (name == "a_x" && value > 0)
+      range = is_polygon_plate(p.base) ? "< half the plate's shorter side (" +
+                                             shortest(shorter / 2) + ") on a " +
+                                             to_string(p.base) + " base"
+                                       : "< --R (" + shortest(p.R) + ") on a " +
+                                             to_string(p.base) + " base";
+    if (name == "side_z" && value > 0 && p.base == BaseKind::square_plate)
+      range = "equal to --side-y (" + shortest(p.plate_side_y()) +
+              ") on a square-plate base; use --side, or rectangular-plate";
+    else if ((name == "side_y" || name == "side_z") && value > 0)
+      range = "at most " + shortest(max_plate_aspect) + " times the other side (" +
+              shortest(max_plate_aspect * shorter) + ")";
     throw UsageError("--" + std::string(o.option) + " (" + o.what + ") must be " + range +
                      ", got " + shortest(value));
   }
@@ -261,8 +282,13 @@ Settings settings_from(const po::variables_map& vm, Command command) {
     const double x = parse_number(o.option, get(o.option), o.what);
     if (o.field)
       s.params.*o.field = x;
-    else
-      s.params.I_z = x;
+    else if (o.optional)
+      (s.params.*o.optional).emplace(x);
+  }
+  if (vm.count("side")) {
+    if (vm.count("side-y") || vm.count("side-z"))
+      throw UsageError("--side sets both --side-y and --side-z; give either --side or those");
+    s.params.side_y = s.params.side_z = parse_number("side", get("side"), "plate side [m]");
   }
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
@@ -327,11 +353,11 @@ std::string to_ini(const Settings& s) {
     if (*o.group) out += std::string("\n# ") + o.group + "\n";
     if (o.field)
       out += entry(o.option, shortest(s.params.*o.field), o.what);
-    else if (s.params.I_z)
-      out += entry(o.option, shortest(*s.params.I_z), o.what);
-    else  // left unset, so that it keeps following I1 when the file is read back
-      out += "# " + entry(o.option, shortest(s.params.Iz()),
-                          (std::string(o.what) + "; unset: follows I1").c_str());
+    else if (s.params.*o.optional)
+      out += entry(o.option, shortest(*(s.params.*o.optional)), o.what);
+    else  // left unset, so that it keeps its default rule when the file is read back
+      out += "# " + entry(o.option, shortest((s.params.*o.effective)()),
+                          (std::string(o.what) + "; unset: " + o.unset).c_str());
   }
   return out;
 }

@@ -36,7 +36,11 @@ struct ParamOption {
   const char* option;  ///< CLI option without "--", also the config-file key
   const char* member;  ///< Parameters member name, as ParameterError::parameter() reports it
   const char* what;    ///< description with unit, for --help and INI comments
-  double Parameters<double>::*field;  ///< nullptr for I_z, which is optional
+  double Parameters<double>::*field;  ///< nullptr for the optional ones (I_z, the plate sides)
+  /// For an optional parameter: the member, its effective value when unset, and what unset means.
+  std::optional<double> Parameters<double>::*optional = nullptr;
+  double (Parameters<double>::*effective)() const = nullptr;
+  const char* unset = nullptr;
 };
 
 /// The physical parameters in help and INI order.

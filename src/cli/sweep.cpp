@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <boost/program_options.hpp>
 #include <perpgyro/ex_ctbc.hpp>
 #include <perpgyro/parallel.hpp>
 #include <perpgyro/version.hpp>
@@ -156,6 +157,82 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
   return report.finish(points, s.quiet);
 }
 
+// The same, for one model on a list of bases: solvers of one type, as many as the bases.
+template <class SolverT>
+int run_family_list(const Settings& s, const char* command, const std::vector<Family>& families,
+                    const std::string& title, const std::vector<SolverT>& solvers) {
+  if (!s.plot.empty() && s.plot == s.output)
+    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
+  OutputFile csv_file(s.output, "--output");
+  std::optional<OutputFile> svg_file;
+  if (!s.plot.empty()) svg_file.emplace(s.plot, "--plot");
+
+  const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
+  CsvWriter csv(csv_file, s.format, families);
+  std::optional<CampbellPlot> plot;
+  if (svg_file) plot.emplace(points, families);
+  Progress progress(!s.quiet, points);
+  Report report(families);
+  std::vector<std::vector<typename SolverT::spectrum_type>> buffers(
+      solvers.size(), std::vector<typename SolverT::spectrum_type>(block));
+  std::vector<RootsView> views(solvers.size());
+  for (std::size_t first = 0; first < points; first += block) {
+    const std::size_t count = std::min(block, points - first);
+    for (std::size_t f = 0; f < solvers.size(); ++f)
+      solve_range(solvers[f], s.grid, first, count, buffers[f].data(), s.threads);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double gyricity = s.grid.at(first + i);
+      for (std::size_t f = 0; f < solvers.size(); ++f) views[f] = view(buffers[f][i]);
+      csv.add(gyricity, views.data());
+      if (plot) plot->add(gyricity, views.data());
+      report.add(gyricity, views.data(), progress);
+    }
+    csv.flush();
+    progress.advance(count);
+  }
+  progress.clear();
+  if (svg_file) {
+    svg_file->write(plot->svg(title, "perpgyro " + std::string(version) + " " + command +
+                                         ", parameters:\n" + to_ini(s)));
+    svg_file->commit();
+  }
+  csv_file.commit();
+  return report.finish(points, s.quiet);
+}
+
+// compare --bases a,b,c: the perpendicular gyroscope on each base (the paper's figure 7).
+int run_compare_bases(const Settings& s, const std::string& list) {
+  if (!s.values["base"].defaulted())
+    throw UsageError("--bases replaces --base; give one of them");
+  if (list.find(',') == std::string::npos)
+    throw UsageError("--bases needs at least two bases, got '" + list + "'");
+  std::vector<Family> families;
+  std::vector<Solver<double>> solvers;
+  std::string names;
+  for (std::size_t at = 0; at <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', at), list.size());
+    const std::string name = list.substr(at, comma - at);
+    const std::optional<BaseKind> base = parse_base(name);
+    if (!base)
+      throw UsageError("--bases must be a comma-separated list of clamped, log-plate, "
+                       "circular-plate, square-plate, rectangular-plate; got '" + name + "'");
+    for (const Family& f : families)
+      if (f.name == name) throw UsageError("--bases names '" + name + "' twice");
+    Parameters<double> p = s.params;
+    p.base = *base;
+    try {
+      solvers.emplace_back(p);
+    } catch (const ParameterError& e) {
+      throw UsageError("--bases: on the " + name + " base: " + e.what());
+    }
+    families.push_back({name, Solver<double>::branches, families.size() % 2 == 1});
+    names += (names.empty() ? "" : ", ") + name;
+    at = comma + 1;
+  }
+  return run_family_list(s, "compare", families,
+                         "Perpendicular gyroscope on " + names + ", " + length_text(s), solvers);
+}
+
 }  // namespace
 
 int run_sweep(const std::vector<std::string>& args) {
@@ -174,9 +251,15 @@ int run_sweep(const std::vector<std::string>& args) {
 }
 
 int run_compare(const std::vector<std::string>& args) {
-  const std::optional<Settings> parsed = parse(Command::compare, args);
+  boost::program_options::options_description extra("Several bases", 100);
+  extra.add_options()("bases", boost::program_options::value<std::string>()->value_name("LIST"),
+                      "instead of the two models on --base: the perpendicular gyroscope on each "
+                      "base of the comma-separated LIST (e.g. circular-plate,square-plate), "
+                      "columns prefixed by the base");
+  const std::optional<Settings> parsed = parse(Command::compare, args, &extra);
   if (!parsed) return exit_ok;  // --help
   const Settings& s = *parsed;
+  if (s.values.count("bases")) return run_compare_bases(s, s.values["bases"].as<std::string>());
   const std::vector<Family> families = {{"perpendicular", Solver<double>::branches, true},
                                         {"parallel", ParallelSolver<double>::branches, false}};
   const std::string title = "Perpendicular (dashed, " + length_text(s) +

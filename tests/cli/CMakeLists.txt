@@ -13,7 +13,7 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 # Good input, one test per case in cases.sh.
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
              params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
-             compare_csv compare_svg)
+             compare_csv compare_svg square_plate compare_bases)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -92,3 +92,15 @@ cli_bad(unwritable_plot "--plot: cannot write 'no-such-dir/x.svg'"
 cli_bad(output_is_directory "Is a directory" sweep -o .)
 cli_bad(plot_is_output "--plot and --output name the same file" sweep -o out.csv --plot out.csv)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
+cli_bad(ax_too_big_square "--ax (X-beam radius [m]) must be < half the plate's shorter side (0.5)"
+        sweep --base square-plate --side 1 --ax 0.5)
+cli_bad(rectangle_too_long "--side-y (square/rectangular plate: side along y [m]) must be at most 4"
+        sweep --base rectangular-plate --side-y 9 --side-z 2)
+cli_bad(square_unequal_sides "--side-z (rectangular plate: side along z [m]) must be equal to --side-y"
+        sweep --base square-plate --side-y 2 --side-z 1)
+cli_bad(side_and_side_y "--side sets both" sweep --base square-plate --side 2 --side-y 2)
+cli_bad(negative_side "--side-y (square/rectangular plate: side along y [m]) must be > 0"
+        sweep --base square-plate --side -2)
+cli_bad(bases_unknown "--bases must be a comma-separated list" compare --bases circular,square-plate)
+cli_bad(bases_and_base "--bases replaces --base" compare --base clamped --bases clamped,log-plate)
+cli_bad(bases_only_one "--bases needs at least two bases" compare --bases square-plate)

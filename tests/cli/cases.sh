@@ -208,4 +208,61 @@ assert [bool(l.getAttribute("stroke-dasharray")) for l in legend] == [True, Fals
 PY
 }
 
+case_square_plate() {  # the issue's run, the params springs, and --side = --side-y + --side-z
+  "$bin" sweep --base square-plate --side 2 --L 0.1 --omax 200 --step 10 > sq.csv 2> err.txt
+  expect_eq "$(head -n 1 sq.csv)" "$wide_header" "header"
+  expect_eq "$(wc -l < sq.csv)" 22 "line count"
+  expect_eq "$(tail -n +2 sq.csv | cut -d, -f8 | sort -u)" ok "statuses"
+  [ ! -s err.txt ] || fail "stderr not empty: $(cat err.txt)"
+  # the default side is 2R, and a 2 x 2 rectangle is the same plate (to the solver's accuracy)
+  "$bin" sweep --base square-plate --L 0.1 --omax 200 --step 10 | cmp -s - sq.csv ||
+    fail "default side is not 2R"
+  "$bin" sweep --base rectangular-plate --side-y 2 --side-z 2 --L 0.1 --omax 200 --step 10 \
+    > rect.csv
+  paste -d, sq.csv rect.csv | awk -F, 'NR > 1 { for (k = 2; k <= 7; ++k) {
+      d = $k / $(k + 8) - 1; if (d < 0) d = -d; if (d > 1e-9) exit 1 } }' ||
+    fail "2 x 2 rectangle differs from the square"
+  # params: springs as comments, and the INI reads back to the same sweep
+  "$bin" params --base rectangular-plate --side-y 2 --side-z 1 > p.ini
+  grep -q '^side-y = 2 ' p.ini || fail "side-y not in the INI"
+  grep -q '^side-z = 1 ' p.ini || fail "side-z not in the INI"
+  grep -q '^#   k_u = .* N/m (estimated error ' p.ini || fail "k_u line"
+  grep -q '^#   k_tilt_y = .* N m/rad (estimated error ' p.ini || fail "k_tilt_y line"
+  grep -q '^#   status: ok' p.ini || fail "status line"
+  ky=$(sed -n 's/^#   k_tilt_y = \([^ ]*\).*/\1/p' p.ini)
+  kz=$(sed -n 's/^#   k_tilt_z = \([^ ]*\).*/\1/p' p.ini)
+  awk -v y="$ky" -v z="$kz" 'BEGIN { exit !(y > 1.05 * z) }' ||
+    fail "narrow in z: k_tilt_y ($ky) should exceed k_tilt_z ($kz)"
+  "$bin" sweep --config p.ini --omax 50 --step 10 > a.csv
+  "$bin" sweep --base rectangular-plate --side-y 2 --side-z 1 --omax 50 --step 10 > b.csv
+  cmp -s a.csv b.csv || fail "params INI does not reproduce the sweep"
+}
+
+case_compare_bases() {  # one model on several bases: the columns are each base's own sweep
+  local opts=(--L 0.5 --omax 100 --step 5)
+  "$bin" compare --bases circular-plate,square-plate "${opts[@]}" --plot c.svg > c.csv
+  header="Omega"
+  for b in circular-plate square-plate; do
+    for k in 1 2 3 4 5 6; do header+=",${b}_omega_$k"; done
+  done
+  header+=",circular-plate_status,square-plate_status"
+  expect_eq "$(head -n 1 c.csv)" "$header" "header"
+  "$bin" sweep --base circular-plate "${opts[@]}" > circ.csv
+  "$bin" sweep --base square-plate "${opts[@]}" > sq.csv
+  cut -d, -f1-7,14 c.csv | tail -n +2 | cmp -s - <(tail -n +2 circ.csv) ||
+    fail "circular-plate columns differ from sweep"
+  cut -d, -f1,8-13,15 c.csv | tail -n +2 | cmp -s - <(tail -n +2 sq.csv) ||
+    fail "square-plate columns differ from sweep"
+  python3 - c.svg <<'PY' || fail "compare --bases SVG check failed"
+import sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+paths = doc.getElementsByTagName("path")
+assert len(paths) == 12, f"{len(paths)} paths"
+assert len({p.getAttribute("stroke") for p in paths}) == 2, "one colour per base"
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+for label in ["circular-plate", "square-plate"]:
+    assert label in texts, label
+PY
+}
+
 "case_$name"

@@ -116,3 +116,17 @@ TEST_CASE("the X-beam must fit inside the plate, on plate bases only", "[paramet
   p.nu_p = 2;
   REQUIRE_NOTHROW(p.validate());
 }
+
+TEST_CASE("cast_parameters keeps the plate sides, set or unset", "[parameters]") {
+  perpgyro::Parameters<double> p;
+  p.base = BaseKind::rectangular_plate;
+  p.side_y = 1.25;
+  const auto q = perpgyro::detail::cast_parameters<long double>(p);
+  REQUIRE(q.side_y);
+  CHECK(*q.side_y == 1.25L);
+  CHECK_FALSE(q.side_z);
+  CHECK(q.plate_side_z() == 2 * q.R);  // unset: 2R
+  CHECK(q.base == BaseKind::rectangular_plate);
+  CHECK(perpgyro::parse_base("square-plate") == BaseKind::square_plate);
+  CHECK(std::string(perpgyro::to_string(BaseKind::rectangular_plate)) == "rectangular-plate");
+}

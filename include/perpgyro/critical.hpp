@@ -1,0 +1,246 @@
+// Critical speeds: where the eigenfrequency branches ω_b(Ω) meet an excitation line ω = kΩ
+// (k = 1 the spinner's own unbalance, k = 3 a three-bladed rotor's blade passing, any k > 0).
+//
+// On the line Ω = ω/k the dynamic stiffness of MODEL.md §5 becomes
+//   P = K − ω²M + iω(ω/k)G = K − ω² B,   B = M − (i/k) G  (Hermitian),
+// so the crossings are the eigenvalues s = ω² of the Hermitian pencil (K, B), all at once and
+// exactly, with no sampling of the branches. K is positive definite, so the pencil is definite
+// whatever B is, and its eigenvalues are real. B's gyroscopic block [[I0, −iI1/k], [iI1/k, I0]]
+// has eigenvalues I0 ± I1/k: when I1/k ≥ I0 (a disc-like spinner at k = 1) B has one eigenvalue
+// ≤ 0, the pencil one eigenvalue s ≤ 0 or at infinity, and one branch has no crossing. That
+// branch is the nutation branch (the top one): its slope tends to I1/I0 ≥ k (MODEL.md §7), so it
+// stays above the line, while every lower branch starts above it (ω > 0 at Ω = 0) and ends below
+// it (it levels off or falls). By Sylvester's law of inertia the pencil has exactly as many
+// positive eigenvalues as B has, N or N − 1, so each branch crosses the line once, or, the
+// nutation branch, not at all; ascending ω, crossing i lies on branch i.
+//
+// Also here: the Ω-independent description of each model (flexibility, mass, gyroscopic pair)
+// in any scalar type, which the sensitivities reuse.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "ex_ctbc.hpp"
+#include "parallel.hpp"
+#include "q_matrix.hpp"
+#include "roots.hpp"
+
+namespace perpgyro {
+
+/// A gyroscopic system K − ω²M + iωΩG through its flexibility F = K⁻¹ (symmetric positive
+/// definite), the diagonal of M, and the pair (a, b) with G(a, b) = I1 = −G(b, a).
+template <class W, int N>
+struct GyroscopicSystem {
+  Eigen::Matrix<W, N, N> F;
+  Eigen::Matrix<W, N, 1> mass;
+  int a = 0, b = 1;
+  W I1 = 0;
+};
+
+/// The perpendicular gyroscope (the paper's Q: F = A B⁻¹), in the scalar W.
+template <class W, class T>
+GyroscopicSystem<W, 6> perpendicular_system(const Parameters<T>& p) {
+  const Parameters<W> q = detail::cast_parameters<W>(p);
+  return {assemble_q(q).tip_flexibility(), spinner_mass(q), dof::theta_x, dof::theta_y, q.I1};
+}
+
+/// The Ex-CTBC model (its own Q_ex), in the scalar W.
+template <class W, class T>
+GyroscopicSystem<W, 6> ex_ctbc_system(const Parameters<T>& p) {
+  const Parameters<W> q = detail::cast_parameters<W>(p);
+  return {assemble_ex_ctbc(q).tip_flexibility(), spinner_mass(q), dof::theta_x, dof::theta_y,
+          q.I1};
+}
+
+/// The parallel gyroscope (five DOFs), in the scalar W.
+template <class W, class T>
+GyroscopicSystem<W, 5> parallel_system(const Parameters<T>& p) {
+  const Parameters<W> q = detail::cast_parameters<W>(p);
+  return {parallel_flexibility(q), parallel_mass(q), parallel_dof::theta_y, parallel_dof::theta_z,
+          q.I1};
+}
+
+/// The system behind each model's solver, built from `p` in the scalar W (the solver's own
+/// parameters by default, in its work precision).
+template <class W, class T, class X>
+GyroscopicSystem<W, 6> model_system(const Solver<T>&, const Parameters<X>& p) {
+  return perpendicular_system<W>(p);
+}
+template <class W, class T, class X>
+GyroscopicSystem<W, 6> model_system(const ExCtbcSolver<T>&, const Parameters<X>& p) {
+  return ex_ctbc_system<W>(p);
+}
+template <class W, class T, class X>
+GyroscopicSystem<W, 5> model_system(const ParallelSolver<T>&, const Parameters<X>& p) {
+  return parallel_system<W>(p);
+}
+template <class SolverT>
+auto model_system(const SolverT& s) {
+  using W = typename detail::work_precision<typename SolverT::real_type>::type;
+  return model_system<W>(s, s.parameters());
+}
+
+/// Why a branch has no crossing with the line ω = kΩ.
+enum class NoCrossing {
+  none,            ///< every branch crosses the line
+  nutation_above,  ///< I1/I0 > k: the nutation branch's slope tends to I1/I0, above the line's
+  nutation_parallel  ///< I1/I0 = k: the nutation branch tends to the line, meeting it at infinity
+};
+
+constexpr const char* to_string(NoCrossing n) noexcept {
+  switch (n) {
+    case NoCrossing::none: return "none";
+    case NoCrossing::nutation_above: return "nutation_above";
+    case NoCrossing::nutation_parallel: return "nutation_parallel";
+  }
+  return "none";
+}
+
+/// One crossing of branch `branch` (1-based) with the line ω = kΩ.
+template <class T>
+struct CriticalSpeed {
+  int branch = 0;
+  T gyricity = std::numeric_limits<T>::quiet_NaN();  ///< Ω [rad/s]
+  T omega = std::numeric_limits<T>::quiet_NaN();     ///< ω = kΩ [rad/s]
+  Status status = Status::failed;
+  /// |ω − ω_b(Ω)| / ω, ω_b the determinant solver's branch at Ω: the two routes' agreement
+  T mismatch = std::numeric_limits<T>::quiet_NaN();
+};
+
+/// Every crossing of one excitation order, ascending in ω.
+template <class T, int N>
+struct CriticalSpeeds {
+  T order = 1;  ///< k
+  int count = 0;  ///< crossings found: N, or N − 1 when `missing` is not `none`
+  std::array<CriticalSpeed<T>, N> crossings{};  ///< the first `count` entries are used
+  NoCrossing missing = NoCrossing::none;
+  int missing_branch = 0;  ///< the branch without a crossing (N), 0 when none
+  Status status = Status::failed;  ///< the worst status of the crossings
+};
+
+namespace detail {
+
+/// ω of the positive eigenvalues s = ω² of the pencil (K, M − (i/k)G), ascending, in W; the
+/// first `count` entries are used. Each is taken from whichever of two Hermitian forms resolves
+/// it to full relative precision (absolute errors are ε times the largest eigenvalue of the
+/// form): σ = 1/s from R* B̃ R (F̃ = R R*) for the low crossings, s from K̃^{1/2} B̃⁻¹ K̃^{1/2}
+/// for the high ones (tilde: mass-scaled).
+template <class W, int N>
+std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& count) {
+  using C = std::complex<W>;
+  using MatC = Eigen::Matrix<C, N, N>;
+  using MatW = Eigen::Matrix<W, N, N>;
+  using std::sqrt;
+  Eigen::Matrix<W, N, 1> root_m;
+  for (int i = 0; i < N; ++i) root_m(i) = sqrt(sys.mass(i));
+  MatW Ft = root_m.asDiagonal() * ((sys.F + sys.F.transpose()) / 2) * root_m.asDiagonal();
+  const W g = sys.I1 / (root_m(sys.a) * root_m(sys.b) * k);  // B̃ = I − i g (e_a e_bᵀ − e_b e_aᵀ)
+  MatC Bt = MatC::Identity();
+  Bt(sys.a, sys.b) = C(0, -g);
+  Bt(sys.b, sys.a) = C(0, g);
+  count = g < 1 ? N : N - 1;  // B̃'s gyroscopic block has eigenvalues 1 ± g
+
+  const Eigen::LLT<MatW> llt(Ft);
+  const MatC R = MatW(llt.matrixL()).template cast<C>();
+  const MatC Cm = R.adjoint() * Bt * R;
+  const Eigen::SelfAdjointEigenSolver<MatC> ec(Cm, Eigen::EigenvaluesOnly);
+  std::array<W, N> omega;
+  omega.fill(std::numeric_limits<W>::quiet_NaN());
+  W sigma_max = 0;
+  for (int i = 0; i < N; ++i) sigma_max = std::max(sigma_max, std::abs(ec.eigenvalues()(i)));
+  // the `count` largest σ, descending, are the crossings ascending
+  for (int i = 0; i < count; ++i) omega[i] = 1 / sqrt(ec.eigenvalues()(N - 1 - i));
+  if (g == 1) return omega;  // B̃ singular: the second form does not exist
+
+  const Eigen::SelfAdjointEigenSolver<MatW> ef(Ft);
+  Eigen::Matrix<W, N, 1> inv_root;
+  for (int i = 0; i < N; ++i) inv_root(i) = 1 / sqrt(ef.eigenvalues()(i));
+  const MatC S = (ef.eigenvectors() * inv_root.asDiagonal() * ef.eigenvectors().transpose())
+                     .template cast<C>();
+  MatC Binv = MatC::Identity();
+  const W d = 1 / (1 - g * g);
+  Binv(sys.a, sys.a) = Binv(sys.b, sys.b) = d;
+  Binv(sys.a, sys.b) = C(0, g * d);
+  Binv(sys.b, sys.a) = C(0, -g * d);
+  const Eigen::SelfAdjointEigenSolver<MatC> ee(S * Binv * S, Eigen::EigenvaluesOnly);
+  W s_max = 0;
+  for (int i = 0; i < N; ++i) s_max = std::max(s_max, std::abs(ee.eigenvalues()(i)));
+  // positive s ascending are the last `count` eigenvalues
+  for (int i = 0; i < count; ++i) {
+    const W s = ee.eigenvalues()(N - count + i);
+    const W sigma = 1 / (omega[i] * omega[i]);
+    if (s > 0 && s_max / s < sigma_max / sigma) omega[i] = sqrt(s);
+  }
+  return omega;
+}
+
+}  // namespace detail
+
+/// The crossings of every branch of `solver`'s model with the line ω = kΩ, `order` = k > 0.
+/// Each crossing's branch is located on the determinant solver's spectrum at that Ω (an
+/// independent route); `mismatch` is their relative disagreement, and a crossing whose branch
+/// cannot be located to 1e-8 is flagged ill_conditioned (to 1e-6: failed).
+template <class SolverT>
+auto critical_speeds(const SolverT& solver, typename SolverT::real_type order) {
+  using T = typename SolverT::real_type;
+  constexpr int N = SolverT::branches;
+  if (!(order > 0) || !std::isfinite(static_cast<double>(order)))
+    throw std::invalid_argument("order (k of the line omega = k Omega) must be finite and > 0");
+  const auto sys = model_system(solver);
+  using W = decltype(sys.I1);
+  CriticalSpeeds<T, N> out;
+  out.order = order;
+  int count = 0;
+  const std::array<W, N> omega = detail::line_crossings(sys, W(order), count);
+  out.count = count;
+  if (count < N) {
+    out.missing_branch = N;
+    const W slope = sys.I1 / sys.mass(sys.a);
+    out.missing = slope == W(order) ? NoCrossing::nutation_parallel : NoCrossing::nutation_above;
+  }
+  Status worst_status = Status::ok;
+  for (int i = 0; i < count; ++i) {
+    CriticalSpeed<T>& c = out.crossings[i];
+    c.omega = static_cast<T>(omega[i]);
+    c.gyricity = static_cast<T>(omega[i] / W(order));
+    c.branch = i + 1;
+    if (!(c.omega > 0) || !std::isfinite(static_cast<double>(c.omega))) {
+      c.status = Status::failed;
+      worst_status = worst(worst_status, c.status);
+      continue;
+    }
+    // locate it on the spectrum at that Ω: the nearest root names the branch
+    const auto spectrum = solver.solve(c.gyricity);
+    int nearest = -1;
+    T best = std::numeric_limits<T>::infinity();
+    for (int b = 0; b < N; ++b) {
+      const T d = std::abs(spectrum.roots[b].omega - c.omega);
+      if (d < best) best = d, nearest = b;
+    }
+    c.mismatch = best / c.omega;
+    c.status = Status::ok;
+    if (nearest < 0 || !usable(spectrum.roots[nearest].status)) {
+      c.status = Status::failed;
+    } else {
+      c.branch = nearest + 1;
+      if (spectrum.roots[nearest].multiplicity > 1) c.status = Status::multiple;
+      if (c.mismatch > T(1e-8)) c.status = worst(c.status, Status::ill_conditioned);
+      if (c.mismatch > T(1e-6)) c.status = Status::failed;
+      if (spectrum.roots[nearest].status == Status::ill_conditioned)
+        c.status = worst(c.status, Status::ill_conditioned);
+    }
+    worst_status = worst(worst_status, c.status);
+  }
+  out.status = worst_status;
+  return out;
+}
+
+}  // namespace perpgyro

@@ -2,7 +2,10 @@
 // Phil. Trans. R. Soc. A 382 (2024) 20230358). Umbrella header.
 #pragma once
 
+#include "asymptotes.hpp"
 #include "base.hpp"
+#include "critical.hpp"
+#include "dual.hpp"
 #include "ex_ctbc.hpp"
 #include "frame.hpp"
 #include "gyroscopic.hpp"
@@ -12,6 +15,7 @@
 #include "parameters.hpp"
 #include "q_matrix.hpp"
 #include "roots.hpp"
+#include "sensitivity.hpp"
 #include "spinner.hpp"
 #include "status.hpp"
 #include "sweep.hpp"

@@ -1,0 +1,113 @@
+// High-spin asymptotes: the determinant solver's branches at Ω = 1e5 and 1e6 against the
+// expansion (leading terms and their O(Ω⁻²) coefficients), the locked-tilt frequencies and the
+// precession coefficient against the frame model's tip stiffness (an independent assembly),
+// and the O(Ω⁻¹) splitting where the parallel gyroscope's locked frequencies are double.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include <perpgyro/asymptotes.hpp>
+#include <perpgyro/frame.hpp>
+
+#include "random_parameters.hpp"
+
+using namespace perpgyro;
+using P = Parameters<double>;
+using LD = long double;
+
+namespace {
+
+// ω_k/leading_k − 1 at Ω
+template <class SolverT, class A>
+double rel_error(const SolverT& solver, const A& a, int k, double gyricity) {
+  const auto s = solver.solve(gyricity);
+  REQUIRE(usable(s.roots[k].status));
+  return s.roots[k].omega / a.leading(k, gyricity) - 1;
+}
+
+template <class SolverT>
+void check_expansion(const SolverT& solver) {
+  constexpr int N = SolverT::branches;
+  const auto a = asymptotes(solver);
+  for (int k = 0; k < N; ++k) {
+    INFO("branch " << k + 1 << " (0-based " << k << "), correction " << a.correction[k]);
+    const double e5 = rel_error(solver, a, k, 1e5), e6 = rel_error(solver, a, k, 1e6);
+    INFO("relative errors at 1e5: " << e5 << ", at 1e6: " << e6);
+    if (a.error_order[k] == 2) {
+      // At 1e6 the error is the predicted correction/Ω²: the next term is O(Ω⁻⁴), of relative
+      // size about (correction/Ω²)² (bounded here with a factor 100), and the solver's
+      // rounding, 1e-12 relative, is 1 in these units.
+      const double c = a.correction[k], next6 = 100 * c * c / 1e12;
+      REQUIRE(std::abs(e6 * 1e12 - c) <= 1e-3 * std::abs(c) + next6 + 2);
+      // Where 1e5 is already asymptotic, its error is 100 times the error at 1e6.
+      if (std::abs(c) / 1e10 < 1e-5) REQUIRE(std::abs(e5 * 1e10 - c) <= 0.02 * std::abs(c) + 0.02);
+    } else {
+      // a double locked frequency: the two branches split from it by O(1/Ω)
+      REQUIRE(std::abs(e5) > 1e-9);
+      REQUIRE(e5 / e6 == Approx(10).epsilon(0.02));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("branches at high spin follow the asymptotes to the predicted order", "[asymptotes]") {
+  for (BaseKind base : perpgyro_test::all_bases) {
+    P p;
+    p.base = base;
+    INFO(to_string(base));
+    check_expansion(Solver<double>(p));
+    check_expansion(ParallelSolver<double>(p));
+  }
+  std::mt19937_64 g(7031);
+  for (int n = 0; n < 12; ++n) {
+    const P p = perpgyro_test::random_parameters(g, perpgyro_test::all_bases[n % 3]);
+    INFO("random set " << n);
+    check_expansion(Solver<double>(p));
+    check_expansion(ParallelSolver<double>(p));
+  }
+}
+
+TEST_CASE("asymptote constants from the frame model's tip stiffness", "[asymptotes]") {
+  std::mt19937_64 g(99);
+  for (int n = 0; n < 9; ++n) {
+    const P p = n < 3 ? P{} : perpgyro_test::random_parameters(g, perpgyro_test::all_bases[n % 3]);
+    P q = p;
+    q.base = perpgyro_test::all_bases[n % 3];
+    INFO("set " << n << " " << to_string(q.base));
+    const Solver<double> solver(q);
+    const auto a = asymptotes(solver);
+    const Matrix6<LD> K = frame_tip_stiffness(detail::cast_parameters<LD>(q));
+    const Matrix6<LD> F = frame_tip_flexibility(detail::cast_parameters<LD>(q));
+    REQUIRE(a.nutation_slope == Approx(q.I1 / q.I0).epsilon(1e-15));
+    REQUIRE(a.nutation_offset ==
+            Approx(double((K(dof::theta_x, dof::theta_x) + K(dof::theta_y, dof::theta_y)) / LD(q.I0)))
+                .epsilon(1e-9));
+    const LD det_ab = F(3, 3) * F(4, 4) - F(3, 4) * F(4, 3);
+    REQUIRE(a.precession == Approx(double(1 / (LD(q.I1) * std::sqrt(det_ab)))).epsilon(1e-9));
+    // the tip with its two tilts held: pencil (K_r, M_r) on [u, v, w, θz]
+    const int keep[4] = {dof::u, dof::v, dof::w, dof::theta_z};
+    Eigen::Matrix<LD, 4, 4> Kr, Mr = Eigen::Matrix<LD, 4, 4>::Zero();
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) Kr(i, j) = K(keep[i], keep[j]);
+    Mr.diagonal() << q.m, q.m, q.m, q.Iz();
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<LD, 4, 4>> es(Kr, Mr);
+    for (int j = 0; j < 4; ++j)
+      REQUIRE(a.locked[j] == Approx(double(std::sqrt(es.eigenvalues()(j)))).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("nutation offset: omega_N^2 - (I1 Omega / I0)^2 tends to it", "[asymptotes]") {
+  const Solver<double> solver(P{});
+  const auto a = asymptotes(solver);
+  // (ω − lead)(ω + lead), free of the cancellation in ω² − lead²; its error is O(Ω⁻²): about
+  // 1 % at 1e4 at Table 1, so below 1e-3 at 1e5
+  const double gyricity = 1e5;
+  const double w = solver.solve(gyricity).roots[5].omega;
+  const double lead = a.nutation_slope * gyricity;
+  REQUIRE((w - lead) * (w + lead) == Approx(a.nutation_offset).epsilon(1e-3));
+}

@@ -7,7 +7,10 @@ add_executable(perpgyro_cli
   csv.cpp
   svg.cpp
   sweep.cpp
-  params.cpp)
+  params.cpp
+  campbell.cpp
+  critical.cpp
+  asymptotes.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 target_link_libraries(perpgyro_cli PRIVATE perpgyro::perpgyro Boost::program_options)
 if(OpenMP_CXX_FOUND)

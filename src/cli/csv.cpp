@@ -18,23 +18,32 @@ std::string shortest(double x) {
   return s;
 }
 
-CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> families)
-    : out_(out), format_(format), families_(std::move(families)), named_(families_.size() > 1) {
+CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
+                     std::vector<std::string> sensitivities)
+    : out_(out),
+      format_(format),
+      families_(std::move(families)),
+      sensitivities_(std::move(sensitivities)),
+      named_(families_.size() > 1) {
   std::string header = "Omega";
   if (format_ == Format::long_) {
     header += named_ ? ",model,branch,omega" : ",branch,omega";
     header += ",status";
+    for (const std::string& p : sensitivities_) header += ",domega_d" + p;
   } else {
     for (const Family& f : families_)
       for (int k = 1; k <= f.branches; ++k)
         header += "," + (named_ ? f.name + "_" : "") + "omega_" + std::to_string(k);
     for (const Family& f : families_) header += "," + (named_ ? f.name + "_" : "") + "status";
+    for (const std::string& p : sensitivities_)
+      for (int k = 1; k <= families_.front().branches; ++k)
+        header += ",domega_" + std::to_string(k) + "_d" + p;
   }
   out_.write(header + "\n");
 }
 
-void CsvWriter::add(double gyricity, const RootsView* views) {
-  const std::size_t n = families_.size();
+void CsvWriter::add(double gyricity, const RootsView* views, const double* extra) {
+  const std::size_t n = families_.size(), np = extra ? sensitivities_.size() : 0;
   if (format_ == Format::long_) {
     for (std::size_t f = 0; f < n; ++f)
       for (int k = 0; k < views[f].branches; ++k) {
@@ -43,6 +52,10 @@ void CsvWriter::add(double gyricity, const RootsView* views) {
         buf_ += ',' + std::to_string(k + 1) + ',';
         append_number(buf_, views[f].roots[k].omega);
         (buf_ += ',') += to_string(views[f].roots[k].status);
+        for (std::size_t p = 0; p < np; ++p) {
+          buf_ += ',';
+          append_number(buf_, extra[k * np + p]);
+        }
         buf_ += '\n';
       }
     return;
@@ -54,6 +67,11 @@ void CsvWriter::add(double gyricity, const RootsView* views) {
       append_number(buf_, views[f].roots[k].omega);
     }
   for (std::size_t f = 0; f < n; ++f) (buf_ += ',') += to_string(views[f].status);
+  for (std::size_t p = 0; p < np; ++p)
+    for (int k = 0; k < views[0].branches; ++k) {
+      buf_ += ',';
+      append_number(buf_, extra[k * np + p]);
+    }
   buf_ += '\n';
 }
 

@@ -22,9 +22,13 @@ std::string shortest(double x);
 /// its name as prefix (wide) or in a `model` column (long).
 class CsvWriter {
  public:
-  CsvWriter(OutputFile& out, Format format, std::vector<Family> families);
-  /// The rows of one Ω point; views[f] holds family f's roots.
-  void add(double gyricity, const RootsView* views);
+  /// `sensitivities`: names of extra columns per branch, dω_k/d<name> (single family only):
+  /// wide `domega_<k>_d<name>` after the status column, name-major; long `domega_d<name>`.
+  CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
+            std::vector<std::string> sensitivities = {});
+  /// The rows of one Ω point; views[f] holds family f's roots; `extra[k * names + p]` the
+  /// sensitivity p of branch k (when sensitivities were named).
+  void add(double gyricity, const RootsView* views, const double* extra = nullptr);
   /// Hands the rows added so far to the output.
   void flush();
 
@@ -32,6 +36,7 @@ class CsvWriter {
   OutputFile& out_;
   Format format_;
   std::vector<Family> families_;
+  std::vector<std::string> sensitivities_;
   bool named_;       // more than one family: prefixed columns
   std::string buf_;  // reused between blocks
 };

@@ -23,6 +23,9 @@ constexpr const char* usage =
     "  compare  sweep the perpendicular and the parallel gyroscope on the same base and grid\n"
     "           into one CSV (and one SVG with --plot FILE)\n"
     "  params   print the effective parameters as an INI file (for --config)\n"
+    "  critical    the exact crossings of every branch with the lines omega = k Omega\n"
+    "              (--orders 1,3); CSV order,branch,Omega,omega,status\n"
+    "  asymptotes  the high-spin asymptotes of every branch, as CSV\n"
     "\n"
     "Options:\n"
     "  -h [ --help ]   show this help; 'perpgyro <command> --help' lists a command's options\n"
@@ -44,12 +47,14 @@ int run(const std::vector<std::string>& argv) {
   if (first == "sweep") return run_sweep(rest);
   if (first == "compare") return run_compare(rest);
   if (first == "params") return run_params(rest);
+  if (first == "critical") return run_critical(rest);
+  if (first == "asymptotes") return run_asymptotes(rest);
   if (first.rfind('-', 0) == 0)
-    throw UsageError("expected a command (sweep, compare or params) before option '" + first +
-                     "'");
+    throw UsageError("expected a command (sweep, compare, params, critical or asymptotes) "
+                     "before option '" + first + "'");
   throw UsageError("unknown command '" + first + "'" +
-                   suggestion(first, {"sweep", "compare", "params"}) +
-                   " (commands: sweep, compare, params)");
+                   suggestion(first, {"sweep", "compare", "params", "critical", "asymptotes"}) +
+                   " (commands: sweep, compare, params, critical, asymptotes)");
 }
 
 }  // namespace

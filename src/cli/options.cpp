@@ -162,10 +162,15 @@ po::options_description model_options(bool with_model = true) {
 
 po::options_description io_options(Command command) {
   const bool writes = command != Command::params;
+  const bool sweeps = command == Command::sweep || command == Command::compare;
   po::options_description io(writes ? "Input and output" : "Input", help_width);
   io.add_options()("config", text("FILE"),
                    "INI file with any of the options above (key = value); the command line wins");
-  if (writes)
+  if (writes && !sweeps)  // critical, asymptotes: one small table
+    io.add_options()("output,o", text("FILE"),
+                     "write the CSV to FILE (atomically) instead of stdout")(
+        "quiet,q", po::bool_switch(), "no notes on stderr");
+  if (sweeps)
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "format", text("NAME")->default_value("wide"),
@@ -185,9 +190,11 @@ po::options_description io_options(Command command) {
 }
 
 std::string command_name(Command command) {
-  return command == Command::sweep     ? "perpgyro sweep"
-         : command == Command::compare ? "perpgyro compare"
-                                       : "perpgyro params";
+  return command == Command::sweep        ? "perpgyro sweep"
+         : command == Command::compare    ? "perpgyro compare"
+         : command == Command::critical   ? "perpgyro critical"
+         : command == Command::asymptotes ? "perpgyro asymptotes"
+                                          : "perpgyro params";
 }
 
 po::options_description all_options(Command command, const po::options_description* extra) {
@@ -267,8 +274,9 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
-    s.format =
-        parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
+    if (vm.count("format"))
+      s.format =
+          parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
     if (vm.count("threads")) s.threads = parse_threads(get("threads"));
     s.quiet = vm["quiet"].as<bool>();
   }
@@ -350,6 +358,21 @@ std::string help_text(Command command, const po::options_description* extra) {
          "writes both as one CSV, columns prefixed by the model; --plot overlays them in one\n"
          "SVG, the perpendicular dashed and the parallel solid. A 'model' key in a --config\n"
          "file is ignored.\n";
+  else if (command == Command::critical)
+    s << "Usage: perpgyro critical --orders K1,K2,... [options]\n"
+         "Finds where every branch meets each excitation line omega = k Omega, exactly (the\n"
+         "eigenvalues of the Hermitian pencil K - omega^2 (M - (i/k) G)), and writes the CSV\n"
+         "order,branch,Omega,omega,status. A branch that never meets a line (the nutation\n"
+         "branch when I1/I0 >= k) has no row; a note on stderr says which and why. The Omega\n"
+         "grid options are accepted and not used.\n";
+  else if (command == Command::asymptotes)
+    s << "Usage: perpgyro asymptotes [options]\n"
+         "Prints the high-spin asymptotes of every branch as CSV\n"
+         "branch,asymptote,coefficient,correction: branch 1 omega ~ P/|Omega| (precession,\n"
+         "coefficient P), the middle branches omega ~ the locked-tilt frequencies, the top one\n"
+         "omega ~ (I1/I0)|Omega| (nutation); omega = asymptote * (1 + correction/Omega^2 + ...),\n"
+         "correction nan where the error is O(1/Omega) (double locked frequencies). The Omega\n"
+         "grid options are accepted and not used.\n";
   else
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
@@ -360,7 +383,10 @@ std::string help_text(Command command, const po::options_description* extra) {
   // Nested option groups each open with a blank line; keep one.
   for (std::size_t at; (at = options.find("\n\n\n")) != std::string::npos;) options.erase(at, 1);
   s << "Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.\n" << options;
-  if (command != Command::params)
+  if (command == Command::critical || command == Command::asymptotes)
+    s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
+         "3 some values are not usable (see the status column and stderr).\n";
+  else if (command != Command::params)
     s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
          "3 sweep incomplete (some rows have a status other than ok, multiple or\n"
          "ill_conditioned; see the status column and stderr).\n";

@@ -182,6 +182,31 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
     }
     if (by_family) legend(colour(f), dash, fam.name);
   }
+  // Overlay curves end where they leave the plot far above (an asymptote ∝ 1/Ω near Ω = 0).
+  for (const Overlay::Curve& c : overlay_.curves) {
+    const std::string dash = c.dotted ? " stroke-dasharray=\"2,3\"" : " stroke-dasharray=\"8,3,2,3\"";
+    out += "<path class=\"overlay\" fill=\"none\" stroke-width=\"1.2\" stroke=\"" + c.stroke +
+           "\"" + dash + " clip-path=\"url(#plot-area)\" d=\"";
+    std::size_t run = 0;
+    for (std::size_t i = 0; i < c.gyricity.size() && i < c.omega.size(); ++i) {
+      const double w = c.omega[i];
+      if (!std::isfinite(w) || w > 4 * y.hi || w < -y.hi) {
+        run = 0;
+        continue;
+      }
+      out += run == 0 ? "M" : run == 1 ? "L" : " ";
+      out += num("%.1f", x.to(c.gyricity[i], left, right)) + "," + num("%.1f", y.to(w, bottom, top));
+      ++run;
+    }
+    out += "\"/>\n";
+    if (!c.label.empty()) legend(c.stroke, dash, c.label);
+  }
+  for (const Overlay::Marker& m : overlay_.markers) {
+    if (!(m.gyricity >= x.lo && m.gyricity <= x.hi && m.omega >= y.lo && m.omega <= y.hi)) continue;
+    out += "<circle class=\"crossing\" cx=\"" + num("%.1f", x.to(m.gyricity, left, right)) +
+           "\" cy=\"" + num("%.1f", y.to(m.omega, bottom, top)) +
+           "\" r=\"4\" fill=\"none\" stroke=\"#000\" stroke-width=\"1.5\"/>\n";
+  }
   out += "</svg>\n";
   return out;
 }

@@ -4,11 +4,27 @@
 #include <cstddef>
 #include <perpgyro/sweep.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "table.hpp"
 
 namespace perpgyro::cli {
+
+/// Lines drawn over the branches: excitation lines and asymptotes (dotted), and markers.
+struct Overlay {
+  struct Curve {
+    std::vector<double> gyricity, omega;  ///< polyline; a non-finite ω breaks it
+    std::string label;                    ///< legend entry; empty: none
+    std::string stroke = "#555";
+    bool dotted = false;
+  };
+  struct Marker {
+    double gyricity, omega;
+  };
+  std::vector<Curve> curves;
+  std::vector<Marker> markers;  ///< drawn as open circles
+};
 
 /// Collects a sweep point by point, keeping at most about `max_samples` evenly spaced Ω points
 /// (always the first and the last), so memory stays bounded on any grid. One family: one colour
@@ -22,6 +38,9 @@ class CampbellPlot {
   /// One Ω point; views[f] holds family f's roots.
   void add(double gyricity, const RootsView* views);
 
+  /// Lines and markers to draw over the branches (they do not change the axes).
+  void set_overlay(Overlay overlay) { overlay_ = std::move(overlay); }
+
   /// The SVG document. `desc` goes into its <desc> element (the parameters, for provenance).
   std::string svg(const std::string& title, const std::string& desc) const;
 
@@ -31,6 +50,7 @@ class CampbellPlot {
   std::size_t points_, stride_, seen_ = 0;
   std::vector<double> gyricity_;
   std::vector<double> omega_;  // columns_ per sample; NaN where not usable
+  Overlay overlay_;
 };
 
 }  // namespace perpgyro::cli

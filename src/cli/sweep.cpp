@@ -1,6 +1,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <boost/program_options/value_semantic.hpp>
+#include <limits>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +14,10 @@
 #include <tuple>
 #include <vector>
 
+#include <functional>
+#include <memory>
+
+#include "campbell.hpp"
 #include "commands.hpp"
 #include "csv.hpp"
 #include "options.hpp"
@@ -104,6 +110,14 @@ class Report {
   std::size_t failed_ = 0, flagged_ = 0;
 };
 
+// What `sweep --orders/--asymptotes/--sensitivity` adds: lines and markers on the plot, and
+// per-point sensitivity columns in the CSV.
+struct SweepExtras {
+  Overlay overlay;
+  std::vector<std::string> columns;  // sensitivity names, in CSV order
+  std::function<void(double, const RootsView&, std::vector<double>&)> compute;
+};
+
 std::string base_text(const Settings& s) { return std::string(to_string(s.params.base)) + " base"; }
 std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L) + " m"; }
 
@@ -111,7 +125,7 @@ std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L
 // whose families are the solvers' results in the order given.
 template <class... Solvers>
 int run_families(const Settings& s, const char* command, const std::vector<Family>& families,
-                 const std::string& title, const Solvers&... solvers) {
+                 const std::string& title, const SweepExtras* extras, const Solvers&... solvers) {
   static_assert(sizeof...(Solvers) >= 1);
   if (!s.plot.empty() && s.plot == s.output)
     throw UsageError("--plot and --output name the same file '" + s.plot + "'");
@@ -122,9 +136,12 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
   if (!s.plot.empty()) svg_file.emplace(s.plot, "--plot");
 
   const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
-  CsvWriter csv(csv_file, s.format, families);
+  CsvWriter csv(csv_file, s.format, families,
+                extras ? extras->columns : std::vector<std::string>{});
   std::optional<CampbellPlot> plot;
   if (svg_file) plot.emplace(points, families);
+  if (plot && extras) plot->set_overlay(extras->overlay);
+  std::vector<double> extra_values;
   Progress progress(!s.quiet, points);
   Report report(families);
   std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers;
@@ -138,7 +155,12 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
       const double gyricity = s.grid.at(first + i);
       using Views = std::array<RootsView, sizeof...(Solvers)>;
       const Views views = std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
-      csv.add(gyricity, views.data());
+      if (extras && extras->compute) {
+        extras->compute(gyricity, views[0], extra_values);
+        csv.add(gyricity, views.data(), extra_values.data());
+      } else {
+        csv.add(gyricity, views.data());
+      }
       if (plot) plot->add(gyricity, views.data());
       report.add(gyricity, views.data(), progress);
     }
@@ -156,21 +178,81 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
   return report.finish(points, s.quiet);
 }
 
+namespace po = boost::program_options;
+
+po::options_description campbell_options() {
+  po::options_description o("Campbell analysis", 100);
+  o.add_options()("orders", po::value<std::string>()->value_name("K1,K2,..."),
+                  "with --plot: draw the excitation lines omega = k Omega (each k > 0) and mark "
+                  "their exact crossings with the branches")(
+      "asymptotes", po::bool_switch(),
+      "with --plot: draw the high-spin asymptotes of the branches as dotted lines")(
+      "sensitivity", po::value<std::string>()->value_name("P1,P2,..."),
+      ("extra CSV columns d omega_k / d P for each P of " + sensitivity_names() +
+       " (Omega: the branch slope); wide: domega_<k>_d<P> after status, long: domega_d<P>; "
+       "nan where a root is multiple or unusable")
+          .c_str());
+  return o;
+}
+
+template <class SolverT>
+SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
+  constexpr int N = SolverT::branches;
+  SweepExtras x;
+  const po::variables_map& vm = s.values;
+  if (vm.count("orders")) add_orders(x.overlay, solver, s.grid, parse_orders(vm["orders"].as<std::string>()));
+  if (vm["asymptotes"].as<bool>()) add_asymptotes(x.overlay, solver, s.grid);
+  if (vm.count("sensitivity")) {
+    const std::vector<Sensitivity> list = parse_sensitivities(vm["sensitivity"].as<std::string>());
+    for (Sensitivity p : list) x.columns.push_back(to_string(p));
+    const auto sens = std::make_shared<const SensitivitySolver<SolverT>>(solver);
+    x.compute = [sens, list](double gyricity, const RootsView& v, std::vector<double>& out) {
+      Spectrum<double, N> sp;
+      sp.gyricity = gyricity;
+      sp.status = v.status;
+      for (int k = 0; k < N; ++k) sp.roots[k] = v.roots[k];
+      const auto d = sens->at(sp);
+      out.resize(N * list.size());
+      for (int k = 0; k < N; ++k)
+        for (std::size_t p = 0; p < list.size(); ++p)
+          out[k * list.size() + p] = usable(d[k].status) ? d[k][list[p]]
+                                                          : std::numeric_limits<double>::quiet_NaN();
+    };
+  }
+  return x;
+}
+
 }  // namespace
 
 int run_sweep(const std::vector<std::string>& args) {
-  const std::optional<Settings> parsed = parse(Command::sweep, args);
+  const po::options_description extra = campbell_options();
+  const std::optional<Settings> parsed = parse(Command::sweep, args, &extra);
   if (!parsed) return exit_ok;  // --help
   const Settings& s = *parsed;
+  // the plot-only options, and every list, checked before anything is computed or written
+  if (s.plot.empty() && (s.values.count("orders") || s.values["asymptotes"].as<bool>()))
+    throw UsageError(std::string(s.values.count("orders") ? "--orders" : "--asymptotes") +
+                     " draws on the Campbell diagram and needs --plot FILE");
+  if (s.values.count("orders")) parse_orders(s.values["orders"].as<std::string>());
+  if (s.values.count("sensitivity"))
+    parse_sensitivities(s.values["sensitivity"].as<std::string>());
   const std::string where = base_text(s) + ", " + length_text(s);
-  if (s.model == "parallel")
+  if (s.model == "parallel") {
+    const ParallelSolver<double> solver(s.params);
+    const SweepExtras x = sweep_extras(s, solver);
     return run_families(s, "sweep", {{"", ParallelSolver<double>::branches}},
-                        "Parallel gyroscope, " + base_text(s), ParallelSolver<double>(s.params));
-  if (s.model == "ex-ctbc")
+                        "Parallel gyroscope, " + base_text(s), &x, solver);
+  }
+  if (s.model == "ex-ctbc") {
+    const ExCtbcSolver<double> solver(s.params);
+    const SweepExtras x = sweep_extras(s, solver);
     return run_families(s, "sweep", {{"", ExCtbcSolver<double>::branches}},
-                        "Ex-CTBC model, " + where, ExCtbcSolver<double>(s.params));
+                        "Ex-CTBC model, " + where, &x, solver);
+  }
+  const Solver<double> solver(s.params);
+  const SweepExtras x = sweep_extras(s, solver);
   return run_families(s, "sweep", {{"", Solver<double>::branches}},
-                      "Perpendicular gyroscope, " + where, Solver<double>(s.params));
+                      "Perpendicular gyroscope, " + where, &x, solver);
 }
 
 int run_compare(const std::vector<std::string>& args) {
@@ -181,7 +263,7 @@ int run_compare(const std::vector<std::string>& args) {
                                         {"parallel", ParallelSolver<double>::branches, false}};
   const std::string title = "Perpendicular (dashed, " + length_text(s) +
                             ") and parallel (solid) gyroscopes, " + base_text(s);
-  return run_families(s, "compare", families, title, Solver<double>(s.params),
+  return run_families(s, "compare", families, title, nullptr, Solver<double>(s.params),
                       ParallelSolver<double>(s.params));
 }
 

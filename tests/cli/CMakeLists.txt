@@ -13,7 +13,8 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 # Good input, one test per case in cases.sh.
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
              params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
-             compare_csv compare_svg)
+             compare_csv compare_svg critical critical_disc asymptotes sweep_campbell
+             sweep_sensitivity)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -92,3 +93,18 @@ cli_bad(unwritable_plot "--plot: cannot write 'no-such-dir/x.svg'"
 cli_bad(output_is_directory "Is a directory" sweep -o .)
 cli_bad(plot_is_output "--plot and --output name the same file" sweep -o out.csv --plot out.csv)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
+cli_bad(orders_without_plot "--orders draws on the Campbell diagram and needs --plot FILE"
+        sweep --orders 1 -o out.csv)
+cli_bad(asymptotes_without_plot "--asymptotes draws on the Campbell diagram and needs --plot"
+        sweep --asymptotes -o out.csv)
+cli_bad(bad_order "--orders must be a comma-separated list of numbers > 0"
+        sweep --orders 1,-3 -o out.csv --plot out.svg)
+cli_bad(empty_order "--orders must be a comma-separated list" critical --orders 1,,3)
+cli_bad(critical_needs_orders "--orders is required" critical)
+cli_bad(critical_bad_value "--I1 (spinner inertia about the spin axis [kg m^2]) must be > 0"
+        critical --orders 1 --I1 0)
+cli_bad(critical_unwritable "--output: cannot write 'no-such-dir/x.csv'"
+        critical --orders 1 -o no-such-dir/x.csv)
+cli_bad(bad_sensitivity "--sensitivity must be a comma-separated list of Omega|H|L|m|I0|I1"
+        sweep --sensitivity L,Lz)
+cli_bad(asymptotes_no_plot_option "unknown option '--plot'" asymptotes --plot p.svg)

@@ -208,4 +208,75 @@ assert [bool(l.getAttribute("stroke-dasharray")) for l in legend] == [True, Fals
 PY
 }
 
+case_critical() {  # every crossing lies on its branch: the sweep at that Omega agrees to 1e-12
+  "$bin" critical --orders 1,3 > c.csv 2> err.txt
+  expect_eq "$(head -n 1 c.csv)" "order,branch,Omega,omega,status" "header"
+  expect_eq "$(wc -l < c.csv)" 13 "line count (six crossings per order)"
+  expect_eq "$(tail -n +2 c.csv | cut -d, -f5 | sort -u)" ok "statuses"
+  [ ! -s err.txt ] || fail "stderr not empty: $(cat err.txt)"
+  tail -n +2 c.csv | while IFS=, read -r k b O w st; do
+    awk -F, -v k="$k" -v O="$O" -v w="$w" 'BEGIN { if (w != k * O && (w - k * O) ^ 2 > (1e-15 * w) ^ 2) exit 1 }' \
+      || fail "omega != k Omega in row $k,$b"
+    "$bin" sweep --omin "$O" --omax "$O" --step 1 > s.csv
+    awk -F, -v b="$b" -v w="$w" 'NR == 2 { d = ($(b + 1) - w) / w; if (d * d > 1e-24) exit 1 }' s.csv \
+      || fail "order $k branch $b: sweep at Omega = $O gives $(sed -n 2p s.csv | cut -d, -f$((b + 1))), not $w"
+  done
+}
+
+case_critical_disc() {  # I1 > I0 at k = 1: the nutation branch has no crossing, and says why
+  "$bin" critical --orders 1 --I1 6 > c.csv 2> err.txt
+  expect_eq "$(wc -l < c.csv)" 6 "line count (five crossings)"
+  expect_eq "$(tail -n +2 c.csv | cut -d, -f2 | tr '\n' ' ')" "1 2 3 4 5 " "branches"
+  grep -q "branch 6 (nutation) never meets omega = 1 Omega: its slope tends to I1/I0 = 1.5 > 1" err.txt \
+    || fail "no note on the missing branch: $(cat err.txt)"
+  "$bin" critical --orders 1 --I1 6 --quiet > /dev/null 2> err.txt
+  [ ! -s err.txt ] || fail "--quiet did not silence the note"
+  "$bin" critical --orders 1 --model parallel -o p.csv
+  expect_eq "$(wc -l < p.csv)" 6 "parallel: five crossings"
+}
+
+case_asymptotes() {  # one row per branch; the nutation slope is I1/I0
+  "$bin" asymptotes -q > a.csv
+  expect_eq "$(head -n 1 a.csv)" "branch,asymptote,coefficient,correction" "header"
+  expect_eq "$(tail -n +2 a.csv | cut -d, -f2 | tr '\n' ' ')" \
+    "precession locked locked locked locked nutation " "kinds"
+  expect_eq "$(tail -n 1 a.csv | cut -d, -f3)" 0.5 "nutation slope"
+  "$bin" asymptotes -q --model parallel > p.csv
+  expect_eq "$(wc -l < p.csv)" 6 "parallel rows"
+}
+
+case_sweep_campbell() {  # --orders and --asymptotes draw on the plot, the CSV is unchanged
+  "$bin" sweep --orders 1 --asymptotes --plot campbell.svg > a.csv
+  "$bin" sweep > b.csv
+  cmp -s a.csv b.csv || fail "--orders/--asymptotes changed the CSV"
+  python3 - campbell.svg <<'PY' || fail "Campbell overlay check failed"
+import sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+paths = doc.getElementsByTagName("path")
+assert sum(p.getAttribute("class") == "branch" for p in paths) == 6
+overlay = [p for p in paths if p.getAttribute("class") == "overlay"]
+assert len(overlay) == 1 + 6, f"{len(overlay)} overlay paths"
+circles = doc.getElementsByTagName("circle")
+assert len(circles) >= 1 and all(c.getAttribute("class") == "crossing" for c in circles)
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+assert "\u03c9 = 1\u03a9" in texts and "asymptotes" in texts
+PY
+}
+
+case_sweep_sensitivity() {  # extra columns, wide and long, the same numbers
+  "$bin" sweep --omax 20 --sensitivity L,Omega > w.csv
+  local h="Omega,omega_1,omega_2,omega_3,omega_4,omega_5,omega_6,status"
+  for p in L Omega; do for k in 1 2 3 4 5 6; do h="$h,domega_${k}_d$p"; done; done
+  expect_eq "$(head -n 1 w.csv)" "$h" "wide header"
+  expect_eq "$(wc -l < w.csv)" 22 "line count"
+  "$bin" sweep --omax 20 --sensitivity L,Omega --format long > l.csv
+  expect_eq "$(head -n 1 l.csv)" "Omega,branch,omega,status,domega_dL,domega_dOmega" "long header"
+  # row Omega = 5, branch 4 of the long layout against the wide row
+  expect_eq "$(awk -F, '$1 == 5 && $2 == 4 { print $5 "," $6 }' l.csv)" \
+    "$(awk -F, '$1 == 5 { print $(8 + 4) "," $(8 + 6 + 4) }' w.csv)" "long vs wide values"
+  # at Omega = 0 the slope of every branch is zero (omega is even in Omega)
+  awk -F, 'NR == 2 { for (i = 15; i <= 20; ++i) if ($i * $i > 1e-18) exit 1 }' w.csv \
+    || fail "slopes at Omega = 0 not zero: $(sed -n 2p w.csv)"
+}
+
 "case_$name"

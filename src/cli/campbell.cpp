@@ -1,0 +1,67 @@
+#include "campbell.hpp"
+
+#include <charconv>
+
+namespace perpgyro::cli {
+
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', at);
+    out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> parse_orders(const std::string& text) {
+  std::vector<double> out;
+  for (const std::string& item : split(text)) {
+    double k = 0;
+    const char* end = item.data() + item.size();
+    const auto [ptr, ec] = std::from_chars(item.data(), end, k);
+    if (item.empty() || ec != std::errc() || ptr != end || !std::isfinite(k) || !(k > 0))
+      throw UsageError("--orders must be a comma-separated list of numbers > 0 (k of the lines "
+                       "omega = k Omega), got '" + text + "'");
+    out.push_back(k);
+  }
+  return out;
+}
+
+std::string sensitivity_names() {
+  std::string list;
+  for (int i = 0; i < sensitivity_count; ++i)
+    list += (i ? "|" : "") + std::string(to_string(static_cast<Sensitivity>(i)));
+  return list;
+}
+
+std::vector<Sensitivity> parse_sensitivities(const std::string& text) {
+  std::vector<Sensitivity> out;
+  for (const std::string& item : split(text)) {
+    const auto s = parse_sensitivity(item);
+    if (!s)
+      throw UsageError("--sensitivity must be a comma-separated list of " + sensitivity_names() +
+                       ", got '" + item + "'");
+    out.push_back(*s);
+  }
+  return out;
+}
+
+std::string no_crossing_note(NoCrossing why, int branch, double order, double slope) {
+  const std::string head = "note: order " + shortest(order) + ": branch " +
+                           std::to_string(branch) + " (nutation) never meets omega = " +
+                           shortest(order) + " Omega: ";
+  if (why == NoCrossing::nutation_parallel)
+    return head + "its slope tends to I1/I0 = " + shortest(slope) +
+           ", the line's own, so it meets it only at infinity";
+  return head + "its slope tends to I1/I0 = " + shortest(slope) + " > " + shortest(order) +
+         ", so it stays above the line";
+}
+
+}  // namespace perpgyro::cli

@@ -1,0 +1,66 @@
+// perpgyro critical: the exact crossings of every branch with the lines omega = k Omega.
+#include <boost/program_options/value_semantic.hpp>
+#include <iostream>
+#include <perpgyro/critical.hpp>
+
+#include "campbell.hpp"
+#include "commands.hpp"
+#include "csv.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace perpgyro::cli {
+
+namespace {
+
+template <class SolverT>
+int write_critical(const Settings& s, const std::vector<double>& orders, const SolverT& solver) {
+  OutputFile out(s.output, "--output");
+  std::string csv = "order,branch,Omega,omega,status\n";
+  std::vector<std::string> notes;
+  bool unusable = false;
+  for (double k : orders) {
+    const auto cs = critical_speeds(solver, k);
+    for (int i = 0; i < cs.count; ++i) {
+      const auto& c = cs.crossings[i];
+      csv += shortest(k) + "," + std::to_string(c.branch) + ",";
+      append_number(csv, c.gyricity);
+      csv += ',';
+      append_number(csv, c.omega);
+      csv += std::string(",") + to_string(c.status) + "\n";
+      if (!usable(c.status)) {
+        unusable = true;
+        notes.push_back("error: order " + shortest(k) + ", crossing " + std::to_string(i + 1) +
+                        ": " + to_string(c.status));
+      }
+    }
+    if (cs.missing != NoCrossing::none)
+      notes.push_back(no_crossing_note(cs.missing, cs.missing_branch, k,
+                                       s.params.I1 / s.params.I0));
+  }
+  out.write(csv);
+  out.commit();
+  for (const std::string& n : notes)
+    if (!s.quiet || n.rfind("error", 0) == 0) std::cerr << n << "\n";
+  return unusable ? exit_incomplete : exit_ok;
+}
+
+}  // namespace
+
+int run_critical(const std::vector<std::string>& args) {
+  namespace po = boost::program_options;
+  po::options_description extra("Critical speeds", 100);
+  extra.add_options()("orders", po::value<std::string>()->value_name("K1,K2,..."),
+                      "required: the excitation orders k of the lines omega = k Omega, each > 0 "
+                      "(1: unbalance, 3: three-bladed rotor)");
+  const std::optional<Settings> parsed = parse(Command::critical, args, &extra);
+  if (!parsed) return exit_ok;  // --help
+  const Settings& s = *parsed;
+  if (!s.values.count("orders")) throw UsageError("--orders is required, e.g. --orders 1,3");
+  const std::vector<double> orders = parse_orders(s.values["orders"].as<std::string>());
+  if (s.model == "parallel") return write_critical(s, orders, ParallelSolver<double>(s.params));
+  if (s.model == "ex-ctbc") return write_critical(s, orders, ExCtbcSolver<double>(s.params));
+  return write_critical(s, orders, Solver<double>(s.params));
+}
+
+}  // namespace perpgyro::cli

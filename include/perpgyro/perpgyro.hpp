@@ -3,6 +3,7 @@
 #pragma once
 
 #include "base.hpp"
+#include "crossings.hpp"
 #include "ex_ctbc.hpp"
 #include "frame.hpp"
 #include "gyroscopic.hpp"

@@ -7,6 +7,7 @@ add_executable(perpgyro_cli
   csv.cpp
   svg.cpp
   sweep.cpp
+  refine.cpp
   params.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 target_link_libraries(perpgyro_cli PRIVATE perpgyro::perpgyro Boost::program_options)

@@ -16,6 +16,7 @@
 #include "csv.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "refine.hpp"
 #include "svg.hpp"
 
 namespace perpgyro::cli {
@@ -108,10 +109,10 @@ std::string base_text(const Settings& s) { return std::string(to_string(s.params
 std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L) + " m"; }
 
 // Sweeps the grid with every solver at once, block by block, and writes one table (and plot)
-// whose families are the solvers' results in the order given.
-template <class... Solvers>
-int run_families(const Settings& s, const char* command, const std::vector<Family>& families,
-                 const std::string& title, const Solvers&... solvers) {
+// whose families are the solvers' results in the order given; observe(Ω, views) sees each point.
+template <class Observe, class... Solvers>
+int run_observed(const Settings& s, const char* command, const std::vector<Family>& families,
+                 const std::string& title, Observe&& observe, const Solvers&... solvers) {
   static_assert(sizeof...(Solvers) >= 1);
   if (!s.plot.empty() && s.plot == s.output)
     throw UsageError("--plot and --output name the same file '" + s.plot + "'");
@@ -141,6 +142,7 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
       csv.add(gyricity, views.data());
       if (plot) plot->add(gyricity, views.data());
       report.add(gyricity, views.data(), progress);
+      observe(gyricity, views.data());
     }
     csv.flush();
     progress.advance(count);
@@ -156,21 +158,36 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
   return report.finish(points, s.quiet);
 }
 
+template <class... Solvers>
+int run_families(const Settings& s, const char* command, const std::vector<Family>& families,
+                 const std::string& title, const Solvers&... solvers) {
+  return run_observed(s, command, families, title, [](double, const RootsView*) {}, solvers...);
+}
+
+// One model's sweep, with --refine's report after it.
+template <class SolverT>
+int sweep_model(const Settings& s, const std::string& title, const SolverT& solver) {
+  Refiner<SolverT> refine(s);  // opens --crossings FILE before anything is computed
+  const std::vector<Family> families = {{"", SolverT::branches}};
+  if (!refine.active()) return run_families(s, "sweep", families, title, solver);
+  const int code = run_observed(
+      s, "sweep", families, title, [&](double, const RootsView* v) { refine.add(v); }, solver);
+  refine.finish(solver);
+  return code;
+}
+
 }  // namespace
 
 int run_sweep(const std::vector<std::string>& args) {
-  const std::optional<Settings> parsed = parse(Command::sweep, args);
+  const std::optional<Settings> parsed = parse(Command::sweep, args, &refine_options());
   if (!parsed) return exit_ok;  // --help
   const Settings& s = *parsed;
   const std::string where = base_text(s) + ", " + length_text(s);
   if (s.model == "parallel")
-    return run_families(s, "sweep", {{"", ParallelSolver<double>::branches}},
-                        "Parallel gyroscope, " + base_text(s), ParallelSolver<double>(s.params));
+    return sweep_model(s, "Parallel gyroscope, " + base_text(s), ParallelSolver<double>(s.params));
   if (s.model == "ex-ctbc")
-    return run_families(s, "sweep", {{"", ExCtbcSolver<double>::branches}},
-                        "Ex-CTBC model, " + where, ExCtbcSolver<double>(s.params));
-  return run_families(s, "sweep", {{"", Solver<double>::branches}},
-                      "Perpendicular gyroscope, " + where, Solver<double>(s.params));
+    return sweep_model(s, "Ex-CTBC model, " + where, ExCtbcSolver<double>(s.params));
+  return sweep_model(s, "Perpendicular gyroscope, " + where, Solver<double>(s.params));
 }
 
 int run_compare(const std::vector<std::string>& args) {

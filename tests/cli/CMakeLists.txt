@@ -13,7 +13,7 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 # Good input, one test per case in cases.sh.
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
              params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
-             compare_csv compare_svg)
+             compare_csv compare_svg refine)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -92,3 +92,12 @@ cli_bad(unwritable_plot "--plot: cannot write 'no-such-dir/x.svg'"
 cli_bad(output_is_directory "Is a directory" sweep -o .)
 cli_bad(plot_is_output "--plot and --output name the same file" sweep -o out.csv --plot out.csv)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
+cli_bad(crossings_is_output "--crossings and --output name the same file"
+        sweep --crossings out.csv -o out.csv)
+cli_bad(crossings_is_plot "--crossings and --plot name the same file"
+        sweep --crossings out.svg --plot out.svg)
+cli_bad(crossings_unwritable "--crossings: cannot write 'no-such-dir/c.csv'"
+        sweep --crossings no-such-dir/c.csv)
+cli_bad(crossings_stdout "--crossings needs a file name" sweep --crossings -)
+cli_bad(refine_bad_value "--L (Z-beam length [m]) must be > 0" sweep --refine --crossings c.csv --L 0)
+cli_bad(refine_on_compare "unknown option '--refine'" compare --refine)

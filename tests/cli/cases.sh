@@ -208,4 +208,34 @@ assert [bool(l.getAttribute("stroke-dasharray")) for l in legend] == [True, Fals
 PY
 }
 
+case_refine() {  # --refine: the avoided crossings on stderr or in --crossings FILE
+  "$bin" sweep --refine -q -o main.csv 2> err.csv
+  "$bin" sweep -o plain.csv
+  cmp -s main.csv plain.csv || fail "--refine changed the main CSV"
+  expect_eq "$(head -n 1 err.csv)" \
+    "lower_branch,upper_branch,Omega,Omega_error,gap,omega_lower,omega_upper,kind,status" "header"
+  # the paper's figure 3: branches 1-2 closest at Omega = 0, 2-3 at small Omega, both avoided
+  expect_eq "$(awk -F, '$1 == 1 { print $3 "," $8 }' err.csv)" "0,avoided" "1-2 row"
+  local row
+  row=$(awk -F, '$1 == 2' err.csv)
+  expect_eq "$(echo "$row" | cut -d, -f8,9)" "avoided,ok" "2-3 kind and status"
+  echo "$row" | awk -F, '{ exit !($3 > 0 && $3 < 100 && $4 <= 1e-9 && $5 > 0) }' \
+    || fail "2-3 row out of range: $row"
+  # the gap at Omega* is below the gap on the grid rows either side of it
+  awk -F, -v x="$(echo "$row" | cut -d, -f3)" -v g="$(echo "$row" | cut -d, -f5)" \
+    'NR > 1 && ($1 == int(x) || $1 == int(x) + 1) { n++; if ($4 - $3 <= g) bad = 1 }
+     END { exit !(n == 2 && !bad) }' main.csv || fail "2-3 gap not below its grid neighbours"
+  # the report's branch values are what a sweep at exactly Omega* gives
+  local x expected
+  x=$(echo "$row" | cut -d, -f3)
+  expected=$("$bin" sweep --omin "$x" --omax "$x" | tail -n 1 | cut -d, -f3,4)
+  expect_eq "$(echo "$row" | cut -d, -f6,7)" "$expected" "branch values at Omega*"
+  "$bin" sweep -q --crossings c.csv -o /dev/null 2> err2.txt
+  cmp -s c.csv err.csv || fail "--crossings FILE differs from the stderr report"
+  [ ! -s err2.txt ] || fail "stderr not empty with --crossings: $(cat err2.txt)"
+  # the parallel gyroscope's axial mode is crossed exactly by the nutation branch
+  "$bin" sweep --model parallel --omax 30000 --step 10 -q --crossings p.csv -o /dev/null
+  expect_eq "$(awk -F, '$1 == 4 { print $2 "," $8 }' p.csv)" "5,crossing" "parallel 4-5"
+}
+
 "case_$name"

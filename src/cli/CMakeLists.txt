@@ -8,6 +8,8 @@ add_executable(perpgyro_cli
   svg.cpp
   sweep.cpp
   refine.cpp
+  map.cpp
+  heatmap.cpp
   params.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 target_link_libraries(perpgyro_cli PRIVATE perpgyro::perpgyro Boost::program_options)

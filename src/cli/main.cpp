@@ -22,6 +22,8 @@ constexpr const char* usage =
     "           (--model perpendicular | ex-ctbc | parallel)\n"
     "  compare  sweep the perpendicular and the parallel gyroscope on the same base and grid\n"
     "           into one CSV (and one SVG with --plot FILE)\n"
+    "  map      the branches over Omega x one parameter (--vary NAME --from --to --count);\n"
+    "           long CSV, colour map or contour SVG with --plot FILE\n"
     "  params   print the effective parameters as an INI file (for --config)\n"
     "\n"
     "Options:\n"
@@ -44,12 +46,13 @@ int run(const std::vector<std::string>& argv) {
   if (first == "sweep") return run_sweep(rest);
   if (first == "compare") return run_compare(rest);
   if (first == "params") return run_params(rest);
+  if (first == "map") return run_map(rest);
   if (first.rfind('-', 0) == 0)
-    throw UsageError("expected a command (sweep, compare or params) before option '" + first +
+    throw UsageError("expected a command (sweep, compare, map or params) before option '" + first +
                      "'");
   throw UsageError("unknown command '" + first + "'" +
-                   suggestion(first, {"sweep", "compare", "params"}) +
-                   " (commands: sweep, compare, params)");
+                   suggestion(first, {"sweep", "compare", "map", "params"}) +
+                   " (commands: sweep, compare, map, params)");
 }
 
 }  // namespace

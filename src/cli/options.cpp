@@ -165,7 +165,13 @@ po::options_description io_options(Command command) {
   po::options_description io(writes ? "Input and output" : "Input", help_width);
   io.add_options()("config", text("FILE"),
                    "INI file with any of the options above (key = value); the command line wins");
-  if (writes)
+  if (command == Command::map)
+    io.add_options()("output,o", text("FILE"),
+                     "write the CSV to FILE (atomically) instead of stdout")(
+        "plot", text("FILE"), "also draw the map as SVG to FILE (see --branch, --contours)")(
+        "threads", text("N"), "worker threads (default: all cores)")(
+        "quiet,q", po::bool_switch(), "no notes on stderr");
+  else if (writes)
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "format", text("NAME")->default_value("wide"),
@@ -187,6 +193,7 @@ po::options_description io_options(Command command) {
 std::string command_name(Command command) {
   return command == Command::sweep     ? "perpgyro sweep"
          : command == Command::compare ? "perpgyro compare"
+         : command == Command::map     ? "perpgyro map"
                                        : "perpgyro params";
 }
 
@@ -267,8 +274,9 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
-    s.format =
-        parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
+    if (vm.count("format"))  // map has one layout
+      s.format =
+          parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
     if (vm.count("threads")) s.threads = parse_threads(get("threads"));
     s.quiet = vm["quiet"].as<bool>();
   }
@@ -350,6 +358,12 @@ std::string help_text(Command command, const po::options_description* extra) {
          "writes both as one CSV, columns prefixed by the model; --plot overlays them in one\n"
          "SVG, the perpendicular dashed and the parallel solid. A 'model' key in a --config\n"
          "file is ignored.\n";
+  else if (command == Command::map)
+    s << "Usage: perpgyro map --vary NAME --from N --to N --count N [options]\n"
+         "Computes the branches over a 2-D grid: the Omega grid times --count values of one\n"
+         "physical parameter (--vary, overriding its option), and writes them as long CSV\n"
+         "NAME,Omega,branch,omega,status; --plot draws one branch as a colour map, or every\n"
+         "branch as contour lines.\n";
   else
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
@@ -366,6 +380,8 @@ std::string help_text(Command command, const po::options_description* extra) {
          "ill_conditioned; see the status column and stderr).\n";
   return s.str();
 }
+
+void validate_settings(const Settings& s) { validate(s); }
 
 std::optional<Settings> parse(Command command, const std::vector<std::string>& args,
                               const po::options_description* extra) {

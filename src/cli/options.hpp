@@ -27,7 +27,7 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Command { sweep, compare, params };
+enum class Command { sweep, compare, params, map };
 enum class Format { wide, long_ };
 
 /// One physical parameter: its option (and INI key) and the Parameters member behind it.
@@ -64,6 +64,10 @@ struct Settings {
 /// from Settings::values; the command checks their values.
 std::optional<Settings> parse(Command command, const std::vector<std::string>& args,
                               const boost::program_options::options_description* extra = nullptr);
+
+/// Validates the parameters and the grid of `s` as parse() does (throws UsageError naming the
+/// option), for commands that change parameters after parsing (`map`).
+void validate_settings(const Settings& s);
 
 /// The model, grid and physical parameters as an INI file that --config reads back.
 std::string to_ini(const Settings& s);

@@ -13,7 +13,7 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 # Good input, one test per case in cases.sh.
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
              params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
-             compare_csv compare_svg refine)
+             compare_csv compare_svg refine map_csv map_svg)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -101,3 +101,25 @@ cli_bad(crossings_unwritable "--crossings: cannot write 'no-such-dir/c.csv'"
 cli_bad(crossings_stdout "--crossings needs a file name" sweep --crossings -)
 cli_bad(refine_bad_value "--L (Z-beam length [m]) must be > 0" sweep --refine --crossings c.csv --L 0)
 cli_bad(refine_on_compare "unknown option '--refine'" compare --refine)
+cli_bad(map_no_vary "--vary is required: one of H|ax|" map --from 1 --to 2)
+cli_bad(map_unknown_vary "did you mean 'thickness'?" map --vary thicknes --from 1 --to 2)
+cli_bad(map_no_from "--from is required" map --vary L --to 2)
+cli_bad(map_bad_to "--to must be a finite number, got 'x'" map --vary L --from 1 --to x)
+cli_bad(map_zero_count "--count must be an integer in [1, 100000], got '0'"
+        map --vary L --from 0.1 --to 1 --count 0)
+cli_bad(map_count_one "--count 1 needs --from = --to" map --vary L --from 0.1 --to 1 --count 1)
+cli_bad(map_log_zero "--log needs --from and --to > 0" map --vary L --from 0 --to 1 --log)
+cli_bad(map_bad_value "--vary ax = 1 (value 4 of 5): --ax (X-beam radius [m]) must be < --R (1)"
+        map --vary ax --from 0.25 --to 1.25 --count 5 --base log-plate)
+cli_bad(map_first_bad_value "--vary nu = 0.5 (value 2 of 3): --nu"
+        map --vary nu --from 0.3 --to 0.7 --count 3)
+cli_bad(map_too_many "is more than 1e8 points" map --vary L --from 0.1 --to 1 --count 100000 --omax 2000)
+cli_bad(map_bad_branch "--branch must be an integer in [1, 6], got '7'"
+        map --vary L --from 0.1 --to 1 --branch 7 --plot out.svg)
+cli_bad(map_branch_no_plot "--branch needs --plot FILE" map --vary L --from 0.1 --to 1 --branch 2)
+cli_bad(map_branch_contours "--branch and --contours exclude each other"
+        map --vary L --from 0.1 --to 1 --branch 2 --contours --plot out.svg)
+cli_bad(map_no_format "unknown option '--format'" map --vary L --from 0.1 --to 1 --format long)
+cli_bad(map_bad_param "--H (X-beam length [m]) must be > 0" map --vary L --from 0.1 --to 1 --H 0)
+cli_bad(map_plot_is_output "--plot and --output name the same file"
+        map --vary L --from 0.1 --to 1 -o out.csv --plot out.csv)

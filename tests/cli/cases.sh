@@ -238,4 +238,44 @@ case_refine() {  # --refine: the avoided crossings on stderr or in --crossings F
   expect_eq "$(awk -F, '$1 == 4 { print $2 "," $8 }' p.csv)" "5,crossing" "parallel 4-5"
 }
 
+case_map_csv() {  # map: long rows per parameter value, each block the sweep at that value
+  "$bin" map --vary L --from 0.1 --to 0.5 --count 3 --omax 20 -o m.csv
+  expect_eq "$(head -n 1 m.csv)" "L,Omega,branch,omega,status" "header"
+  expect_eq "$(wc -l < m.csv)" $((3 * 21 * 6 + 1)) "line count"
+  expect_eq "$(tail -n +2 m.csv | cut -d, -f1 | uniq | tr '\n' ' ')" "0.1 0.3 0.5 " "L values"
+  local v
+  for v in 0.1 0.3 0.5; do
+    "$bin" sweep --L "$v" --omax 20 --format long | tail -n +2 > s.csv
+    awk -F, -v v="$v" 'NR > 1 && $1 == v' m.csv | cut -d, -f2- | cmp -s - s.csv \
+      || fail "map rows for L = $v differ from sweep --L $v"
+  done
+  # --log: geometric values, end points exact; any parameter, any model
+  "$bin" map --model parallel --vary thickness --from 0.001 --to 0.1 --count 3 --log \
+    --base circular-plate --omax 0 -o t.csv
+  expect_eq "$(tail -n +2 t.csv | cut -d, -f1 | uniq | tr '\n' ' ')" "0.001 0.01 0.1 " "log values"
+  expect_eq "$(tail -n +2 t.csv | cut -d, -f3 | sort -u | tr '\n' ' ')" "1 2 3 4 5 " "parallel branches"
+  "$bin" map --vary Iz --from 1 --to 1 --count 1 --omax 5 | tail -n +2 | cut -d, -f2- > a.csv
+  "$bin" sweep --Iz 1 --omax 5 --format long | tail -n +2 | cmp -s - a.csv || fail "--vary Iz"
+}
+
+case_map_svg() {  # map --plot: a colour map with colour bar and labels; contour lines
+  "$bin" map --vary L --from 0.05 --to 1 --count 40 --omax 800 --step 4 --plot m.svg -o /dev/null
+  "$bin" map --vary L --from 0.05 --to 1 --count 40 --omax 800 --step 4 --contours --plot c.svg \
+    -o /dev/null
+  python3 - m.svg c.svg <<'PY' || fail "map SVG check failed"
+import sys, xml.dom.minidom
+m = xml.dom.minidom.parse(sys.argv[1])
+texts = [t.firstChild.data for t in m.getElementsByTagName("text") if t.firstChild]
+for label in ["gyricity \u03a9 [rad/s]", "Z-beam length [m]", "\u03c9_1 [rad/s]"]:
+    assert label in texts, label
+fills = {r.getAttribute("fill") for r in m.getElementsByTagName("rect")}
+assert len(fills) > 40, f"{len(fills)} colours"  # the 48 colours of the colour bar and cells
+assert "Perpendicular gyroscope (clamped base): branch 1" in m.getElementsByTagName("title")[0].firstChild.data
+c = xml.dom.minidom.parse(sys.argv[2])
+paths = [p for p in c.getElementsByTagName("path") if p.getAttribute("class") == "contour"]
+assert len(paths) == 6, f"{len(paths)} contour paths"
+assert all(p.getAttribute("d").startswith("M") for p in paths)
+PY
+}
+
 "case_$name"

@@ -1,0 +1,274 @@
+#include "heatmap.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+namespace perpgyro::cli {
+
+namespace {
+
+constexpr double width = 820, height = 560;
+constexpr double left = 90, right = 640, top = 50, bottom = 470;
+constexpr int levels = 48;  // colours of the colour map
+
+// Okabe–Ito, one colour per branch in the contour plot (as in the Campbell diagram).
+constexpr std::array<const char*, 7> branch_colours = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                                       "#E69F00", "#000000", "#56B4E9"};
+
+// Viridis at nine evenly spaced stops: perceptually uniform, readable in grey and by
+// colour-blind readers.
+constexpr std::array<std::array<double, 3>, 9> viridis = {{{68, 1, 84},
+                                                           {71, 45, 123},
+                                                           {59, 82, 139},
+                                                           {44, 114, 142},
+                                                           {33, 145, 140},
+                                                           {40, 174, 128},
+                                                           {94, 201, 98},
+                                                           {173, 220, 48},
+                                                           {253, 231, 37}}};
+
+std::string num(const char* format, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+std::string colour_of(double t) {  // t in [0, 1]
+  t = std::clamp(t, 0.0, 1.0) * (viridis.size() - 1);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(t), viridis.size() - 2);
+  const double f = t - i;
+  char buf[8];
+  int c[3];
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<int>(std::lround(viridis[i][k] + f * (viridis[i + 1][k] - viridis[i][k])));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
+  return buf;
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
+  return out;
+}
+
+std::string text(double x, double y, const char* anchor, const std::string& body,
+                 const std::string& extra = "") {
+  return "<text x=\"" + num("%.1f", x) + "\" y=\"" + num("%.1f", y) + "\" text-anchor=\"" +
+         anchor + "\"" + extra + ">" + escape(body) + "</text>\n";
+}
+
+std::string line(double x1, double y1, double x2, double y2, const std::string& style) {
+  return "<line x1=\"" + num("%.1f", x1) + "\" y1=\"" + num("%.1f", y1) + "\" x2=\"" +
+         num("%.1f", x2) + "\" y2=\"" + num("%.1f", y2) + "\" " + style + "/>\n";
+}
+
+std::string rect(double x, double y, double w, double h, const std::string& fill) {
+  return "<rect x=\"" + num("%.2f", x) + "\" y=\"" + num("%.2f", y) + "\" width=\"" +
+         num("%.2f", w) + "\" height=\"" + num("%.2f", h) + "\" fill=\"" + fill + "\"/>\n";
+}
+
+double tick_step(double span) {  // 1, 2 or 5 times a power of ten, about six intervals
+  const double raw = span / 6, mag = std::pow(10.0, std::floor(std::log10(raw))), f = raw / mag;
+  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * mag;
+}
+
+// Maps a value to the plot, linearly or logarithmically.
+struct Scale {
+  double lo, hi;
+  bool log;
+  double a, b;  // screen coordinates of lo and hi
+  double operator()(double v) const {
+    const double t = log ? std::log(v / lo) / std::log(hi / lo) : (v - lo) / (hi - lo);
+    return a + t * (b - a);
+  }
+};
+
+// Tick values of an axis: nice linear steps, or 1-2-5 per decade on a log axis.
+std::vector<double> tick_values(const Scale& s) {
+  std::vector<double> out;
+  if (s.log) {
+    for (double d = std::pow(10.0, std::floor(std::log10(s.lo))); d <= s.hi * (1 + 1e-9); d *= 10)
+      for (double m : {1.0, 2.0, 5.0})
+        if (m * d >= s.lo * (1 - 1e-9) && m * d <= s.hi * (1 + 1e-9)) out.push_back(m * d);
+    return out;
+  }
+  const double step = tick_step(s.hi - s.lo);
+  for (double k = std::ceil(s.lo / step - 1e-9); k * step <= s.hi + 1e-9 * step; ++k)
+    out.push_back(std::abs(k) < 1e-9 ? 0.0 : k * step);
+  return out;
+}
+
+// Cell edges around sample positions (midpoints, in the axis's own scale), screen coordinates.
+std::vector<double> edges(const std::vector<double>& v, const Scale& s) {
+  std::vector<double> e(v.size() + 1);
+  for (std::size_t i = 0; i < v.size(); ++i) e[i + 1] = s(v[i]);
+  if (v.size() == 1) return {s.a, s.b};
+  for (std::size_t i = 1; i < v.size(); ++i) e[i] = (s(v[i - 1]) + s(v[i])) / 2;
+  e[0] = s(v.front());
+  e[v.size()] = s(v.back());
+  return e;
+}
+
+}  // namespace
+
+MapPlot::MapPlot(std::size_t rows, std::size_t columns, int branches, int branch, Axes axes,
+                 std::size_t max_rows, std::size_t max_columns)
+    : rows_(rows),
+      columns_(columns),
+      branches_(branches),
+      branch_(branch),
+      axes_(std::move(axes)),
+      row_stride_(std::max<std::size_t>(1, (rows + max_rows - 1) / max_rows)),
+      column_stride_(std::max<std::size_t>(1, (columns + max_columns - 1) / max_columns)) {
+  kept_rows_ = (rows_ - 1) / row_stride_ + 1 + ((rows_ - 1) % row_stride_ != 0);
+  kept_columns_ = (columns_ - 1) / column_stride_ + 1 + ((columns_ - 1) % column_stride_ != 0);
+  param_.assign(kept_rows_, std::numeric_limits<double>::quiet_NaN());
+  gyricity_.assign(kept_columns_, std::numeric_limits<double>::quiet_NaN());
+  omega_.assign(kept_rows_ * kept_columns_ * branches_, std::numeric_limits<double>::quiet_NaN());
+}
+
+void MapPlot::add(std::size_t row, std::size_t column, double param, double gyricity,
+                  const Root<double>* roots) {
+  if (!kept(row, rows_, row_stride_) || !kept(column, columns_, column_stride_)) return;
+  const std::size_t r = index(row, row_stride_), c = index(column, column_stride_);
+  param_[r] = param;
+  gyricity_[c] = gyricity;
+  double* out = &omega_[(r * kept_columns_ + c) * branches_];
+  for (int k = 0; k < branches_; ++k)
+    out[k] = usable(roots[k].status) ? roots[k].omega : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string MapPlot::svg(const std::string& title, const std::string& desc) const {
+  Scale x{gyricity_.front(), gyricity_.back(), false, left, right};
+  if (!(x.hi > x.lo)) x.lo -= 1, x.hi += 1;
+  Scale y{param_.front(), param_.back(), axes_.log_param, bottom, top};
+  if (!(y.hi > y.lo)) y.log ? (y.lo /= 1.1, y.hi *= 1.1) : (y.lo -= 1, y.hi += 1);
+  const std::vector<double> xe = edges(gyricity_, x), ye = edges(param_, y);
+
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num("%g", width) + "\" height=\"" +
+         num("%g", height) + "\" viewBox=\"0 0 " + num("%g", width) + " " + num("%g", height) +
+         "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\">\n";
+  out += "<title>" + escape(title) + "</title>\n<desc>" + escape(desc) + "</desc>\n";
+  out += "<style>.axis{stroke:#000;stroke-width:1}.grid{stroke:#000;stroke-opacity:0.15}"
+         ".contour{fill:none;stroke-width:1.3}</style>\n";
+  out += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
+  out += text(width / 2, 28, "middle", title, " font-size=\"16\"");
+
+  auto value = [&](std::size_t r, std::size_t c, int k) {
+    return omega_[(r * kept_columns_ + c) * branches_ + k];
+  };
+  if (branch_ > 0) {
+    // Colour map: quantised to `levels` colours; equal neighbours in a row merge into one rect.
+    const int k = branch_ - 1;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (std::size_t r = 0; r < kept_rows_; ++r)
+      for (std::size_t c = 0; c < kept_columns_; ++c)
+        if (std::isfinite(value(r, c, k))) lo = std::min(lo, value(r, c, k)), hi = std::max(hi, value(r, c, k));
+    if (!(hi >= lo)) lo = 0, hi = 1;
+    if (!(hi > lo)) lo -= 0.5, hi += 0.5;
+    auto level = [&](double w) {
+      return std::isfinite(w) ? std::min(levels - 1, static_cast<int>((w - lo) / (hi - lo) * levels))
+                              : -1;
+    };
+    out += "<g shape-rendering=\"crispEdges\">\n";
+    for (std::size_t r = 0; r < kept_rows_; ++r)
+      for (std::size_t c = 0; c < kept_columns_;) {
+        const int l = level(value(r, c, k));
+        std::size_t e = c + 1;
+        while (e < kept_columns_ && level(value(r, e, k)) == l) ++e;
+        const std::string fill = l < 0 ? "#d0d0d0" : colour_of((l + 0.5) / levels);
+        // rows run upwards: ye[r] is the lower edge on screen (larger y)
+        out += rect(xe[c], ye[r + 1], xe[e] - xe[c] + 0.3, ye[r] - ye[r + 1] + 0.3, fill);
+        c = e;
+      }
+    out += "</g>\n";
+    // colour bar
+    const double bx = right + 30, bw = 18;
+    for (int l = 0; l < levels; ++l) {
+      const double y1 = bottom - (l + 1) * (bottom - top) / levels;
+      out += rect(bx, y1, bw, (bottom - top) / levels + 0.3, colour_of((l + 0.5) / levels));
+    }
+    out += "<rect x=\"" + num("%g", bx) + "\" y=\"" + num("%g", top) + "\" width=\"" +
+           num("%g", bw) + "\" height=\"" + num("%g", bottom - top) +
+           "\" fill=\"none\" class=\"axis\"/>\n";
+    const Scale bar{lo, hi, false, bottom, top};
+    for (double v : tick_values(bar)) {
+      out += line(bx + bw, bar(v), bx + bw + 5, bar(v), "class=\"axis\"");
+      out += text(bx + bw + 8, bar(v) + 4, "start", num("%g", v));
+    }
+    const double mid = (top + bottom) / 2, lx = bx + bw + 75;
+    out += text(lx, mid, "middle", "\u03c9" + std::string("_") + std::to_string(branch_) + " [rad/s]",
+                " transform=\"rotate(-90 " + num("%.1f", lx) + " " + num("%.1f", mid) + ")\"");
+  } else {
+    // Contour lines of every branch, by marching squares on the kept cells' centres.
+    int row = 0;
+    for (int k = 0; k < branches_; ++k) {
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (std::size_t r = 0; r < kept_rows_; ++r)
+        for (std::size_t c = 0; c < kept_columns_; ++c)
+          if (std::isfinite(value(r, c, k))) lo = std::min(lo, value(r, c, k)), hi = std::max(hi, value(r, c, k));
+      if (!(hi > lo)) continue;
+      const double step = tick_step((hi - lo) / 2);  // about twelve levels
+      const char* stroke = branch_colours[k % branch_colours.size()];
+      std::string d;
+      for (double v = std::ceil(lo / step) * step; v < hi; v += step)
+        for (std::size_t r = 0; r + 1 < kept_rows_; ++r)
+          for (std::size_t c = 0; c + 1 < kept_columns_; ++c) {
+            const double z[4] = {value(r, c, k), value(r, c + 1, k), value(r + 1, c + 1, k),
+                                 value(r + 1, c, k)};
+            const double px[4] = {x(gyricity_[c]), x(gyricity_[c + 1]), x(gyricity_[c + 1]),
+                                  x(gyricity_[c])};
+            const double py[4] = {y(param_[r]), y(param_[r]), y(param_[r + 1]), y(param_[r + 1])};
+            if (!(std::isfinite(z[0]) && std::isfinite(z[1]) && std::isfinite(z[2]) &&
+                  std::isfinite(z[3])))
+              continue;
+            double cx[4], cy[4];
+            int n = 0;
+            for (int e = 0; e < 4; ++e) {  // crossing points on the square's edges
+              const int f = (e + 1) % 4;
+              if ((z[e] < v) != (z[f] < v)) {
+                const double t = (v - z[e]) / (z[f] - z[e]);
+                cx[n] = px[e] + t * (px[f] - px[e]);
+                cy[n] = py[e] + t * (py[f] - py[e]);
+                ++n;
+              }
+            }
+            for (int i = 0; i + 1 < n; i += 2)  // 2 or 4 crossings: one or two segments
+              d += "M" + num("%.1f", cx[i]) + "," + num("%.1f", cy[i]) + "L" +
+                   num("%.1f", cx[i + 1]) + "," + num("%.1f", cy[i + 1]);
+          }
+      out += "<path class=\"contour\" stroke=\"" + std::string(stroke) + "\" d=\"" + d + "\"/>\n";
+      const double ly = top + 10 + 36 * row++;
+      out += line(right + 20, ly, right + 50, ly,
+                  "stroke=\"" + std::string(stroke) + "\" stroke-width=\"2.5\"");
+      out += text(right + 58, ly + 4, "start", "branch " + std::to_string(k + 1));
+      out += text(right + 58, ly + 20, "start", "every " + num("%g", step) + " rad/s",
+                  " font-size=\"11\"");
+    }
+  }
+  // axes on top of the cells
+  out += "<rect x=\"" + num("%g", left) + "\" y=\"" + num("%g", top) + "\" width=\"" +
+         num("%g", right - left) + "\" height=\"" + num("%g", bottom - top) +
+         "\" fill=\"none\" class=\"axis\"/>\n";
+  for (double v : tick_values(x)) {
+    out += line(x(v), bottom, x(v), bottom + 5, "class=\"axis\"");
+    out += text(x(v), bottom + 20, "middle", num("%g", v));
+  }
+  for (double v : tick_values(y)) {
+    out += line(left - 5, y(v), left, y(v), "class=\"axis\"");
+    out += text(left - 8, y(v) + 4, "end", num("%g", v));
+  }
+  out += text((left + right) / 2, bottom + 45, "middle", "gyricity \u03a9 [rad/s]");
+  const double mid = (top + bottom) / 2;
+  out += text(24, mid, "middle", axes_.param_label,
+              " transform=\"rotate(-90 24 " + num("%.1f", mid) + ")\"");
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace perpgyro::cli

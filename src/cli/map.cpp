@@ -1,0 +1,229 @@
+// `perpgyro map`: the branches over a 2-D grid, the Ω grid times the values of one physical
+// parameter, as long CSV and optionally as a colour map or contour plot (heatmap.hpp).
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <perpgyro/ex_ctbc.hpp>
+#include <perpgyro/parallel.hpp>
+#include <perpgyro/version.hpp>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "commands.hpp"
+#include "csv.hpp"
+#include "heatmap.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace perpgyro::cli {
+
+namespace {
+
+namespace po = boost::program_options;
+
+constexpr std::size_t max_count = 100000;
+
+const po::options_description& map_options() {
+  static const po::options_description d = [] {
+    po::options_description o("Parameter axis (command line only)", 100);
+    o.add_options()("vary", po::value<std::string>()->value_name("NAME"),
+                    "the parameter to vary: any physical parameter option's name (H, ax, "
+                    "..., L, m, I0, I1, Iz, R, thickness, Ep, nu); overrides its option")(
+        "from", po::value<std::string>()->value_name("N"), "its first value")(
+        "to", po::value<std::string>()->value_name("N"), "its last value")(
+        "count", po::value<std::string>()->value_name("N")->default_value("32"),
+        "number of values, from --from to --to inclusive, in [1, 100000]")(
+        "log", po::bool_switch(), "space the values geometrically (--from, --to > 0)")(
+        "branch", po::value<std::string>()->value_name("K"),
+        "the branch the --plot colour map shows (default 1)")(
+        "contours", po::bool_switch(), "--plot draws every branch as contour lines instead");
+    return o;
+  }();
+  return d;
+}
+
+struct Axis {
+  const ParamOption* option = nullptr;
+  std::vector<double> values;
+  bool log = false;
+  int branch = 1;  // 0: contours
+};
+
+std::string get(const po::variables_map& vm, const char* key) {
+  return vm[key].as<std::string>();
+}
+
+double number(const po::variables_map& vm, const char* key) {
+  if (!vm.count(key)) throw UsageError(std::string("--") + key + " is required (see 'perpgyro map --help')");
+  const std::string text = get(vm, key);
+  double x = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(x))
+    throw UsageError(std::string("--") + key + " must be a finite number, got '" + text + "'");
+  return x;
+}
+
+long integer(const std::string& option, const std::string& text, long lo, long hi) {
+  long n = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (ec != std::errc() || ptr != text.data() + text.size() || n < lo || n > hi)
+    throw UsageError("--" + option + " must be an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + text + "'");
+  return n;
+}
+
+void set(Parameters<double>& p, const ParamOption& o, double v) {
+  if (o.field)
+    p.*o.field = v;
+  else
+    p.I_z = v;
+}
+
+// The parameter axis, every value checked as a full parameter set before anything is written.
+Axis parse_axis(const Settings& s, int branches) {
+  const po::variables_map& vm = s.values;
+  std::vector<std::string> names;
+  for (const ParamOption& o : param_options()) names.push_back(o.option);
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : "|") + n;
+  if (!vm.count("vary")) throw UsageError("--vary is required: one of " + list);
+  const std::string name = get(vm, "vary");
+  Axis a;
+  for (const ParamOption& o : param_options())
+    if (name == o.option) a.option = &o;
+  if (!a.option)
+    throw UsageError("--vary must be one of " + list + ", got '" + name + "'" +
+                     suggestion(name, names));
+  const double from = number(vm, "from"), to = number(vm, "to");
+  const long count = integer("count", get(vm, "count"), 1, max_count);
+  a.log = vm["log"].as<bool>();
+  if (count == 1 && from != to)
+    throw UsageError("--count 1 needs --from = --to, got " + shortest(from) + " and " +
+                     shortest(to));
+  if (a.log && !(from > 0 && to > 0))
+    throw UsageError("--log needs --from and --to > 0, got " + shortest(from) + " and " +
+                     shortest(to));
+  if (static_cast<double>(count) * static_cast<double>(s.grid.size()) > 1e8)
+    throw UsageError("--count " + std::to_string(count) + " times " +
+                     std::to_string(s.grid.size()) + " Omega points is more than 1e8 points");
+  const bool contours = vm["contours"].as<bool>();
+  if (vm.count("branch")) {
+    if (contours) throw UsageError("--branch and --contours exclude each other");
+    a.branch = static_cast<int>(integer("branch", get(vm, "branch"), 1, branches));
+  }
+  if (contours) a.branch = 0;
+  if ((vm.count("branch") || contours) && s.plot.empty())
+    throw UsageError(std::string("--") + (contours ? "contours" : "branch") + " needs --plot FILE");
+  for (long j = 0; j < count; ++j) {
+    // weights of the two ends, so that decimal end points give decimal values
+    const double n = count == 1 ? 1 : static_cast<double>(count - 1), t = j / n;
+    const double v = j == count - 1 ? to
+                     : a.log        ? from * std::pow(to / from, t)
+                                    : (from * (n - j) + to * j) / n;
+    Settings probe = s;
+    set(probe.params, *a.option, v);
+    try {
+      validate_settings(probe);
+    } catch (const UsageError& e) {
+      throw UsageError("--vary " + name + " = " + shortest(v) + " (value " + std::to_string(j + 1) +
+                       " of " + std::to_string(count) + "): " + e.what());
+    }
+    a.values.push_back(v);
+  }
+  return a;
+}
+
+template <class SolverT>
+int run_model(const Settings& s, const std::string& model_title) {
+  constexpr int branches = SolverT::branches;
+  const Axis axis = parse_axis(s, branches);
+  if (!s.plot.empty() && s.plot == s.output)
+    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
+  OutputFile csv(s.output, "--output");
+  std::optional<OutputFile> svg_file;
+  if (!s.plot.empty()) svg_file.emplace(s.plot, "--plot");
+
+  const std::string name = axis.option->option;
+  const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
+  std::optional<MapPlot> plot;
+  if (svg_file)
+    plot.emplace(axis.values.size(), points, branches, axis.branch,
+                 MapPlot::Axes{axis.option->what, axis.log});
+  csv.write(name + ",Omega,branch,omega,status\n");
+  std::vector<typename SolverT::spectrum_type> buf(block);
+  std::string out;
+  std::size_t failed = 0, flagged = 0;
+  for (std::size_t j = 0; j < axis.values.size(); ++j) {
+    const double v = axis.values[j];
+    Parameters<double> p = s.params;
+    set(p, *axis.option, v);
+    const SolverT solver(p);  // once per parameter value
+    std::string prefix;
+    append_number(prefix, v);
+    prefix += ',';
+    for (std::size_t first = 0; first < points; first += block) {
+      const std::size_t count = std::min(block, points - first);
+      solve_range(solver, s.grid, first, count, buf.data(), s.threads);
+      for (std::size_t i = 0; i < count; ++i) {
+        const auto& sp = buf[i];
+        const double gyricity = s.grid.at(first + i);
+        for (int k = 0; k < branches; ++k) {
+          out += prefix;
+          append_number(out, gyricity);
+          out += ',';
+          out += std::to_string(k + 1);
+          out += ',';
+          append_number(out, sp.roots[k].omega);
+          (out += ',') += to_string(sp.roots[k].status);
+          out += '\n';
+        }
+        if (!usable(sp.status)) {
+          if (++failed <= 5)
+            std::cerr << "error: " << name << " = " << shortest(v) << ", Omega = "
+                      << shortest(gyricity) << " rad/s: " << to_string(sp.status)
+                      << " (written, with that status, to its rows)\n";
+        } else if (sp.status != Status::ok) {
+          ++flagged;
+        }
+        if (plot) plot->add(j, first + i, v, gyricity, sp.roots.data());
+      }
+      csv.write(out);
+      out.clear();
+    }
+  }
+  if (svg_file) {
+    const std::string what = axis.branch > 0 ? "branch " + std::to_string(axis.branch)
+                                             : std::string("contours of every branch");
+    svg_file->write(plot->svg(model_title + " (" + to_string(s.params.base) + " base): " + what,
+                              "perpgyro " + std::string(version) + " map --vary " + name +
+                                  ", parameters:\n" + to_ini(s)));
+    svg_file->commit();
+  }
+  csv.commit();
+  const std::size_t total = points * axis.values.size();
+  if (failed > 5) std::cerr << "error: ... and " << failed - 5 << " more such points\n";
+  if (failed)
+    std::cerr << "error: map incomplete: " << failed << " of " << total
+              << " points have no usable values\n";
+  if (flagged && !s.quiet)
+    std::cerr << "note: " << flagged << " points carry a multiple or ill_conditioned status; "
+              << "their values are usable\n";
+  return failed ? exit_incomplete : exit_ok;
+}
+
+}  // namespace
+
+int run_map(const std::vector<std::string>& args) {
+  const std::optional<Settings> parsed = parse(Command::map, args, &map_options());
+  if (!parsed) return exit_ok;  // --help
+  const Settings& s = *parsed;
+  if (s.model == "parallel") return run_model<ParallelSolver<double>>(s, "Parallel gyroscope");
+  if (s.model == "ex-ctbc") return run_model<ExCtbcSolver<double>>(s, "Ex-CTBC model");
+  return run_model<Solver<double>>(s, "Perpendicular gyroscope");
+}
+
+}  // namespace perpgyro::cli

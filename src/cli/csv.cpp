@@ -33,28 +33,30 @@ CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> familie
   out_.write(header + "\n");
 }
 
-void CsvWriter::add(double gyricity, const RootsView* views) {
+void CsvWriter::format(std::string& out, double gyricity, const RootsView* views) const {
   const std::size_t n = families_.size();
   if (format_ == Format::long_) {
     for (std::size_t f = 0; f < n; ++f)
       for (int k = 0; k < views[f].branches; ++k) {
-        append_number(buf_, gyricity);
-        if (named_) (buf_ += ',') += families_[f].name;
-        buf_ += ',' + std::to_string(k + 1) + ',';
-        append_number(buf_, views[f].roots[k].omega);
-        (buf_ += ',') += to_string(views[f].roots[k].status);
-        buf_ += '\n';
+        append_number(out, gyricity);
+        if (named_) (out += ',') += families_[f].name;
+        out += ',';
+        out += std::to_string(k + 1);
+        out += ',';
+        append_number(out, views[f].roots[k].omega);
+        (out += ',') += to_string(views[f].roots[k].status);
+        out += '\n';
       }
     return;
   }
-  append_number(buf_, gyricity);
+  append_number(out, gyricity);
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < views[f].branches; ++k) {
-      buf_ += ',';
-      append_number(buf_, views[f].roots[k].omega);
+      out += ',';
+      append_number(out, views[f].roots[k].omega);
     }
-  for (std::size_t f = 0; f < n; ++f) (buf_ += ',') += to_string(views[f].status);
-  buf_ += '\n';
+  for (std::size_t f = 0; f < n; ++f) (out += ',') += to_string(views[f].status);
+  out += '\n';
 }
 
 void CsvWriter::flush() {

@@ -24,7 +24,11 @@ class CsvWriter {
  public:
   CsvWriter(OutputFile& out, Format format, std::vector<Family> families);
   /// The rows of one Ω point; views[f] holds family f's roots.
-  void add(double gyricity, const RootsView* views);
+  void add(double gyricity, const RootsView* views) { format(buf_, gyricity, views); }
+  /// The same rows appended to `out` instead: const, so threads can format parts of a block
+  /// into their own strings, handed over in order with write().
+  void format(std::string& out, double gyricity, const RootsView* views) const;
+  void write(const std::string& rows) { out_.write(rows); }
   /// Hands the rows added so far to the output.
   void flush();
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <perpgyro/ex_ctbc.hpp>
@@ -119,11 +121,12 @@ Axis parse_axis(const Settings& s, int branches) {
   if ((vm.count("branch") || contours) && s.plot.empty())
     throw UsageError(std::string("--") + (contours ? "contours" : "branch") + " needs --plot FILE");
   for (long j = 0; j < count; ++j) {
-    // weights of the two ends, so that decimal end points give decimal values
     const double n = count == 1 ? 1 : static_cast<double>(count - 1), t = j / n;
-    const double v = j == count - 1 ? to
-                     : a.log        ? from * std::pow(to / from, t)
-                                    : (from * (n - j) + to * j) / n;
+    double v = j == count - 1 ? to : a.log ? from * std::pow(to / from, t) : from + t * (to - from);
+    // 15 significant digits, so that 0.05 + 0.01 is used (and written) as 0.06
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%.15g", v);
+    v = std::strtod(digits, nullptr);
     Settings probe = s;
     set(probe.params, *a.option, v);
     try {

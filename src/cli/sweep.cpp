@@ -12,6 +12,10 @@
 #include <tuple>
 #include <vector>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 #include "commands.hpp"
 #include "csv.hpp"
 #include "options.hpp"
@@ -128,6 +132,12 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
   if (svg_file) plot.emplace(points, families);
   Progress progress(!s.quiet, points);
   Report report(families);
+#if defined(_OPENMP)
+  const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
+#else
+  const int threads = 1;
+#endif
+  std::vector<std::string> chunks;
   std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers;
   std::apply([&](auto&... b) { (b.resize(block), ...); }, buffers);
   for (std::size_t first = 0; first < points; first += block) {
@@ -135,11 +145,27 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
     std::apply(
         [&](auto&... b) { (solve_range(solvers, s.grid, first, count, b.data(), s.threads), ...); },
         buffers);
+    using Views = std::array<RootsView, sizeof...(Solvers)>;
+    auto views_at = [&](std::size_t i) {
+      return std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
+    };
+    // Formatting the numbers costs about half as much as solving: the threads format
+    // consecutive parts of the block into their own strings, written in order.
+    const int parts = std::max(1, std::min<int>(threads, static_cast<int>(count / 256)));
+    chunks.resize(static_cast<std::size_t>(parts));
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static, 1) num_threads(parts) if (parts > 1)
+#endif
+    for (int part = 0; part < parts; ++part) {
+      std::string& out = chunks[static_cast<std::size_t>(part)];
+      out.clear();
+      for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
+        csv.format(out, s.grid.at(first + i), views_at(i).data());
+    }
+    for (const std::string& c : chunks) csv.write(c);
     for (std::size_t i = 0; i < count; ++i) {
       const double gyricity = s.grid.at(first + i);
-      using Views = std::array<RootsView, sizeof...(Solvers)>;
-      const Views views = std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
-      csv.add(gyricity, views.data());
+      const Views views = views_at(i);
       if (plot) plot->add(gyricity, views.data());
       report.add(gyricity, views.data(), progress);
       observe(gyricity, views.data());

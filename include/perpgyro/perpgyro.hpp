@@ -5,6 +5,7 @@
 #include "asymptotes.hpp"
 #include "base.hpp"
 #include "critical.hpp"
+#include "crossings.hpp"
 #include "dual.hpp"
 #include "ex_ctbc.hpp"
 #include "frame.hpp"

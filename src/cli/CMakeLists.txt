@@ -10,7 +10,10 @@ add_executable(perpgyro_cli
   params.cpp
   campbell.cpp
   critical.cpp
-  asymptotes.cpp)
+  asymptotes.cpp
+  refine.cpp
+  map.cpp
+  heatmap.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 target_link_libraries(perpgyro_cli PRIVATE perpgyro::perpgyro Boost::program_options)
 if(OpenMP_CXX_FOUND)

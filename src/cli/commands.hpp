@@ -12,5 +12,6 @@ int run_compare(const std::vector<std::string>& args);
 int run_params(const std::vector<std::string>& args);
 int run_critical(const std::vector<std::string>& args);
 int run_asymptotes(const std::vector<std::string>& args);
+int run_map(const std::vector<std::string>& args);
 
 }  // namespace perpgyro::cli

@@ -42,37 +42,40 @@ CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> familie
   out_.write(header + "\n");
 }
 
-void CsvWriter::add(double gyricity, const RootsView* views, const double* extra) {
+void CsvWriter::format(std::string& out, double gyricity, const RootsView* views,
+                       const double* extra) const {
   const std::size_t n = families_.size(), np = extra ? sensitivities_.size() : 0;
   if (format_ == Format::long_) {
     for (std::size_t f = 0; f < n; ++f)
       for (int k = 0; k < views[f].branches; ++k) {
-        append_number(buf_, gyricity);
-        if (named_) (buf_ += ',') += families_[f].name;
-        buf_ += ',' + std::to_string(k + 1) + ',';
-        append_number(buf_, views[f].roots[k].omega);
-        (buf_ += ',') += to_string(views[f].roots[k].status);
+        append_number(out, gyricity);
+        if (named_) (out += ',') += families_[f].name;
+        out += ',';
+        out += std::to_string(k + 1);
+        out += ',';
+        append_number(out, views[f].roots[k].omega);
+        (out += ',') += to_string(views[f].roots[k].status);
         for (std::size_t p = 0; p < np; ++p) {
-          buf_ += ',';
-          append_number(buf_, extra[k * np + p]);
+          out += ',';
+          append_number(out, extra[k * np + p]);
         }
-        buf_ += '\n';
+        out += '\n';
       }
     return;
   }
-  append_number(buf_, gyricity);
+  append_number(out, gyricity);
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < views[f].branches; ++k) {
-      buf_ += ',';
-      append_number(buf_, views[f].roots[k].omega);
+      out += ',';
+      append_number(out, views[f].roots[k].omega);
     }
-  for (std::size_t f = 0; f < n; ++f) (buf_ += ',') += to_string(views[f].status);
+  for (std::size_t f = 0; f < n; ++f) (out += ',') += to_string(views[f].status);
   for (std::size_t p = 0; p < np; ++p)
     for (int k = 0; k < views[0].branches; ++k) {
-      buf_ += ',';
-      append_number(buf_, extra[k * np + p]);
+      out += ',';
+      append_number(out, extra[k * np + p]);
     }
-  buf_ += '\n';
+  out += '\n';
 }
 
 void CsvWriter::flush() {

@@ -28,7 +28,14 @@ class CsvWriter {
             std::vector<std::string> sensitivities = {});
   /// The rows of one Ω point; views[f] holds family f's roots; `extra[k * names + p]` the
   /// sensitivity p of branch k (when sensitivities were named).
-  void add(double gyricity, const RootsView* views, const double* extra = nullptr);
+  void add(double gyricity, const RootsView* views, const double* extra = nullptr) {
+    format(buf_, gyricity, views, extra);
+  }
+  /// The same rows appended to `out` instead: const, so threads can format parts of a block
+  /// into their own strings, handed over in order with write().
+  void format(std::string& out, double gyricity, const RootsView* views,
+              const double* extra = nullptr) const;
+  void write(const std::string& rows) { out_.write(rows); }
   /// Hands the rows added so far to the output.
   void flush();
 

@@ -22,6 +22,8 @@ constexpr const char* usage =
     "           (--model perpendicular | ex-ctbc | parallel)\n"
     "  compare  sweep the perpendicular and the parallel gyroscope on the same base and grid\n"
     "           into one CSV (and one SVG with --plot FILE)\n"
+    "  map      the branches over Omega x one parameter (--vary NAME --from --to --count);\n"
+    "           long CSV, colour map or contour SVG with --plot FILE\n"
     "  params   print the effective parameters as an INI file (for --config)\n"
     "  critical    the exact crossings of every branch with the lines omega = k Omega\n"
     "              (--orders 1,3); CSV order,branch,Omega,omega,status\n"
@@ -49,12 +51,14 @@ int run(const std::vector<std::string>& argv) {
   if (first == "params") return run_params(rest);
   if (first == "critical") return run_critical(rest);
   if (first == "asymptotes") return run_asymptotes(rest);
+  if (first == "map") return run_map(rest);
   if (first.rfind('-', 0) == 0)
-    throw UsageError("expected a command (sweep, compare, params, critical or asymptotes) "
+    throw UsageError("expected a command (sweep, compare, map, critical, asymptotes or params) "
                      "before option '" + first + "'");
   throw UsageError("unknown command '" + first + "'" +
-                   suggestion(first, {"sweep", "compare", "params", "critical", "asymptotes"}) +
-                   " (commands: sweep, compare, params, critical, asymptotes)");
+                   suggestion(first, {"sweep", "compare", "map", "critical", "asymptotes",
+                                      "params"}) +
+                   " (commands: sweep, compare, map, critical, asymptotes, params)");
 }
 
 }  // namespace

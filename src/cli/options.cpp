@@ -174,11 +174,17 @@ po::options_description io_options(Command command) {
   po::options_description io(writes ? "Input and output" : "Input", help_width);
   io.add_options()("config", text("FILE"),
                    "INI file with any of the options above (key = value); the command line wins");
-  if (writes && !sweeps)  // critical, asymptotes: one small table
+  if (command == Command::map)
+    io.add_options()("output,o", text("FILE"),
+                     "write the CSV to FILE (atomically) instead of stdout")(
+        "plot", text("FILE"), "also draw the map as SVG to FILE (see --branch, --contours)")(
+        "threads", text("N"), "worker threads (default: all cores)")(
+        "quiet,q", po::bool_switch(), "no notes on stderr");
+  else if (writes && !sweeps)  // critical, asymptotes: one small table
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "quiet,q", po::bool_switch(), "no notes on stderr");
-  if (sweeps)
+  else if (sweeps)
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "format", text("NAME")->default_value("wide"),
@@ -200,6 +206,7 @@ po::options_description io_options(Command command) {
 std::string command_name(Command command) {
   return command == Command::sweep        ? "perpgyro sweep"
          : command == Command::compare    ? "perpgyro compare"
+         : command == Command::map        ? "perpgyro map"
          : command == Command::critical   ? "perpgyro critical"
          : command == Command::asymptotes ? "perpgyro asymptotes"
                                           : "perpgyro params";
@@ -300,7 +307,7 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
-    if (vm.count("format"))
+    if (vm.count("format"))  // map, critical and asymptotes have one layout
       s.format =
           parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
     if (vm.count("threads")) s.threads = parse_threads(get("threads"));
@@ -399,6 +406,12 @@ std::string help_text(Command command, const po::options_description* extra) {
          "omega ~ (I1/I0)|Omega| (nutation); omega = asymptote * (1 + correction/Omega^2 + ...),\n"
          "correction nan where the error is O(1/Omega) (double locked frequencies). The Omega\n"
          "grid options are accepted and not used.\n";
+  else if (command == Command::map)
+    s << "Usage: perpgyro map --vary NAME --from N --to N --count N [options]\n"
+         "Computes the branches over a 2-D grid: the Omega grid times --count values of one\n"
+         "physical parameter (--vary, overriding its option), and writes them as long CSV\n"
+         "NAME,Omega,branch,omega,status; --plot draws one branch as a colour map, or every\n"
+         "branch as contour lines.\n";
   else
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
@@ -418,6 +431,8 @@ std::string help_text(Command command, const po::options_description* extra) {
          "ill_conditioned; see the status column and stderr).\n";
   return s.str();
 }
+
+void validate_settings(const Settings& s) { validate(s); }
 
 std::optional<Settings> parse(Command command, const std::vector<std::string>& args,
                               const po::options_description* extra) {

@@ -18,11 +18,16 @@
 #include <functional>
 #include <memory>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 #include "campbell.hpp"
 #include "commands.hpp"
 #include "csv.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "refine.hpp"
 #include "svg.hpp"
 
 namespace perpgyro::cli {
@@ -123,10 +128,11 @@ std::string base_text(const Settings& s) { return std::string(to_string(s.params
 std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L) + " m"; }
 
 // Sweeps the grid with every solver at once, block by block, and writes one table (and plot)
-// whose families are the solvers' results in the order given.
-template <class... Solvers>
-int run_families(const Settings& s, const char* command, const std::vector<Family>& families,
-                 const std::string& title, const SweepExtras* extras, const Solvers&... solvers) {
+// whose families are the solvers' results in the order given; observe(Ω, views) sees each point.
+template <class Observe, class... Solvers>
+int run_observed(const Settings& s, const char* command, const std::vector<Family>& families,
+                 const std::string& title, const SweepExtras* extras, Observe&& observe,
+                 const Solvers&... solvers) {
   static_assert(sizeof...(Solvers) >= 1);
   if (!s.plot.empty() && s.plot == s.output)
     throw UsageError("--plot and --output name the same file '" + s.plot + "'");
@@ -142,9 +148,16 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
   std::optional<CampbellPlot> plot;
   if (svg_file) plot.emplace(points, families);
   if (plot && extras) plot->set_overlay(extras->overlay);
+  const bool with_values = extras && extras->compute;
   std::vector<double> extra_values;
   Progress progress(!s.quiet, points);
   Report report(families);
+#if defined(_OPENMP)
+  const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
+#else
+  const int threads = 1;
+#endif
+  std::vector<std::string> chunks;
   std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers;
   std::apply([&](auto&... b) { (b.resize(block), ...); }, buffers);
   for (std::size_t first = 0; first < points; first += block) {
@@ -152,18 +165,39 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
     std::apply(
         [&](auto&... b) { (solve_range(solvers, s.grid, first, count, b.data(), s.threads), ...); },
         buffers);
-    for (std::size_t i = 0; i < count; ++i) {
-      const double gyricity = s.grid.at(first + i);
-      using Views = std::array<RootsView, sizeof...(Solvers)>;
-      const Views views = std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
-      if (extras && extras->compute) {
+    using Views = std::array<RootsView, sizeof...(Solvers)>;
+    auto views_at = [&](std::size_t i) {
+      return std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
+    };
+    if (with_values) {  // sensitivity columns: computed and formatted point by point
+      for (std::size_t i = 0; i < count; ++i) {
+        const double gyricity = s.grid.at(first + i);
+        const Views views = views_at(i);
         extras->compute(gyricity, views[0], extra_values);
         csv.add(gyricity, views.data(), extra_values.data());
-      } else {
-        csv.add(gyricity, views.data());
       }
+    } else {
+      // Formatting the numbers costs about half as much as solving: the threads format
+      // consecutive parts of the block into their own strings, written in order.
+      const int parts = std::max(1, std::min<int>(threads, static_cast<int>(count / 256)));
+      chunks.resize(static_cast<std::size_t>(parts));
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static, 1) num_threads(parts) if (parts > 1)
+#endif
+      for (int part = 0; part < parts; ++part) {
+        std::string& out = chunks[static_cast<std::size_t>(part)];
+        out.clear();
+        for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
+          csv.format(out, s.grid.at(first + i), views_at(i).data());
+      }
+      for (const std::string& c : chunks) csv.write(c);
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      const double gyricity = s.grid.at(first + i);
+      const Views views = views_at(i);
       if (plot) plot->add(gyricity, views.data());
       report.add(gyricity, views.data(), progress);
+      observe(gyricity, views.data());
     }
     csv.flush();
     progress.advance(count);
@@ -177,6 +211,13 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
   }
   csv_file.commit();
   return report.finish(points, s.quiet);
+}
+
+template <class... Solvers>
+int run_families(const Settings& s, const char* command, const std::vector<Family>& families,
+                 const std::string& title, const SweepExtras* extras, const Solvers&... solvers) {
+  return run_observed(s, command, families, title, extras, [](double, const RootsView*) {},
+                      solvers...);
 }
 
 // The same, for one model on a list of bases: solvers of one type, as many as the bases.
@@ -299,10 +340,24 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
   return x;
 }
 
+// One model's sweep, with --orders/--asymptotes/--sensitivity and --refine's report after it.
+template <class SolverT>
+int sweep_model(const Settings& s, const std::string& title, const SolverT& solver) {
+  Refiner<SolverT> refine(s);  // opens --crossings FILE before anything is computed
+  const SweepExtras x = sweep_extras(s, solver);
+  const std::vector<Family> families = {{"", SolverT::branches}};
+  if (!refine.active()) return run_families(s, "sweep", families, title, &x, solver);
+  const int code = run_observed(
+      s, "sweep", families, title, &x, [&](double, const RootsView* v) { refine.add(v); }, solver);
+  refine.finish(solver);
+  return code;
+}
+
 }  // namespace
 
 int run_sweep(const std::vector<std::string>& args) {
-  const po::options_description extra = campbell_options();
+  po::options_description extra = campbell_options();
+  extra.add(refine_options());
   const std::optional<Settings> parsed = parse(Command::sweep, args, &extra);
   if (!parsed) return exit_ok;  // --help
   const Settings& s = *parsed;
@@ -314,22 +369,11 @@ int run_sweep(const std::vector<std::string>& args) {
   if (s.values.count("sensitivity"))
     parse_sensitivities(s.values["sensitivity"].as<std::string>());
   const std::string where = base_text(s) + ", " + length_text(s);
-  if (s.model == "parallel") {
-    const ParallelSolver<double> solver(s.params);
-    const SweepExtras x = sweep_extras(s, solver);
-    return run_families(s, "sweep", {{"", ParallelSolver<double>::branches}},
-                        "Parallel gyroscope, " + base_text(s), &x, solver);
-  }
-  if (s.model == "ex-ctbc") {
-    const ExCtbcSolver<double> solver(s.params);
-    const SweepExtras x = sweep_extras(s, solver);
-    return run_families(s, "sweep", {{"", ExCtbcSolver<double>::branches}},
-                        "Ex-CTBC model, " + where, &x, solver);
-  }
-  const Solver<double> solver(s.params);
-  const SweepExtras x = sweep_extras(s, solver);
-  return run_families(s, "sweep", {{"", Solver<double>::branches}},
-                      "Perpendicular gyroscope, " + where, &x, solver);
+  if (s.model == "parallel")
+    return sweep_model(s, "Parallel gyroscope, " + base_text(s), ParallelSolver<double>(s.params));
+  if (s.model == "ex-ctbc")
+    return sweep_model(s, "Ex-CTBC model, " + where, ExCtbcSolver<double>(s.params));
+  return sweep_model(s, "Perpendicular gyroscope, " + where, Solver<double>(s.params));
 }
 
 int run_compare(const std::vector<std::string>& args) {

@@ -336,4 +336,74 @@ case_sweep_sensitivity() {  # extra columns, wide and long, the same numbers
     || fail "slopes at Omega = 0 not zero: $(sed -n 2p w.csv)"
 }
 
+case_refine() {  # --refine: the avoided crossings on stderr or in --crossings FILE
+  "$bin" sweep --refine -q -o main.csv 2> err.csv
+  "$bin" sweep -o plain.csv
+  cmp -s main.csv plain.csv || fail "--refine changed the main CSV"
+  expect_eq "$(head -n 1 err.csv)" \
+    "lower_branch,upper_branch,Omega,Omega_error,gap,omega_lower,omega_upper,kind,status" "header"
+  # the paper's figure 3: branches 1-2 closest at Omega = 0, 2-3 at small Omega, both avoided
+  expect_eq "$(awk -F, '$1 == 1 { print $3 "," $8 }' err.csv)" "0,avoided" "1-2 row"
+  local row
+  row=$(awk -F, '$1 == 2' err.csv)
+  expect_eq "$(echo "$row" | cut -d, -f8,9)" "avoided,ok" "2-3 kind and status"
+  echo "$row" | awk -F, '{ exit !($3 > 0 && $3 < 100 && $4 <= 1e-9 && $5 > 0) }' \
+    || fail "2-3 row out of range: $row"
+  # the gap at Omega* is below the gap on the grid rows either side of it
+  awk -F, -v x="$(echo "$row" | cut -d, -f3)" -v g="$(echo "$row" | cut -d, -f5)" \
+    'NR > 1 && ($1 == int(x) || $1 == int(x) + 1) { n++; if ($4 - $3 <= g) bad = 1 }
+     END { exit !(n == 2 && !bad) }' main.csv || fail "2-3 gap not below its grid neighbours"
+  # the report's branch values are what a sweep at exactly Omega* gives
+  local x expected
+  x=$(echo "$row" | cut -d, -f3)
+  expected=$("$bin" sweep --omin "$x" --omax "$x" | tail -n 1 | cut -d, -f3,4)
+  expect_eq "$(echo "$row" | cut -d, -f6,7)" "$expected" "branch values at Omega*"
+  "$bin" sweep -q --crossings c.csv -o /dev/null 2> err2.txt
+  cmp -s c.csv err.csv || fail "--crossings FILE differs from the stderr report"
+  [ ! -s err2.txt ] || fail "stderr not empty with --crossings: $(cat err2.txt)"
+  # the parallel gyroscope's axial mode is crossed exactly by the nutation branch
+  "$bin" sweep --model parallel --omax 30000 --step 10 -q --crossings p.csv -o /dev/null
+  expect_eq "$(awk -F, '$1 == 4 { print $2 "," $8 }' p.csv)" "5,crossing" "parallel 4-5"
+}
+
+case_map_csv() {  # map: long rows per parameter value, each block the sweep at that value
+  "$bin" map --vary L --from 0.1 --to 0.5 --count 3 --omax 20 -o m.csv
+  expect_eq "$(head -n 1 m.csv)" "L,Omega,branch,omega,status" "header"
+  expect_eq "$(wc -l < m.csv)" $((3 * 21 * 6 + 1)) "line count"
+  expect_eq "$(tail -n +2 m.csv | cut -d, -f1 | uniq | tr '\n' ' ')" "0.1 0.3 0.5 " "L values"
+  local v
+  for v in 0.1 0.3 0.5; do
+    "$bin" sweep --L "$v" --omax 20 --format long | tail -n +2 > s.csv
+    awk -F, -v v="$v" 'NR > 1 && $1 == v' m.csv | cut -d, -f2- | cmp -s - s.csv \
+      || fail "map rows for L = $v differ from sweep --L $v"
+  done
+  # --log: geometric values, end points exact; any parameter, any model
+  "$bin" map --model parallel --vary thickness --from 0.001 --to 0.1 --count 3 --log \
+    --base circular-plate --omax 0 -o t.csv
+  expect_eq "$(tail -n +2 t.csv | cut -d, -f1 | uniq | tr '\n' ' ')" "0.001 0.01 0.1 " "log values"
+  expect_eq "$(tail -n +2 t.csv | cut -d, -f3 | sort -u | tr '\n' ' ')" "1 2 3 4 5 " "parallel branches"
+  "$bin" map --vary Iz --from 1 --to 1 --count 1 --omax 5 | tail -n +2 | cut -d, -f2- > a.csv
+  "$bin" sweep --Iz 1 --omax 5 --format long | tail -n +2 | cmp -s - a.csv || fail "--vary Iz"
+}
+
+case_map_svg() {  # map --plot: a colour map with colour bar and labels; contour lines
+  "$bin" map --vary L --from 0.05 --to 1 --count 40 --omax 800 --step 4 --plot m.svg -o /dev/null
+  "$bin" map --vary L --from 0.05 --to 1 --count 40 --omax 800 --step 4 --contours --plot c.svg \
+    -o /dev/null
+  python3 - m.svg c.svg <<'PY' || fail "map SVG check failed"
+import sys, xml.dom.minidom
+m = xml.dom.minidom.parse(sys.argv[1])
+texts = [t.firstChild.data for t in m.getElementsByTagName("text") if t.firstChild]
+for label in ["gyricity \u03a9 [rad/s]", "Z-beam length [m]", "\u03c9_1 [rad/s]"]:
+    assert label in texts, label
+fills = {r.getAttribute("fill") for r in m.getElementsByTagName("rect")}
+assert len(fills) > 40, f"{len(fills)} colours"  # the 48 colours of the colour bar and cells
+assert "Perpendicular gyroscope (clamped base): branch 1" in m.getElementsByTagName("title")[0].firstChild.data
+c = xml.dom.minidom.parse(sys.argv[2])
+paths = [p for p in c.getElementsByTagName("path") if p.getAttribute("class") == "contour"]
+assert len(paths) == 6, f"{len(paths)} contour paths"
+assert all(p.getAttribute("d").startswith("M") for p in paths)
+PY
+}
+
 "case_$name"

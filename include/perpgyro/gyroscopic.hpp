@@ -381,10 +381,15 @@ class GyroscopicSolver {
       if (!laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
       merge(moving, f.degree(), out);
     }
+    // Data at the edge of the floating-point range (overflowed or underflowed spectral data)
+    // can still yield inf, NaN or unordered values: those are never passed off as usable.
+    for (Root<T>& r : out.roots)
+      if (!(std::isfinite(static_cast<double>(r.omega)) && r.omega > 0)) r.status = Status::failed;
+    for (int k = 1; k < branches; ++k)
+      if (out.roots[k].omega < out.roots[k - 1].omega)
+        out.roots[k].status = out.roots[k - 1].status = Status::failed;
     Status st = Status::ok;
     for (const Root<T>& r : out.roots) st = worst(st, r.status);
-    for (int k = 1; k < branches; ++k)
-      if (!(out.roots[k].omega >= out.roots[k - 1].omega)) st = Status::failed;
     // Data that rounding has spoilt beyond the request cannot give an accurate root; beyond
     // 1e-6 (what ill_conditioned still promises) the values are not to be used at all.
     if (d_.accuracy > T(opt_.rel_tol)) {

@@ -35,10 +35,19 @@ void untrack(const char* p) {
 }
 
 extern "C" void remove_pending_and_exit(int sig) {
+  bool removed = false;
   for (auto& slot : pending)
-    if (const char* p = slot.load()) ::unlink(p);  // async-signal-safe
+    if (const char* p = slot.load()) removed |= ::unlink(p) == 0;  // async-signal-safe
+  // write(2), not iostreams: only async-signal-safe calls here
+  const char* what = sig == SIGINT ? "error: interrupted (SIGINT)"
+                     : sig == SIGTERM ? "error: terminated (SIGTERM)"
+                                      : "error: hung up (SIGHUP)";
+  const char* rest = removed ? "; the unfinished output file was removed\n" : "\n";
+  if (::write(STDERR_FILENO, what, std::strlen(what)) < 0 ||
+      ::write(STDERR_FILENO, rest, std::strlen(rest)) < 0) {
+  }  // nothing more can be done about a failed error message
   std::signal(sig, SIG_DFL);
-  std::raise(sig);
+  std::raise(sig);  // the exit status tells the parent which signal ended the run
 }
 
 std::string error_text(int err) { return std::strerror(err); }
@@ -107,7 +116,16 @@ OutputFile::~OutputFile() {
   }
 }
 
-void OutputFile::write(std::string_view data) { std::fwrite(data.data(), 1, data.size(), file_); }
+void OutputFile::write(std::string_view data) {
+  // Fail at the first short write (a full disk, a closed pipe) rather than sweeping on to
+  // the end; the destructor then removes the temporary file.
+  if (std::fwrite(data.data(), 1, data.size(), file_) != data.size() || std::ferror(file_)) {
+    const int err = errno;
+    throw std::runtime_error("writing " +
+                             (is_stdout() ? std::string("stdout") : "'" + path_ + "'") +
+                             " failed: " + error_text(err));
+  }
+}
 
 void OutputFile::commit() {
   const std::string where = is_stdout() ? std::string("stdout") : "'" + path_ + "'";

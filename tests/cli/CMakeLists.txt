@@ -6,7 +6,7 @@ set(cli $<TARGET_FILE:perpgyro_cli>)
 add_executable(cli_values cli_values.cpp)
 target_link_libraries(cli_values PRIVATE perpgyro_test_main)
 target_compile_definitions(cli_values PRIVATE PERPGYRO_CLI="${cli}")
-target_compile_options(cli_values PRIVATE -Wall -Wextra)
+perpgyro_warnings(cli_values)
 add_dependencies(cli_values perpgyro_cli)
 catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 
@@ -92,3 +92,9 @@ cli_bad(unwritable_plot "--plot: cannot write 'no-such-dir/x.svg'"
 cli_bad(output_is_directory "Is a directory" sweep -o .)
 cli_bad(plot_is_output "--plot and --output name the same file" sweep -o out.csv --plot out.csv)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
+
+# Output integrity: SIGINT, SIGTERM and a full disk (/dev/full) mid-sweep (interrupted.sh).
+foreach(case sigint sigterm dev_full dev_full_stdout)
+  add_test(NAME cli.interrupted.${case}
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/interrupted.sh ${cli} ${case})
+endforeach()

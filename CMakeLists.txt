@@ -12,6 +12,8 @@ endif()
 option(PERPGYRO_BUILD_TESTS "Build the test suite" ${PERPGYRO_TOP_LEVEL})
 option(PERPGYRO_BUILD_CLI "Build the perpgyro command-line tool" ${PERPGYRO_TOP_LEVEL})
 option(PERPGYRO_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ${PERPGYRO_TOP_LEVEL})
+option(PERPGYRO_WERROR "Make warnings errors in the project's own targets (CI sets it)" OFF)
+option(PERPGYRO_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz)" OFF)
 
 if(PERPGYRO_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,6 +37,19 @@ target_compile_features(perpgyro INTERFACE cxx_std_17)
 # Tests, CLI and benchmarks use OpenMP for the parallel sweep when the compiler has it;
 # the library itself does not require it (serial without).
 find_package(OpenMP COMPONENTS CXX)
+
+# Warnings for the project's own targets (tests, CLI, benchmarks). Eigen and Boost come in as
+# system includes, so only our code is held to them.
+function(perpgyro_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    # GCC 12 reports -Wmaybe-uninitialized inside Eigen's long double LLT and inverse once
+    # they are inlined into our code (a false positive the system-header rule cannot catch):
+    # it stays a warning.
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                           $<$<BOOL:${PERPGYRO_WERROR}>:-Werror>
+                           $<$<AND:$<BOOL:${PERPGYRO_WERROR}>,$<CXX_COMPILER_ID:GNU>>:-Wno-error=maybe-uninitialized>)
+  endif()
+endfunction()
 
 if(PERPGYRO_BUILD_CLI)
   add_subdirectory(src/cli)

@@ -18,7 +18,7 @@ foreach(src IN LISTS PERPGYRO_TEST_SOURCES)
     target_sources(${name} PRIVATE support/mp_reference.cpp)
     target_link_libraries(${name} PRIVATE Boost::headers)
   endif()
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  perpgyro_warnings(${name})
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
 
@@ -30,6 +30,10 @@ add_test(NAME cmake_import
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_import_work
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_import
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_import/run.cmake)
+
+if(PERPGYRO_BUILD_CLI)
+  add_subdirectory(fuzz)
+endif()
 
 if(PERPGYRO_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

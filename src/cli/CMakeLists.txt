@@ -1,18 +1,25 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
-add_executable(perpgyro_cli
-  main.cpp
+# The parsing, CSV and output-file layer as a library of its own, so that the fuzz targets
+# (tests/fuzz) drive exactly the code the tool runs.
+add_library(perpgyro_cli_core STATIC
   options.cpp
   output.cpp
-  csv.cpp
+  csv.cpp)
+target_include_directories(perpgyro_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(perpgyro_cli_core PUBLIC perpgyro::perpgyro Boost::program_options)
+perpgyro_warnings(perpgyro_cli_core)
+
+add_executable(perpgyro_cli
+  main.cpp
   svg.cpp
   sweep.cpp
   params.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
-target_link_libraries(perpgyro_cli PRIVATE perpgyro::perpgyro Boost::program_options)
+target_link_libraries(perpgyro_cli PRIVATE perpgyro_cli_core)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(perpgyro_cli PRIVATE OpenMP::OpenMP_CXX)
 endif()
-target_compile_options(perpgyro_cli PRIVATE -Wall -Wextra)
+perpgyro_warnings(perpgyro_cli)
 
 install(TARGETS perpgyro_cli)

@@ -383,7 +383,8 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
               vm);
   } catch (const po::unknown_option& e) {
     const std::string name = e.get_option_name();
-    const std::string bare = name.substr(name.find_first_not_of('-'));
+    const std::size_t start = name.find_first_not_of('-');  // npos: dashes only ("---")
+    const std::string bare = start == std::string::npos ? "" : name.substr(start);
     const std::string hint = suggestion(bare, option_names(options), "--");
     throw UsageError("unknown option " + quoted(name) +
                      (hint.empty() ? "; see '" + command_name(command) + " --help'" : hint));

@@ -21,10 +21,26 @@ enum ExitCode : int {
   exit_incomplete = 3,  ///< the sweep ran, but some Ω points have no usable values
 };
 
-/// Bad input: reported as "error: <message>" on one line, exit code 2.
+/// Bad input: reported as "error: <message>" on one line, exit code 2. Control characters
+/// (from the user's own text, quoted back) are shown as \xNN, so the message stays one line.
 class UsageError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit UsageError(const std::string& message) : std::runtime_error(printable(message)) {}
+
+ private:
+  static std::string printable(const std::string& s) {
+    std::string out;
+    for (const char c : s) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u >= 0x20 && u != 0x7f) {
+        out += c;
+        continue;
+      }
+      constexpr const char* hex = "0123456789abcdef";
+      out += {'\\', 'x', hex[u >> 4], hex[u & 15]};
+    }
+    return out;
+  }
 };
 
 enum class Command { sweep, compare, params };

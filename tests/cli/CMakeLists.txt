@@ -6,7 +6,7 @@ set(cli $<TARGET_FILE:perpgyro_cli>)
 add_executable(cli_values cli_values.cpp)
 target_link_libraries(cli_values PRIVATE perpgyro_test_main)
 target_compile_definitions(cli_values PRIVATE PERPGYRO_CLI="${cli}")
-target_compile_options(cli_values PRIVATE -Wall -Wextra)
+perpgyro_warnings(cli_values)
 add_dependencies(cli_values perpgyro_cli)
 catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 
@@ -151,3 +151,9 @@ cli_bad(map_no_format "unknown option '--format'" map --vary L --from 0.1 --to 1
 cli_bad(map_bad_param "--H (X-beam length [m]) must be > 0" map --vary L --from 0.1 --to 1 --H 0)
 cli_bad(map_plot_is_output "--plot and --output name the same file"
         map --vary L --from 0.1 --to 1 -o out.csv --plot out.csv)
+
+# Output integrity: SIGINT, SIGTERM and a full disk (/dev/full) mid-sweep (interrupted.sh).
+foreach(case sigint sigterm dev_full dev_full_stdout)
+  add_test(NAME cli.interrupted.${case}
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/interrupted.sh ${cli} ${case})
+endforeach()

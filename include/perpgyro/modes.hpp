@@ -215,6 +215,7 @@ class ModeShapes {
 
   const Parameters<T>& parameters() const noexcept { return p_; }
   const QMatrix<T>& q_matrix() const noexcept { return q_; }
+  const Equilibration<T>& equilibration() const noexcept { return e_; }
 
   /// The mode at eigenfrequency ω [rad/s] (a root of det Q at gyricity Ω). `root_status` is
   /// the solver's: a root not usable or multiple gives no vector.

@@ -7,7 +7,9 @@ add_executable(perpgyro_cli
   csv.cpp
   svg.cpp
   sweep.cpp
-  params.cpp)
+  params.cpp
+  modes.cpp
+  mode_svg.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 target_link_libraries(perpgyro_cli PRIVATE perpgyro::perpgyro Boost::program_options)
 if(OpenMP_CXX_FOUND)

@@ -10,5 +10,7 @@ namespace perpgyro::cli {
 int run_sweep(const std::vector<std::string>& args);
 int run_compare(const std::vector<std::string>& args);
 int run_params(const std::vector<std::string>& args);
+int run_modes(const std::vector<std::string>& args);
+int run_plate(const std::vector<std::string>& args);
 
 }  // namespace perpgyro::cli

@@ -23,6 +23,9 @@ constexpr const char* usage =
     "  compare  sweep the perpendicular and the parallel gyroscope on the same base and grid\n"
     "           into one CSV (and one SVG with --plot FILE)\n"
     "  params   print the effective parameters as an INI file (for --config)\n"
+    "  modes    mode shapes and whirl at one Omega; CSV, SVG of each mode with --plot FILE\n"
+    "  plate    the plate's deflection under one mode (plate bases); SVG colour maps over\n"
+    "           a period with --plot FILE, the field on a polar grid with -o FILE\n"
     "\n"
     "Options:\n"
     "  -h [ --help ]   show this help; 'perpgyro <command> --help' lists a command's options\n"
@@ -44,12 +47,14 @@ int run(const std::vector<std::string>& argv) {
   if (first == "sweep") return run_sweep(rest);
   if (first == "compare") return run_compare(rest);
   if (first == "params") return run_params(rest);
+  if (first == "modes") return run_modes(rest);
+  if (first == "plate") return run_plate(rest);
   if (first.rfind('-', 0) == 0)
     throw UsageError("expected a command (sweep, compare or params) before option '" + first +
                      "'");
   throw UsageError("unknown command '" + first + "'" +
-                   suggestion(first, {"sweep", "compare", "params"}) +
-                   " (commands: sweep, compare, params)");
+                   suggestion(first, {"sweep", "compare", "params", "modes", "plate"}) +
+                   " (commands: sweep, compare, params, modes, plate)");
 }
 
 }  // namespace

@@ -126,7 +126,7 @@ po::typed_value<std::string>* number(double default_value) {
 
 // Options that describe the computation: accepted on the command line and in --config files.
 // `compare` runs fixed models and has no --model (a config file's model key is read, unused).
-po::options_description model_options(bool with_model = true) {
+po::options_description model_options(bool with_model = true, bool with_grid = true) {
   po::options_description all(help_width);
   po::options_description model("Model", help_width);
   if (with_model)
@@ -143,7 +143,7 @@ po::options_description model_options(bool with_model = true) {
     const std::string help = std::string(o.what) + ", " + o.range;
     grid.add_options()(o.option, number(g.*o.field), help.c_str());
   }
-  all.add(grid);
+  if (with_grid) all.add(grid);
 
   const P defaults;
   std::optional<po::options_description> group;
@@ -165,7 +165,15 @@ po::options_description io_options(Command command) {
   po::options_description io(writes ? "Input and output" : "Input", help_width);
   io.add_options()("config", text("FILE"),
                    "INI file with any of the options above (key = value); the command line wins");
-  if (writes)
+  if (command == Command::modes || command == Command::plate)
+    io.add_options()("output,o", text("FILE"),
+                     command == Command::modes
+                         ? "write the CSV to FILE (atomically) instead of stdout"
+                         : "write the plate field on a polar grid as CSV to FILE ('-': stdout)")(
+        "plot", text("FILE"),
+        command == Command::modes ? "also draw each mode (L-frame and tip orbit) as SVG to FILE"
+                                  : "draw the plate field over --frames phases as SVG to FILE");
+  else if (writes)
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "format", text("NAME")->default_value("wide"),
@@ -187,12 +195,15 @@ po::options_description io_options(Command command) {
 std::string command_name(Command command) {
   return command == Command::sweep     ? "perpgyro sweep"
          : command == Command::compare ? "perpgyro compare"
+         : command == Command::modes   ? "perpgyro modes"
+         : command == Command::plate   ? "perpgyro plate"
                                        : "perpgyro params";
 }
 
 po::options_description all_options(Command command, const po::options_description* extra) {
   po::options_description all(help_width);
-  all.add(model_options(command != Command::compare));
+  all.add(model_options(command != Command::compare,
+                        command != Command::modes && command != Command::plate));
   if (extra) all.add(*extra);
   all.add(io_options(command));
   return all;
@@ -255,7 +266,7 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   s.model = command == Command::compare ? "" : parse_name("model", get("model"), models);
   s.params.base = *parse_base(parse_name("base", get("base"), bases));
   for (const GridOption& o : grid_options)
-    s.grid.*o.field = parse_number(o.option, get(o.option), o.what);
+    if (vm.count(o.option)) s.grid.*o.field = parse_number(o.option, get(o.option), o.what);
   for (const ParamOption& o : param_options()) {
     if (!vm.count(o.option)) continue;
     const double x = parse_number(o.option, get(o.option), o.what);
@@ -267,10 +278,11 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
-    s.format =
-        parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
+    if (vm.count("format"))
+      s.format =
+          parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
     if (vm.count("threads")) s.threads = parse_threads(get("threads"));
-    s.quiet = vm["quiet"].as<bool>();
+    if (vm.count("quiet")) s.quiet = vm["quiet"].as<bool>();
   }
   return s;
 }
@@ -350,6 +362,21 @@ std::string help_text(Command command, const po::options_description* extra) {
          "writes both as one CSV, columns prefixed by the model; --plot overlays them in one\n"
          "SVG, the perpendicular dashed and the parallel solid. A 'model' key in a --config\n"
          "file is ignored.\n";
+  else if (command == Command::modes)
+    s << "Usage: perpgyro modes --Omega N [--branch K] [options]\n"
+         "Computes the mode shapes of the perpendicular gyroscope at one gyricity Omega and\n"
+         "writes one CSV row per branch: branch,omega,whirl,ellipticity,residual (whirl of the\n"
+         "tip in the x-y plane, relative to the spin: forward | backward | linear), then the\n"
+         "status, the whirl of the junction and of the spin axis, and the complex amplitudes\n"
+         "(re, im) of the tip, the junction and the base, scaled so that the largest junction\n"
+         "unknown is 1. --plot draws each mode's deformed L-frame and tip orbit.\n";
+  else if (command == Command::plate)
+    s << "Usage: perpgyro plate --Omega N --branch K [--frames F] [options]\n"
+         "Draws the massless circular plate's deflection under one mode (a plate base:\n"
+         "circular-plate, or log-plate with the same exact annulus field) as colour maps over F\n"
+         "phases of one period (--plot), and writes the complex field on a polar grid as CSV\n"
+         "(-o): r,theta,y,z,u_re,u_im, the deflection at phase wt being\n"
+         "u_re cos(wt) - u_im sin(wt).\n";
   else
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
@@ -360,7 +387,10 @@ std::string help_text(Command command, const po::options_description* extra) {
   // Nested option groups each open with a blank line; keep one.
   for (std::size_t at; (at = options.find("\n\n\n")) != std::string::npos;) options.erase(at, 1);
   s << "Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.\n" << options;
-  if (command != Command::params)
+  if (command == Command::modes || command == Command::plate)
+    s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
+         "3 some branch has no usable mode (see its status).\n";
+  else if (command != Command::params)
     s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
          "3 sweep incomplete (some rows have a status other than ok, multiple or\n"
          "ill_conditioned; see the status column and stderr).\n";

@@ -27,7 +27,7 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Command { sweep, compare, params };
+enum class Command { sweep, compare, params, modes, plate };
 enum class Format { wide, long_ };
 
 /// One physical parameter: its option (and INI key) and the Parameters member behind it.

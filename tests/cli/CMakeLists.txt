@@ -92,3 +92,17 @@ cli_bad(unwritable_plot "--plot: cannot write 'no-such-dir/x.svg'"
 cli_bad(output_is_directory "Is a directory" sweep -o .)
 cli_bad(plot_is_output "--plot and --output name the same file" sweep -o out.csv --plot out.csv)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
+
+# modes and plate
+foreach(case modes_csv plate_outputs)
+  add_test(NAME cli.${case}
+           COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
+                   ${case})
+endforeach()
+cli_bad(modes_no_omega "--Omega (gyricity [rad/s]) is required" modes)
+cli_bad(modes_bad_omega "--Omega (gyricity [rad/s]) must be a finite number" modes --Omega x)
+cli_bad(modes_bad_branch "--branch (branch) must be an integer in [1, 6]" modes --Omega 1 --branch 7)
+cli_bad(modes_parallel "--model must be perpendicular for mode shapes" modes --Omega 1 --model parallel)
+cli_bad(plate_clamped "--base clamped has no circular plate to draw" plate --Omega 1 --branch 1 --plot p.svg)
+cli_bad(plate_bad_frames "--frames (phases drawn) must be an integer in [1, 48]"
+        plate --base circular-plate --Omega 1 --branch 1 --frames 0 --plot p.svg)

@@ -208,4 +208,28 @@ assert [bool(l.getAttribute("stroke-dasharray")) for l in legend] == [True, Fals
 PY
 }
 
+case_modes_csv() {  # one row per branch; the whirl of precession and nutation (docs/model.md)
+  "$bin" modes --Omega 1600 > m.csv
+  expect_eq "$(head -n 1 m.csv | cut -d, -f1-5)" "branch,omega,whirl,ellipticity,residual" "header"
+  expect_eq "$(wc -l < m.csv)" 7 "line count"
+  expect_eq "$(sed -n 2p m.csv | cut -d, -f3)" backward "precession whirl"
+  expect_eq "$(sed -n 7p m.csv | cut -d, -f3)" forward "nutation whirl"
+  expect_eq "$("$bin" modes --Omega 0 | tail -n +2 | cut -d, -f3 | sort -u)" linear "Omega = 0"
+  "$bin" modes --Omega -1600 --branch 6 > n.csv
+  expect_eq "$(wc -l < n.csv)" 2 "one branch"
+  expect_eq "$(sed -n 2p n.csv | cut -d, -f3)" forward "reversed spin, same label"
+  expect_eq "$(sed -n 2p n.csv | cut -d, -f7)" -1 "reversed spin, reversed sense"
+  "$bin" modes --Omega 400 --plot m.svg > /dev/null
+  grep -q "<svg" m.svg || fail "no SVG"
+}
+
+case_plate_outputs() {  # the polar-grid CSV and the SVG, written atomically
+  "$bin" plate --base circular-plate --Omega 400 --branch 3 --frames 6 --plot c.svg -o f.csv
+  expect_eq "$(head -n 1 f.csv)" "r,theta,y,z,u_re,u_im" "header"
+  expect_eq "$(wc -l < f.csv)" $((41 * 72 + 1)) "line count"
+  # clamped edge: zero deflection on the last ring
+  awk -F, 'NR > 1 && $1 == 1 && ($5 > 1e-12 || $5 < -1e-12) { exit 1 }' f.csv || fail "edge"
+  grep -q "<svg" c.svg || fail "no SVG"
+}
+
 "case_$name"

@@ -1,0 +1,232 @@
+#include "mode_svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace perpgyro::cli {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", x);
+  return buf;
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
+  return out;
+}
+
+std::string text(double x, double y, const std::string& body, const std::string& extra = "") {
+  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\"" + extra + ">" + escape(body) +
+         "</text>\n";
+}
+
+std::string polyline(const std::vector<std::array<double, 2>>& pts, const std::string& style) {
+  std::string s = "<polyline fill=\"none\" " + style + " points=\"";
+  for (const auto& q : pts) s += num(q[0]) + "," + num(q[1]) + " ";
+  return s + "\"/>\n";
+}
+
+std::string header(double w, double h, const std::string& title, const std::string& desc) {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+         "width=\"" + num(w) + "\" height=\"" + num(h) + "\" viewBox=\"0 0 " + num(w) + " " +
+         num(h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n<title>" + escape(title) +
+         "</title>\n<desc>" + escape(desc) + "</desc>\n<rect width=\"100%\" height=\"100%\" "
+         "fill=\"white\"/>\n" + text(w / 2, 24, title, " text-anchor=\"middle\" font-size=\"15\"");
+}
+
+// Orthographic view from azimuth 35° off the +y axis towards +z, 20° above the y-z plane:
+// x (the X-beam) is up on the page.
+std::array<double, 2> project(double x, double y, double z) {
+  const double az = 35 * pi / 180, el = 20 * pi / 180;
+  const double right = z * std::cos(az) - y * std::sin(az);
+  const double depth = z * std::sin(az) + y * std::cos(az);
+  return {right, x * std::cos(el) + depth * std::sin(el)};
+}
+
+}  // namespace
+
+std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double>>& modes,
+                      const std::string& title, const std::string& desc) {
+  const int cols = std::min<int>(3, static_cast<int>(modes.size()));
+  const int rows = (static_cast<int>(modes.size()) + cols - 1) / cols;
+  const double pw = 300, ph = 300, w = cols * pw, h = rows * ph + 70;
+  std::string s = header(w, h, title, desc);
+  const double size = std::max(p.H, p.L);
+  const int n = 24;
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const Mode<double>& m = modes[k];
+    const double ox = (k % cols) * pw, oy = 40 + (k / cols) * ph;
+    // page position: the frame spans about 70% of the panel
+    const double scale = 0.55 * pw / size;
+    const auto c0 = project(-p.H / 2, 0, p.L / 2);
+    auto page = [&](double x, double y, double z) {
+      const auto q = project(x, y, z);
+      return std::array<double, 2>{ox + pw / 2 + (q[0] - c0[0]) * scale,
+                                   oy + ph / 2 + 10 - (q[1] - c0[1]) * scale};
+    };
+    s += "<rect x=\"" + num(ox + 4) + "\" y=\"" + num(oy + 4) + "\" width=\"" + num(pw - 8) +
+         "\" height=\"" + num(ph - 8) + "\" fill=\"none\" stroke=\"#ccc\"/>\n";
+    std::vector<std::array<double, 2>> rest = {page(-p.H, 0, 0), page(0, 0, 0), page(0, 0, p.L)};
+    s += polyline(rest, "stroke=\"#999\" stroke-width=\"3\" stroke-dasharray=\"6,4\"");
+    std::string caption = "branch " + std::to_string(m.branch) + ": " +
+                          [&] { char b[32]; std::snprintf(b, sizeof b, "%.6g", m.omega); return std::string(b); }() +
+                          " rad/s";
+    if (!std::isfinite(std::abs(m.junction(0)))) {
+      s += text(ox + pw / 2, oy + 22, caption, " text-anchor=\"middle\" font-weight=\"bold\"");
+      s += text(ox + pw / 2, oy + 40, std::string("no single mode: ") + to_string(m.status),
+                " text-anchor=\"middle\"");
+      continue;
+    }
+    // the largest displacement along the frame drawn as 20% of the frame's size; the phase
+    // at which the motion is largest
+    double amp = 0, best_phase = 0, best = -1;
+    for (int j = 0; j < 36; ++j) {
+      const double ph = 2 * pi * j / 36;
+      double big = 0;
+      for (int i = 0; i <= n; ++i) {
+        const auto qx = x_beam_kinematics(m.x_beam, -p.H * (1 - double(i) / n));
+        const auto qz = m.z_beam.kinematics(p.L * i / n);
+        for (int d = 0; d < 3; ++d)
+          big = std::max({big, std::abs(std::real(qx(d) * std::polar(1.0, ph))),
+                          std::abs(std::real(qz(d) * std::polar(1.0, ph)))});
+      }
+      if (big > best) best = big, best_phase = ph;
+      amp = std::max(amp, big);
+    }
+    const double g = amp > 0 ? 0.2 * size / amp : 0;
+    const std::complex<double> e = std::polar(1.0, best_phase);
+    std::vector<std::array<double, 2>> xb, zb, orbit;
+    for (int i = 0; i <= n; ++i) {
+      const double x = -p.H * (1 - double(i) / n), z = p.L * i / n;
+      const auto qx = x_beam_kinematics(m.x_beam, x);
+      const auto qz = m.z_beam.kinematics(z);
+      xb.push_back(page(x + g * std::real(qx(0) * e), g * std::real(qx(1) * e), g * std::real(qx(2) * e)));
+      zb.push_back(page(g * std::real(qz(0) * e), g * std::real(qz(1) * e), z + g * std::real(qz(2) * e)));
+    }
+    s += polyline(xb, "stroke=\"#0072B2\" stroke-width=\"3\"");
+    s += polyline(zb, "stroke=\"#D55E00\" stroke-width=\"3\"");
+    for (int j = 0; j <= 72; ++j) {
+      const std::complex<double> f = std::polar(1.0, 2 * pi * j / 72);
+      orbit.push_back(page(g * std::real(m.tip(0) * f), g * std::real(m.tip(1) * f),
+                           p.L + g * std::real(m.tip(2) * f)));
+    }
+    s += polyline(orbit, "stroke=\"#009E73\" stroke-width=\"1.5\"");
+    // sense of the orbit: a dot at phase 0 and one a little later
+    const auto a0 = orbit[0], a1 = orbit[4];
+    s += "<circle cx=\"" + num(a0[0]) + "\" cy=\"" + num(a0[1]) + "\" r=\"3\" fill=\"#009E73\"/>\n";
+    s += "<line x1=\"" + num(a0[0]) + "\" y1=\"" + num(a0[1]) + "\" x2=\"" + num(a1[0]) +
+         "\" y2=\"" + num(a1[1]) + "\" stroke=\"#009E73\" stroke-width=\"3\"/>\n";
+    // spinner
+    const auto tip = page(g * std::real(m.tip(0) * e), g * std::real(m.tip(1) * e),
+                          p.L + g * std::real(m.tip(2) * e));
+    s += "<circle cx=\"" + num(tip[0]) + "\" cy=\"" + num(tip[1]) +
+         "\" r=\"6\" fill=\"#E69F00\" stroke=\"black\"/>\n";
+    s += text(ox + pw / 2, oy + 22, caption, " text-anchor=\"middle\" font-weight=\"bold\"");
+    char line[160];
+    std::snprintf(line, sizeof line, "tip %s (ellipticity %.3g), spin axis %s",
+                  to_string(m.whirl), m.tip_orbit.ellipticity, to_string(m.axis_whirl));
+    s += text(ox + pw / 2, oy + 40, line, " text-anchor=\"middle\" font-size=\"11\"");
+  }
+  // legend and axes
+  const double ly = h - 22;
+  s += text(12, ly, "grey dashed: at rest; blue: X-beam; red: Z-beam; green: tip orbit (dot at "
+                    "phase 0, bar: sense); orange: spinner. x up, z (spin axis) right and back.",
+            " font-size=\"11\"");
+  s += text(12, ly + 14, "Deflections scaled so that the largest is 20% of the frame; "
+                         "shown at the phase where the motion is largest.", " font-size=\"11\"");
+  return s + "</svg>\n";
+}
+
+namespace {
+
+// Blue - white - red, v in [-1, 1].
+std::string diverging(double v) {
+  v = std::clamp(v, -1.0, 1.0);
+  const double t = std::abs(v);
+  const int hi = 255, lo = static_cast<int>(255 * (1 - t));
+  char buf[16];
+  if (v >= 0)
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", hi, lo, lo);
+  else
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", lo, lo, hi);
+  return buf;
+}
+
+}  // namespace
+
+std::string plate_svg(const PlateField<double>& f, int frames, const std::string& title,
+                      const std::string& desc) {
+  const int cols = std::min(frames, 4), rows = (frames + cols - 1) / cols;
+  const double cell = 220, w = cols * cell, h = rows * cell + 100;
+  std::string s = header(w, h, title, desc);
+  const double a = f.shapes.a, R = f.shapes.R;
+  const int nr = 18, nt = 72;
+  // colour scale: the largest deflection over the period
+  double umax = 0;
+  for (int i = 0; i <= nr; ++i)
+    for (int j = 0; j < nt; ++j)
+      umax = std::max(umax, std::abs(f(a + (R - a) * i / nr, 2 * pi * j / nt)));
+  if (!(umax > 0)) umax = 1;
+  // radial cells spaced so that the region near the inclusion, where the field varies fastest,
+  // is resolved: r = a + (R − a) ((i / nr)^1.5)
+  auto radius = [&](int i) { return a + (R - a) * std::pow(double(i) / nr, 1.5); };
+  for (int k = 0; k < frames; ++k) {
+    const double phase = 2 * pi * k / frames;
+    const double cx = (k % cols) * cell + cell / 2, cy = 50 + (k / cols) * cell + cell / 2;
+    const double sc = 0.42 * cell / R;
+    s += "<g stroke=\"none\">\n";
+    for (int i = 0; i < nr; ++i)
+      for (int j = 0; j < nt; ++j) {
+        const double r0 = radius(i), r1 = radius(i + 1);
+        const double t0 = 2 * pi * j / nt, t1 = 2 * pi * (j + 1) / nt;
+        const double v = f.at_phase(0.5 * (r0 + r1), 0.5 * (t0 + t1), phase) / umax;
+        // page: y to the right, z up (viewed from +x, above the plate)
+        auto P = [&](double r, double t) {
+          return num(cx + sc * r * std::cos(t)) + "," + num(cy - sc * r * std::sin(t));
+        };
+        s += "<path d=\"M" + P(r0, t0) + "L" + P(r1, t0) + "L" + P(r1, t1) + "L" + P(r0, t1) +
+             "Z\" fill=\"" + diverging(v) + "\" stroke=\"" + diverging(v) +
+             "\" stroke-width=\"0.3\"/>\n";
+      }
+    s += "</g>\n";
+    s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(sc * R) +
+         "\" fill=\"none\" stroke=\"black\"/>\n";
+    s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(std::max(2.0, sc * a)) +
+         "\" fill=\"black\"/>\n";
+    // the Z-beam's direction (+z, up on the page)
+    s += "<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx) + "\" y2=\"" +
+         num(cy - 0.5 * sc * R) + "\" stroke=\"#333\" stroke-width=\"2\"/>\n";
+    s += text(cx + 4, cy - 0.5 * sc * R, "Z-beam", " font-size=\"10\"");
+    // the crest: largest deflection at this phase
+    double best = -1e300, bt = 0, br = a;
+    for (int i = 0; i <= 2 * nr; ++i)
+      for (int j = 0; j < 2 * nt; ++j) {
+        const double r = a + (R - a) * std::pow(double(i) / (2 * nr), 1.5), t = pi * j / nt;
+        const double v = f.at_phase(r, t, phase);
+        if (v > best) best = v, bt = t, br = r;
+      }
+    s += "<circle cx=\"" + num(cx + sc * br * std::cos(bt)) + "\" cy=\"" +
+         num(cy - sc * br * std::sin(bt)) + "\" r=\"4\" fill=\"none\" stroke=\"black\" "
+         "stroke-width=\"1.5\"/>\n";
+    char lab[64];
+    std::snprintf(lab, sizeof lab, "ωt = %d°", static_cast<int>(std::lround(360.0 * k / frames)));
+    s += text(cx, cy + 0.5 * cell - 8, lab, " text-anchor=\"middle\"");
+  }
+  const int sense = f.travel_sense();
+  const std::string travel = sense > 0   ? "the crest (ring) travels counterclockwise as seen from above (+x)"
+                             : sense < 0 ? "the crest (ring) travels clockwise as seen from above (+x)"
+                                         : "standing pattern (the tilt orbit is flat)";
+  s += text(12, h - 40, "Viewed from above (+x): y to the right, z up. Red: deflection along +x, "
+                        "blue: along -x; one scale for all frames.", " font-size=\"11\"");
+  s += text(12, h - 24, travel + "; black disc: the X-beam's base (radius a_x).", " font-size=\"11\"");
+  return s + "</svg>\n";
+}
+
+}  // namespace perpgyro::cli

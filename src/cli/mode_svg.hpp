@@ -1,0 +1,21 @@
+// Drawings of mode shapes: the deformed L-frame with its tip orbit (one panel per mode), and
+// the plate's deflection as colour maps over a sequence of phases.
+#pragma once
+
+#include <perpgyro/plate_field.hpp>
+#include <string>
+#include <vector>
+
+namespace perpgyro::cli {
+
+/// One panel per mode: undeformed (grey) and deformed L-frame in a 3-D projection, the tip's
+/// orbit with an arrow for its sense, and a caption with ω and the whirl.
+std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double>>& modes,
+                      const std::string& title, const std::string& desc);
+
+/// `frames` colour maps of Re[u_p e^{iωt}] at ωt = 2πk/frames, one colour scale for all,
+/// the Z-beam's direction marked.
+std::string plate_svg(const PlateField<double>& f, int frames, const std::string& title,
+                      const std::string& desc);
+
+}  // namespace perpgyro::cli

@@ -1,0 +1,189 @@
+// perpgyro modes and perpgyro plate: the mode shapes at one gyricity, as CSV and drawings.
+#include <boost/program_options.hpp>
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <perpgyro/plate_field.hpp>
+#include <perpgyro/version.hpp>
+
+#include "commands.hpp"
+#include "csv.hpp"
+#include "mode_svg.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace perpgyro::cli {
+
+namespace po = boost::program_options;
+
+namespace {
+
+po::options_description mode_options(bool plate) {
+  po::options_description o("Mode", 100);
+  o.add_options()("Omega", po::value<std::string>()->value_name("N"),
+                  "gyricity Omega [rad/s], any finite value (required)")(
+      "branch", po::value<std::string>()->value_name("K"),
+      plate ? "branch 1..6 whose plate field to draw (required)"
+            : "only branch K, 1..6 (default: all six)");
+  if (plate)
+    o.add_options()("frames", po::value<std::string>()->value_name("F")->default_value("12"),
+                    "phases drawn over one period, 1..48");
+  return o;
+}
+
+double gyricity_of(const Settings& s) {
+  if (!s.values.count("Omega")) throw UsageError("--Omega (gyricity [rad/s]) is required");
+  const std::string t = s.values["Omega"].as<std::string>();
+  double x = 0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
+  if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(x))
+    throw UsageError("--Omega (gyricity [rad/s]) must be a finite number, got '" + t + "'");
+  return x;
+}
+
+int integer_of(const Settings& s, const char* name, int lo, int hi, const char* what) {
+  const std::string t = s.values[name].as<std::string>();
+  int k = 0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), k);
+  if (ec != std::errc() || ptr != t.data() + t.size() || k < lo || k > hi)
+    throw UsageError("--" + std::string(name) + " (" + what + ") must be an integer in [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + t + "'");
+  return k;
+}
+
+void check_model(const Settings& s) {
+  if (s.model != "perpendicular")
+    throw UsageError("--model must be perpendicular for mode shapes, got '" + s.model + "'");
+}
+
+void add_complex(std::string& row, std::complex<double> z) {
+  row += ',';
+  append_number(row, z.real());
+  row += ',';
+  append_number(row, z.imag());
+}
+
+std::string provenance(const Settings& s, const char* command) {
+  return "perpgyro " + std::string(version) + " " + command + ", parameters:\n" + to_ini(s);
+}
+
+}  // namespace
+
+int run_modes(const std::vector<std::string>& args) {
+  const po::options_description extra = mode_options(false);
+  const std::optional<Settings> parsed = parse(Command::modes, args, &extra);
+  if (!parsed) return exit_ok;
+  const Settings& s = *parsed;
+  check_model(s);
+  const double Om = gyricity_of(s);
+  const int only = s.values.count("branch") ? integer_of(s, "branch", 1, 6, "branch") : 0;
+  if (!s.plot.empty() && s.plot == s.output)
+    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
+  OutputFile csv(s.output, "--output");
+  std::optional<OutputFile> svg;
+  if (!s.plot.empty()) svg.emplace(s.plot, "--plot");
+
+  const ModeShapes<double> shapes(s.params);
+  const auto all = shapes.modes(Solver<double>(s.params).solve(Om));
+  std::vector<Mode<double>> chosen;
+  for (const Mode<double>& m : all)
+    if (only == 0 || m.branch == only) chosen.push_back(m);
+
+  static const char* dofs[] = {"u", "v", "w", "thx", "thy", "thz"};
+  std::string out = "branch,omega,whirl,ellipticity,residual,status,sense,junction_whirl,"
+                    "junction_ellipticity,axis_whirl,axis_ellipticity";
+  for (const char* d : dofs) out += std::string(",tip_") + d + "_re,tip_" + d + "_im";
+  for (const char* d : dofs) out += std::string(",junction_") + d + "_re,junction_" + d + "_im";
+  out += ",base_Up_re,base_Up_im,base_phiy_re,base_phiy_im,base_phiz_re,base_phiz_im\n";
+  bool bad = false;
+  for (const Mode<double>& m : chosen) {
+    const bool has = std::isfinite(std::abs(m.junction(0)));
+    bad |= !usable(m.status) || !has;
+    out += std::to_string(m.branch) + ',';
+    append_number(out, m.omega);
+    out += std::string(",") + to_string(has ? m.whirl : Whirl::undetermined) + ',';
+    append_number(out, has ? m.tip_orbit.ellipticity : NAN);
+    out += ',';
+    append_number(out, m.residual);
+    out += std::string(",") + to_string(m.status) + "," + std::to_string(m.tip_orbit.sense) + ",";
+    out += std::string(to_string(has ? m.junction_whirl : Whirl::undetermined)) + ',';
+    append_number(out, has ? m.junction_orbit.ellipticity : NAN);
+    out += std::string(",") + to_string(has ? m.axis_whirl : Whirl::undetermined) + ',';
+    append_number(out, has ? m.axis_orbit.ellipticity : NAN);
+    for (int i = 0; i < 6; ++i) add_complex(out, m.tip(i));
+    for (int i = 0; i < 6; ++i) add_complex(out, m.junction(i));
+    add_complex(out, m.U_p);
+    add_complex(out, m.phi_y);
+    add_complex(out, m.phi_z);
+    out += '\n';
+  }
+  csv.write(out);
+  if (svg) {
+    char t[160];
+    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, Omega = %g rad/s, %s base",
+                  Om, to_string(s.params.base));
+    svg->write(modes_svg(s.params, chosen, t, provenance(s, "modes")));
+    svg->commit();
+  }
+  csv.commit();
+  return bad ? exit_incomplete : exit_ok;
+}
+
+int run_plate(const std::vector<std::string>& args) {
+  const po::options_description extra = mode_options(true);
+  const std::optional<Settings> parsed = parse(Command::plate, args, &extra);
+  if (!parsed) return exit_ok;
+  const Settings& s = *parsed;
+  check_model(s);
+  const double Om = gyricity_of(s);
+  if (!s.values.count("branch")) throw UsageError("--branch (1..6) is required");
+  const int branch = integer_of(s, "branch", 1, 6, "branch");
+  const int frames = integer_of(s, "frames", 1, 48, "phases drawn");
+  if (s.params.base != BaseKind::circular_plate && s.params.base != BaseKind::log_plate)
+    throw UsageError("--base " + std::string(to_string(s.params.base)) +
+                     " has no circular plate to draw; use circular-plate or log-plate");
+  if (s.plot.empty() && s.output.empty())
+    throw UsageError("nothing to do: give --plot FILE.svg and/or -o FILE.csv");
+  if (!s.plot.empty() && s.plot == s.output)
+    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
+  std::optional<OutputFile> csv, svg;
+  if (!s.output.empty()) csv.emplace(s.output, "--output");
+  if (!s.plot.empty()) svg.emplace(s.plot, "--plot");
+
+  const ModeShapes<double> shapes(s.params);
+  const Mode<double> m = shapes.modes(Solver<double>(s.params).solve(Om))[branch - 1];
+  if (!std::isfinite(std::abs(m.junction(0)))) {
+    std::cerr << "error: branch " << branch << " at Omega = " << shortest(Om)
+              << " has no single mode (status " << to_string(m.status) << ")\n";
+    return exit_incomplete;
+  }
+  const PlateField<double> f = plate_field(s.params, m);
+  if (csv) {
+    std::string out = "r,theta,y,z,u_re,u_im\n";
+    const int nr = 40, nt = 72;
+    const double a = s.params.a_x, R = s.params.R, pi = 3.14159265358979323846;
+    for (int i = 0; i <= nr; ++i)
+      for (int j = 0; j < nt; ++j) {
+        const double r = a + (R - a) * i / nr, t = 2 * pi * j / nt;
+        const std::complex<double> u = f(r, t);
+        for (double x : {r, t, r * std::cos(t), r * std::sin(t), u.real(), u.imag()}) {
+          append_number(out, x);
+          out += ',';
+        }
+        out.back() = '\n';
+      }
+    csv->write(out);
+  }
+  if (svg) {
+    char t[200];
+    std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), Omega = %g rad/s, %s base",
+                  branch, m.omega, Om, to_string(s.params.base));
+    svg->write(plate_svg(f, frames, t, provenance(s, "plate")));
+    svg->commit();
+  }
+  if (csv) csv->commit();
+  return exit_ok;
+}
+
+}  // namespace perpgyro::cli

@@ -20,7 +20,9 @@ add_executable(perpgyro_cli
   asymptotes.cpp
   refine.cpp
   map.cpp
-  heatmap.cpp)
+  heatmap.cpp
+  modes.cpp
+  mode_svg.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 target_link_libraries(perpgyro_cli PRIVATE perpgyro_cli_core)
 if(OpenMP_CXX_FOUND)

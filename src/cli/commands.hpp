@@ -13,5 +13,7 @@ int run_params(const std::vector<std::string>& args);
 int run_critical(const std::vector<std::string>& args);
 int run_asymptotes(const std::vector<std::string>& args);
 int run_map(const std::vector<std::string>& args);
+int run_modes(const std::vector<std::string>& args);
+int run_plate(const std::vector<std::string>& args);
 
 }  // namespace perpgyro::cli

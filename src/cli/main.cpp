@@ -28,6 +28,9 @@ constexpr const char* usage =
     "  critical    the exact crossings of every branch with the lines omega = k Omega\n"
     "              (--orders 1,3); CSV order,branch,Omega,omega,status\n"
     "  asymptotes  the high-spin asymptotes of every branch, as CSV\n"
+    "  modes    mode shapes and whirl at one Omega; CSV, SVG of each mode with --plot FILE\n"
+    "  plate    the plate's deflection under one mode (plate bases); SVG colour maps over\n"
+    "           a period with --plot FILE, the field on a polar grid with -o FILE\n"
     "\n"
     "Options:\n"
     "  -h [ --help ]   show this help; 'perpgyro <command> --help' lists a command's options\n"
@@ -52,13 +55,15 @@ int run(const std::vector<std::string>& argv) {
   if (first == "critical") return run_critical(rest);
   if (first == "asymptotes") return run_asymptotes(rest);
   if (first == "map") return run_map(rest);
+  if (first == "modes") return run_modes(rest);
+  if (first == "plate") return run_plate(rest);
   if (first.rfind('-', 0) == 0)
     throw UsageError("expected a command (sweep, compare, map, critical, asymptotes or params) "
                      "before option '" + first + "'");
   throw UsageError("unknown command '" + first + "'" +
                    suggestion(first, {"sweep", "compare", "map", "critical", "asymptotes",
-                                      "params"}) +
-                   " (commands: sweep, compare, map, critical, asymptotes, params)");
+                                      "modes", "plate", "params"}) +
+                   " (commands: sweep, compare, map, critical, asymptotes, modes, plate, params)");
 }
 
 }  // namespace

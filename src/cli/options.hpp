@@ -43,7 +43,7 @@ class UsageError : public std::runtime_error {
   }
 };
 
-enum class Command { sweep, compare, params, critical, asymptotes, map };
+enum class Command { sweep, compare, params, critical, asymptotes, map, modes, plate };
 enum class Format { wide, long_ };
 
 /// One physical parameter: its option (and INI key) and the Parameters member behind it.

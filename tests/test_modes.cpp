@@ -127,8 +127,8 @@ TEST_CASE("modes: the beam fields meet the junction, base and tip conditions", "
           // spring laws: EA u′ = k_a U_p, EI v″ = k_r φ_z, EI w″ = k_r φ_y at x = −H
           const double fs = scale_of(fb);
           REQUIRE(std::abs(fb(dof::u) - springs.k_axial * m.U_p) < 1e-12 * fs);
-          REQUIRE(std::abs(fb(dof::theta_z) - springs.k_tilt * m.phi_z) < 1e-12 * fs);
-          REQUIRE(std::abs(-fb(dof::theta_y) - springs.k_tilt * m.phi_y) < 1e-12 * fs);
+          REQUIRE(std::abs(fb(dof::theta_z) - springs.k_tilt_z * m.phi_z) < 1e-12 * fs);
+          REQUIRE(std::abs(-fb(dof::theta_y) - springs.k_tilt_y * m.phi_y) < 1e-12 * fs);
           REQUIRE(std::abs(fb(dof::u) - X.EA * (x_beam_kinematics(m.x_beam, -H + 1e-3)(0) -
                                                 qb(0)) / 1e-3) < 1e-6 * fs);
         }

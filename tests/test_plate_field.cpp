@@ -137,7 +137,7 @@ TEST_CASE("plate field: its strain energy gives the circular plate's springs (B5
         energy += w * ring * r * r;  // dA = r dr dθ = r² ds dθ
       }
       const double k = D * energy * ds / 3;
-      const double expect = kind == 0 ? s.k_axial : s.k_tilt;
+      const double expect = kind == 0 ? s.k_axial : s.k_tilt_y;  // a circle: k_tilt_y = k_tilt_z
       INFO((kind == 0 ? "axial" : "tilt") << " a/R = " << a / R << ": energy " << k
                                           << ", closed form " << expect);
       REQUIRE(k == Approx(expect).epsilon(1e-5));

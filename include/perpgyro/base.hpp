@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <type_traits>
 
 #include "parameters.hpp"
 #include "plate_stiffness.hpp"
@@ -37,16 +39,21 @@ BaseSprings<T> base_springs(const Parameters<T>& p) {
   const T D = p.plate_rigidity();
   s.clamped = false;
   if (is_polygon_plate(p.base)) {
-    const PlateStiffness<T> k =
-        rectangular_plate_stiffness(p.plate_side_y(), p.plate_side_z(), p.a_x, D);
-    s.k_axial = k.k_axial;
-    s.k_tilt_y = k.k_tilt_y;
-    s.k_tilt_z = k.k_tilt_z;
-    s.error_axial = k.error_axial;
-    s.error_tilt_y = k.error_tilt_y;
-    s.error_tilt_z = k.error_tilt_z;
-    s.status = k.status;
-    return s;
+    if constexpr (!std::is_floating_point_v<T>) {
+      // the plate solver is not differentiable through (sensitivities refuse these bases)
+      throw std::invalid_argument("square and rectangular plates need a floating-point scalar");
+    } else {
+      const PlateStiffness<T> k =
+          rectangular_plate_stiffness(p.plate_side_y(), p.plate_side_z(), p.a_x, D);
+      s.k_axial = k.k_axial;
+      s.k_tilt_y = k.k_tilt_y;
+      s.k_tilt_z = k.k_tilt_z;
+      s.error_axial = k.error_axial;
+      s.error_tilt_y = k.error_tilt_y;
+      s.error_tilt_z = k.error_tilt_z;
+      s.status = k.status;
+      return s;
+    }
   }
   const T eps = p.a_x / p.R;
   const T ln_eps = log(eps);

@@ -57,10 +57,10 @@ XBeamField<T> x_beam_field(const Parameters<T>& p, const Matrix6<T>& K_X, const 
   if (s.clamped) {
     c.U_p = c.phi_z = c.phi_y = C(0);
   } else {
-    // the base springs carry the base loads: k_a U_p = F_x, k_r φ_z = EI v″(−H), k_r φ_y = EI w″(−H)
+    // the base springs carry the base loads: k_a U_p = F_x, k_z φ_z = EI v″(−H), k_y φ_y = EI w″(−H)
     c.U_p = f(u) / s.k_axial;
-    c.phi_z = (f(theta_z) + H * f(v)) / s.k_tilt;
-    c.phi_y = (H * f(w) - f(theta_y)) / s.k_tilt;
+    c.phi_z = (f(theta_z) + H * f(v)) / s.k_tilt_z;
+    c.phi_y = (H * f(w) - f(theta_y)) / s.k_tilt_y;
   }
   return c;
 }

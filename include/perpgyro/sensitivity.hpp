@@ -15,6 +15,7 @@
 #include <complex>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string_view>
 
 #include <Eigen/Cholesky>
@@ -69,6 +70,9 @@ class SensitivitySolver {
   explicit SensitivitySolver(const SolverT& solver)
       : sys_(model_system(solver)), torsion_follows_I1_(false) {
     const Parameters<T>& p = solver.parameters();
+    if (is_polygon_plate(p.base))
+      throw std::invalid_argument(
+          "sensitivities are not available on square-plate and rectangular-plate bases");
     // θz carries I1 as torsional inertia while I_z is unset (perpendicular and Ex-CTBC only)
     torsion_follows_I1_ = N == 6 && !p.I_z;
     const MatW Fs = (sys_.F + sys_.F.transpose()) / 2;

@@ -366,8 +366,12 @@ int run_sweep(const std::vector<std::string>& args) {
     throw UsageError(std::string(s.values.count("orders") ? "--orders" : "--asymptotes") +
                      " draws on the Campbell diagram and needs --plot FILE");
   if (s.values.count("orders")) parse_orders(s.values["orders"].as<std::string>());
-  if (s.values.count("sensitivity"))
+  if (s.values.count("sensitivity")) {
     parse_sensitivities(s.values["sensitivity"].as<std::string>());
+    if (is_polygon_plate(s.params.base))
+      throw UsageError("--sensitivity is available on the clamped, log-plate and circular-plate "
+                       "bases, not on " + std::string(to_string(s.params.base)));
+  }
   const std::string where = base_text(s) + ", " + length_text(s);
   if (s.model == "parallel")
     return sweep_model(s, "Parallel gyroscope, " + base_text(s), ParallelSolver<double>(s.params));

@@ -404,6 +404,8 @@ paths = [p for p in c.getElementsByTagName("path") if p.getAttribute("class") ==
 assert len(paths) == 6, f"{len(paths)} contour paths"
 assert all(p.getAttribute("d").startswith("M") for p in paths)
 PY
+}
+
 case_modes_csv() {  # one row per branch; the whirl of precession and nutation (docs/model.md)
   "$bin" modes --Omega 1600 > m.csv
   expect_eq "$(head -n 1 m.csv | cut -d, -f1-5)" "branch,omega,whirl,ellipticity,residual" "header"

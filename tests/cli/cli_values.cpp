@@ -77,11 +77,12 @@ TEST_CASE("wide CSV values are the library's, bit for bit") {
     REQUIRE(run("sweep " + c.args, rows) == 0);
     REQUIRE(rows.size() == c.grid.size() + 1);
     const Solver<double> solver(c.params);
+    const auto swept = sweep(solver, c.grid, 1);  // the library's sweep of the same grid
     std::size_t mismatches = 0;
     for (std::size_t i = 0; i < c.grid.size(); ++i) {
       const std::vector<std::string>& row = rows[i + 1];
       REQUIRE(row.size() == 8);
-      const Spectrum<double> s = solver.solve(c.grid.at(i));
+      const Spectrum<double>& s = swept[i];
       bool ok = number(row[0]) == c.grid.at(i) && row[7] == to_string(s.status);
       for (int k = 0; k < Solver<double>::branches; ++k)
         ok = ok && same(number(row[k + 1]), s.roots[k].omega);
@@ -97,9 +98,10 @@ TEST_CASE("long CSV values are the library's, one row per branch") {
   REQUIRE(run("sweep --format long " + c.args, rows) == 0);
   REQUIRE(rows.size() == 6 * c.grid.size() + 1);
   const Solver<double> solver(c.params);
+  const auto swept = sweep(solver, c.grid, 1);
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < c.grid.size(); ++i) {
-    const Spectrum<double> s = solver.solve(c.grid.at(i));
+    const Spectrum<double>& s = swept[i];
     for (int k = 0; k < Solver<double>::branches; ++k) {
       const std::vector<std::string>& row = rows[1 + 6 * i + k];
       REQUIRE(row.size() == 4);
@@ -118,9 +120,10 @@ template <class SolverT>
 std::size_t mismatches(const Table& rows, const SolverT& solver, const Grid<double>& grid,
                        std::size_t first, std::size_t status) {
   std::size_t bad = 0;
+  const auto swept = sweep(solver, grid, 1);  // the library's sweep of the same grid
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const std::vector<std::string>& row = rows[i + 1];
-    const auto s = solver.solve(grid.at(i));
+    const auto& s = swept[i];
     bool ok = number(row[0]) == grid.at(i) && row[status] == to_string(s.status);
     for (int k = 0; k < SolverT::branches; ++k)
       ok = ok && same(number(row[first + k]), s.roots[k].omega);

@@ -362,22 +362,6 @@ class CharacteristicFunction {
     return x;
   }
 
-  /// A starting point for the highest root, above λ_{n−1}: the same freezing as middle_guess
-  /// with only the factor (1 − s/λ_{n−1}) left free.
-  T top_guess() const {
-    const int k = nl_ - 1;
-    T x = d_.lambda_r[k];
-    for (int pass = 0; pass < 3; ++pass) {
-      T A = 1, B = c2_ * x;
-      for (int i = 0; i < k; ++i) A *= 1 - x * inv_lambda_[i];
-      for (int j = 0; j < nm_; ++j) B *= 1 - x * inv_mu_[j];
-      const T s = d_.lambda_r[k] * (1 - B / A);  // A (1 − s/λ) = B
-      if (!(s > x) || !std::isfinite(s)) break;
-      x = s;
-    }
-    return x;
-  }
-
   /// A starting point for the lowest root: f ≈ (1 − s/λ_0) − cΩ² s near s = 0.
   T lowest_guess() const { return 1 / (inv_lambda_[0] + c2_); }
 
@@ -496,8 +480,7 @@ class GyroscopicSolver {
       // the roots of f (the modes that move with Ω), then the decoupled ones merged in
       Spectrum<T, N> moving;
       const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
-      if (!warm && !estimated(f, moving) && !laguerre(f, moving))
-        bisection(f, moving, std::abs(gyricity));
+      if (!warm && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
       merge(moving, f.degree(), out);
       if (c) {
         std::array<T, N> s{};
@@ -567,18 +550,6 @@ class GyroscopicSolver {
       x[k] = g;
     }
     return polish(f, x, out);
-  }
-
-  // Cold start for the side-by-side path: each root's two-factor estimate.
-  bool estimated(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out) const {
-    const int n = f.degree();
-    std::array<T, N> x{};
-    x[0] = f.lowest_guess();
-    for (int k = 1; k < n - 1; ++k) x[k] = f.middle_guess(k);
-    if (n > 1) x[n - 1] = f.top_guess();
-    for (int k = 1; k < n; ++k)
-      if (!(x[k] > x[k - 1])) return false;
-    return x[0] > 0 && polish(f, x, out);
   }
 
   // Halley steps on all roots side by side from the increasing guesses x, then the certificate.

@@ -185,10 +185,13 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
 #pragma omp parallel for schedule(static, 1) num_threads(parts) if (parts > 1)
 #endif
       for (int part = 0; part < parts; ++part) {
-        std::string& out = chunks[static_cast<std::size_t>(part)];
+        // a local string, moved in and out (keeping its capacity): appending to neighbouring
+        // elements of `chunks` would share their cache line and halve the speed on 2 threads
+        std::string out = std::move(chunks[static_cast<std::size_t>(part)]);
         out.clear();
         for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
           csv.format(out, s.grid.at(first + i), views_at(i).data());
+        chunks[static_cast<std::size_t>(part)] = std::move(out);
       }
       for (const std::string& c : chunks) csv.write(c);
     }

@@ -51,6 +51,18 @@ function(perpgyro_warnings target)
   endif()
 endfunction()
 
+# The project's own targets (tests, CLI, benchmarks) link the common instantiations, compiled
+# once (src/instances, PERPGYRO_EXTERN_TEMPLATES in roots.hpp): each costs tens of seconds at
+# -O3 in every file that would otherwise instantiate it. Builds that only use the installed
+# headers are not affected.
+if(PERPGYRO_BUILD_TESTS OR PERPGYRO_BUILD_CLI OR PERPGYRO_BUILD_BENCH)
+  add_library(perpgyro_instances STATIC src/instances/solvers.cpp src/instances/routes.cpp
+                                      src/instances/analysis.cpp)
+  target_link_libraries(perpgyro_instances PUBLIC perpgyro::perpgyro)
+  target_compile_definitions(perpgyro_instances INTERFACE PERPGYRO_EXTERN_TEMPLATES)
+  perpgyro_warnings(perpgyro_instances)
+endif()
+
 if(PERPGYRO_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()

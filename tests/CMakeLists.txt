@@ -3,7 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 include(Catch)
 
 add_library(perpgyro_test_main STATIC main.cpp)
-target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::perpgyro)
+target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro_instances)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(perpgyro_test_main PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -28,6 +28,19 @@ struct BaseSprings {
   Status status = Status::ok;
 };
 
+namespace detail {
+template <class W, class T>
+BaseSprings<W> cast_springs(const BaseSprings<T>& s) {
+  BaseSprings<W> w;
+  w.clamped = s.clamped;
+  w.k_axial = W(s.k_axial), w.k_tilt_y = W(s.k_tilt_y), w.k_tilt_z = W(s.k_tilt_z);
+  w.error_axial = W(s.error_axial), w.error_tilt_y = W(s.error_tilt_y);
+  w.error_tilt_z = W(s.error_tilt_z);
+  w.status = s.status;
+  return w;
+}
+}  // namespace detail
+
 /// The base springs for `p.base`. Expects validated parameters. For the square and rectangular
 /// plates this runs the plate solver (tens of milliseconds): compute once per geometry.
 template <class T>
@@ -69,5 +82,10 @@ BaseSprings<T> base_springs(const Parameters<T>& p) {
   }
   return s;
 }
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+extern template BaseSprings<double> base_springs<double>(const Parameters<double>&);
+extern template BaseSprings<long double> base_springs<long double>(const Parameters<long double>&);
+#endif
 
 }  // namespace perpgyro

@@ -189,7 +189,8 @@ std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& cou
 /// independent route); `mismatch` is their relative disagreement, and a crossing whose branch
 /// cannot be located to 1e-8 is flagged ill_conditioned (to 1e-6: failed).
 template <class SolverT>
-auto critical_speeds(const SolverT& solver, typename SolverT::real_type order) {
+CriticalSpeeds<typename SolverT::real_type, SolverT::branches> critical_speeds(
+    const SolverT& solver, typename SolverT::real_type order) {
   using T = typename SolverT::real_type;
   constexpr int N = SolverT::branches;
   if (!(order > 0) || !std::isfinite(static_cast<double>(order)))
@@ -242,5 +243,17 @@ auto critical_speeds(const SolverT& solver, typename SolverT::real_type order) {
   out.status = worst_status;
   return out;
 }
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+extern template GyroscopicSystem<long double, 6> perpendicular_system<long double>(
+    const Parameters<double>&);
+extern template GyroscopicSystem<long double, 6> ex_ctbc_system<long double>(
+    const Parameters<double>&);
+extern template GyroscopicSystem<long double, 5> parallel_system<long double>(
+    const Parameters<double>&);
+extern template CriticalSpeeds<double, 6> critical_speeds(const Solver<double>&, double);
+extern template CriticalSpeeds<double, 6> critical_speeds(const ExCtbcSolver<double>&, double);
+extern template CriticalSpeeds<double, 5> critical_speeds(const ParallelSolver<double>&, double);
+#endif
 
 }  // namespace perpgyro

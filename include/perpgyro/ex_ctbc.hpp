@@ -148,4 +148,8 @@ class ExCtbcSolver : public ModelSolver<T, 6, ex_ctbc_spectral_data<T>> {
   using ModelSolver<T, 6, ex_ctbc_spectral_data<T>>::ModelSolver;
 };
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+extern template SpectralData<double, 6> ex_ctbc_spectral_data<double>(const Parameters<double>&);
+#endif
+
 }  // namespace perpgyro

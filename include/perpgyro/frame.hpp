@@ -256,4 +256,9 @@ Matrix6<T> frame_tip_stiffness(const Parameters<T>& p) {
   return ((K + K.transpose()) / 2).template cast<T>();
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+extern template Matrix6<double> frame_tip_flexibility<double>(const Parameters<double>&);
+extern template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&);
+#endif
+
 }  // namespace perpgyro

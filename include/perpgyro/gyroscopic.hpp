@@ -231,30 +231,18 @@ class CharacteristicFunction {
   };
 
   Value operator()(T s) const {
-    // prefix/suffix products give the derivative without dividing by (s − λ_i)
-    T p1 = 1, dp1 = 0;
-    for (int i = 0; i < nl_; ++i) {
-      const T fac = 1 - s * inv_lambda_[i];
-      dp1 = dp1 * fac - p1 * inv_lambda_[i];
-      p1 *= fac;
-    }
-    T q = 1, dq = 0;
-    for (int j = 0; j < nm_; ++j) {
-      const T fac = 1 - s * inv_mu_[j];
-      dq = dq * fac - q * inv_mu_[j];
-      q *= fac;
-    }
-    const T p2 = c2_ * s * q;
-    const T dp2 = c2_ * (q + s * dq);
-    return {p1 - p2, dp1 - dp2, std::abs(p1) + std::abs(p2)};
+    std::array<Value, 1> v;
+    values(std::array<T, 1>{s}, v);
+    return v[0];
   }
 
   /// f(s) alone.
   T value(T s) const {
-    T p = 1, q = s;
-    for (int i = 0; i < nl_; ++i) p *= 1 - s * inv_lambda_[i];
-    for (int j = 0; j < nm_; ++j) q *= 1 - s * inv_mu_[j];
-    return p - c2_ * q;
+    const std::array<T, 1> x{s};
+    std::array<T, 1> p, q, unused;
+    chain<0>(inv_lambda_, nl_, x, false, p, unused, unused);
+    chain<0>(inv_mu_, nm_, x, true, q, unused, unused);
+    return p[0] - c2_ * q[0];
   }
 
   struct Value2 {
@@ -263,68 +251,30 @@ class CharacteristicFunction {
 
   /// f, f′ and f″ (for Laguerre's method), by the product rule over the linear factors.
   Value2 with_curvature(T s) const {
-    T p = 1, dp = 0, d2p = 0;
-    for (int i = 0; i < nl_; ++i) {
-      const T fac = 1 - s * inv_lambda_[i], slope = -inv_lambda_[i];
-      d2p = d2p * fac + 2 * slope * dp;
-      dp = dp * fac + slope * p;
-      p *= fac;
-    }
-    T q = s, dq = 1, d2q = 0;  // s Π(1 − s/μ_j)
-    for (int j = 0; j < nm_; ++j) {
-      const T fac = 1 - s * inv_mu_[j], slope = -inv_mu_[j];
-      d2q = d2q * fac + 2 * slope * dq;
-      dq = dq * fac + slope * q;
-      q *= fac;
-    }
-    return {p - c2_ * q, dp - c2_ * dq, d2p - c2_ * d2q, std::abs(p) + std::abs(c2_ * q)};
+    std::array<Value2, 1> v;
+    with_curvature(std::array<T, 1>{s}, v);
+    return v[0];
   }
 
-  /// f, f′ and f″ at N points at once: the N product chains are independent, so evaluating
+  /// f, f′ and f″ at M points at once: the M product chains are independent, so evaluating
   /// them side by side hides the latency of each (the continuation path's Halley steps).
-  void with_curvature(const std::array<T, N>& s, std::array<Value2, N>& out) const {
-    std::array<T, N> p, dp, d2p, q, dq, d2q;
-    for (int k = 0; k < N; ++k) p[k] = 1, dp[k] = 0, d2p[k] = 0, q[k] = s[k], dq[k] = 1, d2q[k] = 0;
-    for (int i = 0; i < nl_; ++i) {
-      const T slope = -inv_lambda_[i];
-      for (int k = 0; k < N; ++k) {
-        const T fac = 1 + s[k] * slope;
-        d2p[k] = d2p[k] * fac + 2 * slope * dp[k];
-        dp[k] = dp[k] * fac + slope * p[k];
-        p[k] *= fac;
-      }
-    }
-    for (int j = 0; j < nm_; ++j) {
-      const T slope = -inv_mu_[j];
-      for (int k = 0; k < N; ++k) {
-        const T fac = 1 + s[k] * slope;
-        d2q[k] = d2q[k] * fac + 2 * slope * dq[k];
-        dq[k] = dq[k] * fac + slope * q[k];
-        q[k] *= fac;
-      }
-    }
-    for (int k = 0; k < N; ++k)
+  template <std::size_t M>
+  void with_curvature(const std::array<T, M>& s, std::array<Value2, M>& out) const {
+    std::array<T, M> p, dp, d2p, q, dq, d2q;
+    chain<2>(inv_lambda_, nl_, s, false, p, dp, d2p);
+    chain<2>(inv_mu_, nm_, s, true, q, dq, d2q);
+    for (std::size_t k = 0; k < M; ++k)
       out[k] = {p[k] - c2_ * q[k], dp[k] - c2_ * dq[k], d2p[k] - c2_ * d2q[k],
                 std::abs(p[k]) + std::abs(c2_ * q[k])};
   }
 
-  /// f and f′ at N points at once.
-  void values(const std::array<T, N>& s, std::array<Value, N>& out) const {
-    std::array<T, N> p, dp, q, dq;
-    for (int k = 0; k < N; ++k) p[k] = 1, dp[k] = 0, q[k] = s[k], dq[k] = 1;
-    for (int i = 0; i < nl_; ++i)
-      for (int k = 0; k < N; ++k) {
-        const T fac = 1 - s[k] * inv_lambda_[i];
-        dp[k] = dp[k] * fac - p[k] * inv_lambda_[i];
-        p[k] *= fac;
-      }
-    for (int j = 0; j < nm_; ++j)
-      for (int k = 0; k < N; ++k) {
-        const T fac = 1 - s[k] * inv_mu_[j];
-        dq[k] = dq[k] * fac - q[k] * inv_mu_[j];
-        q[k] *= fac;
-      }
-    for (int k = 0; k < N; ++k)
+  /// f and f′ at M points at once.
+  template <std::size_t M>
+  void values(const std::array<T, M>& s, std::array<Value, M>& out) const {
+    std::array<T, M> p, dp, q, dq, unused;
+    chain<1>(inv_lambda_, nl_, s, false, p, dp, unused);
+    chain<1>(inv_mu_, nm_, s, true, q, dq, unused);
+    for (std::size_t k = 0; k < M; ++k)
       out[k] = {p[k] - c2_ * q[k], dp[k] - c2_ * dq[k], std::abs(p[k]) + std::abs(c2_ * q[k])};
   }
 
@@ -332,12 +282,10 @@ class CharacteristicFunction {
   template <std::size_t M>
   void count_moving(std::array<T, M> s, std::array<int, M>& out) const {
     std::array<int, M> n_mu, n_nu;
-    std::array<T, M> p, q;
-    for (std::size_t k = 0; k < M; ++k) poles_below(s[k], n_mu[k], n_nu[k]), p[k] = 1, q[k] = s[k];
-    for (int i = 0; i < nl_; ++i)
-      for (std::size_t k = 0; k < M; ++k) p[k] *= 1 - s[k] * inv_lambda_[i];
-    for (int j = 0; j < nm_; ++j)
-      for (std::size_t k = 0; k < M; ++k) q[k] *= 1 - s[k] * inv_mu_[j];
+    std::array<T, M> p, q, unused;
+    for (std::size_t k = 0; k < M; ++k) poles_below(s[k], n_mu[k], n_nu[k]);
+    chain<0>(inv_lambda_, nl_, s, false, p, unused, unused);
+    chain<0>(inv_mu_, nm_, s, true, q, unused, unused);
     for (std::size_t k = 0; k < M; ++k) out[k] = count_from(n_mu[k], n_nu[k], p[k] - c2_ * q[k]);
   }
 
@@ -395,6 +343,27 @@ class CharacteristicFunction {
   T c2() const { return c2_; }
 
  private:
+  // x Π(1 − s/r_i) over the inverse roots inv[0 .. n), with x = s (times_s) or 1, and its first
+  // D derivatives (D ≤ 2), at M points side by side; f is p − cΩ² q with p, q two such chains.
+  template <int D, std::size_t M>
+  static void chain(const std::array<T, N>& inv, int n, const std::array<T, M>& s, bool times_s,
+                    std::array<T, M>& p, std::array<T, M>& dp, std::array<T, M>& d2p) {
+    for (std::size_t k = 0; k < M; ++k) {
+      p[k] = times_s ? s[k] : T(1);
+      if constexpr (D >= 1) dp[k] = times_s ? T(1) : T(0);
+      if constexpr (D >= 2) d2p[k] = 0;
+    }
+    for (int i = 0; i < n; ++i) {
+      const T slope = -inv[i];
+      for (std::size_t k = 0; k < M; ++k) {
+        const T fac = 1 + s[k] * slope;
+        if constexpr (D >= 2) d2p[k] = d2p[k] * fac + 2 * slope * dp[k];
+        if constexpr (D >= 1) dp[k] = dp[k] * fac + slope * p[k];
+        p[k] *= fac;
+      }
+    }
+  }
+
   // How many μ and ν lie below s, after moving s off any of them as off_pole does.
   void poles_below(T& s, int& n_mu, int& n_nu) const {
     for (int pass = 0;; ++pass) {
@@ -465,53 +434,9 @@ class GyroscopicSolver {
   }
 
  private:
-  Spectrum<T, N> solve(T gyricity, Continuation<T, N>* c) const noexcept {
-    Spectrum<T, N> out;
-    out.gyricity = gyricity;
-    if (!std::isfinite(static_cast<double>(gyricity)) || !d_.valid) {
-      if (c) c->points = 0;
-      return out;
-    }
-    const CharacteristicFunction<T, N> f(d_, std::abs(gyricity));
-    if (gyricity == 0) {
-      at_rest(out);
-      if (c) record(*c, gyricity, d_.lambda_r, f.degree(), d_.lambda_r[0] > 0);
-    } else {
-      // the roots of f (the modes that move with Ω), then the decoupled ones merged in
-      Spectrum<T, N> moving;
-      const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
-      if (!warm && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
-      merge(moving, f.degree(), out);
-      if (c) {
-        std::array<T, N> s{};
-        bool simple = true;
-        for (int k = 0; k < f.degree(); ++k) {
-          const Root<T>& r = moving.roots[k];
-          s[k] = r.omega * r.omega;
-          simple &= r.multiplicity == 1 && usable(r.status);
-        }
-        record(*c, gyricity, s, f.degree(), simple);
-      }
-    }
-    // Data at the edge of the floating-point range (overflowed or underflowed spectral data)
-    // can still yield inf, NaN or unordered values: those are never passed off as usable.
-    for (Root<T>& r : out.roots)
-      if (!(std::isfinite(static_cast<double>(r.omega)) && r.omega > 0)) r.status = Status::failed;
-    for (int k = 1; k < branches; ++k)
-      if (out.roots[k].omega < out.roots[k - 1].omega)
-        out.roots[k].status = out.roots[k - 1].status = Status::failed;
-    Status st = Status::ok;
-    for (const Root<T>& r : out.roots) st = worst(st, r.status);
-    // Data that rounding has spoilt beyond the request cannot give an accurate root; beyond
-    // 1e-6 (what ill_conditioned still promises) the values are not to be used at all.
-    if (d_.accuracy > T(opt_.rel_tol)) {
-      const Status flag = d_.accuracy > T(1e-6) ? Status::failed : Status::ill_conditioned;
-      st = worst(st, flag);
-      for (Root<T>& r : out.roots) r.status = worst(r.status, flag);
-    }
-    out.status = st;
-    return out;
-  }
+  // Defined out of the class, so that `extern template` (PERPGYRO_EXTERN_TEMPLATES) keeps
+  // the solver's instantiation out of every translation unit that only calls it.
+  Spectrum<T, N> solve(T gyricity, Continuation<T, N>* c) const noexcept;
 
   static void record(Continuation<T, N>& c, T gyricity, const std::array<T, N>& s, int n,
                      bool simple) {
@@ -859,5 +784,55 @@ class GyroscopicSolver {
   SolverOptions opt_;
   SpectralData<T, N> d_;
 };
+
+template <class T, int N>
+Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
+                                             Continuation<T, N>* c) const noexcept {
+  Spectrum<T, N> out;
+  out.gyricity = gyricity;
+  if (!std::isfinite(static_cast<double>(gyricity)) || !d_.valid) {
+    if (c) c->points = 0;
+    return out;
+  }
+  const CharacteristicFunction<T, N> f(d_, std::abs(gyricity));
+  if (gyricity == 0) {
+    at_rest(out);
+    if (c) record(*c, gyricity, d_.lambda_r, f.degree(), d_.lambda_r[0] > 0);
+  } else {
+    // the roots of f (the modes that move with Ω), then the decoupled ones merged in
+    Spectrum<T, N> moving;
+    const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
+    if (!warm && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
+    merge(moving, f.degree(), out);
+    if (c) {
+      std::array<T, N> s{};
+      bool simple = true;
+      for (int k = 0; k < f.degree(); ++k) {
+        const Root<T>& r = moving.roots[k];
+        s[k] = r.omega * r.omega;
+        simple &= r.multiplicity == 1 && usable(r.status);
+      }
+      record(*c, gyricity, s, f.degree(), simple);
+    }
+  }
+  // Data at the edge of the floating-point range (overflowed or underflowed spectral data)
+  // can still yield inf, NaN or unordered values: those are never passed off as usable.
+  for (Root<T>& r : out.roots)
+    if (!(std::isfinite(static_cast<double>(r.omega)) && r.omega > 0)) r.status = Status::failed;
+  for (int k = 1; k < branches; ++k)
+    if (out.roots[k].omega < out.roots[k - 1].omega)
+      out.roots[k].status = out.roots[k - 1].status = Status::failed;
+  Status st = Status::ok;
+  for (const Root<T>& r : out.roots) st = worst(st, r.status);
+  // Data that rounding has spoilt beyond the request cannot give an accurate root; beyond
+  // 1e-6 (what ill_conditioned still promises) the values are not to be used at all.
+  if (d_.accuracy > T(opt_.rel_tol)) {
+    const Status flag = d_.accuracy > T(1e-6) ? Status::failed : Status::ill_conditioned;
+    st = worst(st, flag);
+    for (Root<T>& r : out.roots) r.status = worst(r.status, flag);
+  }
+  out.status = st;
+  return out;
+}
 
 }  // namespace perpgyro

@@ -65,4 +65,9 @@ int inertia_count(const Matrix6<std::complex<T>>& P) {
   return n;
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+extern template std::array<double, 6> hermitian_eigenfrequencies<double>(
+    const Matrix6<double>&, const Parameters<double>&, double);
+#endif
+
 }  // namespace perpgyro

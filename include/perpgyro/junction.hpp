@@ -17,12 +17,12 @@ namespace dof {
 enum : int { u = 0, v = 1, w = 2, theta_x = 3, theta_y = 4, theta_z = 5 };
 }
 
-/// Junction loads (F, M) = K_X r exerted by the X-beam, eq. §4 of the model notes.
+/// Junction loads (F, M) = K_X r exerted by the X-beam, eq. §4 of the model notes, with the
+/// base springs `s` of `p` already computed (a plate solve is not repeated).
 template <class T>
-Matrix6<T> junction_stiffness(const Parameters<T>& p) {
+Matrix6<T> junction_stiffness(const Parameters<T>& p, const BaseSprings<T>& s) {
   const Section<T> X = p.x_section();
   using namespace dof;
-  const BaseSprings<T> s = base_springs(p);
   const T H = p.H;
   const T k_u = s.clamped ? X.EA / H : X.EA * s.k_axial / (X.EA + s.k_axial * H);
   // one bending plane with tilt spring k: beta = EI / (k H), zero for a clamped base
@@ -47,6 +47,12 @@ Matrix6<T> junction_stiffness(const Parameters<T>& p) {
   K(theta_y, theta_y) = wy.c;
   K(theta_x, theta_x) = X.GJ / H;
   return K;
+}
+
+/// The same, computing the base springs.
+template <class T>
+Matrix6<T> junction_stiffness(const Parameters<T>& p) {
+  return junction_stiffness(p, base_springs(p));
 }
 
 /// K_X^{-1} written as a sum of flexibilities (beam plus base springs), which keeps full

@@ -83,4 +83,9 @@ class ParallelSolver : public ModelSolver<T, 5, parallel_spectral_data<T>> {
   using ModelSolver<T, 5, parallel_spectral_data<T>>::ModelSolver;
 };
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+extern template SpectralData<double, 5> parallel_spectral_data<double>(const Parameters<double>&);
+extern template class GyroscopicSolver<double, 5>;
+#endif
+
 }  // namespace perpgyro

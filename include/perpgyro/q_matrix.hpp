@@ -97,10 +97,11 @@ struct QMatrix {
   }
 };
 
-/// Assembles Q for `p` (any base). Expects validated parameters.
+/// Assembles Q for `p` (any base) with its base springs `s` already computed. Expects
+/// validated parameters.
 template <class T>
-QMatrix<T> assemble_q(const Parameters<T>& p) {
-  const Matrix6<T> K_X = junction_stiffness(p);
+QMatrix<T> assemble_q(const Parameters<T>& p, const BaseSprings<T>& s) {
+  const Matrix6<T> K_X = junction_stiffness(p, s);
   QMatrix<T> q;
   for (int j = 0; j < 6; ++j) {
     const ZBeamField<T> c = z_beam_field(p, K_X, Vector6<T>::Unit(j).eval());
@@ -110,6 +111,12 @@ QMatrix<T> assemble_q(const Parameters<T>& p) {
   q.Q2 = -(spinner_mass(p).asDiagonal() * q.A);
   q.Q1 = gyroscopic_matrix(p) * q.A;
   return q;
+}
+
+/// The same, computing the base springs.
+template <class T>
+QMatrix<T> assemble_q(const Parameters<T>& p) {
+  return assemble_q(p, base_springs(p));
 }
 
 /// Row and column scalings that equilibrate Q (EQUATIONS.md §7.3): rows by
@@ -139,5 +146,10 @@ std::complex<T> scaled_det_q(const QMatrix<T>& q, const Equilibration<T>& e, T o
                                      e.col.template cast<std::complex<T>>().asDiagonal();
   return Q.partialPivLu().determinant();
 }
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+extern template QMatrix<double> assemble_q<double>(const Parameters<double>&);
+extern template QMatrix<long double> assemble_q<long double>(const Parameters<long double>&);
+#endif
 
 }  // namespace perpgyro

@@ -37,11 +37,15 @@ template <class T>
 SpectralData<T, 6> spectral_data(const Parameters<T>& p) {
   using W = typename detail::work_precision<T>::type;
   const Parameters<W> pw = detail::cast_parameters<W>(p);
+  // once: on a square or rectangular plate this is the plate solve
+  const BaseSprings<W> springs = base_springs(pw);
   // the same flexibility formed in double measures the rounding of its formation
   const Matrix6<double> F_double =
-      assemble_q(detail::cast_parameters<double>(p)).tip_flexibility();
-  return gyroscopic_spectral_data<T, 6, W>(assemble_q(pw).tip_flexibility(), spinner_mass(pw),
-                                           dof::theta_x, dof::theta_y, pw.I1, &F_double);
+      assemble_q(detail::cast_parameters<double>(p), detail::cast_springs<double>(springs))
+          .tip_flexibility();
+  return gyroscopic_spectral_data<T, 6, W>(assemble_q(pw, springs).tip_flexibility(),
+                                           spinner_mass(pw), dof::theta_x, dof::theta_y, pw.I1,
+                                           &F_double);
 }
 
 /// Eigenfrequencies of the perpendicular gyroscope for one parameter set, at any gyricity.
@@ -57,5 +61,12 @@ template <class T>
 Spectrum<T, 6> eigenfrequencies(const Parameters<T>& p, T gyricity, SolverOptions options = {}) {
   return Solver<T>(p, options).solve(gyricity);
 }
+
+// The project's own targets define PERPGYRO_EXTERN_TEMPLATES and link these instantiations,
+// compiled once (src/instances): each one costs tens of seconds of compile time at -O3.
+#if defined(PERPGYRO_EXTERN_TEMPLATES)
+extern template SpectralData<double, 6> spectral_data<double>(const Parameters<double>&);
+extern template class GyroscopicSolver<double, 6>;
+#endif
 
 }  // namespace perpgyro

@@ -158,7 +158,11 @@ TEST_CASE("omax between grid points, and on one", "[edge][sweep]") {
   const Solver<double> solver(Parameters<double>{});
   const auto s = sweep(solver, through_zero);
   CHECK(identical(s[2], solver.solve(0.0)));
-  for (int k = 0; k < 6; ++k) CHECK(s[0].roots[k].omega == s[4].roots[k].omega);  // even in Ω
+  // even in Ω: exactly for single solves; in the sweep, whose points continue from the previous
+  // ones (Ω = 1 from −0.5 .. 0.5, Ω = −1 cold), to the requested accuracy
+  CHECK(identical(solver.solve(-1.0), solver.solve(1.0)));
+  for (int k = 0; k < 6; ++k)
+    CHECK(std::abs(s[0].roots[k].omega / s[4].roots[k].omega - 1) <= 1e-12);
 }
 
 TEST_CASE("a root at the end of the grid", "[edge][sweep]") {

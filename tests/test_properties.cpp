@@ -26,6 +26,7 @@
 #include <perpgyro/frame.hpp>
 #include <perpgyro/hermitian.hpp>
 #include <perpgyro/roots.hpp>
+#include <perpgyro/sweep.hpp>
 
 #include "support/mp_reference.hpp"
 
@@ -104,6 +105,8 @@ struct Tally {
   std::uint64_t ok_above_rel_tol = 0;   // ok roots, error in (1e-12, 1e-9] against the reference
   std::uint64_t flagged_ill = 0, flagged_multiple = 0, unusable = 0;
   std::uint64_t frame_failed = 0;  // frame model's assembly not positive definite in long double
+  std::uint64_t continued = 0;     // swept (continued) roots compared with single solves
+  double worst_continued = 0;      // their largest relative gap where both are ok
   double worst_full_accuracy = 0;  // max gap to the Hermitian route where it is at full accuracy
   double worst_ok_vs_reference = 0;
   std::vector<std::string> failures;
@@ -315,6 +318,42 @@ void check_point(const Solver<double>& solver, const Matrix6<double>& K, const P
   }
 }
 
+// A sweep continues each point from the previous ones (Halley steps from extrapolated roots);
+// a single solve starts cold (Laguerre, or bisection): two routes to the same roots. Both must
+// flag the same points or agree to what their statuses promise.
+void check_continued(const Solver<double>& solver, double omax, const P& p,
+                     const std::string& where, Tally& t) {
+  const Grid<double> grid{0, omax, omax / 63};
+  const auto swept = sweep(solver, grid, 1);
+  for (std::size_t i = 0; i < swept.size(); ++i) {
+    const double Om = grid.at(i);
+    const auto single = solver.solve(Om);
+    for (int k = 0; k < 6; ++k) {
+      const Root<double>& a = swept[i].roots[k];
+      const Root<double>& b = single.roots[k];
+      if (usable(a.status) != usable(b.status)) {
+        t.fail(where + ": at Omega " + std::to_string(Om) + " root " + std::to_string(k + 1) +
+                   " is " + to_string(a.status) + " swept but " + to_string(b.status) + " alone",
+               p, Om);
+        return;
+      }
+      if (!usable(a.status)) continue;
+      ++t.continued;
+      const double gap = std::abs(a.omega / b.omega - 1);
+      const bool both_ok = a.status == Status::ok && b.status == Status::ok;
+      if (both_ok) t.worst_continued = std::max(t.worst_continued, gap);
+      if (gap > promised(both_ok ? Status::ok : Status::ill_conditioned)) {
+        std::ostringstream m;
+        m.precision(17);
+        m << where << ": at Omega " << Om << " root " << k + 1 << " swept " << a.omega << " ("
+          << to_string(a.status) << "), alone " << b.omega << " (" << to_string(b.status) << ")";
+        t.fail(m.str(), p, Om);
+        return;
+      }
+    }
+  }
+}
+
 void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
   const BaseKind bases[] = {BaseKind::clamped, BaseKind::log_plate, BaseKind::circular_plate};
   std::mt19937_64 g(seed);
@@ -357,6 +396,7 @@ void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
       const double gyricities[] = {
           0.0, sign * std::min(1e7, top * log_uniform(g, 1e-3, 1e3)), log_uniform(g, 1, 1e7)};
       for (double Om : gyricities) check_point(solver, K, p, Om, g, t);
+      check_continued(solver, std::abs(gyricities[1]) + top, p, where.str(), t);
     } catch (const std::exception& e) {
       t.fail(where.str() + ": threw " + e.what(), p, 0);
     }
@@ -375,7 +415,9 @@ TEST_CASE("properties over wide random parameter sets", "[properties]") {
        << " gyricity points, " << t.roots << " roots in usable spectra; " << t.compared
        << " roots compared with the Hermitian route (" << t.not_comparable
        << " below its resolution), worst gap where it is at full accuracy "
-       << t.worst_full_accuracy << "; " << t.counts << " inertia counts checked ("
+       << t.worst_full_accuracy << "; " << t.continued << " swept roots compared with single "
+       << "solves, worst gap " << t.worst_continued << "; " << t.counts
+       << " inertia counts checked ("
        << t.counts_skipped << " probes too close to a root skipped); "
        << t.arbitrated_points << " points arbitrated by the 50-digit reference: "
        << t.hermitian_limited << " Hermitian-route and " << t.oracle_limited

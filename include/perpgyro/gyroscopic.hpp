@@ -214,12 +214,22 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
 template <class T, int N>
 class CharacteristicFunction {
  public:
+  /// 1/λ and 1/μ of the reduced sets: Ω-independent, so a solver computes them once.
+  struct Inverses {
+    std::array<T, N> lambda{}, mu{};
+    explicit Inverses(const SpectralData<T, N>& d) {
+      for (int i = 0; i < N - d.decoupled; ++i) lambda[i] = 1 / d.lambda_r[i];
+      for (int j = 0; j < N - 2 - d.decoupled; ++j) mu[j] = 1 / d.mu_r[j];
+    }
+  };
+
   CharacteristicFunction(const SpectralData<T, N>& d, T gyricity)
+      : CharacteristicFunction(d, gyricity, Inverses(d)) {}
+
+  /// The same with the inverses of `d` computed beforehand.
+  CharacteristicFunction(const SpectralData<T, N>& d, T gyricity, const Inverses& inv)
       : d_(d), c2_(d.c * gyricity * gyricity), nl_(N - d.decoupled), nm_(N - 2 - d.decoupled),
-        nn_(N - 1 - d.decoupled) {
-    for (int i = 0; i < nl_; ++i) inv_lambda_[i] = 1 / d.lambda_r[i];
-    for (int j = 0; j < nm_; ++j) inv_mu_[j] = 1 / d.mu_r[j];
-  }
+        nn_(N - 1 - d.decoupled), inv_lambda_(inv.lambda), inv_mu_(inv.mu) {}
 
   /// Degree of f in s: the branches that move with Ω.
   int degree() const { return nl_; }
@@ -413,7 +423,9 @@ class GyroscopicSolver {
   using spectrum_type = Spectrum<T, N>;
   using real_type = T;
 
-  GyroscopicSolver(const SpectralData<T, N>& d, SolverOptions options) : opt_(options), d_(d) {
+  GyroscopicSolver(const SpectralData<T, N>& d, SolverOptions options)
+      : opt_(options), d_(d), inv_(d),
+        close_(std::min(T(1e-2), std::cbrt(T(options.rel_tol) / 4) / 16)) {
     if (!(options.rel_tol > 0) || !std::isfinite(options.rel_tol))
       throw std::invalid_argument("rel_tol must be finite and > 0");
     if (options.max_iterations < 1) throw std::invalid_argument("max_iterations must be >= 1");
@@ -478,6 +490,9 @@ class GyroscopicSolver {
   }
 
   // Halley steps on all roots side by side from the increasing guesses x, then the certificate.
+  // Halley's method is cubic: a root whose Newton step falls below `close_` is taken to be
+  // within the tolerance after that step, which the evaluation at the final point (needed for
+  // the certificate anyway) then confirms; this saves one evaluation of f, f′, f″ per point.
   bool polish(const CharacteristicFunction<T, N>& f, std::array<T, N>& x,
               Spectrum<T, N>& out) const {
     const int n = f.degree();
@@ -486,8 +501,15 @@ class GyroscopicSolver {
     std::array<bool, N> done{};
     std::array<int, N> its{};
     std::array<typename CharacteristicFunction<T, N>::Value2, N> v;
+    std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
     int left = n;
-    for (int it = 1; left > 0; ++it) {
+    for (int it = 1;; ++it) {
+      if (left == 0) {
+        f.values(x, fin);
+        for (int k = 0; k < n; ++k)
+          if (!(std::abs(fin[k].f) <= tol * x[k] * std::abs(fin[k].df))) done[k] = false, ++left;
+        if (left == 0) break;
+      }
       if (it > 8 || it > opt_.max_iterations) return false;  // not converging: cold start
       f.with_curvature(x, v);
       for (int k = 0; k < n; ++k) {
@@ -503,15 +525,18 @@ class GyroscopicSolver {
         if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
         x[k] -= step;
         // judged by the Newton step: Halley's also vanishes at an extremum of f, not a root
-        if (std::abs(newton) <= tol * x[k]) done[k] = true, --left;
+        if (std::abs(newton) <= close_ * x[k]) done[k] = true, --left;
       }
     }
     for (int k = 1; k < n; ++k)
       if (!(x[k] > x[k - 1])) return false;
-    std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
-    f.values(x, fin);
     if (!certified(f, x, fin, n)) return false;
-    for (int k = 0; k < n; ++k) finish(out.roots[k], x[k], fin[k], Status::ok, its[k] + 1);
+    // the Newton step from the final evaluation, for free: it stays inside the certified
+    // neighbourhood (within |f/f′| ≤ tol · s); the residual reported is the one before it
+    for (int k = 0; k < n; ++k) {
+      finish(out.roots[k], x[k], fin[k], Status::ok, its[k] + 1);
+      if (fin[k].df != 0) out.roots[k].omega = std::sqrt(x[k] - fin[k].f / fin[k].df);
+    }
     return true;
   }
 
@@ -783,6 +808,8 @@ class GyroscopicSolver {
 
   SolverOptions opt_;
   SpectralData<T, N> d_;
+  typename CharacteristicFunction<T, N>::Inverses inv_;
+  T close_;  // cbrt(tolerance) / 16: see polish
 };
 
 template <class T, int N>
@@ -794,7 +821,7 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
     if (c) c->points = 0;
     return out;
   }
-  const CharacteristicFunction<T, N> f(d_, std::abs(gyricity));
+  const CharacteristicFunction<T, N> f(d_, std::abs(gyricity), inv_);
   if (gyricity == 0) {
     at_rest(out);
     if (c) record(*c, gyricity, d_.lambda_r, f.degree(), d_.lambda_r[0] > 0);

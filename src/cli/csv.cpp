@@ -19,17 +19,19 @@ std::string shortest(double x) {
 }
 
 CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
-                     std::vector<std::string> sensitivities)
+                     std::vector<std::string> sensitivities, std::vector<std::string> labels)
     : out_(out),
       format_(format),
       families_(std::move(families)),
       sensitivities_(std::move(sensitivities)),
+      labels_(std::move(labels)),
       named_(families_.size() > 1) {
   std::string header = "Omega";
   if (format_ == Format::long_) {
     header += named_ ? ",model,branch,omega" : ",branch,omega";
     header += ",status";
     for (const std::string& p : sensitivities_) header += ",domega_d" + p;
+    for (const std::string& l : labels_) header += "," + l;
   } else {
     for (const Family& f : families_)
       for (int k = 1; k <= f.branches; ++k)
@@ -38,13 +40,16 @@ CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> familie
     for (const std::string& p : sensitivities_)
       for (int k = 1; k <= families_.front().branches; ++k)
         header += ",domega_" + std::to_string(k) + "_d" + p;
+    for (const std::string& l : labels_)
+      for (int k = 1; k <= families_.front().branches; ++k) header += "," + l + "_" + std::to_string(k);
   }
   out_.write(header + "\n");
 }
 
 void CsvWriter::format(std::string& out, double gyricity, const RootsView* views,
-                       const double* extra) const {
+                       const double* extra, const char* const* text) const {
   const std::size_t n = families_.size(), np = extra ? sensitivities_.size() : 0;
+  const std::size_t nl = text ? labels_.size() : 0;
   if (format_ == Format::long_) {
     for (std::size_t f = 0; f < n; ++f)
       for (int k = 0; k < views[f].branches; ++k) {
@@ -59,6 +64,7 @@ void CsvWriter::format(std::string& out, double gyricity, const RootsView* views
           out += ',';
           append_number(out, extra[k * np + p]);
         }
+        for (std::size_t l = 0; l < nl; ++l) (out += ',') += text[k * nl + l];
         out += '\n';
       }
     return;
@@ -75,6 +81,8 @@ void CsvWriter::format(std::string& out, double gyricity, const RootsView* views
       out += ',';
       append_number(out, extra[k * np + p]);
     }
+  for (std::size_t l = 0; l < nl; ++l)
+    for (int k = 0; k < views[0].branches; ++k) (out += ',') += text[k * nl + l];
   out += '\n';
 }
 

@@ -24,17 +24,21 @@ class CsvWriter {
  public:
   /// `sensitivities`: names of extra columns per branch, dω_k/d<name> (single family only):
   /// wide `domega_<k>_d<name>` after the status column, name-major; long `domega_d<name>`.
+  /// `labels`: names of extra text columns per branch (single family only), after the
+  /// sensitivities: wide `<name>_<k>`, name-major; long `<name>`.
   CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
-            std::vector<std::string> sensitivities = {});
+            std::vector<std::string> sensitivities = {}, std::vector<std::string> labels = {});
   /// The rows of one Ω point; views[f] holds family f's roots; `extra[k * names + p]` the
-  /// sensitivity p of branch k (when sensitivities were named).
-  void add(double gyricity, const RootsView* views, const double* extra = nullptr) {
-    format(buf_, gyricity, views, extra);
+  /// sensitivity p of branch k (when sensitivities were named), `text[k * labels + l]` the
+  /// label l of branch k (when labels were named).
+  void add(double gyricity, const RootsView* views, const double* extra = nullptr,
+           const char* const* text = nullptr) {
+    format(buf_, gyricity, views, extra, text);
   }
   /// The same rows appended to `out` instead: const, so threads can format parts of a block
   /// into their own strings, handed over in order with write().
   void format(std::string& out, double gyricity, const RootsView* views,
-              const double* extra = nullptr) const;
+              const double* extra = nullptr, const char* const* text = nullptr) const;
   void write(const std::string& rows) { out_.write(rows); }
   /// Hands the rows added so far to the output.
   void flush();
@@ -44,6 +48,7 @@ class CsvWriter {
   Format format_;
   std::vector<Family> families_;
   std::vector<std::string> sensitivities_;
+  std::vector<std::string> labels_;
   bool named_;       // more than one family: prefixed columns
   std::string buf_;  // reused between blocks
 };

@@ -10,6 +10,7 @@
 #include <optional>
 #include <boost/program_options.hpp>
 #include <perpgyro/ex_ctbc.hpp>
+#include <perpgyro/modes.hpp>
 #include <perpgyro/parallel.hpp>
 #include <perpgyro/version.hpp>
 #include <tuple>
@@ -116,12 +117,15 @@ class Report {
   std::size_t failed_ = 0, flagged_ = 0;
 };
 
-// What `sweep --orders/--asymptotes/--sensitivity` adds: lines and markers on the plot, and
-// per-point sensitivity columns in the CSV.
+// What `sweep --orders/--asymptotes/--sensitivity/--whirl` adds: lines and markers on the
+// plot, per-point sensitivity columns and per-branch text columns in the CSV.
 struct SweepExtras {
   Overlay overlay;
   std::vector<std::string> columns;  // sensitivity names, in CSV order
   std::function<void(double, const RootsView&, std::vector<double>&)> compute;
+  std::vector<std::string> labels;   // text column names (whirl)
+  // writes labels.size() texts per branch, branch-major; const and thread-safe
+  std::function<void(double, const RootsView&, const char**)> label;
 };
 
 std::string base_text(const Settings& s) { return std::string(to_string(s.params.base)) + " base"; }
@@ -144,12 +148,17 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
 
   const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
   CsvWriter csv(csv_file, s.format, families,
-                extras ? extras->columns : std::vector<std::string>{});
+                extras ? extras->columns : std::vector<std::string>{},
+                extras && extras->label ? extras->labels : std::vector<std::string>{});
   std::optional<CampbellPlot> plot;
   if (svg_file) plot.emplace(points, families);
   if (plot && extras) plot->set_overlay(extras->overlay);
   const bool with_values = extras && extras->compute;
+  const bool with_labels = extras && extras->label;
+  const std::size_t label_width =
+      with_labels ? extras->labels.size() * static_cast<std::size_t>(families.front().branches) : 0;
   std::vector<double> extra_values;
+  std::vector<const char*> labels;
   Progress progress(!s.quiet, points);
   Report report(families);
 #if defined(_OPENMP)
@@ -169,12 +178,25 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
     auto views_at = [&](std::size_t i) {
       return std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
     };
+    if (with_labels) {  // a mode per branch and point: worth the threads
+      labels.resize(count * label_width);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads) if (threads > 1 && count > 64)
+#endif
+      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(count); ++i)
+        extras->label(s.grid.at(first + static_cast<std::size_t>(i)),
+                      views_at(static_cast<std::size_t>(i))[0],
+                      labels.data() + static_cast<std::size_t>(i) * label_width);
+    }
+    auto labels_at = [&](std::size_t i) {
+      return with_labels ? labels.data() + i * label_width : nullptr;
+    };
     if (with_values) {  // sensitivity columns: computed and formatted point by point
       for (std::size_t i = 0; i < count; ++i) {
         const double gyricity = s.grid.at(first + i);
         const Views views = views_at(i);
         extras->compute(gyricity, views[0], extra_values);
-        csv.add(gyricity, views.data(), extra_values.data());
+        csv.add(gyricity, views.data(), extra_values.data(), labels_at(i));
       }
     } else {
       // Formatting the numbers costs about half as much as solving: the threads format
@@ -190,7 +212,7 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
         std::string out = std::move(chunks[static_cast<std::size_t>(part)]);
         out.clear();
         for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
-          csv.format(out, s.grid.at(first + i), views_at(i).data());
+          csv.format(out, s.grid.at(first + i), views_at(i).data(), nullptr, labels_at(i));
         chunks[static_cast<std::size_t>(part)] = std::move(out);
       }
       for (const std::string& c : chunks) csv.write(c);
@@ -312,8 +334,47 @@ po::options_description campbell_options() {
       ("extra CSV columns d omega_k / d P for each P of " + sensitivity_names() +
        " (Omega: the branch slope); wide: domega_<k>_d<P> after status, long: domega_d<P>; "
        "nan where a root is multiple or unusable")
-          .c_str());
+          .c_str())(
+      "whirl", po::bool_switch(),
+      "extra CSV columns: the whirl of each branch's tip orbit relative to the spin, "
+      "forward|backward|linear, or undetermined where the root or its mode is not ok "
+      "(wide: whirl_<k> after the other columns, long: whirl)");
   return o;
+}
+
+// A branch's whirl label, or "undetermined" when its mode is anything but ok: a flagged root
+// or a nearly repeated one has no trustworthy orbit.
+template <class ModeT>
+const char* whirl_label(const ModeT& m) {
+  return m.status == Status::ok ? to_string(m.whirl) : to_string(Whirl::undetermined);
+}
+
+// The perpendicular model's whirl from the null vector of Q, as `perpgyro modes` computes it.
+std::function<void(double, const RootsView&, const char**)> whirl_labels(const Solver<double>& s) {
+  const auto shapes = std::make_shared<const ModeShapes<double>>(s.parameters());
+  return [shapes](double gyricity, const RootsView& v, const char** out) {
+    for (int k = 0; k < v.branches; ++k)
+      out[k] = whirl_label(shapes->mode(v.roots[k].omega, gyricity, k + 1, v.roots[k].status));
+  };
+}
+
+template <int N>
+std::function<void(double, const RootsView&, const char**)> tip_whirl_labels(TipModes<double, N> m) {
+  const auto shapes = std::make_shared<const TipModes<double, N>>(std::move(m));
+  return [shapes](double gyricity, const RootsView& v, const char** out) {
+    for (int k = 0; k < v.branches; ++k)
+      out[k] = whirl_label(shapes->mode(v.roots[k].omega, gyricity, k + 1, v.roots[k].status));
+  };
+}
+
+std::function<void(double, const RootsView&, const char**)> whirl_labels(
+    const ExCtbcSolver<double>& s) {
+  return tip_whirl_labels(ex_ctbc_tip_modes(s.parameters()));
+}
+
+std::function<void(double, const RootsView&, const char**)> whirl_labels(
+    const ParallelSolver<double>& s) {
+  return tip_whirl_labels(parallel_tip_modes(s.parameters()));
 }
 
 template <class SolverT>
@@ -339,6 +400,10 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
           out[k * list.size() + p] = usable(d[k].status) ? d[k][list[p]]
                                                           : std::numeric_limits<double>::quiet_NaN();
     };
+  }
+  if (vm["whirl"].as<bool>()) {
+    x.labels = {"whirl"};
+    x.label = whirl_labels(solver);
   }
   return x;
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <perpgyro/ex_ctbc.hpp>
+#include <perpgyro/modes.hpp>
 #include <perpgyro/parallel.hpp>
 #include <perpgyro/sweep.hpp>
 #include <sstream>
@@ -166,4 +167,68 @@ TEST_CASE("compare writes both models' values in one table") {
   CHECK(rows[0][13] == "parallel_status");
   CHECK(mismatches(rows, Solver<double>(p), grid, 1, 12) == 0);
   CHECK(mismatches(rows, ParallelSolver<double>(p), grid, 7, 13) == 0);
+}
+
+namespace {
+
+// The whirl label the library gives a branch, or "undetermined" where its mode is not ok
+// (the rule sweep --whirl documents).
+template <class ModeT>
+std::string library_whirl(const ModeT& m) {
+  return m.status == Status::ok ? to_string(m.whirl) : "undetermined";
+}
+
+// Checks the whirl_1..whirl_N columns of a wide sweep against `expected(Omega)`.
+template <class Expected>
+void check_whirl_columns(const Table& rows, int branches, Expected expected) {
+  REQUIRE(rows.size() > 1);
+  const std::size_t first = rows[0].size() - static_cast<std::size_t>(branches);
+  for (int k = 0; k < branches; ++k) REQUIRE(rows[0][first + k] == "whirl_" + std::to_string(k + 1));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double Om = number(rows[i][0]);
+    const std::vector<std::string> want = expected(Om);
+    for (int k = 0; k < branches; ++k) {
+      INFO("Omega " << Om << " branch " << k + 1);
+      REQUIRE(rows[i][first + k] == want[k]);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("sweep --whirl: each label is the library's mode at that Omega") {
+  // the library's own route: one solve and one mode per point, no sweep
+  Parameters<double> p;
+  p.base = BaseKind::circular_plate;
+  Table rows;
+  REQUIRE(run("sweep --whirl --base circular-plate --omin -200 --omax 200 --step 2.5", rows) == 0);
+  REQUIRE(rows.size() == 162);
+  const Solver<double> solver(p);
+  const ModeShapes<double> shapes(p);
+  check_whirl_columns(rows, 6, [&](double Om) {
+    std::vector<std::string> out;
+    for (const Mode<double>& m : shapes.modes(solver.solve(Om))) out.push_back(library_whirl(m));
+    return out;
+  });
+
+  Parameters<double> q;
+  REQUIRE(run("sweep --whirl --model ex-ctbc --omax 1600 --step 20", rows) == 0);
+  const ExCtbcSolver<double> ex_solver(q);
+  const auto ex = ex_ctbc_tip_modes(q);
+  check_whirl_columns(rows, 6, [&](double Om) {
+    std::vector<std::string> out;
+    for (const auto& m : ex.modes(ex_solver.solve(Om))) out.push_back(library_whirl(m));
+    return out;
+  });
+
+  REQUIRE(run("sweep --whirl --model parallel --base log-plate --omax 1600 --step 20", rows) == 0);
+  Parameters<double> r;
+  r.base = BaseKind::log_plate;
+  const ParallelSolver<double> par_solver(r);
+  const auto par = parallel_tip_modes(r);
+  check_whirl_columns(rows, 5, [&](double Om) {
+    std::vector<std::string> out;
+    for (const auto& m : par.modes(par_solver.solve(Om))) out.push_back(library_whirl(m));
+    return out;
+  });
 }

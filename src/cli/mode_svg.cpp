@@ -229,4 +229,110 @@ std::string plate_svg(const PlateField<double>& f, int frames, const std::string
   return s + "</svg>\n";
 }
 
+namespace {
+
+// diverging() quantised to 15 steps a side, in the short #rgb form.
+std::string diverging_short(double v) {
+  const int q = static_cast<int>(std::lround(15 * std::clamp(v, -1.0, 1.0)));
+  const char lo = "0123456789abcdef"[15 - std::abs(q)];
+  return q >= 0 ? std::string{'#', 'f', lo, lo} : std::string{'#', lo, lo, 'f'};
+}
+
+std::string discrete_animation(const char* attribute, const std::string& values) {
+  return std::string("<animate attributeName=\"") + attribute + "\" values=\"" + values +
+         "\" dur=\"3s\" repeatCount=\"indefinite\" calcMode=\"discrete\"/>";
+}
+
+}  // namespace
+
+std::string plate_animation_svg(const PlateField<double>& f, int frames, const std::string& title,
+                                const std::string& desc) {
+  const double cell = 360, w = 640, h = cell + 130;
+  std::string s = header(w, h, title, desc);
+  const double a = f.shapes.a, R = f.shapes.R;
+  const int nr = 18, nt = 72;
+  double umax = 0;
+  for (int i = 0; i <= nr; ++i)
+    for (int j = 0; j < nt; ++j)
+      umax = std::max(umax, std::abs(f(a + (R - a) * i / nr, 2 * pi * j / nt)));
+  if (!(umax > 0)) umax = 1;
+  auto radius = [&](int i) { return a + (R - a) * std::pow(double(i) / nr, 1.5); };
+  const double cx = w / 2, cy = 50 + cell / 2, sc = 0.42 * cell / R;
+  auto P = [&](double r, double t) {
+    return num(cx + sc * r * std::cos(t)) + "," + num(cy - sc * r * std::sin(t));
+  };
+  // one fill animation per cell; crisp edges instead of a matching stroke (which would need a
+  // second animation) keep the seams between cells from showing
+  s += "<g stroke=\"none\" shape-rendering=\"crispEdges\">\n";
+  for (int i = 0; i < nr; ++i) {
+    const double r0 = radius(i), r1 = radius(i + 1);
+    std::vector<std::string> colours(nt);
+    for (int j = 0; j < nt; ++j) {
+      const double t = 2 * pi * (j + 0.5) / nt;
+      for (int k = 0; k < frames; ++k)
+        colours[j] += (k ? ";" : "") +
+                      diverging_short(f.at_phase(0.5 * (r0 + r1), t, 2 * pi * k / frames) / umax);
+    }
+    for (int j = 0; j < nt;) {
+      int e = j + 1;  // cells j..e-1 share their colours in every frame
+      while (e < nt && colours[e] == colours[j]) ++e;
+      const double t0 = 2 * pi * j / nt;
+      std::string d = "M" + P(r0, t0);
+      for (int m = j; m <= e; ++m) d += "L" + P(r1, 2 * pi * m / nt);
+      for (int m = e; m > j; --m) d += "L" + P(r0, 2 * pi * m / nt);
+      const std::string first = colours[j].substr(0, 4);
+      s += "<path d=\"" + d + "Z\" fill=\"" + first + "\">" +
+           discrete_animation("fill", colours[j]) + "</path>\n";
+      j = e;
+    }
+  }
+  s += "</g>\n";
+  s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(sc * R) +
+       "\" fill=\"none\" stroke=\"black\"/>\n";
+  s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(std::max(2.0, sc * a)) +
+       "\" fill=\"black\"/>\n";
+  s += "<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx) + "\" y2=\"" +
+       num(cy - 0.5 * sc * R) + "\" stroke=\"#333\" stroke-width=\"2\"/>\n";
+  s += text(cx + 4, cy - 0.5 * sc * R, "Z-beam", " font-size=\"10\"");
+  // the crest ring and the phase label, frame by frame
+  std::string xs, ys;
+  for (int k = 0; k < frames; ++k) {
+    const double phase = 2 * pi * k / frames;
+    double best = -1e300, bt = 0, br = a;
+    for (int i = 0; i <= 2 * nr; ++i)
+      for (int j = 0; j < 2 * nt; ++j) {
+        const double r = a + (R - a) * std::pow(double(i) / (2 * nr), 1.5), t = pi * j / nt;
+        const double v = f.at_phase(r, t, phase);
+        if (v > best) best = v, bt = t, br = r;
+      }
+    xs += (k ? ";" : "") + num(cx + sc * br * std::cos(bt));
+    ys += (k ? ";" : "") + num(cy - sc * br * std::sin(bt));
+  }
+  s += "<circle class=\"crest\" cx=\"" + xs.substr(0, xs.find(';')) + "\" cy=\"" +
+       ys.substr(0, ys.find(';')) + "\" r=\"5\" fill=\"none\" stroke=\"black\" "
+       "stroke-width=\"1.5\">" + discrete_animation("cx", xs) + discrete_animation("cy", ys) +
+       "</circle>\n";
+  for (int k = 0; k < frames; ++k) {
+    std::string vis;
+    for (int m = 0; m < frames; ++m) vis += std::string(m ? ";" : "") + (m == k ? "visible" : "hidden");
+    char lab[64];
+    std::snprintf(lab, sizeof lab, "ωt = %d°", static_cast<int>(std::lround(360.0 * k / frames)));
+    s += "<text class=\"phase\" x=\"" + num(cx) + "\" y=\"" + num(cy + 0.5 * cell - 4) +
+         "\" text-anchor=\"middle\" visibility=\"" + (k == 0 ? "visible" : "hidden") + "\">" +
+         escape(lab) + discrete_animation("visibility", vis) + "</text>\n";
+  }
+  const int sense = f.travel_sense();
+  const std::string travel = sense > 0   ? "the crest (ring) travels counterclockwise as seen from above (+x)"
+                             : sense < 0 ? "the crest (ring) travels clockwise as seen from above (+x)"
+                                         : "standing pattern (the tilt orbit is flat)";
+  char per[96];
+  std::snprintf(per, sizeof per, "One period in 3 s, %d phases; ", frames);
+  s += text(12, h - 56, std::string(per) + "viewed from above (+x): y to the right, z up.",
+            " font-size=\"11\"");
+  s += text(12, h - 40, "Red: deflection along +x, blue: along -x; black disc: the X-beam's base.",
+            " font-size=\"11\"");
+  s += text(12, h - 24, travel + ".", " font-size=\"11\"");
+  return s + "</svg>\n";
+}
+
 }  // namespace perpgyro::cli

@@ -18,4 +18,11 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
 std::string plate_svg(const PlateField<double>& f, int frames, const std::string& title,
                       const std::string& desc);
 
+/// The same as one animated disc: SMIL animations of the cells' colour through the `frames`
+/// phases (discrete keyframes, one period in 3 s), the crest ring moving with them. Colours
+/// are quantised to 31 levels and neighbouring cells of a ring with the same colours in every
+/// frame merged, to keep the file small.
+std::string plate_animation_svg(const PlateField<double>& f, int frames, const std::string& title,
+                                const std::string& desc);
+
 }  // namespace perpgyro::cli

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <perpgyro/modes.hpp>
 #include <perpgyro/plate_field.hpp>
 #include <perpgyro/version.hpp>
 
@@ -25,10 +26,13 @@ po::options_description mode_options(bool plate) {
                   "gyricity Omega [rad/s], any finite value (required)")(
       "branch", po::value<std::string>()->value_name("K"),
       plate ? "branch 1..6 whose plate field to draw (required)"
-            : "only branch K, 1..6 (default: all six)");
+            : "only branch K, 1..6 (1..5 for --model parallel; default: all)");
   if (plate)
     o.add_options()("frames", po::value<std::string>()->value_name("F")->default_value("12"),
-                    "phases drawn over one period, 1..48");
+                    "phases drawn over one period, 1..48")(
+        "animate", po::bool_switch(),
+        "with --plot: one animated disc (SVG animation through the F phases) instead of a "
+        "grid of F frames");
   return o;
 }
 
@@ -52,9 +56,9 @@ int integer_of(const Settings& s, const char* name, int lo, int hi, const char* 
   return k;
 }
 
-void check_model(const Settings& s) {
+void check_plate_model(const Settings& s) {
   if (s.model != "perpendicular")
-    throw UsageError("--model must be perpendicular for mode shapes, got '" + s.model + "'");
+    throw UsageError("--model must be perpendicular for the plate field, got '" + s.model + "'");
 }
 
 void add_complex(std::string& row, std::complex<double> z) {
@@ -68,6 +72,39 @@ std::string provenance(const Settings& s, const char* command) {
   return "perpgyro " + std::string(version) + " " + command + ", parameters:\n" + to_ini(s);
 }
 
+// modes --model ex-ctbc|parallel: the tip-level pencil's null vectors, tip columns only (these
+// models have no junction fields here).
+template <int N, class SolverT>
+int run_tip_modes(const Settings& s, double Om, int only, const TipModes<double, N>& shapes,
+                  const char* const (&dofs)[N]) {
+  OutputFile csv(s.output, "--output");
+  const auto all = shapes.modes(SolverT(s.params).solve(Om));
+  std::string out = "branch,omega,whirl,ellipticity,residual,status,sense,axis_whirl,"
+                    "axis_ellipticity";
+  for (const char* d : dofs) out += std::string(",tip_") + d + "_re,tip_" + d + "_im";
+  out += '\n';
+  bool bad = false;
+  for (const TipMode<double, N>& m : all) {
+    if (only != 0 && m.branch != only) continue;
+    const bool has = std::isfinite(std::abs(m.tip(0)));
+    bad |= !usable(m.status) || !has;
+    out += std::to_string(m.branch) + ',';
+    append_number(out, m.omega);
+    out += std::string(",") + to_string(has ? m.whirl : Whirl::undetermined) + ',';
+    append_number(out, has ? m.tip_orbit.ellipticity : NAN);
+    out += ',';
+    append_number(out, m.residual);
+    out += std::string(",") + to_string(m.status) + "," + std::to_string(m.tip_orbit.sense) + ",";
+    out += std::string(to_string(has ? m.axis_whirl : Whirl::undetermined)) + ',';
+    append_number(out, has ? m.axis_orbit.ellipticity : NAN);
+    for (int i = 0; i < N; ++i) add_complex(out, m.tip(i));
+    out += '\n';
+  }
+  csv.write(out);
+  csv.commit();
+  return bad ? exit_incomplete : exit_ok;
+}
+
 }  // namespace
 
 int run_modes(const std::vector<std::string>& args) {
@@ -75,9 +112,21 @@ int run_modes(const std::vector<std::string>& args) {
   const std::optional<Settings> parsed = parse(Command::modes, args, &extra);
   if (!parsed) return exit_ok;
   const Settings& s = *parsed;
-  check_model(s);
   const double Om = gyricity_of(s);
-  const int only = s.values.count("branch") ? integer_of(s, "branch", 1, 6, "branch") : 0;
+  const int branches = s.model == "parallel" ? 5 : 6;
+  const int only = s.values.count("branch") ? integer_of(s, "branch", 1, branches, "branch") : 0;
+  if (s.model != "perpendicular") {
+    if (!s.plot.empty())
+      throw UsageError("--plot draws the perpendicular model's frame; with --model " + s.model +
+                       " give -o FILE or nothing (CSV on stdout)");
+    if (s.model == "parallel") {
+      static const char* const dofs[5] = {"u", "v", "w", "thy", "thz"};
+      return run_tip_modes<5, ParallelSolver<double>>(s, Om, only, parallel_tip_modes(s.params),
+                                                      dofs);
+    }
+    static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
+    return run_tip_modes<6, ExCtbcSolver<double>>(s, Om, only, ex_ctbc_tip_modes(s.params), dofs);
+  }
   if (!s.plot.empty() && s.plot == s.output)
     throw UsageError("--plot and --output name the same file '" + s.plot + "'");
   OutputFile csv(s.output, "--output");
@@ -135,7 +184,7 @@ int run_plate(const std::vector<std::string>& args) {
   const std::optional<Settings> parsed = parse(Command::plate, args, &extra);
   if (!parsed) return exit_ok;
   const Settings& s = *parsed;
-  check_model(s);
+  check_plate_model(s);
   const double Om = gyricity_of(s);
   if (!s.values.count("branch")) throw UsageError("--branch (1..6) is required");
   const int branch = integer_of(s, "branch", 1, 6, "branch");
@@ -143,6 +192,8 @@ int run_plate(const std::vector<std::string>& args) {
   if (s.params.base != BaseKind::circular_plate && s.params.base != BaseKind::log_plate)
     throw UsageError("--base " + std::string(to_string(s.params.base)) +
                      " has no circular plate to draw; use circular-plate or log-plate");
+  const bool animate = s.values["animate"].as<bool>();
+  if (animate && s.plot.empty()) throw UsageError("--animate draws an SVG and needs --plot FILE");
   if (s.plot.empty() && s.output.empty())
     throw UsageError("nothing to do: give --plot FILE.svg and/or -o FILE.csv");
   if (!s.plot.empty() && s.plot == s.output)
@@ -179,7 +230,8 @@ int run_plate(const std::vector<std::string>& args) {
     char t[200];
     std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), Omega = %g rad/s, %s base",
                   branch, m.omega, Om, to_string(s.params.base));
-    svg->write(plate_svg(f, frames, t, provenance(s, "plate")));
+    svg->write(animate ? plate_animation_svg(f, frames, t, provenance(s, "plate"))
+                       : plate_svg(f, frames, t, provenance(s, "plate")));
     svg->commit();
   }
   if (csv) csv->commit();

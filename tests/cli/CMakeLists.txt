@@ -159,7 +159,7 @@ foreach(case sigint sigterm dev_full dev_full_stdout)
 endforeach()
 
 # modes and plate
-foreach(case modes_csv plate_outputs)
+foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -167,7 +167,15 @@ endforeach()
 cli_bad(modes_no_omega "--Omega (gyricity [rad/s]) is required" modes)
 cli_bad(modes_bad_omega "--Omega (gyricity [rad/s]) must be a finite number" modes --Omega x)
 cli_bad(modes_bad_branch "--branch (branch) must be an integer in [1, 6]" modes --Omega 1 --branch 7)
-cli_bad(modes_parallel "--model must be perpendicular for mode shapes" modes --Omega 1 --model parallel)
+cli_bad(modes_parallel_plot "--plot draws the perpendicular model's frame"
+        modes --Omega 1 --model parallel --plot m.svg)
+cli_bad(modes_parallel_branch "--branch (branch) must be an integer in [1, 5], got '6'"
+        modes --Omega 1 --model parallel --branch 6)
+cli_bad(plate_parallel "--model must be perpendicular for the plate field"
+        plate --Omega 1 --branch 1 --model parallel --plot p.svg)
+cli_bad(plate_animate_no_plot "--animate draws an SVG and needs --plot FILE"
+        plate --base circular-plate --Omega 1 --branch 1 --animate -o f.csv)
+cli_bad(whirl_on_compare "unknown option '--whirl'" compare --whirl)
 cli_bad(plate_clamped "--base clamped has no circular plate to draw" plate --Omega 1 --branch 1 --plot p.svg)
 cli_bad(plate_bad_frames "--frames (phases drawn) must be an integer in [1, 48]"
         plate --base circular-plate --Omega 1 --branch 1 --frames 0 --plot p.svg)

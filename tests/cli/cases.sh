@@ -430,4 +430,103 @@ case_plate_outputs() {  # the polar-grid CSV and the SVG, written atomically
   grep -q "<svg" c.svg || fail "no SVG"
 }
 
+case_sweep_whirl() {  # whirl columns: the modes command's labels; Omega = 0 flat; -Omega alike
+  "$bin" sweep --omin -1600 --omax 1600 --step 400 > plain.csv
+  "$bin" sweep --omin -1600 --omax 1600 --step 400 --whirl > w.csv
+  local h="Omega,omega_1,omega_2,omega_3,omega_4,omega_5,omega_6,status"
+  for k in 1 2 3 4 5 6; do h="$h,whirl_$k"; done
+  expect_eq "$(head -n 1 w.csv)" "$h" "wide header"
+  # the other columns are the plain sweep's, byte for byte
+  expect_eq "$(cut -d, -f1-8 w.csv | md5sum)" "$(md5sum < plain.csv)" "columns without --whirl"
+  for om in -1600 -400 400 1600; do
+    "$bin" modes --Omega $om > m.csv
+    expect_eq "$(awk -F, -v om=$om '$1 == om { print $9 "," $10 "," $11 "," $12 "," $13 "," $14 }' w.csv)" \
+      "$(tail -n +2 m.csv | awk -F, '{ printf "%s%s", (NR > 1 ? "," : ""), ($6 == "ok" ? $3 : "undetermined") }')" \
+      "sweep against modes at Omega = $om"
+  done
+  expect_eq "$(awk -F, '$1 == 0 { print $9 $10 $11 $12 $13 $14 }' w.csv)" \
+    linearlinearlinearlinearlinearlinear "Omega = 0"
+  for om in 400 800 1200 1600; do
+    expect_eq "$(awk -F, -v om=-$om '$1 == om { print $9 $10 $11 $12 $13 $14 }' w.csv)" \
+      "$(awk -F, -v om=$om '$1 == om { print $9 $10 $11 $12 $13 $14 }' w.csv)" "-Omega = $om"
+  done
+  expect_eq "$(awk -F, '$1 == 1600 { print $9 "," $14 }' w.csv)" backward,forward \
+    "precession and nutation"
+  # long layout: a whirl column per row, the same labels
+  "$bin" sweep --omin -1600 --omax 1600 --step 400 --whirl --format long > l.csv
+  expect_eq "$(head -n 1 l.csv)" "Omega,branch,omega,status,whirl" "long header"
+  expect_eq "$(awk -F, '$1 == 800 { printf "%s,", $5 }' l.csv)" \
+    "$(awk -F, '$1 == 800 { print $9 "," $10 "," $11 "," $12 "," $13 "," $14 "," }' w.csv)" "long vs wide"
+  # with --sensitivity: the whirl columns come last
+  "$bin" sweep --omax 20 --sensitivity L --whirl > s.csv
+  expect_eq "$(head -n 1 s.csv | cut -d, -f15-)" \
+    "whirl_1,whirl_2,whirl_3,whirl_4,whirl_5,whirl_6" "after the sensitivities"
+  # the other models: parallel has five branches, its double roots at Omega = 0 no single mode
+  "$bin" sweep --model parallel --omax 400 --step 400 --whirl > p.csv
+  expect_eq "$(head -n 1 p.csv | cut -d, -f8-)" "whirl_1,whirl_2,whirl_3,whirl_4,whirl_5" "parallel header"
+  expect_eq "$(sed -n 2p p.csv | cut -d, -f8-)" \
+    "undetermined,undetermined,undetermined,undetermined,linear" "parallel Omega = 0"
+  expect_eq "$(sed -n 3p p.csv | cut -d, -f8-)" "backward,forward,backward,forward,linear" \
+    "parallel Omega = 400"
+  # a failed point gets no label
+  local rc=0
+  "$bin" sweep --omin 1e200 --omax 1e200 --whirl -o f.csv 2> /dev/null || rc=$?
+  expect_eq "$rc" 3 "exit code of a failed point"
+  expect_eq "$(tail -n 1 f.csv | cut -d, -f8-)" \
+    "failed,undetermined,undetermined,undetermined,undetermined,undetermined,undetermined" \
+    "failed point"
+}
+
+case_modes_models() {  # modes of the Ex-CTBC and parallel models: tip columns, same labels
+  "$bin" modes --Omega 400 --model ex-ctbc > e.csv
+  "$bin" modes --Omega 400 > m.csv
+  expect_eq "$(head -n 1 e.csv | cut -d, -f1-9)" \
+    "branch,omega,whirl,ellipticity,residual,status,sense,axis_whirl,axis_ellipticity" "header"
+  expect_eq "$(cut -d, -f3 e.csv)" "$(cut -d, -f3 m.csv)" "ex-ctbc and two-beam labels"
+  awk -F, 'NR > 1 && !($5 < 1e-13) { exit 1 }' e.csv || fail "ex-ctbc residual: $(cat e.csv)"
+  "$bin" modes --Omega 400 --model parallel --branch 5 > p.csv
+  expect_eq "$(wc -l < p.csv)" 2 "one branch"
+  expect_eq "$(head -n 1 p.csv | tr , '\n' | grep -c '^tip_.*_re$')" 5 "five tip DOFs"
+  expect_eq "$(sed -n 2p p.csv | cut -d, -f3)" linear "axial mode"
+}
+
+case_plate_animate() {  # one animated disc: well-formed, F keyframes everywhere, small
+  "$bin" plate --base circular-plate --Omega 400 --branch 1 --frames 12 --animate --plot a.svg
+  "$bin" modes --base circular-plate --Omega 400 --branch 1 > m.csv
+  python3 - a.svg 12 m.csv <<'PY' || fail "animated SVG check failed"
+import csv, math, os, sys, xml.dom.minidom
+name, frames = sys.argv[1], int(sys.argv[2])
+doc = xml.dom.minidom.parse(name)
+anims = doc.getElementsByTagName("animate")
+cells = [a for a in anims if a.getAttribute("attributeName") == "fill"]
+assert len(cells) > 100, f"{len(cells)} animated cells"
+for a in anims:
+    assert len(a.getAttribute("values").split(";")) == frames, a.getAttribute("values")
+    assert a.getAttribute("calcMode") == "discrete" and a.getAttribute("repeatCount") == "indefinite"
+assert len(doc.getElementsByTagName("text")) >= frames
+phases = [t for t in doc.getElementsByTagName("text") if t.getAttribute("class") == "phase"]
+assert len(phases) == frames, len(phases)
+assert os.path.getsize(name) < 600_000, os.path.getsize(name)
+# the crest ring travels round the base in the sense of the base tilts' orbit, taken from the
+# modes CSV: Im(phi_z conj(phi_y)) > 0 turns from +y to +z, counterclockwise on the page (z up)
+row = next(csv.DictReader(open(sys.argv[3])))
+pz = complex(float(row["base_phiz_re"]), float(row["base_phiz_im"]))
+py = complex(float(row["base_phiy_re"]), float(row["base_phiy_im"]))
+sense = 1 if (pz * py.conjugate()).imag > 0 else -1
+ring = [c for c in doc.getElementsByTagName("circle") if c.getAttribute("class") == "crest"][0]
+xs, ys = ([float(v) for v in a.getAttribute("values").split(";")]
+          for a in ring.getElementsByTagName("animate"))
+rim = max(doc.getElementsByTagName("circle"), key=lambda c: float(c.getAttribute("r")))
+cx, cy = float(rim.getAttribute("cx")), float(rim.getAttribute("cy"))
+ang = [math.atan2(-(y - cy), x - cx) for x, y in zip(xs, ys)]
+steps = [(ang[(k + 1) % frames] - ang[k] + math.pi) % (2 * math.pi) - math.pi for k in range(frames)]
+# never backwards, one full turn per period (a flat tilt orbit makes the crest dwell and jump)
+assert all(s * sense >= 0 for s in steps), (sense, steps)
+assert abs(sum(steps) - 2 * math.pi * sense) < 1e-9, (sense, steps)
+PY
+  # the frame grid for comparison is several times larger
+  "$bin" plate --base circular-plate --Omega 400 --branch 1 --frames 12 --plot g.svg
+  [ "$(wc -c < a.svg)" -lt "$(( $(wc -c < g.svg) / 3 ))" ] || fail "animation not smaller"
+}
+
 "case_$name"

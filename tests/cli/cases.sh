@@ -468,6 +468,10 @@ case_sweep_whirl() {  # whirl columns: the modes command's labels; Omega = 0 fla
     "undetermined,undetermined,undetermined,undetermined,linear" "parallel Omega = 0"
   expect_eq "$(sed -n 3p p.csv | cut -d, -f8-)" "backward,forward,backward,forward,linear" \
     "parallel Omega = 400"
+  # the labels are computed on the threads: the same bytes with one and two
+  "$bin" sweep --whirl --omax 1600 --step 0.5 --threads 1 > t1.csv
+  "$bin" sweep --whirl --omax 1600 --step 0.5 --threads 2 > t2.csv
+  cmp -s t1.csv t2.csv || fail "--whirl depends on the thread count"
   # a failed point gets no label
   local rc=0
   "$bin" sweep --omin 1e200 --omax 1e200 --whirl -o f.csv 2> /dev/null || rc=$?

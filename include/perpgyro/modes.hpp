@@ -1,9 +1,6 @@
 // Mode shapes of the perpendicular gyroscope (MODEL.md §2-§4; EQUATIONS.md §4-§7): the null
 // vector r of Q(ω, Ω) at an eigenfrequency, the polynomial fields of both beams it implies, the
 // tip and base motion, and the sense in which the tip, the junction and the spin axis whirl.
-// The Ex-CTBC model and the parallel gyroscope have no junction Q here: their modes are the
-// null vectors of the tip-level pencil P = K − ω²M + iωΩG that their solvers are built on.
-//
 // Time convention e^{iωt}: a complex amplitude X stands for the motion Re[X e^{iωt}]. The spin
 // axis is +z (the Z-beam), so the orbits are drawn in the x-y plane, and a mode whirls forward
 // when its orbit turns about +z in the same sense as the spin (the sign of Ω).
@@ -19,8 +16,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
-#include "ex_ctbc.hpp"
-#include "parallel.hpp"
 #include "roots.hpp"
 
 namespace perpgyro {
@@ -307,159 +302,6 @@ class ModeShapes {
   Matrix6<T> K_tip_;
   Vector6<T> mass_scale_;  // M^-½
 };
-
-/// Where a model's spin axis and orbit plane sit among its tip DOFs: the orbit (a1, a2) turns
-/// about the spin axis when Im(a1 ā2) > 0, and the axis' tilt is (t1, sign·t2).
-struct OrbitPlane {
-  int a1, a2;      ///< translations normal to the spin axis
-  int t1, t2;      ///< rotations giving the spin axis' tilt
-  int t2_sign;     ///< +1 or −1
-};
-
-/// One mode of a tip-level pencil: amplitudes of the tip DOFs, scaled so that the largest is
-/// real and 1, with the same orbit and whirl conventions as Mode.
-template <class T, int N>
-struct TipMode {
-  int branch = 0;
-  T omega = std::numeric_limits<T>::quiet_NaN();  ///< [rad/s]
-  T gyricity = 0;                                 ///< Ω [rad/s]
-  Status status = Status::failed;
-  /// ‖P x‖ / (‖P‖₂ ‖x‖)
-  T residual = std::numeric_limits<T>::quiet_NaN();
-  /// as Mode::separation, on the mass-scaled P
-  T separation = std::numeric_limits<T>::quiet_NaN();
-  Eigen::Matrix<std::complex<T>, N, 1> tip;
-  Orbit<T> tip_orbit, axis_orbit;
-  Whirl whirl = Whirl::undetermined;  ///< of the tip orbit
-  Whirl axis_whirl = Whirl::undetermined;
-};
-
-/// Modes as null vectors of P(ω) = K − ω²M + iωΩG, G(a, b) = I1 = −G(b, a), for any N-DOF
-/// tip: the mass-scaled P is Hermitian for real ω, and its eigenvector of smallest |λ| is the
-/// mode. `mode` is const and may be called from many threads.
-template <class T, int N>
-class TipModes {
- public:
-  using Matrix = Eigen::Matrix<T, N, N>;
-  using CMatrix = Eigen::Matrix<std::complex<T>, N, N>;
-  using Vector = Eigen::Matrix<T, N, 1>;
-  static constexpr int branches = N;
-  static constexpr T repeated_threshold = ModeShapes<T>::repeated_threshold;
-  static constexpr T close_threshold = ModeShapes<T>::close_threshold;
-
-  TipModes(const Matrix& K, const Vector& mass, int a, int b, T I1, OrbitPlane plane)
-      : K_(K), mass_(mass), a_(a), b_(b), I1_(I1), plane_(plane),
-        scale_(mass.cwiseSqrt().cwiseInverse()) {}
-
-  const Matrix& stiffness() const noexcept { return K_; }
-
-  /// P(ω, Ω), Hermitian for real ω.
-  CMatrix pencil(T omega, T gyricity) const {
-    CMatrix P = K_.template cast<std::complex<T>>();
-    for (int i = 0; i < N; ++i) P(i, i) -= omega * omega * mass_(i);
-    const std::complex<T> g(0, omega * gyricity * I1_);
-    P(a_, b_) += g;
-    P(b_, a_) -= g;
-    return P;
-  }
-
-  TipMode<T, N> mode(T omega, T gyricity, int branch = 0, Status root_status = Status::ok) const {
-    using Cx = std::complex<T>;
-    TipMode<T, N> m;
-    m.branch = branch;
-    m.omega = omega;
-    m.gyricity = gyricity;
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    m.tip.setConstant(Cx(nan, nan));
-    if (!usable(root_status) || !std::isfinite(static_cast<double>(omega)) ||
-        !std::isfinite(static_cast<double>(gyricity)))
-      return m;
-    const CMatrix P = pencil(omega, gyricity);
-    const CMatrix S = scale_.template cast<Cx>().asDiagonal() * P *
-                      scale_.template cast<Cx>().asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<CMatrix> es(S);
-    const Vector ev = es.eigenvalues().cwiseAbs();
-    int i0 = 0;
-    ev.minCoeff(&i0);
-    Vector sorted = ev;
-    std::sort(sorted.data(), sorted.data() + N);
-    m.separation = sorted(1) / sorted(N - 1);
-    if (root_status == Status::multiple || !(m.separation >= repeated_threshold)) {
-      m.status = Status::multiple;
-      return m;
-    }
-    m.status = m.separation < close_threshold ? worst(root_status, Status::ill_conditioned)
-                                              : root_status;
-    Eigen::Matrix<Cx, N, 1> x = scale_.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
-    int k = 0;
-    x.cwiseAbs().maxCoeff(&k);
-    x /= x(k);
-    x(k) = Cx(1);
-    m.tip = x;
-    const T norm_P = Eigen::SelfAdjointEigenSolver<CMatrix>(P, Eigen::EigenvaluesOnly)
-                         .eigenvalues()
-                         .cwiseAbs()
-                         .maxCoeff();
-    m.residual = (P * x).norm() / (norm_P * x.norm());
-    // An orbit of rounding noise (the parallel gyroscope's axial mode has v = w = 0 exactly)
-    // is no orbit: flat, rather than a sense picked by the noise.
-    const T energy = (mass_.cwiseSqrt().template cast<Cx>().asDiagonal() * x).norm();
-    auto planar = [&](int i, int j, T sign) {
-      Orbit<T> o = orbit(x(i), sign * x(j));
-      if (!(o.major * std::sqrt(std::max(mass_(i), mass_(j))) > noise_floor() * energy))
-        o = Orbit<T>{o.major, T(0), T(0), 0};
-      return o;
-    };
-    m.tip_orbit = planar(plane_.a1, plane_.a2, T(1));
-    m.axis_orbit = planar(plane_.t1, plane_.t2, T(plane_.t2_sign));
-    m.whirl = whirl_of(m.tip_orbit, gyricity);
-    m.axis_whirl = whirl_of(m.axis_orbit, gyricity);
-    return m;
-  }
-
-  /// An orbit smaller than this, relative to the whole mode (mass-weighted), is rounding noise.
-  static constexpr T noise_floor() { return T(1e-10); }
-
-  std::array<TipMode<T, N>, N> modes(const Spectrum<T, N>& s) const {
-    std::array<TipMode<T, N>, N> out;
-    for (int k = 0; k < N; ++k)
-      out[k] = mode(s.roots[k].omega, s.gyricity, k + 1, s.roots[k].status);
-    return out;
-  }
-
- private:
-  Matrix K_;
-  Vector mass_;
-  int a_, b_;
-  T I1_;
-  OrbitPlane plane_;
-  Vector scale_;  // M^-½
-};
-
-/// The Ex-CTBC model's modes: K is the tip stiffness of its own assembly (ex_ctbc.hpp), formed
-/// in extended precision. Tip DOFs [u, v, w, θx, θy, θz] at the spinner; spin axis +z.
-template <class T>
-TipModes<T, 6> ex_ctbc_tip_modes(const Parameters<T>& p) {
-  using W = typename detail::work_precision<T>::type;
-  p.validate();
-  const Matrix6<W> K = assemble_ex_ctbc(detail::cast_parameters<W>(p)).tip_stiffness();
-  using namespace dof;
-  return TipModes<T, 6>(K.template cast<T>(), spinner_mass(p), theta_x, theta_y, p.I1,
-                        OrbitPlane{u, v, theta_y, theta_x, -1});
-}
-
-/// The parallel gyroscope's modes. Tip DOFs [u, v, w, θy, θz]; the spin axis is +x (the
-/// beam), so the orbit is (v, w) and the axis' tilt (v′, w′) = (θz, −θy).
-template <class T>
-TipModes<T, 5> parallel_tip_modes(const Parameters<T>& p) {
-  using W = typename detail::work_precision<T>::type;
-  p.validate();
-  const Matrix5<W> F = parallel_flexibility(detail::cast_parameters<W>(p));
-  const Matrix5<W> K = F.inverse();
-  using namespace parallel_dof;
-  return TipModes<T, 5>(K.template cast<T>(), parallel_mass(p), theta_y, theta_z, p.I1,
-                        OrbitPlane{v, w, theta_z, theta_y, -1});
-}
 
 /// Convenience: the six modes of `p` at gyricity Ω [rad/s].
 template <class T>

@@ -23,4 +23,5 @@
 #include "spinner.hpp"
 #include "status.hpp"
 #include "sweep.hpp"
+#include "tip_modes.hpp"
 #include <perpgyro/version.hpp>

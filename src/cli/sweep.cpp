@@ -10,8 +10,8 @@
 #include <optional>
 #include <boost/program_options.hpp>
 #include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/modes.hpp>
 #include <perpgyro/parallel.hpp>
+#include <perpgyro/tip_modes.hpp>
 #include <perpgyro/version.hpp>
 #include <tuple>
 #include <vector>

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/modes.hpp>
 #include <perpgyro/parallel.hpp>
 #include <perpgyro/sweep.hpp>
+#include <perpgyro/tip_modes.hpp>
 #include <sstream>
 #include <string>
 #include <vector>

@@ -174,3 +174,22 @@ TEST_CASE("tip modes: the parallel gyroscope whirls in circles, as its closed fo
     }
   }
 }
+
+TEST_CASE("tip modes: wrong arguments throw on entry", "[tip_modes]") {
+  const Matrix5<double> K = Matrix5<double>::Identity();
+  const Vector5<double> mass = Vector5<double>::Ones();
+  const OrbitPlane plane{1, 2, 4, 3, -1};
+  REQUIRE_NOTHROW((TipModes<double, 5>(K, mass, 3, 4, 1.0, plane)));
+  REQUIRE_THROWS_AS((TipModes<double, 5>(K, mass, 3, 5, 1.0, plane)), std::invalid_argument);
+  REQUIRE_THROWS_AS((TipModes<double, 5>(K, mass, 3, 3, 1.0, plane)), std::invalid_argument);
+  REQUIRE_THROWS_AS((TipModes<double, 5>(K, mass, 3, 4, 1.0, OrbitPlane{1, 2, 4, -1, -1})),
+                    std::invalid_argument);
+  Vector5<double> bad = mass;
+  bad(2) = 0;
+  REQUIRE_THROWS_AS((TipModes<double, 5>(K, bad, 3, 4, 1.0, plane)), std::invalid_argument);
+  // a root that is not usable gives no vector
+  const auto m = TipModes<double, 5>(K, mass, 3, 4, 1.0, plane).mode(1.0, 0.0, 1, Status::failed);
+  REQUIRE(m.status == Status::failed);
+  REQUIRE(std::isnan(m.tip(0).real()));
+  REQUIRE(m.whirl == Whirl::undetermined);
+}

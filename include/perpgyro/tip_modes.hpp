@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <stdexcept>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -59,9 +60,17 @@ class TipModes {
   static constexpr T repeated_threshold = ModeShapes<T>::repeated_threshold;
   static constexpr T close_threshold = ModeShapes<T>::close_threshold;
 
+  /// K: tip stiffness; mass: diagonal of M (each > 0); a, b: the gyroscopic pair; plane: the
+  /// orbit's DOFs. Throws std::invalid_argument on an index outside 0..N−1 or a bad mass.
   TipModes(const Matrix& K, const Vector& mass, int a, int b, T I1, OrbitPlane plane)
       : K_(K), mass_(mass), a_(a), b_(b), I1_(I1), plane_(plane),
-        scale_(mass.cwiseSqrt().cwiseInverse()) {}
+        scale_(mass.cwiseSqrt().cwiseInverse()) {
+    for (int i : {a, b, plane.a1, plane.a2, plane.t1, plane.t2})
+      if (i < 0 || i >= N) throw std::invalid_argument("TipModes: DOF index must be in [0, N)");
+    if (a == b) throw std::invalid_argument("TipModes: the gyroscopic pair needs two DOFs");
+    if (!(mass.minCoeff() > 0) || !std::isfinite(static_cast<double>(mass.maxCoeff())))
+      throw std::invalid_argument("TipModes: every mass must be finite and > 0");
+  }
 
   const Matrix& stiffness() const noexcept { return K_; }
 
@@ -75,6 +84,8 @@ class TipModes {
     return P;
   }
 
+  /// The mode at eigenfrequency ω [rad/s] of gyricity Ω; as ModeShapes::mode, a root that is
+  /// not usable or multiple gives no vector.
   TipMode<T, N> mode(T omega, T gyricity, int branch = 0, Status root_status = Status::ok) const {
     using Cx = std::complex<T>;
     TipMode<T, N> m;

@@ -1,7 +1,6 @@
 // Mode shapes of the perpendicular gyroscope (MODEL.md §2-§4; EQUATIONS.md §4-§7): the null
 // vector r of Q(ω, Ω) at an eigenfrequency, the polynomial fields of both beams it implies, the
 // tip and base motion, and the sense in which the tip, the junction and the spin axis whirl.
-//
 // Time convention e^{iωt}: a complex amplitude X stands for the motion Re[X e^{iωt}]. The spin
 // axis is +z (the Z-beam), so the orbits are drawn in the x-y plane, and a mode whirls forward
 // when its orbit turns about +z in the same sense as the spin (the sign of Ω).

@@ -67,8 +67,10 @@ void solver_setup(benchmark::State& state) {
 void sweep_threads(benchmark::State& state) {
   const Solver<double> solver(params());
   Grid<double> grid;
-  grid.omax = 100000;
-  for (auto _ : state) benchmark::DoNotOptimize(sweep(solver, grid, static_cast<int>(state.range(0))));
+  grid.omax = 1000000;
+  // in blocks, as the CLI does: memory stays flat at 10^6 points
+  auto sink = [](const Spectrum<double, 6>* b, std::size_t) { benchmark::DoNotOptimize(b->roots); };
+  for (auto _ : state) sweep_blocks(solver, grid, sink, static_cast<int>(state.range(0)));
   state.SetItemsProcessed(state.iterations() * static_cast<long>(grid.size()));
 }
 
@@ -132,7 +134,7 @@ int main(int argc, char** argv) {
   std::printf("ratio            %8.1f x (Hermitian / det solver)\n", herm / det);
   std::printf("ratio            %8.1f x (Hermitian / det solver sweep)\n", herm / swept);
   std::printf("solver setup     %8.3f us per parameter set\n", get("solver_setup") / 1e3);
-  std::printf("sweep of 100001 points: %.1f ms on 1 thread, %.1f ms on 2 (scaling %.2f x)\n",
+  std::printf("sweep of 1000001 points: %.1f ms on 1 thread, %.1f ms on 2 (scaling %.2f x)\n",
               s1 / 1e6, s2 / 1e6, s1 / s2);
   const std::array<double, 2> gap = max_route_gap();
   std::printf("max relative gap between the routes over the grid: %.2e (swept: %.2e)\n", gap[0],

@@ -90,8 +90,10 @@ void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
     constexpr std::size_t run = detail::continuation_run;
     const std::size_t r0 = first / run, r1 = (first + count - 1) / run + 1;
     const long long runs = static_cast<long long>(r1 - r0);
+    // dynamic: runs differ in cost (avoided crossings) and cores in speed (a shared machine);
+    // each run is independent, so the results do not depend on which thread takes it
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static) num_threads(nt) if (runs > 1)
+#pragma omp parallel for schedule(dynamic) num_threads(nt) if (runs > 1)
 #endif
     for (long long r = 0; r < runs; ++r) {
       const std::size_t begin = (r0 + static_cast<std::size_t>(r)) * run;

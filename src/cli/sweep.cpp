@@ -14,6 +14,7 @@
 #include <perpgyro/tip_modes.hpp>
 #include <perpgyro/version.hpp>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <functional>
@@ -131,13 +132,82 @@ struct SweepExtras {
 std::string base_text(const Settings& s) { return std::string(to_string(s.params.base)) + " base"; }
 std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L) + " m"; }
 
-// Sweeps the grid with every solver at once, block by block, and writes one table (and plot)
+// The views of every family's spectrum at one point of a block (compare: up to three models,
+// or the five bases).
+constexpr std::size_t max_families = 8;
+struct Views {
+  std::array<RootsView, max_families> v{};
+  const RootsView* data() const { return v.data(); }
+  const RootsView& operator[](std::size_t f) const { return v[f]; }
+};
+
+// The families' solvers as the block loop sees them: solvers of different types, fixed at
+// compile time (a tuple), ...
+template <class... Solvers>
+class SolverTuple {
+ public:
+  static_assert(sizeof...(Solvers) >= 1 && sizeof...(Solvers) <= max_families);
+  explicit SolverTuple(const Solvers&... solvers) : solvers_(solvers...) {}
+  std::size_t size() const { return sizeof...(Solvers); }
+  void resize(std::size_t block) {
+    std::apply([&](auto&... b) { (b.resize(block), ...); }, buffers_);
+  }
+  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, int threads) {
+    solve_each(grid, first, count, threads, std::index_sequence_for<Solvers...>{});
+  }
+  Views at(std::size_t i) const {
+    Views out;
+    std::size_t f = 0;
+    std::apply([&](const auto&... b) { ((out.v[f++] = view(b[i])), ...); }, buffers_);
+    return out;
+  }
+
+ private:
+  template <std::size_t... I>
+  void solve_each(const Grid<double>& grid, std::size_t first, std::size_t count, int threads,
+                  std::index_sequence<I...>) {
+    (solve_range(std::get<I>(solvers_), grid, first, count, std::get<I>(buffers_).data(),
+                 threads),
+     ...);
+  }
+  std::tuple<const Solvers&...> solvers_;
+  std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers_;
+};
+
+// ... or solvers of one type, as many as given at run time (a list: compare --bases).
+template <class SolverT>
+class SolverList {
+ public:
+  explicit SolverList(const std::vector<SolverT>& solvers) : solvers_(solvers) {
+    if (solvers.empty() || solvers.size() > max_families)
+      throw UsageError("between 1 and " + std::to_string(max_families) + " families, got " +
+                       std::to_string(solvers.size()));
+  }
+  std::size_t size() const { return solvers_.size(); }
+  void resize(std::size_t block) {
+    buffers_.assign(solvers_.size(), std::vector<typename SolverT::spectrum_type>(block));
+  }
+  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, int threads) {
+    for (std::size_t f = 0; f < solvers_.size(); ++f)
+      solve_range(solvers_[f], grid, first, count, buffers_[f].data(), threads);
+  }
+  Views at(std::size_t i) const {
+    Views out;
+    for (std::size_t f = 0; f < buffers_.size(); ++f) out.v[f] = view(buffers_[f][i]);
+    return out;
+  }
+
+ private:
+  const std::vector<SolverT>& solvers_;
+  std::vector<std::vector<typename SolverT::spectrum_type>> buffers_;
+};
+
+// Sweeps the grid with every family's solver, block by block, and writes one table (and plot)
 // whose families are the solvers' results in the order given; observe(Ω, views) sees each point.
-template <class Observe, class... Solvers>
+template <class Observe, class Sources>
 int run_observed(const Settings& s, const char* command, const std::vector<Family>& families,
                  const std::string& title, const SweepExtras* extras, Observe&& observe,
-                 const Solvers&... solvers) {
-  static_assert(sizeof...(Solvers) >= 1);
+                 Sources&& sources) {
   if (!s.plot.empty() && s.plot == s.output)
     throw UsageError("--plot and --output name the same file '" + s.plot + "'");
 
@@ -167,17 +237,10 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
   const int threads = 1;
 #endif
   std::vector<std::string> chunks;
-  std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers;
-  std::apply([&](auto&... b) { (b.resize(block), ...); }, buffers);
+  sources.resize(block);
   for (std::size_t first = 0; first < points; first += block) {
     const std::size_t count = std::min(block, points - first);
-    std::apply(
-        [&](auto&... b) { (solve_range(solvers, s.grid, first, count, b.data(), s.threads), ...); },
-        buffers);
-    using Views = std::array<RootsView, sizeof...(Solvers)>;
-    auto views_at = [&](std::size_t i) {
-      return std::apply([&](const auto&... b) { return Views{view(b[i])...}; }, buffers);
-    };
+    sources.solve(s.grid, first, count, s.threads);
     if (with_labels) {  // a mode per branch and point: worth the threads
       labels.resize(count * label_width);
 #if defined(_OPENMP)
@@ -185,7 +248,7 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
 #endif
       for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(count); ++i)
         extras->label(s.grid.at(first + static_cast<std::size_t>(i)),
-                      views_at(static_cast<std::size_t>(i))[0],
+                      sources.at(static_cast<std::size_t>(i))[0],
                       labels.data() + static_cast<std::size_t>(i) * label_width);
     }
     auto labels_at = [&](std::size_t i) {
@@ -194,7 +257,7 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
     if (with_values) {  // sensitivity columns: computed and formatted point by point
       for (std::size_t i = 0; i < count; ++i) {
         const double gyricity = s.grid.at(first + i);
-        const Views views = views_at(i);
+        const Views views = sources.at(i);
         extras->compute(gyricity, views[0], extra_values);
         csv.add(gyricity, views.data(), extra_values.data(), labels_at(i));
       }
@@ -212,14 +275,14 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
         std::string out = std::move(chunks[static_cast<std::size_t>(part)]);
         out.clear();
         for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
-          csv.format(out, s.grid.at(first + i), views_at(i).data(), nullptr, labels_at(i));
+          csv.format(out, s.grid.at(first + i), sources.at(i).data(), nullptr, labels_at(i));
         chunks[static_cast<std::size_t>(part)] = std::move(out);
       }
       for (const std::string& c : chunks) csv.write(c);
     }
     for (std::size_t i = 0; i < count; ++i) {
       const double gyricity = s.grid.at(first + i);
-      const Views views = views_at(i);
+      const Views views = sources.at(i);
       if (plot) plot->add(gyricity, views.data());
       report.add(gyricity, views.data(), progress);
       observe(gyricity, views.data());
@@ -242,50 +305,7 @@ template <class... Solvers>
 int run_families(const Settings& s, const char* command, const std::vector<Family>& families,
                  const std::string& title, const SweepExtras* extras, const Solvers&... solvers) {
   return run_observed(s, command, families, title, extras, [](double, const RootsView*) {},
-                      solvers...);
-}
-
-// The same, for one model on a list of bases: solvers of one type, as many as the bases.
-template <class SolverT>
-int run_family_list(const Settings& s, const char* command, const std::vector<Family>& families,
-                    const std::string& title, const std::vector<SolverT>& solvers) {
-  if (!s.plot.empty() && s.plot == s.output)
-    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
-  OutputFile csv_file(s.output, "--output");
-  std::optional<OutputFile> svg_file;
-  if (!s.plot.empty()) svg_file.emplace(s.plot, "--plot");
-
-  const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
-  CsvWriter csv(csv_file, s.format, families);
-  std::optional<CampbellPlot> plot;
-  if (svg_file) plot.emplace(points, families);
-  Progress progress(!s.quiet, points);
-  Report report(families);
-  std::vector<std::vector<typename SolverT::spectrum_type>> buffers(
-      solvers.size(), std::vector<typename SolverT::spectrum_type>(block));
-  std::vector<RootsView> views(solvers.size());
-  for (std::size_t first = 0; first < points; first += block) {
-    const std::size_t count = std::min(block, points - first);
-    for (std::size_t f = 0; f < solvers.size(); ++f)
-      solve_range(solvers[f], s.grid, first, count, buffers[f].data(), s.threads);
-    for (std::size_t i = 0; i < count; ++i) {
-      const double gyricity = s.grid.at(first + i);
-      for (std::size_t f = 0; f < solvers.size(); ++f) views[f] = view(buffers[f][i]);
-      csv.add(gyricity, views.data());
-      if (plot) plot->add(gyricity, views.data());
-      report.add(gyricity, views.data(), progress);
-    }
-    csv.flush();
-    progress.advance(count);
-  }
-  progress.clear();
-  if (svg_file) {
-    svg_file->write(plot->svg(title, "perpgyro " + std::string(version) + " " + command +
-                                         ", parameters:\n" + to_ini(s)));
-    svg_file->commit();
-  }
-  csv_file.commit();
-  return report.finish(points, s.quiet);
+                      SolverTuple<Solvers...>(solvers...));
 }
 
 // compare --bases a,b,c: the perpendicular gyroscope on each base (the paper's figure 7).
@@ -317,8 +337,9 @@ int run_compare_bases(const Settings& s, const std::string& list) {
     names += (names.empty() ? "" : ", ") + name;
     at = comma + 1;
   }
-  return run_family_list(s, "compare", families,
-                         "Perpendicular gyroscope on " + names + ", " + length_text(s), solvers);
+  return run_observed(s, "compare", families,
+                      "Perpendicular gyroscope on " + names + ", " + length_text(s), nullptr,
+                      [](double, const RootsView*) {}, SolverList<Solver<double>>(solvers));
 }
 
 namespace po = boost::program_options;
@@ -415,8 +436,9 @@ int sweep_model(const Settings& s, const std::string& title, const SolverT& solv
   const SweepExtras x = sweep_extras(s, solver);
   const std::vector<Family> families = {{"", SolverT::branches}};
   if (!refine.active()) return run_families(s, "sweep", families, title, &x, solver);
-  const int code = run_observed(
-      s, "sweep", families, title, &x, [&](double, const RootsView* v) { refine.add(v); }, solver);
+  const int code = run_observed(s, "sweep", families, title, &x,
+                                [&](double, const RootsView* v) { refine.add(v); },
+                                SolverTuple<SolverT>(solver));
   refine.finish(solver);
   return code;
 }

@@ -78,7 +78,14 @@ BENCHMARK(det_solver);
 BENCHMARK(det_solver_sweep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(hermitian_route);
 BENCHMARK(solver_setup);
-BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// the median of 7: on a shared machine the second core's speed varies from run to run
+BENCHMARK(sweep_threads)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(7)
+    ->ReportAggregatesOnly(true);
 
 // Keeps each benchmark's time per iteration to print the ratios after the table.
 class Collector : public benchmark::ConsoleReporter {
@@ -125,7 +132,8 @@ int main(int argc, char** argv) {
   };
   const double det = get("det_solver"), herm = get("hermitian_route");
   const double swept = get("det_solver_sweep") / grid_points;
-  const double s1 = get("sweep_threads/1/real_time"), s2 = get("sweep_threads/2/real_time");
+  const double s1 = get("sweep_threads/1/real_time_median"),
+               s2 = get("sweep_threads/2/real_time_median");
   std::printf("\nbase %s, Omega 0..1600 rad/s, rel_tol 1e-12\n", to_string(params().base));
   std::printf("det solver       %8.3f us per Omega point (each point solved alone)\n", det / 1e3);
   std::printf("det solver sweep %8.3f us per Omega point (continued from point to point)\n",
@@ -134,7 +142,8 @@ int main(int argc, char** argv) {
   std::printf("ratio            %8.1f x (Hermitian / det solver)\n", herm / det);
   std::printf("ratio            %8.1f x (Hermitian / det solver sweep)\n", herm / swept);
   std::printf("solver setup     %8.3f us per parameter set\n", get("solver_setup") / 1e3);
-  std::printf("sweep of 1000001 points: %.1f ms on 1 thread, %.1f ms on 2 (scaling %.2f x)\n",
+  std::printf("sweep of 1000001 points (median of 7): %.1f ms on 1 thread, %.1f ms on 2 "
+              "(scaling %.2f x)\n",
               s1 / 1e6, s2 / 1e6, s1 / s2);
   const std::array<double, 2> gap = max_route_gap();
   std::printf("max relative gap between the routes over the grid: %.2e (swept: %.2e)\n", gap[0],

@@ -132,8 +132,8 @@ int main(int argc, char** argv) {
   };
   const double det = get("det_solver"), herm = get("hermitian_route");
   const double swept = get("det_solver_sweep") / grid_points;
-  const double s1 = get("sweep_threads/1/real_time_median"),
-               s2 = get("sweep_threads/2/real_time_median");
+  const double s1 = get("sweep_threads/1/repeats:7/real_time_median"),
+               s2 = get("sweep_threads/2/repeats:7/real_time_median");
   std::printf("\nbase %s, Omega 0..1600 rad/s, rel_tol 1e-12\n", to_string(params().base));
   std::printf("det solver       %8.3f us per Omega point (each point solved alone)\n", det / 1e3);
   std::printf("det solver sweep %8.3f us per Omega point (continued from point to point)\n",

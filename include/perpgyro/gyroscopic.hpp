@@ -849,6 +849,19 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
   for (int k = 1; k < branches; ++k)
     if (out.roots[k].omega < out.roots[k - 1].omega)
       out.roots[k].status = out.roots[k - 1].status = Status::failed;
+  // and the usable ones ascend across the failed ones too: a NaN between two roots hides
+  // their disorder from the comparison of neighbours (found by fuzz_solver)
+  for (bool again = true; again;) {
+    again = false;
+    for (int k = 0, last = -1; k < branches && !again; ++k) {
+      if (!usable(out.roots[k].status)) continue;
+      if (last >= 0 && out.roots[k].omega < out.roots[last].omega) {
+        out.roots[k].status = out.roots[last].status = Status::failed;
+        again = true;
+      }
+      last = k;
+    }
+  }
   Status st = Status::ok;
   for (const Root<T>& r : out.roots) st = worst(st, r.status);
   // Data that rounding has spoilt beyond the request cannot give an accurate root; beyond

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include <perpgyro/parameters.hpp>
 
@@ -42,5 +44,19 @@ inline perpgyro::Parameters<double> random_parameters(std::mt19937_64& g,
 inline constexpr perpgyro::BaseKind all_bases[] = {perpgyro::BaseKind::clamped,
                                                     perpgyro::BaseKind::log_plate,
                                                     perpgyro::BaseKind::circular_plate};
+
+// Parameter sets: Table 1 on every base, then `random_per_base` random ones on each.
+inline std::vector<perpgyro::Parameters<double>> parameter_sets(std::uint64_t seed,
+                                                                int random_per_base) {
+  std::mt19937_64 g(seed);
+  std::vector<perpgyro::Parameters<double>> out;
+  for (perpgyro::BaseKind base : all_bases) {
+    perpgyro::Parameters<double> p;
+    p.base = base;
+    out.push_back(p);
+    for (int i = 0; i < random_per_base; ++i) out.push_back(random_parameters(g, base));
+  }
+  return out;
+}
 
 }  // namespace perpgyro_test

@@ -15,23 +15,10 @@
 
 using namespace perpgyro;
 using perpgyro_test::all_bases;
+using perpgyro_test::parameter_sets;
 using cd = std::complex<double>;
 
 namespace {
-
-// Parameter sets: Table 1 on every base, then random ones.
-std::vector<Parameters<double>> parameter_sets(std::uint64_t seed, int random_per_base) {
-  std::mt19937_64 g(seed);
-  std::vector<Parameters<double>> out;
-  for (BaseKind base : all_bases) {
-    Parameters<double> p;
-    p.base = base;
-    out.push_back(p);
-    for (int i = 0; i < random_per_base; ++i)
-      out.push_back(perpgyro_test::random_parameters(g, base));
-  }
-  return out;
-}
 
 double scale_of(const CVector6<double>& x) { return x.cwiseAbs().maxCoeff(); }
 

@@ -68,6 +68,19 @@ void add_complex(std::string& row, std::complex<double> z) {
   append_number(row, z.imag());
 }
 
+// The columns every model's mode row starts with:
+// branch,omega,whirl,ellipticity,residual,status,sense, (the whirl only where the mode exists)
+template <class ModeT>
+void append_head(std::string& out, const ModeT& m, bool has) {
+  out += std::to_string(m.branch) + ',';
+  append_number(out, m.omega);
+  out += std::string(",") + to_string(has ? m.whirl : Whirl::undetermined) + ',';
+  append_number(out, has ? m.tip_orbit.ellipticity : NAN);
+  out += ',';
+  append_number(out, m.residual);
+  out += std::string(",") + to_string(m.status) + "," + std::to_string(m.tip_orbit.sense) + ",";
+}
+
 std::string provenance(const Settings& s, const char* command) {
   return "perpgyro " + std::string(version) + " " + command + ", parameters:\n" + to_ini(s);
 }
@@ -88,13 +101,7 @@ int run_tip_modes(const Settings& s, double Om, int only, const TipModes<double,
     if (only != 0 && m.branch != only) continue;
     const bool has = std::isfinite(std::abs(m.tip(0)));
     bad |= !usable(m.status) || !has;
-    out += std::to_string(m.branch) + ',';
-    append_number(out, m.omega);
-    out += std::string(",") + to_string(has ? m.whirl : Whirl::undetermined) + ',';
-    append_number(out, has ? m.tip_orbit.ellipticity : NAN);
-    out += ',';
-    append_number(out, m.residual);
-    out += std::string(",") + to_string(m.status) + "," + std::to_string(m.tip_orbit.sense) + ",";
+    append_head(out, m, has);
     out += std::string(to_string(has ? m.axis_whirl : Whirl::undetermined)) + ',';
     append_number(out, has ? m.axis_orbit.ellipticity : NAN);
     for (int i = 0; i < N; ++i) add_complex(out, m.tip(i));
@@ -149,13 +156,7 @@ int run_modes(const std::vector<std::string>& args) {
   for (const Mode<double>& m : chosen) {
     const bool has = std::isfinite(std::abs(m.junction(0)));
     bad |= !usable(m.status) || !has;
-    out += std::to_string(m.branch) + ',';
-    append_number(out, m.omega);
-    out += std::string(",") + to_string(has ? m.whirl : Whirl::undetermined) + ',';
-    append_number(out, has ? m.tip_orbit.ellipticity : NAN);
-    out += ',';
-    append_number(out, m.residual);
-    out += std::string(",") + to_string(m.status) + "," + std::to_string(m.tip_orbit.sense) + ",";
+    append_head(out, m, has);
     out += std::string(to_string(has ? m.junction_whirl : Whirl::undetermined)) + ',';
     append_number(out, has ? m.junction_orbit.ellipticity : NAN);
     out += std::string(",") + to_string(has ? m.axis_whirl : Whirl::undetermined) + ',';

@@ -5,6 +5,7 @@
 // gyroscope itself is checked against the frame + Hermitian route where it enters.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <iomanip>
@@ -243,4 +244,61 @@ TEST_CASE("avoided crossings with gaps far below 1e-6: resolved or flagged", "[e
   WARN("avoided crossings, gaps 1e-6 .. 1e-14: " << resolved << " resolved, " << flagged
                                                  << " flagged");
   CHECK(resolved + flagged == 25);
+}
+
+TEST_CASE("a weakly coupled mode crossed by a gyroscopic branch: swept and single solves",
+          "[edge][sweep]") {
+  // The spinner pair of crossing_system (stiffness 4, I1 = 1) and a mode of stiffness 1 tied to
+  // DOF 0 by a spring e. det = (1 − s)((4 − s)² − sΩ²) − e²(4 − s): a cubic in s = ω², solved
+  // here in long double from its companion matrix. At Ω = 3 the lower pair branch crosses
+  // ω = 1, and the coupling opens an avoided crossing of relative width about e. Its λ and μ
+  // differ by about e²/3 relative: e = 5.5e-7 (1e-13) stays in the solver's polynomial, e = 2e-8
+  // (1.3e-16, below what rounding to double resolves) is taken out as a decoupled mode whose
+  // coupling is checked at every Ω. Every point, swept (continued from its neighbours) and
+  // solved alone, must hold what its status promises against the cubic.
+  for (const double e : {5.5e-7, 2e-8}) {
+    Eigen::Matrix<LD, 3, 3> K = Eigen::Matrix<LD, 3, 3>::Zero();
+    K(0, 0) = K(1, 1) = 4;
+    K(2, 2) = 1;
+    K(0, 2) = K(2, 0) = e;
+    const auto solver = system_of<3>(K, Eigen::Matrix<LD, 3, 1>::Ones(), 1);
+    const Grid<double> grid{2.9, 3.1, 1e-3};
+    const auto swept = sweep(solver, grid, 1);
+    int resolved = 0, flagged = 0, far_ok = 0, far = 0;
+    for (std::size_t i = 0; i < swept.size(); ++i) {
+      const double Omega = grid.at(i);
+      const LD O2 = LD(Omega) * Omega, e2 = LD(e) * e;
+      Eigen::Matrix<LD, 3, 3> C = Eigen::Matrix<LD, 3, 3>::Zero();  // s³ + a s² + b s + c
+      C(1, 0) = C(2, 1) = 1;
+      C(0, 2) = 16 - 4 * e2;
+      C(1, 2) = -(24 + O2 - e2);
+      C(2, 2) = 9 + O2;
+      std::array<LD, 3> s;
+      const Eigen::EigenSolver<Eigen::Matrix<LD, 3, 3>> es(C);
+      for (int k = 0; k < 3; ++k) s[k] = es.eigenvalues()(k).real();
+      std::sort(s.begin(), s.end());
+      for (LD& x : s)  // Newton in long double: the companion's rounding off the close pair
+        for (int it = 0; it < 4; ++it) {
+          const LD g = ((x - C(2, 2)) * x - C(1, 2)) * x - C(0, 2);
+          const LD dg = (3 * x - 2 * C(2, 2)) * x - C(1, 2);
+          x -= g / dg;
+        }
+      for (const Spectrum<double, 3>& sp : {swept[i], solver.solve(Omega)}) {
+        INFO("e = " << e << ", Omega = " << std::setprecision(17) << Omega << ": "
+                    << sp.roots[0].omega << " " << sp.roots[1].omega << " " << sp.roots[2].omega
+                    << " vs " << double(std::sqrt(s[0])) << " " << double(std::sqrt(s[1]))
+                    << " " << double(std::sqrt(s[2])) << ", status " << to_string(sp.status));
+        REQUIRE(usable(sp.status));
+        for (int k = 0; k < 3; ++k) {
+          const double err = double(std::abs(LD(sp.roots[k].omega) / std::sqrt(s[k]) - 1));
+          CHECK(err <= (sp.roots[k].status == Status::ok ? 1e-12 : 1e-6));
+        }
+        (sp.status == Status::ok ? resolved : flagged) += 1;
+        if (std::abs(Omega - 3) > 0.01) ++far, far_ok += sp.status == Status::ok;
+      }
+    }
+    WARN("weak coupling e = " << e << ": " << resolved << " spectra resolved, " << flagged
+                              << " flagged");
+    CHECK(far_ok == far);  // away from the crossing nothing is flagged
+  }
 }

@@ -85,7 +85,8 @@ P wide_parameters(std::mt19937_64& g, BaseKind base) {
   return p;
 }
 
-std::string reproducer(const P& p, double Omega) {
+// The command line of the failing point; a grid (omin, omax, step) for the continued sweep.
+std::string reproducer(const P& p, double omin, double omax, double step) {
   std::ostringstream s;
   s.precision(17);
   s << "perpgyro sweep --base " << to_string(p.base) << " --H " << p.H << " --ax " << p.a_x
@@ -93,7 +94,8 @@ std::string reproducer(const P& p, double Omega) {
     << p.E_z << " --Gz " << p.G_z << " --m " << p.m << " --I0 " << p.I0 << " --I1 " << p.I1;
   if (p.I_z) s << " --Iz " << *p.I_z;
   s << " --R " << p.R << " --thickness " << p.h << " --Ep " << p.E_p << " --nu " << p.nu_p
-    << " --omin " << Omega << " --omax " << Omega;
+    << " --omin " << omin << " --omax " << omax;
+  if (step > 0) s << " --step " << step;
   return s.str();
 }
 
@@ -107,15 +109,17 @@ struct Tally {
   std::uint64_t frame_failed = 0;  // frame model's assembly not positive definite in long double
   std::uint64_t continued = 0;     // swept (continued) roots compared with single solves
   double worst_continued = 0;      // their largest relative gap where both are ok
-  double worst_full_accuracy = 0;  // max gap to the Hermitian route where it is at full accuracy
+  double worst_full_accuracy = 0;  // max gap of the ok roots that agree with a full-accuracy route
   double worst_ok_vs_reference = 0;
   std::vector<std::string> failures;
   std::uint64_t failure_total = 0;
 
-  void fail(const std::string& what, const P& p, double Omega) {
+  void fail(const std::string& what, const P& p, double Omega) { fail(what, p, Omega, Omega, 0); }
+  void fail(const std::string& what, const P& p, double omin, double omax, double step) {
     static const std::uint64_t keep = env_count("PERPGYRO_PROPERTY_REPORT", 20);
     ++failure_total;
-    if (failures.size() < keep) failures.push_back(what + "\n    " + reproducer(p, Omega));
+    if (failures.size() < keep)
+      failures.push_back(what + "\n    " + reproducer(p, omin, omax, step));
   }
 };
 
@@ -247,8 +251,12 @@ void check_point(const Solver<double>& solver, const Matrix6<double>& K, const P
       continue;
     }
     ++t.compared;
-    if (tol == 1e-9) t.worst_full_accuracy = std::max(t.worst_full_accuracy, rel);
-    if (rel <= std::max(tol, s.roots[k].status == Status::ok ? 0.0 : 1e-6)) continue;
+    if (rel <= std::max(tol, s.roots[k].status == Status::ok ? 0.0 : 1e-6)) {
+      // the margin left below the 1e-9 tolerance; disagreements go to the reference below
+      if (tol == 1e-9 && s.roots[k].status == Status::ok)
+        t.worst_full_accuracy = std::max(t.worst_full_accuracy, rel);
+      continue;
+    }
     const std::array<double, 6>* ref = reference.get();
     if (!ref) {
       t.fail(where.str() + "routes disagree and the 50-digit reference is unavailable", p, Omega);
@@ -334,7 +342,7 @@ void check_continued(const Solver<double>& solver, double omax, const P& p,
       if (usable(a.status) != usable(b.status)) {
         t.fail(where + ": at Omega " + std::to_string(Om) + " root " + std::to_string(k + 1) +
                    " is " + to_string(a.status) + " swept but " + to_string(b.status) + " alone",
-               p, Om);
+               p, grid.omin, grid.omax, grid.step);
         return;
       }
       if (!usable(a.status)) continue;
@@ -347,7 +355,7 @@ void check_continued(const Solver<double>& solver, double omax, const P& p,
         m.precision(17);
         m << where << ": at Omega " << Om << " root " << k + 1 << " swept " << a.omega << " ("
           << to_string(a.status) << "), alone " << b.omega << " (" << to_string(b.status) << ")";
-        t.fail(m.str(), p, Om);
+        t.fail(m.str(), p, grid.omin, grid.omax, grid.step);
         return;
       }
     }
@@ -414,8 +422,8 @@ TEST_CASE("properties over wide random parameter sets", "[properties]") {
   WARN("property run (seed " << seed << "): " << t.sets << " parameter sets, " << t.points
        << " gyricity points, " << t.roots << " roots in usable spectra; " << t.compared
        << " roots compared with the Hermitian route (" << t.not_comparable
-       << " below its resolution), worst gap where it is at full accuracy "
-       << t.worst_full_accuracy << "; " << t.continued << " swept roots compared with single "
+       << " below its resolution), worst gap of the agreeing ok roots where it is at full "
+       << "accuracy " << t.worst_full_accuracy << "; " << t.continued << " swept roots compared with single "
        << "solves, worst gap " << t.worst_continued << "; " << t.counts
        << " inertia counts checked ("
        << t.counts_skipped << " probes too close to a root skipped); "

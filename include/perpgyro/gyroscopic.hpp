@@ -113,6 +113,7 @@ struct SpectralData {
   // N − decoupled, N − 2 − decoupled and N − 1 − decoupled entries).
   int decoupled = 0;            ///< how many modes the gyroscopic pair does not reach
   std::array<T, N> fixed{};     ///< their squared frequencies, ascending
+  std::array<T, N> fixed_gap{};  ///< 1/μ − 1/λ of each, in the precision of the computation
   std::array<T, N> lambda_r{};  ///< λ without them
   std::array<T, N> mu_r{};      ///< μ without them
   std::array<T, N> nu_r{};      ///< ν without them
@@ -122,15 +123,20 @@ struct SpectralData {
 
 namespace detail {
 
-// Takes out the modes with λ = μ = ν (to a relative 1e-12, far below any accidental match of
-// three spectra) and records the reduced sets.
-template <class T, int N>
-void take_out_decoupled(SpectralData<T, N>& d) {
+// Takes out the modes with λ = μ = ν (to 64 ε relative: the rounding of one mode computed from
+// three pencils, far below any accidental match of three spectra) and records the reduced sets.
+// A weakly coupled mode (λ and μ apart by more) stays in f. The gap of a mode taken out is kept
+// from the working precision W (lambda, mu: the values before rounding to T), where rounding
+// to T may have erased it: near a crossing with a moving branch a gap δ moves the pair by up to
+// √δ, which the solver checks at each Ω (check_decoupled).
+template <class T, int N, class W>
+void take_out_decoupled(SpectralData<T, N>& d, const std::array<W, N>& lambda,
+                        const std::array<W, N - 2>& mu) {
   std::array<bool, N> used_mu{}, used_nu{};
   int nl = 0;
   d.decoupled = 0;
   for (int i = 0; i < N; ++i) {
-    const T x = d.lambda[i], tol = T(1e-12) * x;
+    const T x = d.lambda[i], tol = 64 * std::numeric_limits<T>::epsilon() * x;
     int j = -1, k = -1;
     for (int m = 0; m < N - 2 && j < 0; ++m)
       if (!used_mu[m] && std::abs(d.mu[m] - x) <= tol) j = m;
@@ -138,6 +144,7 @@ void take_out_decoupled(SpectralData<T, N>& d) {
       if (!used_nu[m] && std::abs(d.nu[m] - x) <= tol) k = m;
     if (j >= 0 && k >= 0) {
       used_mu[j] = used_nu[k] = true;
+      d.fixed_gap[d.decoupled] = static_cast<T>(1 / mu[j] - 1 / lambda[i]);
       d.fixed[d.decoupled++] = x;
     } else {
       d.lambda_r[nl++] = x;
@@ -186,7 +193,7 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
   for (int i = 0; i < N - 1; ++i) d.nu[i] = static_cast<T>(nu[i]);
   d.c = static_cast<T>(I1 * I1 * (F(a, a) * F(b, b) - F(a, b) * F(b, a)));
   d.I1_over_I0 = static_cast<T>(I1 / mass(a));
-  detail::take_out_decoupled(d);
+  detail::take_out_decoupled<T, N, W>(d, lambda, mu);
   // The rounding loss grows with the stiffness contrast; rerunning in double measures it, and
   // the loss in W is smaller by about the ratio of the two machine epsilons.
   if constexpr (!std::is_same_v<W, double>) {
@@ -237,7 +244,11 @@ class CharacteristicFunction {
   struct Value {
     T f;      ///< f(s)
     T df;     ///< f'(s)
-    T scale;  ///< |Π(1 − s/λ)| + |cΩ² s Π(1 − s/μ)|: the size of the terms that cancel
+    /// A first-order bound of the rounding error of f, in units of ε: the size of the terms
+    /// that cancel, |Π(1 − s/λ)| + |cΩ² s Π(1 − s/μ)|, and the error carried through the
+    /// products, which dominates next to a λ or μ (there the factor 1 − s/λ keeps an absolute
+    /// error ε while its value is far smaller).
+    T scale;
   };
 
   Value operator()(T s) const {
@@ -278,14 +289,18 @@ class CharacteristicFunction {
                 std::abs(p[k]) + std::abs(c2_ * q[k])};
   }
 
-  /// f and f′ at M points at once.
+  /// f and f′ at M points at once, with the bound of f's rounding error.
   template <std::size_t M>
   void values(const std::array<T, M>& s, std::array<Value, M>& out) const {
-    std::array<T, M> p, dp, q, dq, unused;
-    chain<1>(inv_lambda_, nl_, s, false, p, dp, unused);
-    chain<1>(inv_mu_, nm_, s, true, q, dq, unused);
-    for (std::size_t k = 0; k < M; ++k)
-      out[k] = {p[k] - c2_ * q[k], dp[k] - c2_ * dq[k], std::abs(p[k]) + std::abs(c2_ * q[k])};
+    std::array<T, M> p, dp, ep, q, dq, eq, unused;
+    chain<1, true>(inv_lambda_, nl_, s, false, p, dp, unused, &ep);
+    chain<1, true>(inv_mu_, nm_, s, true, q, dq, unused, &eq);
+    for (std::size_t k = 0; k < M; ++k) {
+      const T f = p[k] - c2_ * q[k];
+      // in units of ε/2: the chains', then c2 = c·Ω·Ω, the product c2·q and the difference
+      const T bound = ep[k] + std::abs(c2_) * eq[k] + 3 * std::abs(c2_ * q[k]) + std::abs(f);
+      out[k] = {f, dp[k] - c2_ * dq[k], bound / 2};
+    }
   }
 
   /// count_moving at M points at once (the certificate of a set of roots).
@@ -352,23 +367,38 @@ class CharacteristicFunction {
 
   T c2() const { return c2_; }
 
+  /// cΩ² s Π(1 − s/μ): the gyroscopic term of f.
+  T gyroscopic_term(T s) const {
+    const std::array<T, 1> x{s};
+    std::array<T, 1> q, unused;
+    chain<0>(inv_mu_, nm_, x, true, q, unused, unused);
+    return c2_ * q[0];
+  }
+
  private:
   // x Π(1 − s/r_i) over the inverse roots inv[0 .. n), with x = s (times_s) or 1, and its first
   // D derivatives (D ≤ 2), at M points side by side; f is p − cΩ² q with p, q two such chains.
-  template <int D, std::size_t M>
+  // With Bound, *bound gets a first-order bound of p's rounding error in units of ε/2: each
+  // factor carries 2|s/r| (the product s·(1/r) and the rounded 1/r) and |1 − s/r| (the sum),
+  // each product |p| once more.
+  template <int D, bool Bound = false, std::size_t M>
   static void chain(const std::array<T, N>& inv, int n, const std::array<T, M>& s, bool times_s,
-                    std::array<T, M>& p, std::array<T, M>& dp, std::array<T, M>& d2p) {
+                    std::array<T, M>& p, std::array<T, M>& dp, std::array<T, M>& d2p,
+                    std::array<T, M>* bound = nullptr) {
     for (std::size_t k = 0; k < M; ++k) {
       p[k] = times_s ? s[k] : T(1);
       if constexpr (D >= 1) dp[k] = times_s ? T(1) : T(0);
       if constexpr (D >= 2) d2p[k] = 0;
+      if constexpr (Bound) (*bound)[k] = 0;
     }
     for (int i = 0; i < n; ++i) {
       const T slope = -inv[i];
       for (std::size_t k = 0; k < M; ++k) {
-        const T fac = 1 + s[k] * slope;
+        const T t = s[k] * slope, fac = 1 + t;
         if constexpr (D >= 2) d2p[k] = d2p[k] * fac + 2 * slope * dp[k];
         if constexpr (D >= 1) dp[k] = dp[k] * fac + slope * p[k];
+        if constexpr (Bound)
+          (*bound)[k] = (*bound)[k] * std::abs(fac) + 2 * std::abs(p[k]) * (std::abs(t) + std::abs(fac));
         p[k] *= fac;
       }
     }
@@ -593,8 +623,40 @@ class GyroscopicSolver {
     }
   }
 
+  // A mode taken out as decoupled had λ and μ equal to rounding (fixed_gap = 1/μ − 1/λ). Where
+  // the gap is not zero, f differs from (1 − s/λ) f_r, f_r the reduced f, by
+  // e(s) = cΩ² q(s) s gap: a root r of f_r moves by about e / ((1 − r/λ) f_r′(r)), the fixed
+  // one by e(λ) / f_r(λ), both at most √|e(λ) / (λ f_r′(λ))| (the pair at a crossing). Roots
+  // moved by more than the tolerance are flagged.
+  void check_decoupled(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& moving,
+                       std::array<Status, N>& fixed_status) const {
+    const T tol = T(opt_.rel_tol) / 4;
+    for (int j = 0; j < d_.decoupled; ++j) {
+      fixed_status[j] = Status::ok;
+      const T gap = d_.fixed_gap[j], lam = d_.fixed[j];
+      const T e = f.gyroscopic_term(lam) * lam * gap;
+      if (e == 0) continue;
+      const auto v = f(lam);
+      const T pair = std::sqrt(std::abs(e / (lam * v.df)));
+      auto flag = [&](T shift) {
+        shift = std::min(std::abs(shift), pair);
+        if (shift <= tol) return Status::ok;
+        return shift <= T(1e-6) ? Status::ill_conditioned : Status::failed;
+      };
+      fixed_status[j] = flag(e / v.f);
+      for (int k = 0; k < f.degree(); ++k) {
+        Root<T>& r = moving.roots[k];
+        if (!usable(r.status)) continue;
+        const T s = r.omega * r.omega;
+        const T shift = f.gyroscopic_term(s) * s * gap / ((1 - s / lam) * f(s).df * s);
+        r.status = worst(r.status, flag(shift));
+      }
+    }
+  }
+
   // The first n roots of `moving` and the decoupled modes, ascending, into out.
-  void merge(const Spectrum<T, N>& moving, int n, Spectrum<T, N>& out) const {
+  void merge(const Spectrum<T, N>& moving, int n, const std::array<Status, N>& fixed_status,
+             Spectrum<T, N>& out) const {
     int i = 0, j = 0;
     for (int k = 0; k < branches; ++k) {
       const bool take_fixed =
@@ -602,8 +664,8 @@ class GyroscopicSolver {
                                            d_.fixed[j]));
       if (take_fixed) {
         Root<T>& r = out.roots[k];
+        r.status = fixed_status[j];
         r.omega = std::sqrt(d_.fixed[j++]);
-        r.status = Status::ok;
         r.multiplicity = 1;
         r.iterations = 0;
         r.residual = 0;
@@ -830,7 +892,9 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
     Spectrum<T, N> moving;
     const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
     if (!warm && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
-    merge(moving, f.degree(), out);
+    std::array<Status, N> fixed_status{};
+    check_decoupled(f, moving, fixed_status);
+    merge(moving, f.degree(), fixed_status, out);
     if (c) {
       std::array<T, N> s{};
       bool simple = true;

@@ -593,6 +593,14 @@ class GyroscopicSolver {
     return count[n] == n;
   }
 
+  // The count at s when f's sign there stands clear of its rounding, else −1 (next to a root
+  // f is within its error, and the count could be off by one).
+  static int clear_count(const CharacteristicFunction<T, N>& f, T s) {
+    const auto v = f(s);
+    if (!(std::abs(v.f) > 2 * eps() * v.scale)) return -1;
+    return f.count_moving(s);
+  }
+
   struct Work {
     const CharacteristicFunction<T, N>& f;
     Spectrum<T, N>& out;
@@ -617,7 +625,8 @@ class GyroscopicSolver {
     for (int i = 0; i <= n; ++i) {
       const T hi = (i < n) ? f.off_pole(d_.lambda_r[i]) : top;
       if (hi <= lo) continue;
-      const int n_hi = (i < n) ? f.count_moving(hi) : n_top;
+      const int n_hi = (i < n) ? clear_count(f, hi) : n_top;
+      if (n_hi < 0) continue;  // λ_i within rounding of a root: the next split point serves
       isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
       if (n_hi >= n_lo) lo = hi, n_lo = n_hi;
     }
@@ -795,12 +804,18 @@ class GyroscopicSolver {
       return;
     }
     const T width_floor = std::max(T(opt_.rel_tol), 16 * eps()) * hi;
-    const T mid = split(lo, hi);
-    const int n_mid = (hi - lo > width_floor && depth < 400) ? work.f.count_moving(mid) : -1;
-    ++work.bisections;
+    const bool splittable = hi - lo > width_floor && depth < 400;
+    T mid = split(lo, hi);
+    int n_mid = -1;
+    // a point within rounding of a root gives no count: two more beside it
+    for (int attempt = 0; splittable && n_mid < 0 && attempt < 3; ++attempt) {
+      if (attempt > 0) mid = lo + (hi - lo) * (attempt == 1 ? T(0.375) : T(0.625));
+      n_mid = clear_count(work.f, mid);
+      ++work.bisections;
+    }
     if (n_mid < n_lo || n_mid > n_hi) {
       // Unresolvable cluster: too close to separate, or counts inconsistent through rounding.
-      cluster(work, lo, hi, n_lo, n_hi, n_mid < 0 ? Status::multiple : Status::ill_conditioned);
+      cluster(work, lo, hi, n_lo, n_hi, !splittable ? Status::multiple : Status::ill_conditioned);
       return;
     }
     isolate(work, lo, n_lo, mid, n_mid, depth + 1);

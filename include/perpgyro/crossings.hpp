@@ -115,7 +115,7 @@ class GapScanner {
     bool at_end;  ///< the grid's first or last point, with the gap still falling towards it
   };
 
-  explicit GapScanner(const Grid<T>& grid, CrossingOptions options = {})
+  explicit GapScanner(const Grid<T>& grid, const CrossingOptions& options = {})
       : grid_(grid), options_(options), points_(grid.size()) {}
 
   /// The roots at the next grid point.

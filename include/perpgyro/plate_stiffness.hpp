@@ -213,12 +213,11 @@ PlateStiffness<T> plate_stiffness_from(const std::vector<EdgePoint>& fine_edge,
         trefftz_stiffness(coarse_edge, a, D, problems[i], coarse_order, axial_step);
     *value[i] = T(fine);
     *error[i] = T(std::abs(fine - coarse));
-    const plate_real rel = std::abs(fine - coarse) / std::abs(fine);
-    Status s = Status::ok;
-    if (!std::isfinite(static_cast<double>(fine)) || !(fine > 0) || !(rel < 1e-3L))
-      s = Status::failed;
-    else if (!(rel < 1e-8L))
-      s = Status::ill_conditioned;
+    Status s = Status::failed;
+    if (std::isfinite(static_cast<double>(fine)) && fine > 0) {
+      const plate_real rel = std::abs(fine - coarse) / fine;
+      s = rel < 1e-8L ? Status::ok : rel < 1e-3L ? Status::ill_conditioned : Status::failed;
+    }
     out.status = worst(out.status, s);
   }
   return out;

@@ -65,7 +65,7 @@ struct EdgePoint {
 inline std::vector<EdgePoint> rectangle_edge(plate_real half_y, plate_real half_z, int per_edge) {
   const plate_real pi = 3.14159265358979323846264338327950288L;
   std::vector<EdgePoint> pts;
-  pts.reserve(2 * per_edge);
+  pts.reserve(2 * static_cast<std::size_t>(per_edge));
   for (int j = 0; j < per_edge; ++j) {
     const plate_real t = (j + plate_real(0.5)) / per_edge;
     const plate_real s = (1 - std::cos(pi * t)) / 2;
@@ -127,6 +127,7 @@ inline plate_real trefftz_stiffness(const std::vector<EdgePoint>& edge, plate_re
   Vector b(rows);
   for (std::size_t i = 0; i < edge.size(); ++i) {
     const EdgePoint& e = edge[i];
+    const auto row = static_cast<Eigen::Index>(2 * i);  // its value row; row + 1: its slope
     const plate_real r = std::hypot(e.y, e.z), th = std::atan2(e.z, e.y);
     const plate_real er_n = (e.y * e.ny + e.z * e.nz) / r;   // e_r · n
     const plate_real et_n = (-e.z * e.ny + e.y * e.nz) / r;  // e_θ · n
@@ -139,8 +140,8 @@ inline plate_real trefftz_stiffness(const std::vector<EdgePoint>& edge, plate_re
       *w = f * T;
       *dn = df * T * er_n + f / r * dT * et_n;
       if (col >= 0) {
-        A(2 * i, col) = wt * *w;
-        A(2 * i + 1, col) = wt * slope_scale * *dn;
+        A(row, col) = wt * *w;
+        A(row + 1, col) = wt * slope_scale * *dn;
       }
     };
     plate_real w0, d0, w1, d1;
@@ -179,8 +180,8 @@ inline plate_real trefftz_stiffness(const std::vector<EdgePoint>& edge, plate_re
     } else {
       put(-1, 1, r, 1, &w1, &d1);
     }
-    b(2 * i) = -wt * w1;
-    b(2 * i + 1) = -wt * slope_scale * d1;
+    b(row) = -wt * w1;
+    b(row + 1) = -wt * slope_scale * d1;
   }
   // column scaling, then a rank-revealing QR: the basis is near-dependent at high order
   Vector scale(cols);

@@ -38,9 +38,9 @@ std::string num(const char* format, double x) {
 }
 
 std::string colour_of(double t) {  // t in [0, 1]
-  t = std::clamp(t, 0.0, 1.0) * (viridis.size() - 1);
+  t = std::clamp(t, 0.0, 1.0) * static_cast<double>(viridis.size() - 1);
   const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(t), viridis.size() - 2);
-  const double f = t - i;
+  const double f = t - static_cast<double>(i);
   char buf[8];
   int c[3];
   for (int k = 0; k < 3; ++k)
@@ -91,9 +91,12 @@ struct Scale {
 std::vector<double> tick_values(const Scale& s) {
   std::vector<double> out;
   if (s.log) {
-    for (double d = std::pow(10.0, std::floor(std::log10(s.lo))); d <= s.hi * (1 + 1e-9); d *= 10)
+    // decades counted in integers: a float loop counter would carry rounding from one to the next
+    for (int e = int(std::floor(std::log10(s.lo))); std::pow(10.0, e) <= s.hi * (1 + 1e-9); ++e) {
+      const double d = std::pow(10.0, e);
       for (double m : {1.0, 2.0, 5.0})
         if (m * d >= s.lo * (1 - 1e-9) && m * d <= s.hi * (1 + 1e-9)) out.push_back(m * d);
+    }
     return out;
   }
   const double step = tick_step(s.hi - s.lo);
@@ -216,7 +219,10 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
       const double step = tick_step((hi - lo) / 2);  // about twelve levels
       const char* stroke = branch_colours[k % branch_colours.size()];
       std::string d;
-      for (double v = std::ceil(lo / step) * step; v < hi; v += step)
+      // levels counted in integers (a float counter would accumulate the step's rounding)
+      const double first = std::ceil(lo / step);
+      for (int level = 0; (first + level) * step < hi; ++level) {
+        const double v = (first + level) * step;
         for (std::size_t r = 0; r + 1 < kept_rows_; ++r)
           for (std::size_t c = 0; c + 1 < kept_columns_; ++c) {
             const double z[4] = {value(r, c, k), value(r, c + 1, k), value(r + 1, c + 1, k),
@@ -242,6 +248,7 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
               d += "M" + num("%.1f", cx[i]) + "," + num("%.1f", cy[i]) + "L" +
                    num("%.1f", cx[i + 1]) + "," + num("%.1f", cy[i + 1]);
           }
+      }
       out += "<path class=\"contour\" stroke=\"" + std::string(stroke) + "\" d=\"" + d + "\"/>\n";
       const double ly = top + 10 + 36 * row++;
       out += line(right + 20, ly, right + 50, ly,

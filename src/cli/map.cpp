@@ -121,7 +121,8 @@ Axis parse_axis(const Settings& s, int branches) {
   if ((vm.count("branch") || contours) && s.plot.empty())
     throw UsageError(std::string("--") + (contours ? "contours" : "branch") + " needs --plot FILE");
   for (long j = 0; j < count; ++j) {
-    const double n = count == 1 ? 1 : static_cast<double>(count - 1), t = j / n;
+    const double n = count == 1 ? 1 : static_cast<double>(count - 1),
+                 t = static_cast<double>(j) / n;
     double v = j == count - 1 ? to : a.log ? from * std::pow(to / from, t) : from + t * (to - from);
     // 15 significant digits, so that 0.05 + 0.01 is used (and written) as 0.06
     char digits[32];

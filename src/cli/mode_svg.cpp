@@ -62,7 +62,8 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
   const int n = 24;
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const Mode<double>& m = modes[k];
-    const double ox = (k % cols) * pw, oy = 40 + (k / cols) * ph;
+    const std::size_t row = k / cols, column = k % cols;
+    const double ox = static_cast<double>(column) * pw, oy = 40 + static_cast<double>(row) * ph;
     // page position: the frame spans about 70% of the panel
     const double scale = 0.55 * pw / size;
     const auto c0 = project(-p.H / 2, 0, p.L / 2);
@@ -179,7 +180,8 @@ std::string plate_svg(const PlateField<double>& f, int frames, const std::string
   auto radius = [&](int i) { return a + (R - a) * std::pow(double(i) / nr, 1.5); };
   for (int k = 0; k < frames; ++k) {
     const double phase = 2 * pi * k / frames;
-    const double cx = (k % cols) * cell + cell / 2, cy = 50 + (k / cols) * cell + cell / 2;
+    const int row = k / cols, column = k % cols;
+    const double cx = column * cell + cell / 2, cy = 50 + row * cell + cell / 2;
     const double sc = 0.42 * cell / R;
     s += "<g stroke=\"none\">\n";
     for (int i = 0; i < nr; ++i)
@@ -281,8 +283,11 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
       for (int m = j; m <= e; ++m) d += "L" + P(r1, 2 * pi * m / nt);
       for (int m = e; m > j; --m) d += "L" + P(r0, 2 * pi * m / nt);
       const std::string first = colours[j].substr(0, 4);
-      s += "<path d=\"" + d + "Z\" fill=\"" + first + "\">" +
-           discrete_animation("fill", colours[j]) + "</path>\n";
+      s += "<path d=\"";
+      s += d;
+      s += "Z\" fill=\"" + first + "\">";
+      s += discrete_animation("fill", colours[j]);
+      s += "</path>\n";
       j = e;
     }
   }

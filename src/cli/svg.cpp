@@ -163,8 +163,11 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
     const std::string dash = fam.dashed ? " stroke-dasharray=\"6,4\"" : "";
     for (int k = 0; k < fam.branches; ++k, ++column) {
       const std::string stroke = colour(by_family ? f : static_cast<std::size_t>(k));
-      out += "<path class=\"branch\" stroke=\"" + stroke + "\"" + dash +
-             " clip-path=\"url(#plot-area)\" d=\"";
+      out += "<path class=\"branch\" stroke=\"";
+      out += stroke;
+      out += "\"";
+      out += dash;
+      out += " clip-path=\"url(#plot-area)\" d=\"";
       std::size_t run = 0;  // points so far in the current subpath
       for (std::size_t i = 0; i < gyricity_.size(); ++i) {
         const double w = omega_[i * columns_ + column];

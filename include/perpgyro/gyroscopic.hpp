@@ -365,6 +365,18 @@ class CharacteristicFunction {
     return count_from(n_mu, n_nu, value(s));
   }
 
+  /// count_moving(s) when f's sign there stands clear of its rounding, else −1: next to a root
+  /// f is within its error, and the count could be off by one. One evaluation, at the point
+  /// the count is taken (off any pole).
+  int count_moving_if_clear(T s) const {
+    int n_mu, n_nu;
+    poles_below(s, n_mu, n_nu);
+    std::array<Value, 1> v;
+    values(std::array<T, 1>{s}, v);
+    if (!(std::abs(v[0].f) > 2 * std::numeric_limits<T>::epsilon() * v[0].scale)) return -1;
+    return count_from(n_mu, n_nu, v[0].f);
+  }
+
   T c2() const { return c2_; }
 
   /// cΩ² s Π(1 − s/μ): the gyroscopic term of f.
@@ -593,14 +605,6 @@ class GyroscopicSolver {
     return count[n] == n;
   }
 
-  // The count at s when f's sign there stands clear of its rounding, else −1 (next to a root
-  // f is within its error, and the count could be off by one).
-  static int clear_count(const CharacteristicFunction<T, N>& f, T s) {
-    const auto v = f(s);
-    if (!(std::abs(v.f) > 2 * eps() * v.scale)) return -1;
-    return f.count_moving(s);
-  }
-
   struct Work {
     const CharacteristicFunction<T, N>& f;
     Spectrum<T, N>& out;
@@ -625,7 +629,7 @@ class GyroscopicSolver {
     for (int i = 0; i <= n; ++i) {
       const T hi = (i < n) ? f.off_pole(d_.lambda_r[i]) : top;
       if (hi <= lo) continue;
-      const int n_hi = (i < n) ? clear_count(f, hi) : n_top;
+      const int n_hi = (i < n) ? f.count_moving_if_clear(hi) : n_top;
       if (n_hi < 0) continue;  // λ_i within rounding of a root: the next split point serves
       isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
       if (n_hi >= n_lo) lo = hi, n_lo = n_hi;
@@ -640,26 +644,33 @@ class GyroscopicSolver {
   void check_decoupled(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& moving,
                        std::array<Status, N>& fixed_status) const {
     const T tol = T(opt_.rel_tol) / 4;
+    auto flag = [tol](T shift, T pair) {
+      shift = std::min(std::abs(shift), pair);
+      if (shift <= tol) return Status::ok;
+      return shift <= T(1e-6) ? Status::ill_conditioned : Status::failed;
+    };
+    std::array<T, N> pair{};
+    std::array<bool, N> coupled{};
+    bool any = false;
     for (int j = 0; j < d_.decoupled; ++j) {
       fixed_status[j] = Status::ok;
-      const T gap = d_.fixed_gap[j], lam = d_.fixed[j];
-      const T e = f.gyroscopic_term(lam) * lam * gap;
+      const T lam = d_.fixed[j];
+      const T e = f.gyroscopic_term(lam) * lam * d_.fixed_gap[j];
       if (e == 0) continue;
       const auto v = f(lam);
-      const T pair = std::sqrt(std::abs(e / (lam * v.df)));
-      auto flag = [&](T shift) {
-        shift = std::min(std::abs(shift), pair);
-        if (shift <= tol) return Status::ok;
-        return shift <= T(1e-6) ? Status::ill_conditioned : Status::failed;
-      };
-      fixed_status[j] = flag(e / v.f);
-      for (int k = 0; k < f.degree(); ++k) {
-        Root<T>& r = moving.roots[k];
-        if (!usable(r.status)) continue;
-        const T s = r.omega * r.omega;
-        const T shift = f.gyroscopic_term(s) * s * gap / ((1 - s / lam) * f(s).df * s);
-        r.status = worst(r.status, flag(shift));
-      }
+      pair[j] = std::sqrt(std::abs(e / (lam * v.df)));
+      fixed_status[j] = flag(e / v.f, pair[j]);
+      coupled[j] = any = true;
+    }
+    if (!any) return;
+    for (int k = 0; k < f.degree(); ++k) {
+      Root<T>& r = moving.roots[k];
+      if (!usable(r.status)) continue;
+      const T s = r.omega * r.omega;
+      const T g = f.gyroscopic_term(s) / f(s).df;  // once per root, for every mode
+      for (int j = 0; j < d_.decoupled; ++j)
+        if (coupled[j])
+          r.status = worst(r.status, flag(g * d_.fixed_gap[j] / (1 - s / d_.fixed[j]), pair[j]));
     }
   }
 
@@ -810,7 +821,7 @@ class GyroscopicSolver {
     // a point within rounding of a root gives no count: two more beside it
     for (int attempt = 0; splittable && n_mid < 0 && attempt < 3; ++attempt) {
       if (attempt > 0) mid = lo + (hi - lo) * (attempt == 1 ? T(0.375) : T(0.625));
-      n_mid = clear_count(work.f, mid);
+      n_mid = work.f.count_moving_if_clear(mid);
       ++work.bisections;
     }
     if (n_mid < n_lo || n_mid > n_hi) {

@@ -92,7 +92,9 @@ std::vector<double> tick_values(const Scale& s) {
   std::vector<double> out;
   if (s.log) {
     // decades counted in integers: a float loop counter would carry rounding from one to the next
-    for (int e = int(std::floor(std::log10(s.lo))); std::pow(10.0, e) <= s.hi * (1 + 1e-9); ++e) {
+    const int first = int(std::floor(std::log10(s.lo)));
+    const int last = int(std::floor(std::log10(s.hi * (1 + 1e-9))));
+    for (int e = first; e <= last; ++e) {
       const double d = std::pow(10.0, e);
       for (double m : {1.0, 2.0, 5.0})
         if (m * d >= s.lo * (1 - 1e-9) && m * d <= s.hi * (1 + 1e-9)) out.push_back(m * d);

@@ -20,7 +20,9 @@ if(PERPGYRO_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES
 endif()
 
 include(GNUInstallDirs)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Boost.Math's headers (analysis/crossings.hpp); the CLI adds Boost.Program_options.
+find_package(Boost 1.74 REQUIRED)
 
 # The one version source: project(VERSION) above.
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/perpgyro/version.hpp @ONLY)
@@ -31,7 +33,7 @@ target_include_directories(perpgyro INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(perpgyro INTERFACE Eigen3::Eigen)
+target_link_libraries(perpgyro INTERFACE Eigen3::Eigen Boost::headers)
 target_compile_features(perpgyro INTERFACE cxx_std_17)
 
 # Tests, CLI and benchmarks use OpenMP for the parallel sweep when the compiler has it;
@@ -51,17 +53,23 @@ function(perpgyro_warnings target)
   endif()
 endfunction()
 
-# The project's own targets (tests, CLI, benchmarks) link the common instantiations, compiled
-# once (src/instances, PERPGYRO_EXTERN_TEMPLATES in roots.hpp): each costs tens of seconds at
-# -O3 in every file that would otherwise instantiate it. Builds that only use the installed
-# headers are not affected.
-if(PERPGYRO_BUILD_TESTS OR PERPGYRO_BUILD_CLI OR PERPGYRO_BUILD_BENCH)
-  add_library(perpgyro_instances STATIC src/instances/solvers.cpp src/instances/routes.cpp
-                                      src/instances/analysis.cpp)
-  target_link_libraries(perpgyro_instances PUBLIC perpgyro::perpgyro)
-  target_compile_definitions(perpgyro_instances INTERFACE PERPGYRO_EXTERN_TEMPLATES)
-  perpgyro_warnings(perpgyro_instances)
-endif()
+# perpgyro::compiled: the common instantiations (double precision, every model), compiled once
+# (src/instances). Its users get PERPGYRO_EXTERN_TEMPLATES, which declares them `extern`, so
+# that they link them instead of instantiating them in every file: the project's own targets,
+# and consumers that want a fast compile. perpgyro::perpgyro stays header-only.
+add_library(perpgyro_compiled STATIC
+  src/instances/solvers.cpp
+  src/instances/setup.cpp
+  src/instances/assembly.cpp
+  src/instances/reference.cpp
+  src/instances/critical.cpp
+  src/instances/sensitivity.cpp)
+add_library(perpgyro::compiled ALIAS perpgyro_compiled)
+set_target_properties(perpgyro_compiled PROPERTIES EXPORT_NAME compiled
+                      OUTPUT_NAME perpgyro_compiled POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(perpgyro_compiled PUBLIC perpgyro)
+target_compile_definitions(perpgyro_compiled PUBLIC PERPGYRO_EXTERN_TEMPLATES)
+perpgyro_warnings(perpgyro_compiled)
 
 if(PERPGYRO_BUILD_CLI)
   add_subdirectory(src/cli)
@@ -77,7 +85,7 @@ endif()
 # Installation and the exported package
 include(CMakePackageConfigHelpers)
 set(PERPGYRO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/perpgyro)
-install(TARGETS perpgyro EXPORT perpgyroTargets)
+install(TARGETS perpgyro perpgyro_compiled EXPORT perpgyroTargets)
 install(DIRECTORY include/perpgyro DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/include/perpgyro/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/perpgyro)

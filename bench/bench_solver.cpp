@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/hermitian.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
 #include <perpgyro/perpgyro.hpp>
 
 namespace {

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/spinner.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/model/spinner.hpp>
 
 int main() {
   perpgyro::Parameters<double> p;

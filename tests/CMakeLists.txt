@@ -3,7 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 include(Catch)
 
 add_library(perpgyro_test_main STATIC main.cpp)
-target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro_instances)
+target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::compiled)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(perpgyro_test_main PUBLIC OpenMP::OpenMP_CXX)
 endif()
@@ -37,4 +37,12 @@ endif()
 
 if(PERPGYRO_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
+endif()
+
+# Every document a comment cites exists, with the cited section.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME doc_citations
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations.py
+                   ${PROJECT_SOURCE_DIR})
 endif()

@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include <perpgyro/parameters.hpp>
+#include <perpgyro/model/parameters.hpp>
 
 namespace perpgyro_test {
 

@@ -10,8 +10,8 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/asymptotes.hpp>
-#include <perpgyro/frame.hpp>
+#include <perpgyro/analysis/asymptotes.hpp>
+#include <perpgyro/reference/frame.hpp>
 
 #include "random_parameters.hpp"
 

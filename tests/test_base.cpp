@@ -6,9 +6,9 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/base.hpp>
-#include <perpgyro/junction.hpp>
-#include <perpgyro/roots.hpp>
+#include <perpgyro/model/base.hpp>
+#include <perpgyro/model/junction.hpp>
+#include <perpgyro/solve/model_solver.hpp>
 
 using namespace perpgyro;
 using P = Parameters<double>;

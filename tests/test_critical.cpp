@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include <perpgyro/critical.hpp>
+#include <perpgyro/analysis/critical.hpp>
 
 #include "random_parameters.hpp"
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include <perpgyro/crossings.hpp>
-#include <perpgyro/parallel.hpp>
+#include <perpgyro/analysis/crossings.hpp>
+#include <perpgyro/model/parallel.hpp>
 
 using namespace perpgyro;
 
@@ -209,7 +209,7 @@ TEST_CASE("parallel gyroscope: the nutation branch crosses the axial mode exactl
   // a kink: the gap grows linearly away from Ω*, as |ω_nutation − ω_a|
   const double g1 = gap(solver, 4, m->gyricity + 1e-2), g2 = gap(solver, 4, m->gyricity + 2e-2);
   CHECK(g2 / g1 == Approx(2).epsilon(1e-4));
-  // at Ω = 0 the two bending planes are alike: double roots, gap 0 (MODEL.md §10)
+  // at Ω = 0 the two bending planes are alike: double roots, gap 0 (docs/equations.md §14)
   const auto* rest = find(found, 1);
   REQUIRE(rest);
   CHECK(rest->gyricity == 0);

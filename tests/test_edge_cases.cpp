@@ -13,10 +13,10 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/hermitian.hpp>
-#include <perpgyro/roots.hpp>
-#include <perpgyro/sweep.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
+#include <perpgyro/solve/model_solver.hpp>
+#include <perpgyro/solve/sweep.hpp>
 
 using namespace perpgyro;
 using LD = long double;
@@ -105,7 +105,7 @@ TEST_CASE("Omega = 0 exactly", "[edge]") {
       const Spectrum<double, 6> s = solver.solve(0.0);
       const std::array<double, 6> w = hermitian_eigenfrequencies(frame_tip_stiffness(p), p, 0.0);
       INFO(to_string(base));
-      REQUIRE(s.status == Status::ok);  // MODEL.md §7: six distinct frequencies at rest
+      REQUIRE(s.status == Status::ok);  // docs/equations.md §18.4: six distinct frequencies at rest
       for (int k = 0; k < 6; ++k) CHECK(s.roots[k].omega == Approx(w[k]).epsilon(1e-10));
       CHECK(identical(solver.solve(-0.0), s));
       // continuity into Ω ≠ 0: the branches are even in Ω, so they move by O(Ω²)

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/roots.hpp>
+#include <perpgyro/model/ex_ctbc.hpp>
+#include <perpgyro/solve/model_solver.hpp>
 
 #include "random_parameters.hpp"
 #include "reference_roots.hpp"

@@ -10,10 +10,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "perpgyro/base.hpp"
-#include "perpgyro/frame.hpp"
-#include "perpgyro/parameters.hpp"
-#include "perpgyro/q_matrix.hpp"
+#include <perpgyro/model/base.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/model/parameters.hpp>
+#include <perpgyro/model/q_matrix.hpp>
 
 using namespace perpgyro;
 using LD = long double;
@@ -61,7 +61,7 @@ Parameters<double> moderate_parameters(std::mt19937_64& rng, BaseKind base) {
   return p;
 }
 
-// The closed form K = (T C_X Tᵀ + C_Z)⁻¹ of the model notes §7.2, in long double, from the
+// The closed form K = (T C_X Tᵀ + C_Z)⁻¹ of docs/equations.md §10.2, in long double, from the
 // cantilever flexibilities of the two beams plus the base-spring flexibilities.
 Matrix6<LD> closed_form_stiffness(const Parameters<double>& p) {
   const Section<LD> X = circular_section<LD>(p.a_x, p.E_x, p.G_x);

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/gyroscopic.hpp>
+#include <perpgyro/solve/gyroscopic.hpp>
 
 using namespace perpgyro;
 

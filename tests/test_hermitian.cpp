@@ -10,10 +10,10 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "perpgyro/frame.hpp"
-#include "perpgyro/hermitian.hpp"
-#include "perpgyro/parameters.hpp"
-#include "perpgyro/spinner.hpp"
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
+#include <perpgyro/model/parameters.hpp>
+#include <perpgyro/model/spinner.hpp>
 
 using namespace perpgyro;
 using LD = long double;

@@ -4,7 +4,7 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/junction.hpp>
+#include <perpgyro/model/junction.hpp>
 
 #include "random_parameters.hpp"
 

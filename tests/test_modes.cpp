@@ -8,8 +8,8 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/modes.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/analysis/modes.hpp>
 
 #include "random_parameters.hpp"
 
@@ -296,7 +296,7 @@ TEST_CASE("modes: nutation whirls forward, precession backward (docs/model.md)",
 
 TEST_CASE("modes: a repeated root gives a status, not a vector", "[modes]") {
   // Tune the torsional inertia until an out-of-plane frequency equals an in-plane one at
-  // Ω = 0 (the groups decouple there, EQUATIONS.md §7.2): a double root.
+  // Ω = 0 (the groups decouple there, docs/equations.md §10.4): a double root.
   Parameters<double> p;
   // clamped Table 1: in-plane 36.971, 227.160, 678.817; out-of-plane 33.685, 50.192, 210.676.
   // Lowering I_z sends the out-of-plane 210.676 up through the in-plane 227.160.

@@ -13,9 +13,9 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/parallel.hpp>
-#include <perpgyro/roots.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/model/parallel.hpp>
+#include <perpgyro/solve/model_solver.hpp>
 
 #include "random_parameters.hpp"
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include <perpgyro/parameters.hpp>
+#include <perpgyro/model/parameters.hpp>
 
 using perpgyro::BaseKind;
 using perpgyro::ParameterError;

@@ -7,7 +7,7 @@
 #include <complex>
 #include <random>
 
-#include <perpgyro/plate_field.hpp>
+#include <perpgyro/plate/field.hpp>
 
 #include "random_parameters.hpp"
 

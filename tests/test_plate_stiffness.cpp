@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include <perpgyro/plate_stiffness.hpp>
+#include <perpgyro/plate/stiffness.hpp>
 
 using namespace perpgyro;
 

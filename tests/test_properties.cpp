@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/hermitian.hpp>
-#include <perpgyro/roots.hpp>
-#include <perpgyro/sweep.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
+#include <perpgyro/solve/model_solver.hpp>
+#include <perpgyro/solve/sweep.hpp>
 
 #include "support/mp_reference.hpp"
 

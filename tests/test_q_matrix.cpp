@@ -7,8 +7,8 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/q_matrix.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/model/q_matrix.hpp>
 
 #include "random_parameters.hpp"
 

@@ -8,9 +8,9 @@
 
 #include <Eigen/Dense>
 
-#include <perpgyro/frame.hpp>
-#include <perpgyro/hermitian.hpp>
-#include <perpgyro/roots.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
+#include <perpgyro/solve/model_solver.hpp>
 
 #include "random_parameters.hpp"
 #include "reference_roots.hpp"

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include <perpgyro/sensitivity.hpp>
-#include <perpgyro/sweep.hpp>
+#include <perpgyro/analysis/sensitivity.hpp>
+#include <perpgyro/solve/sweep.hpp>
 
 #include "random_parameters.hpp"
 

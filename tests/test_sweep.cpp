@@ -5,9 +5,9 @@
 #include <random>
 #include <vector>
 
-#include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/parallel.hpp>
-#include <perpgyro/sweep.hpp>
+#include <perpgyro/model/ex_ctbc.hpp>
+#include <perpgyro/model/parallel.hpp>
+#include <perpgyro/solve/sweep.hpp>
 
 #include "random_parameters.hpp"
 

@@ -1,12 +1,12 @@
 // Tip-level modes of the Ex-CTBC model and the parallel gyroscope: the residual, the Ex-CTBC
 // mode against the two-beam model's null vector of Q, the Ω = 0 and spin-reversal symmetries,
-// and the parallel gyroscope's circular whirl against its closed form (EQUATIONS.md §8.2).
+// and the parallel gyroscope's circular whirl against its closed form (docs/equations.md §14.2).
 #include <catch2/catch.hpp>
 
 #include <complex>
 #include <random>
 
-#include <perpgyro/tip_modes.hpp>
+#include <perpgyro/analysis/tip_modes.hpp>
 
 #include "random_parameters.hpp"
 
@@ -52,7 +52,7 @@ TEST_CASE("tip modes: the null vector's residual is at rounding level", "[tip_mo
 }
 
 TEST_CASE("tip modes: the Ex-CTBC mode is the two-beam model's tip motion", "[tip_modes]") {
-  // Two assemblies of the same physics (EQUATIONS.md §8.1): the Ex-CTBC tip stiffness and its
+  // Two assemblies of the same physics (docs/equations.md §13): the Ex-CTBC tip stiffness and its
   // Hermitian eigenvector against the null vector of the paper's junction Q carried to the tip
   // along the Z-beam's fields. Same frequencies, so the same modes up to a complex factor.
   for (const Parameters<double>& p : parameter_sets(62, 2)) {
@@ -120,11 +120,11 @@ TEST_CASE("tip modes: Omega = 0 is linear, reversing the spin keeps the labels",
 
 TEST_CASE("tip modes: the parallel gyroscope whirls in circles, as its closed form says",
           "[tip_modes]") {
-  // Identical bending planes (EQUATIONS.md §8.2): with w = −i v (an orbit turning from y to z,
-  // about the spin axis +x) rows P2-P5 reduce to (a − mω²)(c − I0ω² + I1Ωω) = b²; the other
-  // sense gives the same with −I1Ωω. So every bending mode is a circle, and a root of the "+"
-  // quartic whirls forward (for Ω > 0), of the "−" quartic backward. The axial mode stays on
-  // the axis: linear.
+  // Identical bending planes (docs/equations.md §14.2): with w = −i v
+  // (an orbit turning from y to z, about the spin axis +x) rows P2-P5 reduce to
+  // (a − mω²)(c − I0ω² + I1Ωω) = b²; the other sense gives the same with −I1Ωω. So every bending
+  // mode is a circle, and a root of the "+" quartic whirls forward (for Ω > 0), of the "−" quartic
+  // backward. The axial mode stays on the axis: linear.
   for (const Parameters<double>& p : parameter_sets(64, 2)) {
     const Matrix5<double> K = parallel_stiffness(p);
     using namespace parallel_dof;

@@ -7,7 +7,7 @@ add_library(perpgyro_cli_core STATIC
   output.cpp
   csv.cpp)
 target_include_directories(perpgyro_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(perpgyro_cli_core PUBLIC perpgyro_instances Boost::program_options)
+target_link_libraries(perpgyro_cli_core PUBLIC perpgyro::compiled Boost::program_options)
 perpgyro_warnings(perpgyro_cli_core)
 
 add_executable(perpgyro_cli

@@ -1,7 +1,7 @@
 // perpgyro asymptotes: the high-spin asymptotes of every branch (precession, locked tilt,
 // nutation) with the coefficient of their O(1/Omega^2) relative error.
 #include <iostream>
-#include <perpgyro/asymptotes.hpp>
+#include <perpgyro/analysis/asymptotes.hpp>
 
 #include "campbell.hpp"
 #include "commands.hpp"

@@ -37,7 +37,8 @@ std::vector<double> parse_orders(const std::string& text) {
 std::string sensitivity_names() {
   std::string list;
   for (int i = 0; i < sensitivity_count; ++i)
-    list += (i ? "|" : "") + std::string(to_string(static_cast<Sensitivity>(i)));
+    if (has_sensitivity(static_cast<Sensitivity>(i)))
+      list += (list.empty() ? "" : "|") + std::string(to_string(static_cast<Sensitivity>(i)));
   return list;
 }
 
@@ -45,7 +46,7 @@ std::vector<Sensitivity> parse_sensitivities(const std::string& text) {
   std::vector<Sensitivity> out;
   for (const std::string& item : split(text)) {
     const auto s = parse_sensitivity(item);
-    if (!s)
+    if (!s || item != to_string(*s))  // the option's name, as everywhere on the command line
       throw UsageError("--sensitivity must be a comma-separated list of " + sensitivity_names() +
                        ", got '" + item + "'");
     out.push_back(*s);

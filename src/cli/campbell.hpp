@@ -5,9 +5,9 @@
 #include <boost/program_options/options_description.hpp>
 #include <cmath>
 #include <limits>
-#include <perpgyro/asymptotes.hpp>
-#include <perpgyro/critical.hpp>
-#include <perpgyro/sensitivity.hpp>
+#include <perpgyro/analysis/asymptotes.hpp>
+#include <perpgyro/analysis/critical.hpp>
+#include <perpgyro/analysis/sensitivity.hpp>
 #include <string>
 #include <vector>
 

@@ -1,7 +1,7 @@
 // perpgyro critical: the exact crossings of every branch with the lines omega = k Omega.
 #include <boost/program_options/value_semantic.hpp>
 #include <iostream>
-#include <perpgyro/critical.hpp>
+#include <perpgyro/analysis/critical.hpp>
 
 #include "campbell.hpp"
 #include "commands.hpp"

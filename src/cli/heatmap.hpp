@@ -3,7 +3,7 @@
 #pragma once
 
 #include <cstddef>
-#include <perpgyro/gyroscopic.hpp>
+#include <perpgyro/solve/gyroscopic.hpp>
 #include <string>
 #include <vector>
 

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <iostream>
 #include <optional>
-#include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/parallel.hpp>
+#include <perpgyro/model/ex_ctbc.hpp>
+#include <perpgyro/model/parallel.hpp>
 #include <perpgyro/version.hpp>
 #include <string>
 #include <vector>
@@ -78,13 +78,6 @@ long integer(const std::string& option, const std::string& text, long lo, long h
   return n;
 }
 
-void set(Parameters<double>& p, const ParamOption& o, double v) {
-  if (o.field)
-    p.*o.field = v;
-  else
-    p.I_z = v;
-}
-
 // The parameter axis, every value checked as a full parameter set before anything is written.
 Axis parse_axis(const Settings& s, int branches) {
   const po::variables_map& vm = s.values;
@@ -129,7 +122,7 @@ Axis parse_axis(const Settings& s, int branches) {
     std::snprintf(digits, sizeof digits, "%.15g", v);
     v = std::strtod(digits, nullptr);
     Settings probe = s;
-    set(probe.params, *a.option, v);
+    a.option->set(probe.params, v);
     try {
       validate_settings(probe);
     } catch (const UsageError& e) {
@@ -156,7 +149,7 @@ int run_model(const Settings& s, const std::string& model_title) {
   std::optional<MapPlot> plot;
   if (svg_file)
     plot.emplace(axis.values.size(), points, branches, axis.branch,
-                 MapPlot::Axes{axis.option->what, axis.log});
+                 MapPlot::Axes{axis.option->described(), axis.log});
   csv.write(name + ",Omega,branch,omega,status\n");
   std::vector<typename SolverT::spectrum_type> buf(block);
   std::string out;
@@ -164,7 +157,7 @@ int run_model(const Settings& s, const std::string& model_title) {
   for (std::size_t j = 0; j < axis.values.size(); ++j) {
     const double v = axis.values[j];
     Parameters<double> p = s.params;
-    set(p, *axis.option, v);
+    axis.option->set(p, v);
     const SolverT solver(p);  // once per parameter value
     std::string prefix;
     append_number(prefix, v);

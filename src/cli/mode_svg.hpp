@@ -2,7 +2,7 @@
 // the plate's deflection as colour maps over a sequence of phases.
 #pragma once
 
-#include <perpgyro/plate_field.hpp>
+#include <perpgyro/plate/field.hpp>
 #include <string>
 #include <vector>
 

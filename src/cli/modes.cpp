@@ -4,8 +4,8 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
-#include <perpgyro/plate_field.hpp>
-#include <perpgyro/tip_modes.hpp>
+#include <perpgyro/plate/field.hpp>
+#include <perpgyro/analysis/tip_modes.hpp>
 #include <perpgyro/version.hpp>
 
 #include "commands.hpp"

@@ -18,36 +18,6 @@ using P = Parameters<double>;
 
 constexpr unsigned help_width = 100;
 
-const std::vector<ParamOption>& param_options() {
-  static const std::vector<ParamOption> table = {
-      {"X-beam (vertical, from the base to the junction)", "H", "H", "X-beam length [m]", &P::H},
-      {"", "ax", "a_x", "X-beam radius [m]", &P::a_x},
-      {"", "Ex", "E_x", "X-beam Young's modulus [Pa]", &P::E_x},
-      {"", "Gx", "G_x", "X-beam shear modulus [Pa]", &P::G_x},
-      {"Z-beam (horizontal, from the junction to the spinner)", "L", "L", "Z-beam length [m]",
-       &P::L},
-      {"", "az", "a_z", "Z-beam radius [m]", &P::a_z},
-      {"", "Ez", "E_z", "Z-beam Young's modulus [Pa]", &P::E_z},
-      {"", "Gz", "G_z", "Z-beam shear modulus [Pa]", &P::G_z},
-      {"Spinner (at the Z-beam's tip, spin axis along the Z-beam)", "m", "m", "spinner mass [kg]",
-       &P::m},
-      {"", "I0", "I0", "spinner inertia about the transverse axes [kg m^2]", &P::I0},
-      {"", "I1", "I1", "spinner inertia about the spin axis [kg m^2]", &P::I1},
-      {"", "Iz", "I_z", "torsional inertia turned by the tip's twist [kg m^2]", nullptr, &P::I_z,
-       &P::Iz, "follows I1"},
-      {"Plate (used by the plate bases, checked on every base)", "R", "R", "plate radius [m]",
-       &P::R},
-      {"", "thickness", "h", "plate thickness [m]", &P::h},
-      {"", "Ep", "E_p", "plate Young's modulus [Pa]", &P::E_p},
-      {"", "nu", "nu_p", "plate Poisson ratio [-]", &P::nu_p},
-      {"", "side-y", "side_y", "square/rectangular plate: side along y [m]", nullptr, &P::side_y,
-       &P::plate_side_y, "2R"},
-      {"", "side-z", "side_z", "rectangular plate: side along z [m]", nullptr, &P::side_z,
-       &P::plate_side_z, "2R"},
-  };
-  return table;
-}
-
 namespace {
 
 const std::vector<std::string> models = {"perpendicular", "ex-ctbc", "parallel"};
@@ -118,11 +88,6 @@ const GridOption grid_options[] = {
     {"step", "Omega step [rad/s]", "> 0; at most 1e8 grid points", &Grid<double>::step},
 };
 
-// Every physical parameter must be finite and positive, except the Poisson ratio.
-std::string valid_range(std::string_view member) {
-  return member == "nu_p" ? "in (-1, 0.5)" : "> 0";
-}
-
 po::typed_value<std::string>* text(const char* name) {
   return po::value<std::string>()->value_name(name);
 }
@@ -160,7 +125,7 @@ po::options_description model_options(bool with_model = true, bool with_grid = t
       if (group) all.add(*group);
       group.emplace(o.group, help_width);
     }
-    const std::string help = std::string(o.what) + ", " + valid_range(o.member) +
+    const std::string help = o.described() + ", " + o.range() +
                              (o.field ? "" : std::string(" (default: ") + o.unset + ")");
     group->add_options()(o.option, o.field ? number(defaults.*o.field) : text("N"), help.c_str());
   }
@@ -240,7 +205,6 @@ std::vector<std::string> option_names(const po::options_description& d) {
 // Rewrites a library ParameterError in the CLI's terms (option names, valid range).
 [[noreturn]] void rethrow_as_usage(const ParameterError& e, const Settings& s) {
   const std::string& name = e.parameter();
-  const P& p = s.params;
   if (name == "omax")
     throw UsageError("--omax must be >= --omin (" + shortest(s.grid.omin) + "), got " +
                      shortest(s.grid.omax));
@@ -250,29 +214,12 @@ std::vector<std::string> option_names(const po::options_description& d) {
                                            shortest(s.grid.omin) + " to --omax " +
                                            shortest(s.grid.omax) + "; use a larger step"
                                      : "--step must be > 0, got " + shortest(s.grid.step));
-  for (const ParamOption& o : param_options()) {
-    if (name != o.member) continue;
-    const double value = o.field                ? p.*o.field
-                         : (p.*o.optional) ? *(p.*o.optional)
-                                           : (p.*o.effective)();
-    const double shorter = std::min(p.plate_side_y(), p.plate_side_z());
-    std::string range = valid_range(name);
-    if (name == "a_x" && value > 0)
-      range = is_polygon_plate(p.base) ? "< half the plate's shorter side (" +
-                                             shortest(shorter / 2) + ") on a " +
-                                             to_string(p.base) + " base"
-                                       : "< --R (" + shortest(p.R) + ") on a " +
-                                             to_string(p.base) + " base";
-    if (name == "side_z" && value > 0 && p.base == BaseKind::square_plate)
-      range = "equal to --side-y (" + shortest(p.plate_side_y()) +
-              ") on a square-plate base; use --side, or rectangular-plate";
-    else if ((name == "side_y" || name == "side_z") && value > 0)
-      range = "at most " + shortest(max_plate_aspect) + " times the other side (" +
-              shortest(max_plate_aspect * shorter) + ")";
-    throw UsageError("--" + std::string(o.option) + " (" + o.what + ") must be " + range +
-                     ", got " + shortest(value));
-  }
-  throw UsageError(e.what());  // a check this table does not know: the library's own words
+  // the library's message, every parameter named by its option
+  const auto option = [](const std::string& member) {
+    const ParamOption* o = find_parameter(member);
+    return "--" + (o ? std::string(o->option) : member);
+  };
+  throw UsageError(e.message(option));
 }
 
 void validate(const Settings& s) {
@@ -304,11 +251,7 @@ Settings settings_from(const po::variables_map& vm, Command command) {
     if (vm.count(o.option)) s.grid.*o.field = parse_number(o.option, get(o.option), o.what);
   for (const ParamOption& o : param_options()) {
     if (!vm.count(o.option)) continue;
-    const double x = parse_number(o.option, get(o.option), o.what);
-    if (o.field)
-      s.params.*o.field = x;
-    else if (o.optional)
-      (s.params.*o.optional).emplace(x);
+    o.set(s.params, parse_number(o.option, get(o.option), o.described().c_str()));
   }
   if (vm.count("side")) {
     if (vm.count("side-y") || vm.count("side-z"))
@@ -377,13 +320,11 @@ std::string to_ini(const Settings& s) {
     out += entry(o.option, shortest(s.grid.*o.field), o.what);
   for (const ParamOption& o : param_options()) {
     if (*o.group) out += std::string("\n# ") + o.group + "\n";
-    if (o.field)
-      out += entry(o.option, shortest(s.params.*o.field), o.what);
-    else if (s.params.*o.optional)
-      out += entry(o.option, shortest(*(s.params.*o.optional)), o.what);
+    if (o.is_set(s.params))
+      out += entry(o.option, shortest(o.given(s.params)), o.described().c_str());
     else  // left unset, so that it keeps its default rule when the file is read back
-      out += "# " + entry(o.option, shortest((s.params.*o.effective)()),
-                          (std::string(o.what) + "; unset: " + o.unset).c_str());
+      out += "# " + entry(o.option, shortest(o.value(s.params)),
+                          (o.described() + "; unset: " + o.unset).c_str());
   }
   return out;
 }

@@ -5,7 +5,7 @@
 #include <boost/program_options/options_description.hpp>
 #include <boost/program_options/variables_map.hpp>
 #include <optional>
-#include <perpgyro/sweep.hpp>
+#include <perpgyro/solve/sweep.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -47,20 +47,11 @@ enum class Command { sweep, compare, params, critical, asymptotes, map, modes, p
 enum class Format { wide, long_ };
 
 /// One physical parameter: its option (and INI key) and the Parameters member behind it.
-struct ParamOption {
-  const char* group;   ///< help section and INI comment heading
-  const char* option;  ///< CLI option without "--", also the config-file key
-  const char* member;  ///< Parameters member name, as ParameterError::parameter() reports it
-  const char* what;    ///< description with unit, for --help and INI comments
-  double Parameters<double>::*field;  ///< nullptr for the optional ones (I_z, the plate sides)
-  /// For an optional parameter: the member, its effective value when unset, and what unset means.
-  std::optional<double> Parameters<double>::*optional = nullptr;
-  double (Parameters<double>::*effective)() const = nullptr;
-  const char* unset = nullptr;
-};
+/// A physical parameter's row of the library's table (option, member, unit, range, ...).
+using ParamOption = ParameterSpec<double>;
 
-/// The physical parameters in help and INI order.
-const std::vector<ParamOption>& param_options();
+/// The physical parameters in help and INI order: the library's table.
+inline const auto& param_options() { return parameter_table<double>; }
 
 /// Everything a command needs, after parsing and validation.
 struct Settings {

@@ -1,6 +1,6 @@
 #include <iostream>
 #include <sstream>
-#include <perpgyro/base.hpp>
+#include <perpgyro/model/base.hpp>
 #include <perpgyro/version.hpp>
 #include <stdexcept>
 

@@ -5,7 +5,7 @@
 #include <boost/program_options/options_description.hpp>
 #include <iostream>
 #include <optional>
-#include <perpgyro/crossings.hpp>
+#include <perpgyro/analysis/crossings.hpp>
 #include <string>
 #include <vector>
 

@@ -2,7 +2,7 @@
 #pragma once
 
 #include <cstddef>
-#include <perpgyro/sweep.hpp>
+#include <perpgyro/solve/sweep.hpp>
 #include <string>
 #include <utility>
 #include <vector>

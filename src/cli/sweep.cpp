@@ -9,9 +9,9 @@
 #include <iostream>
 #include <optional>
 #include <boost/program_options.hpp>
-#include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/parallel.hpp>
-#include <perpgyro/tip_modes.hpp>
+#include <perpgyro/model/ex_ctbc.hpp>
+#include <perpgyro/model/parallel.hpp>
+#include <perpgyro/analysis/tip_modes.hpp>
 #include <perpgyro/version.hpp>
 #include <tuple>
 #include <utility>

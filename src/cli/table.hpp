@@ -2,7 +2,7 @@
 // ("family"), each with its own number of branches.
 #pragma once
 
-#include <perpgyro/gyroscopic.hpp>
+#include <perpgyro/solve/gyroscopic.hpp>
 #include <string>
 #include <vector>
 

@@ -1,14 +1,10 @@
-// The solver instantiations that the project's own targets declare `extern`
-// (PERPGYRO_EXTERN_TEMPLATES, see roots.hpp), compiled once here instead of in every test.
-#include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/parallel.hpp>
-#include <perpgyro/roots.hpp>
+// Part of perpgyro::compiled: instantiations that PERPGYRO_EXTERN_TEMPLATES declares `extern`
+// (see solve/model_solver.hpp), compiled once here instead of in every file that uses them.
+// Split over several files so that a parallel build compiles them side by side.
+#include <perpgyro/solve/gyroscopic.hpp>
 
 namespace perpgyro {
 
-template SpectralData<double, 6> spectral_data<double>(const Parameters<double>&);
-template SpectralData<double, 6> ex_ctbc_spectral_data<double>(const Parameters<double>&);
-template SpectralData<double, 5> parallel_spectral_data<double>(const Parameters<double>&);
 template class GyroscopicSolver<double, 6>;
 template class GyroscopicSolver<double, 5>;
 

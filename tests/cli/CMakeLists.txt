@@ -179,3 +179,7 @@ cli_bad(whirl_on_compare "unknown option '--whirl'" compare --whirl)
 cli_bad(plate_clamped "--base clamped has no circular plate to draw" plate --Omega 1 --branch 1 --plot p.svg)
 cli_bad(plate_bad_frames "--frames (phases drawn) must be an integer in [1, 48]"
         plate --base circular-plate --Omega 1 --branch 1 --frames 0 --plot p.svg)
+
+# map --vary P computes what sweep --P computes, for every parameter of the table.
+add_test(NAME cli.vary_matches_sweep
+         COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/vary_matches_sweep.sh ${cli})

@@ -5,10 +5,10 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstdlib>
-#include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/parallel.hpp>
-#include <perpgyro/sweep.hpp>
-#include <perpgyro/tip_modes.hpp>
+#include <perpgyro/model/ex_ctbc.hpp>
+#include <perpgyro/model/parallel.hpp>
+#include <perpgyro/solve/sweep.hpp>
+#include <perpgyro/analysis/tip_modes.hpp>
 #include <sstream>
 #include <string>
 #include <vector>

@@ -1,5 +1,6 @@
-# Installs the package into a temporary prefix, then configures, builds and runs a consumer
-# project that finds it with find_package(perpgyro).
+# Installs the package into a temporary prefix, checks that its config declares every
+# dependency its headers include, then configures, builds and runs a consumer project that
+# finds it with find_package(perpgyro), once header-only and once with perpgyro::compiled.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix}
@@ -7,18 +8,67 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${pref
 if(rc)
   message(FATAL_ERROR "install failed: ${rc}")
 endif()
+
+# Every library the installed headers include (an include path with a folder, other than
+# perpgyro's own) must be a find_dependency of the config and a link of the target.
+file(GLOB_RECURSE headers ${prefix}/include/perpgyro/*.hpp)
+set(found "")
+foreach(h IN LISTS headers)
+  file(STRINGS ${h} lines REGEX "^#include <[^>]+/")
+  foreach(l IN LISTS lines)
+    string(REGEX REPLACE "^#include <([^/>]+)/.*" "\\1" top "${l}")
+    if(NOT top STREQUAL "perpgyro")
+      list(APPEND found ${top})
+    endif()
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES found)
+file(GLOB_RECURSE config ${prefix}/*/perpgyroConfig.cmake)
+file(GLOB_RECURSE targets ${prefix}/*/perpgyroTargets.cmake)
+if(NOT config OR NOT targets)
+  message(FATAL_ERROR "installed package lacks perpgyroConfig.cmake or perpgyroTargets.cmake")
+endif()
+file(READ ${config} config_text)
+file(READ ${targets} targets_text)
+foreach(top IN LISTS found)
+  if(top STREQUAL "Eigen")
+    set(package Eigen3)
+    set(target Eigen3::Eigen)
+  elseif(top STREQUAL "boost")
+    set(package Boost)
+    set(target Boost::headers)
+  else()
+    message(FATAL_ERROR "the installed headers include <${top}/...>, a dependency this test "
+                        "does not know: declare it in the config and add it here")
+  endif()
+  if(NOT config_text MATCHES "find_dependency\\(${package}[ )]")
+    message(FATAL_ERROR "the headers include <${top}/...> but the config has no "
+                        "find_dependency(${package})")
+  endif()
+  if(NOT targets_text MATCHES "${target}")
+    message(FATAL_ERROR "the headers include <${top}/...> but perpgyro::perpgyro does not "
+                        "link ${target}")
+  endif()
+  message(STATUS "dependency <${top}/...>: find_dependency(${package}), links ${target}")
+endforeach()
+if(NOT found MATCHES "Eigen")
+  message(FATAL_ERROR "no Eigen include found in the installed headers: the scan is broken")
+endif()
+
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build
                         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
                 RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "consumer configure failed: ${rc}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIABLE rc)
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2 RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "consumer build failed: ${rc}")
 endif()
-execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-message(STATUS "${out}")
-if(rc)
-  message(FATAL_ERROR "consumer run failed: ${rc}")
-endif()
+foreach(consumer consumer_header_only consumer_compiled)
+  execute_process(COMMAND ${WORK_DIR}/build/${consumer} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  message(STATUS "${consumer}:\n${out}")
+  if(rc)
+    message(FATAL_ERROR "${consumer} run failed: ${rc}")
+  endif()
+endforeach()

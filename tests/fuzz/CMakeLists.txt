@@ -23,6 +23,6 @@ foreach(target IN LISTS fuzz_targets)
     # header-only, as a user's build sees the library
     target_link_libraries(${target} PRIVATE perpgyro::perpgyro)
   else()
-    target_link_libraries(${target} PRIVATE perpgyro_instances)
+    target_link_libraries(${target} PRIVATE perpgyro::compiled)
   endif()
 endforeach()

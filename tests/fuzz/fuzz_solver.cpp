@@ -13,9 +13,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <perpgyro/ex_ctbc.hpp>
-#include <perpgyro/parallel.hpp>
-#include <perpgyro/roots.hpp>
+#include <perpgyro/model/ex_ctbc.hpp>
+#include <perpgyro/model/parallel.hpp>
+#include <perpgyro/solve/model_solver.hpp>
 
 namespace {
 

@@ -18,8 +18,8 @@ struct hypot_impl<mp> {
 }  // namespace Eigen::internal
 
 #include <Eigen/Eigenvalues>
-#include <perpgyro/frame.hpp>
-#include <perpgyro/spinner.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/model/spinner.hpp>
 
 namespace perpgyro_test {
 

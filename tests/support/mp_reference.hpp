@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include <perpgyro/parameters.hpp>
+#include <perpgyro/model/parameters.hpp>
 
 namespace perpgyro_test {
 

@@ -1,6 +1,7 @@
-// High-spin asymptotes of the branches (MODEL.md §7), from the factorised characteristic
-// function of MODEL.md §6, f(s) = Π_i (1 − s/λ_i) − cΩ² s Π_j (1 − s/μ_j), s = ω²:
-//  - nutation (top branch): for s → ∞ both terms are of degree N, so s/(cΩ²) → Πλ/Πμ, i.e.
+// High-spin asymptotes of the branches (docs/equations.md §18), from the factorised characteristic
+// function of docs/equations.md §12.2, f(s) = Π_i (1 − s/λ_i) − cΩ² s Π_j (1 − s/μ_j), s = ω²:
+//  - nutation (top branch): the first term has degree N, the second N − 1, so the largest
+//    root has s/(cΩ²) → Πλ/Πμ, i.e.
 //    ω_N ≈ (I1/I0) Ω; the next term gives ω_N² = (I1Ω/I0)² + Σλ − Σμ + O(Ω⁻²), and
 //    Σλ − Σμ = tr(M⁻¹K) − tr(M_r⁻¹K_r) = (K_aa + K_bb)/I0, the tip's tilt stiffnesses;
 //  - precession (lowest branch): for s → 0, f ≈ 1 − cΩ²s, so ω_1 ≈ P/Ω with
@@ -18,7 +19,7 @@
 #include <cmath>
 #include <limits>
 
-#include "critical.hpp"
+#include <perpgyro/analysis/critical.hpp>
 
 namespace perpgyro {
 

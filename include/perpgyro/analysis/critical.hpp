@@ -1,21 +1,19 @@
 // Critical speeds: where the eigenfrequency branches ω_b(Ω) meet an excitation line ω = kΩ
 // (k = 1 the spinner's own unbalance, k = 3 a three-bladed rotor's blade passing, any k > 0).
 //
-// On the line Ω = ω/k the dynamic stiffness of MODEL.md §5 becomes
+// On the line Ω = ω/k the dynamic stiffness of docs/equations.md §12.1 becomes
 //   P = K − ω²M + iω(ω/k)G = K − ω² B,   B = M − (i/k) G  (Hermitian),
 // so the crossings are the eigenvalues s = ω² of the Hermitian pencil (K, B), all at once and
 // exactly, with no sampling of the branches. K is positive definite, so the pencil is definite
 // whatever B is, and its eigenvalues are real. B's gyroscopic block [[I0, −iI1/k], [iI1/k, I0]]
 // has eigenvalues I0 ± I1/k: when I1/k ≥ I0 (a disc-like spinner at k = 1) B has one eigenvalue
 // ≤ 0, the pencil one eigenvalue s ≤ 0 or at infinity, and one branch has no crossing. That
-// branch is the nutation branch (the top one): its slope tends to I1/I0 ≥ k (MODEL.md §7), so it
-// stays above the line, while every lower branch starts above it (ω > 0 at Ω = 0) and ends below
-// it (it levels off or falls). By Sylvester's law of inertia the pencil has exactly as many
-// positive eigenvalues as B has, N or N − 1, so each branch crosses the line once, or, the
-// nutation branch, not at all; ascending ω, crossing i lies on branch i.
+// branch is the nutation branch (the top one): its slope tends to I1/I0 ≥ k
+// (docs/equations.md §18.1), so it stays above the line, while every lower branch starts above it
+// (ω > 0 at Ω = 0) and ends below it (it levels off or falls). By Sylvester's law of inertia the
+// pencil has exactly as many positive eigenvalues as B has, N or N − 1, so each branch crosses the
+// line once, or, the nutation branch, not at all; ascending ω, crossing i lies on branch i.
 //
-// Also here: the Ω-independent description of each model (flexibility, mass, gyroscopic pair)
-// in any scalar type, which the sensitivities reuse.
 #pragma once
 
 #include <array>
@@ -28,64 +26,14 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include "ex_ctbc.hpp"
-#include "parallel.hpp"
-#include "q_matrix.hpp"
-#include "roots.hpp"
+#include <perpgyro/solve/model_solver.hpp>
 
 namespace perpgyro {
 
-/// A gyroscopic system K − ω²M + iωΩG through its flexibility F = K⁻¹ (symmetric positive
-/// definite), the diagonal of M, and the pair (a, b) with G(a, b) = I1 = −G(b, a).
-template <class W, int N>
-struct GyroscopicSystem {
-  Eigen::Matrix<W, N, N> F;
-  Eigen::Matrix<W, N, 1> mass;
-  int a = 0, b = 1;
-  W I1 = 0;
-};
-
-/// The perpendicular gyroscope (the paper's Q: F = A B⁻¹), in the scalar W.
-template <class W, class T>
-GyroscopicSystem<W, 6> perpendicular_system(const Parameters<T>& p) {
-  const Parameters<W> q = detail::cast_parameters<W>(p);
-  return {assemble_q(q).tip_flexibility(), spinner_mass(q), dof::theta_x, dof::theta_y, q.I1};
-}
-
-/// The Ex-CTBC model (its own Q_ex), in the scalar W.
-template <class W, class T>
-GyroscopicSystem<W, 6> ex_ctbc_system(const Parameters<T>& p) {
-  const Parameters<W> q = detail::cast_parameters<W>(p);
-  return {assemble_ex_ctbc(q).tip_flexibility(), spinner_mass(q), dof::theta_x, dof::theta_y,
-          q.I1};
-}
-
-/// The parallel gyroscope (five DOFs), in the scalar W.
-template <class W, class T>
-GyroscopicSystem<W, 5> parallel_system(const Parameters<T>& p) {
-  const Parameters<W> q = detail::cast_parameters<W>(p);
-  return {parallel_flexibility(q), parallel_mass(q), parallel_dof::theta_y, parallel_dof::theta_z,
-          q.I1};
-}
-
-/// The system behind each model's solver, built from `p` in the scalar W (the solver's own
-/// parameters by default, in its work precision).
-template <class W, class T, class X>
-GyroscopicSystem<W, 6> model_system(const Solver<T>&, const Parameters<X>& p) {
-  return perpendicular_system<W>(p);
-}
-template <class W, class T, class X>
-GyroscopicSystem<W, 6> model_system(const ExCtbcSolver<T>&, const Parameters<X>& p) {
-  return ex_ctbc_system<W>(p);
-}
-template <class W, class T, class X>
-GyroscopicSystem<W, 5> model_system(const ParallelSolver<T>&, const Parameters<X>& p) {
-  return parallel_system<W>(p);
-}
+/// The system behind a model's solver, from the solver's springs, in its work precision.
 template <class SolverT>
 auto model_system(const SolverT& s) {
-  using W = typename detail::work_precision<typename SolverT::real_type>::type;
-  return model_system<W>(s, s.parameters());
+  return s.system();
 }
 
 /// Why a branch has no crossing with the line ω = kΩ.
@@ -194,7 +142,7 @@ CriticalSpeeds<typename SolverT::real_type, SolverT::branches> critical_speeds(
   using T = typename SolverT::real_type;
   constexpr int N = SolverT::branches;
   if (!(order > 0) || !std::isfinite(static_cast<double>(order)))
-    throw std::invalid_argument("order (k of the line omega = k Omega) must be finite and > 0");
+    throw ParameterError("order", "order (k of the line omega = k Omega) must be finite and > 0");
   const auto sys = model_system(solver);
   using W = decltype(sys.I1);
   CriticalSpeeds<T, N> out;
@@ -244,13 +192,7 @@ CriticalSpeeds<typename SolverT::real_type, SolverT::branches> critical_speeds(
   return out;
 }
 
-#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
-extern template GyroscopicSystem<long double, 6> perpendicular_system<long double>(
-    const Parameters<double>&);
-extern template GyroscopicSystem<long double, 6> ex_ctbc_system<long double>(
-    const Parameters<double>&);
-extern template GyroscopicSystem<long double, 5> parallel_system<long double>(
-    const Parameters<double>&);
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template CriticalSpeeds<double, 6> critical_speeds(const Solver<double>&, double);
 extern template CriticalSpeeds<double, 6> critical_speeds(const ExCtbcSolver<double>&, double);
 extern template CriticalSpeeds<double, 5> critical_speeds(const ParallelSolver<double>&, double);

@@ -1,6 +1,7 @@
 // The static stiffness of a massless Kirchhoff plate at a rigid circular inclusion, for plates
-// that appendix B's closed forms do not cover (MODEL.md §3): a rectangle (or square) clamped
-// along its four edges, the inclusion of radius a at its centre, its sides parallel to y and z.
+// that appendix B's closed forms do not cover (docs/equations.md §6): a rectangle (or square)
+// clamped along its four edges, the inclusion of radius a at its centre,
+// its sides parallel to y and z.
 //
 // Method (Trefftz, in the spirit of appendix B): around the inclusion the deflection is a Michell
 // series of biharmonic functions f_n(r) cos nθ or f_n(r) sin nθ (θ from the y axis, y = r cos θ,
@@ -28,7 +29,7 @@
 #include <Eigen/Core>
 #include <Eigen/QR>
 
-#include "status.hpp"
+#include <perpgyro/solve/status.hpp>
 
 namespace perpgyro {
 
@@ -116,7 +117,7 @@ inline plate_real trefftz_stiffness(const std::vector<EdgePoint>& edge, plate_re
   for (int n = first; n <= max_order; n += step) orders.push_back(n);
   const int cols = 2 * static_cast<int>(orders.size());
   const int rows = 2 * static_cast<int>(edge.size());
-  if (rows < cols) throw std::invalid_argument("trefftz_stiffness: fewer edge points than unknowns");
+  if (rows < cols) throw ParameterError("points", "trefftz_stiffness: fewer edge points than unknowns");
 
   // growing terms are scaled by the farthest edge point, so every basis function is O(1) there
   plate_real Rc = 0;
@@ -230,20 +231,20 @@ inline int edge_points_for(int max_order) { return max_order + 24; }
 
 /// Stiffnesses at a rigid inclusion of radius `a` [m] at the centre of a massless plate of
 /// flexural rigidity `D` [Pa m³], clamped along a rectangle of sides `side_y` × `side_z` [m]
-/// (parallel to y and z). Needs 2a < min(side_y, side_z) (std::invalid_argument otherwise).
+/// (parallel to y and z). Needs 2a < min(side_y, side_z) (ParameterError otherwise).
 /// Costs a few least-squares solves in long double: compute it once per geometry.
 template <class T>
 PlateStiffness<T> rectangular_plate_stiffness(T side_y, T side_z, T a, T D,
                                               PlateStiffnessOptions options = {}) {
   using detail::plate_real;
   if (!(a > 0) || !(D > 0) || !std::isfinite(static_cast<double>(D)))
-    throw std::invalid_argument("rectangular_plate_stiffness: a and D must be finite and > 0");
+    throw ParameterError("a", "rectangular_plate_stiffness: a and D must be finite and > 0");
   if (!(2 * a < std::min(side_y, side_z)) || !std::isfinite(static_cast<double>(side_y)) ||
       !std::isfinite(static_cast<double>(side_z)))
-    throw std::invalid_argument(
+    throw ParameterError("a", 
         "rectangular_plate_stiffness: the inclusion must fit, 2a < min(side_y, side_z)");
   if (options.max_order != 0 && (options.max_order < 8 || options.max_order > 400))
-    throw std::invalid_argument("rectangular_plate_stiffness: max_order must be 0 or in [8, 400]");
+    throw ParameterError("max_order", "rectangular_plate_stiffness: max_order must be 0 or in [8, 400]");
   const plate_real hy = plate_real(side_y) / 2, hz = plate_real(side_z) / 2;
   const plate_real aspect = std::max(hy, hz) / std::min(hy, hz);
   const int order =
@@ -263,7 +264,7 @@ template <class T>
 PlateStiffness<T> circular_plate_stiffness_trefftz(T R, T a, T D,
                                                    PlateStiffnessOptions options = {}) {
   if (!(a > 0) || !(a < R) || !(D > 0))
-    throw std::invalid_argument("circular_plate_stiffness_trefftz: needs 0 < a < R and D > 0");
+    throw ParameterError("a", "circular_plate_stiffness_trefftz: needs 0 < a < R and D > 0");
   const int order = options.max_order != 0 ? options.max_order : 64;
   const int coarse = std::max(4, 3 * order / 4);
   return detail::plate_stiffness_from<T>(

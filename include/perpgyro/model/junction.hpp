@@ -1,11 +1,11 @@
 // The massless X-beam seen from the junction: its 6x6 stiffness K_X and flexibility
 // K_X^{-1} in the junction unknowns r = [u0, v0, w0, θx, θy, θz], for every base
-// (EQUATIONS.md §4).
+// (docs/equations.md §7.2, §7.3).
 #pragma once
 
 #include <Eigen/Core>
 
-#include "base.hpp"
+#include <perpgyro/model/base.hpp>
 
 namespace perpgyro {
 
@@ -17,7 +17,7 @@ namespace dof {
 enum : int { u = 0, v = 1, w = 2, theta_x = 3, theta_y = 4, theta_z = 5 };
 }
 
-/// Junction loads (F, M) = K_X r exerted by the X-beam, eq. §4 of the model notes, with the
+/// Junction loads (F, M) = K_X r exerted by the X-beam, docs/equations.md §7.2, with the
 /// base springs `s` of `p` already computed (a plate solve is not repeated).
 template <class T>
 Matrix6<T> junction_stiffness(const Parameters<T>& p, const BaseSprings<T>& s) {
@@ -58,10 +58,9 @@ Matrix6<T> junction_stiffness(const Parameters<T>& p) {
 /// K_X^{-1} written as a sum of flexibilities (beam plus base springs), which keeps full
 /// relative accuracy however stiff the axial direction is.
 template <class T>
-Matrix6<T> junction_flexibility(const Parameters<T>& p) {
+Matrix6<T> junction_flexibility(const Parameters<T>& p, const BaseSprings<T>& s) {
   const Section<T> X = p.x_section();
   using namespace dof;
-  const BaseSprings<T> s = base_springs(p);
   const T H = p.H;
   const T ka = s.clamped ? T(0) : 1 / s.k_axial;  // spring flexibilities
   const T kz = s.clamped ? T(0) : 1 / s.k_tilt_z;
@@ -78,6 +77,12 @@ Matrix6<T> junction_flexibility(const Parameters<T>& p) {
   C(w, theta_y) = C(theta_y, w) = -(H * H / (2 * X.EI) + ky * H);
   C(theta_y, theta_y) = H / X.EI + ky;
   return C;
+}
+
+/// The same, computing the base springs.
+template <class T>
+Matrix6<T> junction_flexibility(const Parameters<T>& p) {
+  return junction_flexibility(p, base_springs(p));
 }
 
 }  // namespace perpgyro

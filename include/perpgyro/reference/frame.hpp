@@ -1,7 +1,8 @@
-// Formulation B of the model notes (§5): the two massless beams as standard 3-D Euler–Bernoulli
-// frame elements, assembled with the base conditions of §3 and reduced to the 6x6 tip stiffness
-// K seen by the spinner, in the tip unknowns [u, v, w, θx, θy, θz] of §2. This route shares
-// nothing with the polynomial fields of §4 and the junction closed forms, so it can check them.
+// Formulation B (docs/equations.md §16): the two massless beams as standard 3-D Euler–Bernoulli
+// frame elements, assembled with the base conditions of docs/equations.md §4 and reduced to the 6x6
+// tip stiffness K seen by the spinner, in the tip unknowns [u, v, w, θx, θy, θz] of
+// docs/equations.md §2. This route shares nothing with the polynomial fields of
+// docs/equations.md §7-§10 and the junction closed forms, so it can check them.
 #pragma once
 
 #include <cmath>
@@ -12,10 +13,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "base.hpp"
-#include "junction.hpp"
-#include "parameters.hpp"
-#include "spinner.hpp"
+#include <perpgyro/model/base.hpp>
+#include <perpgyro/model/junction.hpp>
+#include <perpgyro/model/parameters.hpp>
+#include <perpgyro/model/spinner.hpp>
 
 namespace perpgyro {
 namespace detail {
@@ -234,8 +235,9 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
 
 }  // namespace detail
 
-/// Tip flexibility F = K⁻¹ (tip displacements per unit tip load) of the frame model, §5 of the
-/// model notes. Expects validated parameters; NaN entries signal a non-positive-definite system.
+/// Tip flexibility F = K⁻¹ (tip displacements per unit tip load) of the frame model,
+/// docs/equations.md §16. Expects validated parameters; NaN entries signal
+/// a non-positive-definite system.
 template <class T>
 Matrix6<T> frame_tip_flexibility(const Parameters<T>& p) {
   using W = detail::frame_work_t<T>;
@@ -256,7 +258,7 @@ Matrix6<T> frame_tip_stiffness(const Parameters<T>& p) {
   return ((K + K.transpose()) / 2).template cast<T>();
 }
 
-#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template Matrix6<double> frame_tip_flexibility<double>(const Parameters<double>&);
 extern template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&);
 #endif

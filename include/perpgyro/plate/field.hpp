@@ -1,4 +1,4 @@
-// The deflection of the massless circular plate under a mode (MODEL.md §3; the paper's
+// The deflection of the massless circular plate under a mode (docs/equations.md §22; the paper's
 // appendix B): a Kirchhoff annulus a ≤ r ≤ R, clamped at r = R, carrying at r = a the X-beam's
 // base as a rigid inclusion of radius a = a_x that translates by U_p and tilts by φ_y, φ_z.
 //
@@ -9,7 +9,8 @@
 // f₀ = A + B r² + C ln r + D r² ln r    with f₀(a) = 1, f₀′(a) = 0,
 // f₁ = E r + F r³ + G / r + K r ln r   with f₁(a) = a, f₁′(a) = 1,
 // and f = f′ = 0 at r = R. At r = a this is the rigid motion of the base: translation U_p and
-// rotations θy = −φ_y, θz = φ_z (EQUATIONS.md §3), whose x-displacement is U_p − φ_y z − φ_z y.
+// rotations θy = −φ_y, θz = φ_z (docs/equations.md §4.1), whose
+// x-displacement is U_p − φ_y z − φ_z y.
 #pragma once
 
 #include <array>
@@ -20,7 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include "modes.hpp"
+#include <perpgyro/analysis/modes.hpp>
 
 namespace perpgyro {
 
@@ -48,12 +49,12 @@ struct AnnulusShapes {
   }
 };
 
-/// Solves the two 4×4 boundary-value problems. Throws std::invalid_argument unless 0 < a < R.
+/// Solves the two 4×4 boundary-value problems. Throws ParameterError unless 0 < a < R.
 template <class T>
 AnnulusShapes<T> annulus_shapes(T a, T R) {
   using std::log;
   if (!(a > 0) || !(R > a) || !std::isfinite(static_cast<double>(R)))
-    throw std::invalid_argument("plate field: need 0 < a_x < R");
+    throw ParameterError("a_x", "plate field: need 0 < a_x < R");
   AnnulusShapes<T> s;
   s.a = a;
   s.R = R;
@@ -83,7 +84,7 @@ template <class T>
 struct PlateField {
   using C = std::complex<T>;
   AnnulusShapes<T> shapes;
-  C U_p, phi_y, phi_z;  ///< base motion driving the plate (EQUATIONS.md §3 definitions)
+  C U_p, phi_y, phi_z;  ///< base motion driving the plate (docs/equations.md §4.1 definitions)
   T omega = 0;          ///< [rad/s]
 
   /// u_p(r, θ), a ≤ r ≤ R.
@@ -111,15 +112,15 @@ struct PlateField {
 
 /// The plate field of a mode on a plate base. The circular-plate base uses this field's own
 /// springs; on the log-plate base the same exact annulus field is driven by the base motion the
-/// leading-order springs give (the two differ at order 1/|ln ε|). Throws std::invalid_argument
+/// leading-order springs give (the two differ at order 1/|ln ε|). Throws ParameterError
 /// on a base without a circular plate, or for a mode without a vector.
 template <class T>
 PlateField<T> plate_field(const Parameters<T>& p, const Mode<T>& m) {
   if (p.base != BaseKind::circular_plate && p.base != BaseKind::log_plate)
-    throw std::invalid_argument(std::string("plate field: the ") + to_string(p.base) +
+    throw ParameterError("base", std::string("plate field: the ") + to_string(p.base) +
                                 " base has no circular plate");
   if (!std::isfinite(static_cast<double>(std::abs(m.U_p))))
-    throw std::invalid_argument("plate field: the mode has no vector (status " +
+    throw ParameterError("mode", "plate field: the mode has no vector (status " +
                                 std::string(to_string(m.status)) + ")");
   PlateField<T> f;
   f.shapes = annulus_shapes(p.a_x, p.R);

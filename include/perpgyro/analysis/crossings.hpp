@@ -1,12 +1,13 @@
-// Avoided crossings of the branches ω_k(Ω) (MODEL.md §8: branches 1–2 near Ω = 0, 2–3 near
-// 65 rad/s in the paper's figure 3 inset): where two neighbouring branches come closest.
+// Avoided crossings of the branches ω_k(Ω) (docs/equations.md §19: branches 1–2 near Ω = 0, 2–3
+// near 65 rad/s in the paper's figure 3 inset): where two neighbouring branches come closest.
 //
 // A scan over the Ω grid finds the local minima of each consecutive gap g_k = ω_{k+1} − ω_k;
 // each one is then located as the root of g_k'(Ω) inside its grid bracket (Boost's TOMS 748).
 // Minimising g_k by its values alone cannot locate Ω* better than about √(ε_g / g_k'') (1e-5
 // rad/s at the paper's 2–3 crossing, ε_g being the rounding of the computed gap), far from the
-// 1e-9 asked; the slopes ω_k'(Ω) come in closed form from the rank-2 structure (MODEL.md §6):
-// with s = ω², f(s, Ω) = Π_i (1 − s/λ_i) − c Ω² s Π_j (1 − s/μ_j) and f = C Π_m (s − s_m),
+// 1e-9 asked; the slopes ω_k'(Ω) come in closed form from the rank-2 structure
+// (docs/equations.md §12.2, §19.2): with s = ω², f(s, Ω) = Π_i (1 − s/λ_i) − c Ω² s Π_j
+// (1 − s/μ_j) and f = C Π_m (s − s_m),
 //   ds_k/dΩ = −f_Ω / f_s = 2 c Ω s_k Π_j (1 − s_k/μ_j) / (C Π_{m≠k} (s_k − s_m)),
 // a ratio of products with no cancellation beyond the root differences.
 //
@@ -27,8 +28,8 @@
 
 #include <boost/math/tools/toms748_solve.hpp>
 
-#include "gyroscopic.hpp"
-#include "sweep.hpp"
+#include <perpgyro/solve/gyroscopic.hpp>
+#include <perpgyro/solve/sweep.hpp>
 
 namespace perpgyro {
 
@@ -207,9 +208,9 @@ template <class SolverT, class Candidate, class T = typename SolverT::real_type>
 GapMinimum<T> locate_gap_minimum(const SolverT& solver, const Grid<T>& grid,
                                  const Candidate& c, CrossingOptions options = {}) {
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
-    throw std::invalid_argument("tolerance must be finite and > 0");
+    throw ParameterError("tolerance", "tolerance must be finite and > 0");
   if (c.lower < 1 || c.lower >= SolverT::branches)
-    throw std::invalid_argument("lower must be in [1, branches - 1]");
+    throw ParameterError("lower", "lower must be in [1, branches - 1]");
   GapMinimum<T> m;
   m.lower = c.lower;
   auto fill = [&](T x, const typename SolverT::spectrum_type& s) {

@@ -1,7 +1,7 @@
-// Parameter sensitivities dω_k/dp of every branch (MODEL.md §5, §6). At a simple root ω of
+// Parameter sensitivities dω_k/dp of every branch (docs/equations.md §20). At a simple root ω of
 // the Hermitian P(ω, Ω) = K − ω²M + iωΩG with null vector x, differentiating x*P x = 0 gives
 //   dω/dp = −x*(∂P/∂p)x / x*(∂P/∂ω)x,   ∂P/∂ω = −2ωM + iΩG  (never singular at a simple
-// root: MODEL.md §6 shows x*(∂P/∂ω)x = −√(b² + 4ac) < 0), ∂P/∂Ω = iωG,
+// root: docs/equations.md §12.3 shows x*(∂P/∂ω)x = −√(b² + 4ac) < 0), ∂P/∂Ω = iωG,
 // ∂P/∂m, ∂P/∂I0 from M, ∂P/∂I1 from G (and from M's torsional entry while I_z follows I1).
 // The beams and the plate enter through K only; with K = F⁻¹, x*(∂K/∂p)x = −y*(∂F/∂p)y where
 // y = Kx = (ω²M − iωΩG)x, so neither K nor its rounding is needed. ∂F/∂p is exact: the
@@ -22,29 +22,60 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include "critical.hpp"
-#include "dual.hpp"
+#include <perpgyro/analysis/critical.hpp>
+#include <perpgyro/analysis/dual.hpp>
 
 namespace perpgyro {
 
-/// The parameters a branch can be differentiated by.
+/// What a branch can be differentiated by: the gyricity (0), then each row i of
+/// parameter_table as i + 1. The named values are conveniences, placed by the table; a
+/// parameter added to the table is differentiated without a change here.
 enum class Sensitivity : int {
-  gyricity, H, L, m, I0, I1, a_x, a_z, E_x, E_z, G_x, G_z, R, h, E_p, nu_p, count
+  gyricity = 0,
+  H = 1 + parameter_index("H"),
+  L = 1 + parameter_index("L"),
+  m = 1 + parameter_index("m"),
+  I0 = 1 + parameter_index("I0"),
+  I1 = 1 + parameter_index("I1"),
+  a_x = 1 + parameter_index("a_x"),
+  a_z = 1 + parameter_index("a_z"),
+  E_x = 1 + parameter_index("E_x"),
+  E_z = 1 + parameter_index("E_z"),
+  G_x = 1 + parameter_index("G_x"),
+  G_z = 1 + parameter_index("G_z"),
+  R = 1 + parameter_index("R"),
+  h = 1 + parameter_index("h"),
+  E_p = 1 + parameter_index("E_p"),
+  nu_p = 1 + parameter_index("nu_p"),
 };
+inline constexpr int sensitivity_count = 1 + parameter_count;
 
-inline constexpr int sensitivity_count = static_cast<int>(Sensitivity::count);
-
-/// The name used in outputs: "Omega" for the gyricity, else the Parameters member's name.
-constexpr const char* to_string(Sensitivity s) noexcept {
-  constexpr const char* names[] = {"Omega", "H",   "L",   "m",   "I0",  "I1", "a_x", "a_z",
-                                   "E_x",   "E_z", "G_x", "G_z", "R",   "h",  "E_p", "nu_p"};
+/// The table's row of a sensitivity, nullptr for the gyricity.
+inline const ParameterSpec<double>* sensitivity_parameter(Sensitivity s) noexcept {
   const int i = static_cast<int>(s);
-  return i >= 0 && i < sensitivity_count ? names[i] : "";
+  return i >= 1 && i < sensitivity_count ? &parameter_table<double>[i - 1] : nullptr;
 }
 
+/// Whether dω/dp is available: the gyricity and every parameter with a value of its own
+/// (an optional one such as I_z follows another and is not differentiated).
+inline bool has_sensitivity(Sensitivity s) noexcept {
+  const ParameterSpec<double>* p = sensitivity_parameter(s);
+  return s == Sensitivity::gyricity || (p && p->field);
+}
+
+/// The user's name: "Omega" for the gyricity, else the parameter's option name ("thickness").
+inline const char* to_string(Sensitivity s) noexcept {
+  const ParameterSpec<double>* p = sensitivity_parameter(s);
+  return s == Sensitivity::gyricity ? "Omega" : p ? p->option : "";
+}
+
+/// The sensitivity named by an option name or a member name ("thickness" or "h"), if any.
 inline std::optional<Sensitivity> parse_sensitivity(std::string_view name) noexcept {
-  for (int i = 0; i < sensitivity_count; ++i)
-    if (name == to_string(static_cast<Sensitivity>(i))) return static_cast<Sensitivity>(i);
+  for (int i = 0; i < sensitivity_count; ++i) {
+    const auto s = static_cast<Sensitivity>(i);
+    const ParameterSpec<double>* p = sensitivity_parameter(s);
+    if (has_sensitivity(s) && (name == to_string(s) || (p && name == p->member))) return s;
+  }
   return std::nullopt;
 }
 
@@ -67,7 +98,7 @@ class SensitivitySolver {
   using W = typename detail::work_precision<T>::type;
   using MatW = Eigen::Matrix<W, N, N>;
 
-  // Defined out of the class, for `extern template` (PERPGYRO_EXTERN_TEMPLATES, roots.hpp).
+  // Defined out of the class, for `extern template` (PERPGYRO_EXTERN_TEMPLATES, solve/model_solver.hpp).
   explicit SensitivitySolver(const SolverT& solver);
 
   /// dω/dp of root k (0-based) of `spectrum` (the model's solver's result at its Ω).
@@ -92,29 +123,26 @@ SensitivitySolver<SolverT>::SensitivitySolver(const SolverT& solver)
     : sys_(model_system(solver)), torsion_follows_I1_(false) {
   const Parameters<T>& p = solver.parameters();
   if (is_polygon_plate(p.base))
-    throw std::invalid_argument(
+    throw ParameterError("base", 
         "sensitivities are not available on square-plate and rectangular-plate bases");
   // θz carries I1 as torsional inertia while I_z is unset (perpendicular and Ex-CTBC only)
   torsion_follows_I1_ = N == 6 && !p.I_z;
   const MatW Fs = (sys_.F + sys_.F.transpose()) / 2;
   R_ = Eigen::LLT<MatW>(Fs).matrixL();
   using D = detail::Dual<W>;
-  using PD = Parameters<D>;
-  D PD::*const fields[] = {&PD::H,   &PD::L,   &PD::m,   &PD::I0,  &PD::I1, &PD::a_x,
-                           &PD::a_z, &PD::E_x, &PD::E_z, &PD::G_x, &PD::G_z, &PD::R,
-                           &PD::h,   &PD::E_p, &PD::nu_p};
   for (int i = 0; i < sensitivity_count; ++i) dF_[i].setZero();
-  for (int f = 0; f < 15; ++f) {
-    const Sensitivity which = static_cast<Sensitivity>(f + 1);
-    if (which == Sensitivity::m || which == Sensitivity::I0 || which == Sensitivity::I1)
+  for (int i = 1; i < sensitivity_count; ++i) {
+    const Sensitivity which = static_cast<Sensitivity>(i);
+    if (!has_sensitivity(which) || which == Sensitivity::m || which == Sensitivity::I0 ||
+        which == Sensitivity::I1)
       continue;  // inertia only: F does not depend on them
-    PD q = detail::cast_parameters<D>(p);
-    (q.*fields[f]).d = 1;
+    Parameters<D> q = detail::cast_parameters<D>(p);
+    (q.*parameter_table<D>[i - 1].field).d = 1;
     const auto dsys = model_system<D>(solver, q);
     MatW dF;
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) dF(i, j) = dsys.F(i, j).d;
-    dF_[f + 1] = (dF + dF.transpose()) / 2;
+    for (int r = 0; r < N; ++r)
+      for (int c = 0; c < N; ++c) dF(r, c) = dsys.F(r, c).d;
+    dF_[i] = (dF + dF.transpose()) / 2;
   }
 }
 
@@ -169,7 +197,8 @@ RootSensitivity<typename SolverT::real_type> SensitivitySolver<SolverT>::at(
   set(Sensitivity::I1, dI1);
   for (int s = 1; s < sensitivity_count; ++s) {
     const Sensitivity which = static_cast<Sensitivity>(s);
-    if (which == Sensitivity::m || which == Sensitivity::I0 || which == Sensitivity::I1)
+    if (!has_sensitivity(which) || which == Sensitivity::m || which == Sensitivity::I0 ||
+        which == Sensitivity::I1)
       continue;
     set(which, -std::real(y.dot(dF_[s].template cast<C>() * y)));  // dot conjugates y
   }
@@ -177,7 +206,7 @@ RootSensitivity<typename SolverT::real_type> SensitivitySolver<SolverT>::at(
   return out;
 }
 
-#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template class SensitivitySolver<Solver<double>>;
 extern template class SensitivitySolver<ExCtbcSolver<double>>;
 extern template class SensitivitySolver<ParallelSolver<double>>;

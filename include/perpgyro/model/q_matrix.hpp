@@ -1,12 +1,12 @@
-// The paper's own formulation (MODEL.md §4; paper eqs. 2.4-2.12, 3.1-3.7, 4.1-4.9 and
+// The paper's own formulation (docs/equations.md §7-§10; paper eqs. 2.4-2.12, 3.1-3.7, 4.1-4.9 and
 // appendix C): the Z-beam's polynomial fields written through the six junction unknowns
 // r = [u0, v0, w0, θx, θy, θz], and the chiral-torsional tip conditions that make
 // Q(ω, Ω) r = 0.
 //
 // The junction loads of the X-beam are (F, M) = K_X r; junction balance hands them to the
-// Z-beam, whose cubic/linear fields then follow (EQUATIONS.md §6). Evaluating those fields at
-// z = L gives the tip kinematics q_tip = A r and the tip loads f_tip = B r, and the six tip
-// balances are Q(ω, Ω) = B − ω² M A + iωΩ G A  (EQUATIONS.md §7).
+// Z-beam, whose cubic/linear fields then follow (docs/equations.md §9.1). Evaluating those fields
+// at z = L gives the tip kinematics q_tip = A r and the tip loads f_tip = B r, and the six tip
+// balances are Q(ω, Ω) = B − ω² M A + iωΩ G A  (docs/equations.md §10).
 #pragma once
 
 #include <algorithm>
@@ -15,12 +15,12 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include "junction.hpp"
-#include "spinner.hpp"
+#include <perpgyro/model/junction.hpp>
+#include <perpgyro/model/spinner.hpp>
 
 namespace perpgyro {
 
-/// The Z-beam's polynomial coefficients (EQUATIONS.md §6) for one junction state.
+/// The Z-beam's polynomial coefficients (docs/equations.md §9.1) for one junction state.
 template <class T>
 struct ZBeamField {
   T u0, u1, u2, u3;  ///< u_z(z) = u0 + u1 z + u2 z² + u3 z³
@@ -119,7 +119,7 @@ QMatrix<T> assemble_q(const Parameters<T>& p) {
   return assemble_q(p, base_springs(p));
 }
 
-/// Row and column scalings that equilibrate Q (EQUATIONS.md §7.3): rows by
+/// Row and column scalings that equilibrate Q (docs/equations.md §11.1): rows by
 /// 1/max|[Q0 Q2]|, then columns likewise. det(diag(row) Q diag(col)) = det Q · Π row · Π col.
 template <class T>
 struct Equilibration {
@@ -147,9 +147,13 @@ std::complex<T> scaled_det_q(const QMatrix<T>& q, const Equilibration<T>& e, T o
   return Q.partialPivLu().determinant();
 }
 
-#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template QMatrix<double> assemble_q<double>(const Parameters<double>&);
 extern template QMatrix<long double> assemble_q<long double>(const Parameters<long double>&);
+extern template QMatrix<double> assemble_q<double>(const Parameters<double>&,
+                                                   const BaseSprings<double>&);
+extern template QMatrix<long double> assemble_q<long double>(const Parameters<long double>&,
+                                                             const BaseSprings<long double>&);
 #endif
 
 }  // namespace perpgyro

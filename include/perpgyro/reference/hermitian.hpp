@@ -1,6 +1,7 @@
 // The eigenfrequencies of the spinner on any symmetric positive definite tip stiffness K as the
-// eigenvalues of a 12x12 Hermitian linearisation of P(ω) = K − ω²M + iωΩG (the model notes §5),
-// and the inertia count of P (§6) that tells how many eigenfrequencies lie below a given ω.
+// eigenvalues of a 12x12 Hermitian linearisation of P(ω) = K − ω²M + iωΩG (docs/equations.md §15),
+// and the inertia count of P (docs/equations.md §12.3) that tells how many
+// eigenfrequencies lie below a given ω.
 #pragma once
 
 #include <array>
@@ -10,9 +11,9 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include "junction.hpp"
-#include "parameters.hpp"
-#include "spinner.hpp"
+#include <perpgyro/model/junction.hpp>
+#include <perpgyro/model/parameters.hpp>
+#include <perpgyro/model/spinner.hpp>
 
 namespace perpgyro {
 namespace detail {
@@ -28,7 +29,7 @@ using hermitian_work_t = std::conditional_t<std::is_same_v<T, double>, long doub
 /// stiffness `K_tip` (symmetric positive definite) and the spinner of `p` at gyricity Ω.
 /// With K̃ = M^{-1/2} K M^{-1/2}, S = K̃^{1/2} and G̃ = M^{-1/2} G M^{-1/2}, the eigenvalues of
 /// H = [[0, S], [S, iΩG̃]] are ±ω: H [x; y] = ω [x; y] gives (K̃ − ω² + iωΩG̃) y = 0.
-/// Absolute accuracy is about ε·ω_max (the model notes §5): polish tiny roots elsewhere.
+/// Absolute accuracy is about ε·ω_max (docs/equations.md §15): polish tiny roots elsewhere.
 template <class T>
 std::array<T, 6> hermitian_eigenfrequencies(const Matrix6<T>& K_tip, const Parameters<T>& p,
                                             T gyricity) {
@@ -56,7 +57,7 @@ std::array<T, 6> hermitian_eigenfrequencies(const Matrix6<T>& K_tip, const Param
 }
 
 /// Number of negative eigenvalues of the Hermitian 6x6 matrix `P`. For P = P(ω) with ω > 0 this
-/// is the number of eigenfrequencies in (0, ω) (the model notes §6): a root-free oracle.
+/// is the number of eigenfrequencies in (0, ω) (docs/equations.md §12.3): a root-free oracle.
 template <class T>
 int inertia_count(const Matrix6<std::complex<T>>& P) {
   const Eigen::SelfAdjointEigenSolver<Matrix6<std::complex<T>>> es(P, Eigen::EigenvaluesOnly);
@@ -65,7 +66,7 @@ int inertia_count(const Matrix6<std::complex<T>>& P) {
   return n;
 }
 
-#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template std::array<double, 6> hermitian_eigenfrequencies<double>(
     const Matrix6<double>&, const Parameters<double>&, double);
 #endif

@@ -1,6 +1,6 @@
-// The determinant solver for any gyroscopic system with a rank-2 gyroscopic term (MODEL.md §6):
-// every eigenfrequency ω > 0 of K − ω²M + iωΩG at a given gyricity Ω, each certified by the
-// inertia count and polished to the requested accuracy.
+// The determinant solver for any gyroscopic system with a rank-2 gyroscopic term
+// (docs/equations.md §12): every eigenfrequency ω > 0 of K − ω²M + iωΩG at a given gyricity Ω, each
+// certified by the inertia count and polished to the requested accuracy.
 //
 // With s = ω², det P / det K = f(s) = Π_i (1 − s/λ_i) − c Ω² s Π_j (1 − s/μ_j), where λ are the
 // squared frequencies at Ω = 0 and μ those with the two gyroscopic DOFs a, b locked; both are
@@ -15,435 +15,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <type_traits>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-
-#include "status.hpp"
+#include <perpgyro/solve/characteristic.hpp>
+#include <perpgyro/solve/result.hpp>
+#include <perpgyro/solve/spectral_data.hpp>
 
 namespace perpgyro {
-
-struct SolverOptions {
-  double rel_tol = 1e-12;    ///< requested relative accuracy of every ω
-  int max_iterations = 200;  ///< per root, Newton and bisection steps together
-};
-
-/// One eigenfrequency.
-template <class T>
-struct Root {
-  T omega = std::numeric_limits<T>::quiet_NaN();  ///< [rad/s]
-  Status status = Status::failed;
-  int multiplicity = 1;  ///< > 1 when the inertia count could not separate a cluster
-  int iterations = 0;    ///< count and Newton evaluations spent on this root
-  T residual = std::numeric_limits<T>::quiet_NaN();  ///< |det| / |ω d det/dω| at the root
-};
-
-/// All eigenfrequencies at one gyricity, ascending: branch k is roots[k − 1].
-template <class T, int N = 6>
-struct Spectrum {
-  static constexpr int branches = N;
-  T gyricity = 0;  ///< Ω [rad/s]
-  std::array<Root<T>, branches> roots{};
-  Status status = Status::failed;  ///< the worst status of the roots
-};
-
-namespace detail {
-
-/// Precision for the once-per-parameter-set precomputation.
-template <class T>
-struct work_precision {
-  using type = T;
-};
-template <>
-struct work_precision<double> {
-  using type = long double;
-};
-template <>
-struct work_precision<float> {
-  using type = long double;
-};
-
-/// Ascending eigenvalues of the pencil (K, diag(mass)) for the DOFs in `keep`, each taken from
-/// the form that resolves it to full relative precision: the large ones from M^{-1/2} K M^{-1/2},
-/// the small ones from the inverse of that matrix. Dynamic-size matrices: this runs once per
-/// parameter set, and one instantiation of the eigensolver serves every size.
-template <int N, class W, int M>
-std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
-                                    const Eigen::Matrix<W, M, 1>& mass,
-                                    const std::array<int, N>& keep) {
-  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
-  MatX Kt(N, N);
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j)
-      Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
-  Kt = (Kt + Kt.transpose()).eval() / 2;
-  MatX Ft = Kt.llt().solve(MatX::Identity(N, N));
-  Ft = (Ft + Ft.transpose()).eval() / 2;
-  Eigen::SelfAdjointEigenSolver<MatX> ek(Kt, Eigen::EigenvaluesOnly);
-  const W lo = ek.eigenvalues()(0), hi = ek.eigenvalues()(N - 1);
-  std::array<W, N> out;
-  for (int i = 0; i < N; ++i) out[i] = ek.eigenvalues()(i);
-  ek.compute(Ft, Eigen::EigenvaluesOnly);
-  for (int i = 0; i < N; ++i) {
-    const W from_f = 1 / ek.eigenvalues()(N - 1 - i);
-    if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-}  // namespace detail
-
-/// The Ω-independent data of an N-DOF gyroscopic system K − ω²M + iωΩG (M diagonal, G of rank
-/// 2 coupling DOFs a and b) that turn each Ω point into a real degree-N equation in s = ω².
-template <class T, int N>
-struct SpectralData {
-  static_assert(N >= 3, "the gyroscopic pair and at least one other DOF");
-  std::array<T, N> lambda;   ///< squared frequencies of the non-spinning system, ascending
-  std::array<T, N - 2> mu;   ///< the same with DOFs a and b locked
-  std::array<T, N - 1> nu;   ///< the same with b alone locked
-  T c;                       ///< I1² det K_r / det K = I1² det F_ab  [s⁴]
-  T I1_over_I0;              ///< I1 / M_aa: slope of the nutation asymptote ω ~ (I1/I0) Ω
-  // A mode in which DOFs a and b do not move is a mode of all three pencils (λ = μ = ν): its
-  // frequency does not change with Ω and f(s) has the factor (1 − s/λ) in both terms. Such
-  // modes are taken out, and the solver works on the reduced sets below (the first
-  // N − decoupled, N − 2 − decoupled and N − 1 − decoupled entries).
-  int decoupled = 0;            ///< how many modes the gyroscopic pair does not reach
-  std::array<T, N> fixed{};     ///< their squared frequencies, ascending
-  std::array<T, N> fixed_gap{};  ///< 1/μ − 1/λ of each, in the precision of the computation
-  std::array<T, N> lambda_r{};  ///< λ without them
-  std::array<T, N> mu_r{};      ///< μ without them
-  std::array<T, N> nu_r{};      ///< ν without them
-  bool valid = true;  ///< every value finite and positive (false: the data could not be formed)
-  T accuracy = 0;     ///< estimated relative error of the data, from a lower-precision rerun
-};
-
-namespace detail {
-
-// Takes out the modes with λ = μ = ν (to 64 ε relative: the rounding of one mode computed from
-// three pencils, far below any accidental match of three spectra) and records the reduced sets.
-// A weakly coupled mode (λ and μ apart by more) stays in f. The gap of a mode taken out is kept
-// from the working precision W (lambda, mu: the values before rounding to T), where rounding
-// to T may have erased it: near a crossing with a moving branch a gap δ moves the pair by up to
-// √δ, which the solver checks at each Ω (check_decoupled).
-template <class T, int N, class W>
-void take_out_decoupled(SpectralData<T, N>& d, const std::array<W, N>& lambda,
-                        const std::array<W, N - 2>& mu) {
-  std::array<bool, N> used_mu{}, used_nu{};
-  int nl = 0;
-  d.decoupled = 0;
-  for (int i = 0; i < N; ++i) {
-    const T x = d.lambda[i], tol = 64 * std::numeric_limits<T>::epsilon() * x;
-    int j = -1, k = -1;
-    for (int m = 0; m < N - 2 && j < 0; ++m)
-      if (!used_mu[m] && std::abs(d.mu[m] - x) <= tol) j = m;
-    for (int m = 0; m < N - 1 && k < 0; ++m)
-      if (!used_nu[m] && std::abs(d.nu[m] - x) <= tol) k = m;
-    if (j >= 0 && k >= 0) {
-      used_mu[j] = used_nu[k] = true;
-      d.fixed_gap[d.decoupled] = static_cast<T>(1 / mu[j] - 1 / lambda[i]);
-      d.fixed[d.decoupled++] = x;
-    } else {
-      d.lambda_r[nl++] = x;
-    }
-  }
-  for (int m = 0, j = 0; m < N - 2; ++m)
-    if (!used_mu[m]) d.mu_r[j++] = d.mu[m];
-  for (int m = 0, k = 0; m < N - 1; ++m)
-    if (!used_nu[m]) d.nu_r[k++] = d.nu[m];
-  bool ok = std::isfinite(d.c) && d.c >= 0;
-  for (T x : d.lambda) ok &= std::isfinite(x) && x > 0;
-  for (T x : d.mu) ok &= std::isfinite(x) && x > 0;
-  for (T x : d.nu) ok &= std::isfinite(x) && x > 0;
-  d.valid = ok;
-}
-
-}  // namespace detail
-
-/// Spectral data of K − ω²M + iωΩG with G(a, b) = I1 = −G(b, a), from the flexibility F = K⁻¹
-/// (symmetric positive definite) and the diagonal of M, computed in the precision W.
-/// `F_double`, the same flexibility formed in double, lets the accuracy estimate see the
-/// rounding in F's own formation; without it only the eigenvalue step is rerun.
-template <class T, int N, class W>
-SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
-                                            const Eigen::Matrix<W, N, 1>& mass, int a, int b,
-                                            W I1,
-                                            const Eigen::Matrix<double, N, N>* F_double = nullptr) {
-  using MatN = Eigen::Matrix<W, N, N>;
-  F = (F + F.transpose()).eval() / 2;
-  MatN K = F.llt().solve(MatN::Identity());
-  K = (K + K.transpose()).eval() / 2;
-  std::array<int, N> all{};
-  std::array<int, N - 2> locked{};
-  std::array<int, N - 1> b_locked{};
-  for (int i = 0, l = 0, m = 0; i < N; ++i) {
-    all[i] = i;
-    if (i != a && i != b) locked[l++] = i;
-    if (i != b) b_locked[m++] = i;
-  }
-  const auto lambda = detail::pencil_eigenvalues<N>(K, mass, all);
-  const auto mu = detail::pencil_eigenvalues<N - 2>(K, mass, locked);
-  const auto nu = detail::pencil_eigenvalues<N - 1>(K, mass, b_locked);
-  SpectralData<T, N> d;
-  for (int i = 0; i < N; ++i) d.lambda[i] = static_cast<T>(lambda[i]);
-  for (int i = 0; i < N - 2; ++i) d.mu[i] = static_cast<T>(mu[i]);
-  for (int i = 0; i < N - 1; ++i) d.nu[i] = static_cast<T>(nu[i]);
-  d.c = static_cast<T>(I1 * I1 * (F(a, a) * F(b, b) - F(a, b) * F(b, a)));
-  d.I1_over_I0 = static_cast<T>(I1 / mass(a));
-  detail::take_out_decoupled<T, N, W>(d, lambda, mu);
-  // The rounding loss grows with the stiffness contrast; rerunning in double measures it, and
-  // the loss in W is smaller by about the ratio of the two machine epsilons.
-  if constexpr (!std::is_same_v<W, double>) {
-    using MatD = Eigen::Matrix<double, N, N>;
-    const MatD Fd = F_double ? MatD((*F_double + F_double->transpose()) / 2)
-                             : MatD(F.template cast<double>());
-    MatD Kd = Fd.llt().solve(MatD::Identity());
-    Kd = (Kd + Kd.transpose()).eval() / 2;
-    const Eigen::Matrix<double, N, 1> md = mass.template cast<double>();
-    const auto ld = detail::pencil_eigenvalues<N>(Kd, md, all);
-    const double ratio = double(std::numeric_limits<W>::epsilon()) /
-                         std::numeric_limits<double>::epsilon();
-    double gap = 0;
-    for (int i = 0; i < N; ++i) {
-      const double g = std::abs(ld[i] / double(lambda[i]) - 1);
-      gap = std::max(gap, std::isfinite(g) ? g : 1.0);
-    }
-    // 16: a margin, since rounding errors do not scale with ε exactly
-    d.accuracy = static_cast<T>(16 * std::max(gap, 4 * std::numeric_limits<double>::epsilon()) * ratio);
-  }
-  return d;
-}
-
-/// The characteristic function f(s) at one gyricity, its derivative and the inertia count.
-template <class T, int N>
-class CharacteristicFunction {
- public:
-  /// 1/λ and 1/μ of the reduced sets: Ω-independent, so a solver computes them once.
-  struct Inverses {
-    std::array<T, N> lambda{}, mu{};
-    explicit Inverses(const SpectralData<T, N>& d) {
-      for (int i = 0; i < N - d.decoupled; ++i) lambda[i] = 1 / d.lambda_r[i];
-      for (int j = 0; j < N - 2 - d.decoupled; ++j) mu[j] = 1 / d.mu_r[j];
-    }
-  };
-
-  CharacteristicFunction(const SpectralData<T, N>& d, T gyricity)
-      : CharacteristicFunction(d, gyricity, Inverses(d)) {}
-
-  /// The same with the inverses of `d` computed beforehand.
-  CharacteristicFunction(const SpectralData<T, N>& d, T gyricity, const Inverses& inv)
-      : d_(d), c2_(d.c * gyricity * gyricity), nl_(N - d.decoupled), nm_(N - 2 - d.decoupled),
-        nn_(N - 1 - d.decoupled), inv_lambda_(inv.lambda), inv_mu_(inv.mu) {}
-
-  /// Degree of f in s: the branches that move with Ω.
-  int degree() const { return nl_; }
-
-  struct Value {
-    T f;      ///< f(s)
-    T df;     ///< f'(s)
-    /// A first-order bound of the rounding error of f, in units of ε: the size of the terms
-    /// that cancel, |Π(1 − s/λ)| + |cΩ² s Π(1 − s/μ)|, and the error carried through the
-    /// products, which dominates next to a λ or μ (there the factor 1 − s/λ keeps an absolute
-    /// error ε while its value is far smaller).
-    T scale;
-  };
-
-  Value operator()(T s) const {
-    std::array<Value, 1> v;
-    values(std::array<T, 1>{s}, v);
-    return v[0];
-  }
-
-  /// f(s) alone.
-  T value(T s) const {
-    const std::array<T, 1> x{s};
-    std::array<T, 1> p, q, unused;
-    chain<0>(inv_lambda_, nl_, x, false, p, unused, unused);
-    chain<0>(inv_mu_, nm_, x, true, q, unused, unused);
-    return p[0] - c2_ * q[0];
-  }
-
-  struct Value2 {
-    T f, df, d2f, scale;
-  };
-
-  /// f, f′ and f″ (for Laguerre's method), by the product rule over the linear factors.
-  Value2 with_curvature(T s) const {
-    std::array<Value2, 1> v;
-    with_curvature(std::array<T, 1>{s}, v);
-    return v[0];
-  }
-
-  /// f, f′ and f″ at M points at once: the M product chains are independent, so evaluating
-  /// them side by side hides the latency of each (the continuation path's Halley steps).
-  template <std::size_t M>
-  void with_curvature(const std::array<T, M>& s, std::array<Value2, M>& out) const {
-    std::array<T, M> p, dp, d2p, q, dq, d2q;
-    chain<2>(inv_lambda_, nl_, s, false, p, dp, d2p);
-    chain<2>(inv_mu_, nm_, s, true, q, dq, d2q);
-    for (std::size_t k = 0; k < M; ++k)
-      out[k] = {p[k] - c2_ * q[k], dp[k] - c2_ * dq[k], d2p[k] - c2_ * d2q[k],
-                std::abs(p[k]) + std::abs(c2_ * q[k])};
-  }
-
-  /// f and f′ at M points at once, with the bound of f's rounding error.
-  template <std::size_t M>
-  void values(const std::array<T, M>& s, std::array<Value, M>& out) const {
-    std::array<T, M> p, dp, ep, q, dq, eq, unused;
-    chain<1, true>(inv_lambda_, nl_, s, false, p, dp, unused, &ep);
-    chain<1, true>(inv_mu_, nm_, s, true, q, dq, unused, &eq);
-    for (std::size_t k = 0; k < M; ++k) {
-      const T f = p[k] - c2_ * q[k];
-      // in units of ε/2: the chains', then c2 = c·Ω·Ω, the product c2·q and the difference
-      const T bound = ep[k] + std::abs(c2_) * eq[k] + 3 * std::abs(c2_ * q[k]) + std::abs(f);
-      out[k] = {f, dp[k] - c2_ * dq[k], bound / 2};
-    }
-  }
-
-  /// count_moving at M points at once (the certificate of a set of roots).
-  template <std::size_t M>
-  void count_moving(std::array<T, M> s, std::array<int, M>& out) const {
-    std::array<int, M> n_mu, n_nu;
-    std::array<T, M> p, q, unused;
-    for (std::size_t k = 0; k < M; ++k) poles_below(s[k], n_mu[k], n_nu[k]);
-    chain<0>(inv_lambda_, nl_, s, false, p, unused, unused);
-    chain<0>(inv_mu_, nm_, s, true, q, unused, unused);
-    for (std::size_t k = 0; k < M; ++k) out[k] = count_from(n_mu[k], n_nu[k], p[k] - c2_ * q[k]);
-  }
-
-  /// A starting point for root k (0 < k < N − 1), which lies between λ_k and μ_{k−1}: with every
-  /// factor but (1 − s/λ_k) and (1 − s/μ_{k−1}) frozen, f is linear in s; freezing them at the
-  /// bracket's end and then at that first estimate gives a close second estimate.
-  T middle_guess(int k) const {
-    const T a = std::min(d_.lambda_r[k], d_.mu_r[k - 1]);
-    const T b = std::max(d_.lambda_r[k], d_.mu_r[k - 1]);
-    T x = a;
-    for (int pass = 0; pass < 2; ++pass) {
-      T A = 1, B = c2_ * x;
-      for (int i = 0; i < nl_; ++i)
-        if (i != k) A *= 1 - x * inv_lambda_[i];
-      for (int j = 0; j < nm_; ++j)
-        if (j != k - 1) B *= 1 - x * inv_mu_[j];
-      // A (1 − s/λ_k) = B (1 − s/μ_{k−1})
-      const T s = (B - A) / (B * inv_mu_[k - 1] - A * inv_lambda_[k]);
-      if (!(s > a && s < b)) break;
-      x = s;
-    }
-    return x;
-  }
-
-  /// A starting point for the lowest root: f ≈ (1 − s/λ_0) − cΩ² s near s = 0.
-  T lowest_guess() const { return 1 / (inv_lambda_[0] + c2_); }
-
-  /// s, or a point a few ulps above it when s is exactly some μ or ν (where A_r is singular):
-  /// the point at which `count_below(s)` counts.
-  T off_pole(T s) const {
-    for (int pass = 0; pass < 2; ++pass) {
-      bool on_pole = false;
-      for (int j = 0; j < nm_; ++j) on_pole |= (d_.mu_r[j] == s);
-      for (int j = 0; j < nn_; ++j) on_pole |= (d_.nu_r[j] == s);
-      if (!on_pole) break;
-      s *= 1 + 4 * std::numeric_limits<T>::epsilon();
-    }
-    return s;
-  }
-
-  /// Number of eigenfrequencies ω with ω² < s (the inertia count of P(√s)), s > 0.
-  int count_below(T s) const {
-    int n = count_moving(s);
-    for (int i = 0; i < d_.decoupled; ++i) n += d_.fixed[i] < s;
-    return n;
-  }
-
-  /// The same count for the roots of f alone (the modes the gyroscopic pair reaches).
-  int count_moving(T s) const {
-    int n_mu, n_nu;
-    poles_below(s, n_mu, n_nu);
-    return count_from(n_mu, n_nu, value(s));
-  }
-
-  /// count_moving(s) when f's sign there stands clear of its rounding, else −1: next to a root
-  /// f is within its error, and the count could be off by one. One evaluation, at the point
-  /// the count is taken (off any pole).
-  int count_moving_if_clear(T s) const {
-    int n_mu, n_nu;
-    poles_below(s, n_mu, n_nu);
-    std::array<Value, 1> v;
-    values(std::array<T, 1>{s}, v);
-    if (!(std::abs(v[0].f) > 2 * std::numeric_limits<T>::epsilon() * v[0].scale)) return -1;
-    return count_from(n_mu, n_nu, v[0].f);
-  }
-
-  T c2() const { return c2_; }
-
-  /// cΩ² s Π(1 − s/μ): the gyroscopic term of f.
-  T gyroscopic_term(T s) const {
-    const std::array<T, 1> x{s};
-    std::array<T, 1> q, unused;
-    chain<0>(inv_mu_, nm_, x, true, q, unused, unused);
-    return c2_ * q[0];
-  }
-
- private:
-  // x Π(1 − s/r_i) over the inverse roots inv[0 .. n), with x = s (times_s) or 1, and its first
-  // D derivatives (D ≤ 2), at M points side by side; f is p − cΩ² q with p, q two such chains.
-  // With Bound, *bound gets a first-order bound of p's rounding error in units of ε/2: each
-  // factor carries 2|s/r| (the product s·(1/r) and the rounded 1/r) and |1 − s/r| (the sum),
-  // each product |p| once more.
-  template <int D, bool Bound = false, std::size_t M>
-  static void chain(const std::array<T, N>& inv, int n, const std::array<T, M>& s, bool times_s,
-                    std::array<T, M>& p, std::array<T, M>& dp, std::array<T, M>& d2p,
-                    std::array<T, M>* bound = nullptr) {
-    for (std::size_t k = 0; k < M; ++k) {
-      p[k] = times_s ? s[k] : T(1);
-      if constexpr (D >= 1) dp[k] = times_s ? T(1) : T(0);
-      if constexpr (D >= 2) d2p[k] = 0;
-      if constexpr (Bound) (*bound)[k] = 0;
-    }
-    for (int i = 0; i < n; ++i) {
-      const T slope = -inv[i];
-      for (std::size_t k = 0; k < M; ++k) {
-        const T t = s[k] * slope, fac = 1 + t;
-        if constexpr (D >= 2) d2p[k] = d2p[k] * fac + 2 * slope * dp[k];
-        if constexpr (D >= 1) dp[k] = dp[k] * fac + slope * p[k];
-        if constexpr (Bound)
-          (*bound)[k] = (*bound)[k] * std::abs(fac) + 2 * std::abs(p[k]) * (std::abs(t) + std::abs(fac));
-        p[k] *= fac;
-      }
-    }
-  }
-
-  // How many μ and ν lie below s, after moving s off any of them as off_pole does.
-  void poles_below(T& s, int& n_mu, int& n_nu) const {
-    for (int pass = 0;; ++pass) {
-      bool on_pole = false;
-      n_mu = n_nu = 0;
-      for (int j = 0; j < nm_; ++j) n_mu += d_.mu_r[j] < s, on_pole |= d_.mu_r[j] == s;
-      for (int j = 0; j < nn_; ++j) n_nu += d_.nu_r[j] < s, on_pole |= d_.nu_r[j] == s;
-      if (!on_pole || pass == 2) return;
-      s *= 1 + 4 * std::numeric_limits<T>::epsilon();
-    }
-  }
-
-  // The inertia count from the pole counts below s and f(s).
-  static int count_from(int n_mu, int n_nu, T f) {
-    const int sign_det = (f > 0) - (f < 0);
-    const int det_c = (n_mu % 2) ? -sign_det : sign_det;
-    const bool s_xx_negative = ((n_mu + n_nu) % 2) != 0;
-    if (det_c < 0) return n_mu + 1;
-    if (det_c > 0) return n_mu + (s_xx_negative ? 2 : 0);
-    return n_mu + (s_xx_negative ? 1 : 0);
-  }
-
-  const SpectralData<T, N>& d_;
-  T c2_;
-  int nl_, nm_, nn_;  // sizes of the reduced sets
-  std::array<T, N> inv_lambda_;
-  std::array<T, N> inv_mu_;
-};
 
 /// What a sweep carries from one Ω point to the next: the roots of f (s = ω² of the modes that
 /// move with Ω) at the last few points, newest first. Start each run of points with a
@@ -467,10 +44,8 @@ class GyroscopicSolver {
 
   GyroscopicSolver(const SpectralData<T, N>& d, SolverOptions options)
       : opt_(options), d_(d), inv_(d),
-        close_(std::min(T(1e-2), std::cbrt(T(options.rel_tol) / 4) / 16)) {
-    if (!(options.rel_tol > 0) || !std::isfinite(options.rel_tol))
-      throw std::invalid_argument("rel_tol must be finite and > 0");
-    if (options.max_iterations < 1) throw std::invalid_argument("max_iterations must be >= 1");
+        tol_(options) {
+    options.validate();
   }
 
   const SolverOptions& options() const noexcept { return opt_; }
@@ -532,14 +107,14 @@ class GyroscopicSolver {
   }
 
   // Halley steps on all roots side by side from the increasing guesses x, then the certificate.
-  // Halley's method is cubic: a root whose Newton step falls below `close_` is taken to be
+  // Halley's method is cubic: a root whose Newton step falls below `halley_done` is taken to be
   // within the tolerance after that step, which the evaluation at the final point (needed for
   // the certificate anyway) then confirms; this saves one evaluation of f, f′, f″ per point.
   bool polish(const CharacteristicFunction<T, N>& f, std::array<T, N>& x,
               Spectrum<T, N>& out) const {
     const int n = f.degree();
     for (int k = n; k < N; ++k) x[k] = x[n - 1];  // unused lanes: harmless copies
-    const T tol = T(opt_.rel_tol) / 4;
+    const T tol = tol_.polish;
     std::array<bool, N> done{};
     std::array<int, N> its{};
     std::array<typename CharacteristicFunction<T, N>::Value2, N> v;
@@ -567,7 +142,7 @@ class GyroscopicSolver {
         if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
         x[k] -= step;
         // judged by the Newton step: Halley's also vanishes at an extremum of f, not a root
-        if (std::abs(newton) <= close_ * x[k]) done[k] = true, --left;
+        if (std::abs(newton) <= tol_.halley_done * x[k]) done[k] = true, --left;
       }
     }
     for (int k = 1; k < n; ++k)
@@ -621,7 +196,7 @@ class GyroscopicSolver {
     if (n > 2) top = std::max(top, d_.mu_r[n - 3]);
     top = std::max(top, std::pow(d_.I1_over_I0 * gyricity, 2)) * 2;
     int n_top = f.count_moving(top);
-    for (int i = 0; n_top < n && i < 4096 && std::isfinite(top); ++i)
+    for (int i = 0; n_top < n && i < Tolerances<T>::max_doublings && std::isfinite(top); ++i)
       n_top = f.count_moving(top *= 2);
     if (n_top != n) return;  // status failed
     T lo = 0;
@@ -643,11 +218,11 @@ class GyroscopicSolver {
   // moved by more than the tolerance are flagged.
   void check_decoupled(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& moving,
                        std::array<Status, N>& fixed_status) const {
-    const T tol = T(opt_.rel_tol) / 4;
+    const T tol = tol_.polish;
     auto flag = [tol](T shift, T pair) {
       shift = std::min(std::abs(shift), pair);
       if (shift <= tol) return Status::ok;
-      return shift <= T(1e-6) ? Status::ill_conditioned : Status::failed;
+      return shift <= T(Tolerances<T>::usable_limit) ? Status::ill_conditioned : Status::failed;
     };
     std::array<T, N> pair{};
     std::array<bool, N> coupled{};
@@ -699,7 +274,7 @@ class GyroscopicSolver {
   void at_rest(Spectrum<T, N>& out) const {
     for (int k = 0; k < branches;) {
       int n = 1;
-      while (k + n < branches && d_.lambda[k + n] - d_.lambda[k] <= 16 * eps() * d_.lambda[k + n])
+      while (k + n < branches && d_.lambda[k + n] - d_.lambda[k] <= Tolerances<T>::at_rest_eps * eps() * d_.lambda[k + n])
         ++n;
       for (int j = k; j < k + n; ++j) {
         Root<T>& r = out.roots[j];
@@ -713,13 +288,13 @@ class GyroscopicSolver {
     }
   }
 
-  // Fast path. f is a real polynomial of degree 6 in s whose roots are all real and positive,
+  // Fast path. f is a real polynomial in s (degree N less the decoupled modes) whose roots are all real and positive,
   // so Laguerre's iteration started left of all remaining roots climbs monotonically to the
   // nearest one; deflating the roots already found makes that the next root. The result is
   // accepted only if the inertia count then certifies one root between consecutive midpoints;
   // otherwise the bisection path takes over.
   bool laguerre(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out) const {
-    const T tol = T(opt_.rel_tol) / 4;
+    const T tol = tol_.polish;
     const int n = f.degree();
     std::array<T, branches> s{};
     std::array<int, branches> its{};
@@ -789,7 +364,7 @@ class GyroscopicSolver {
   // The same with f evaluated at x already.
   void finish(Root<T>& r, T x, const typename CharacteristicFunction<T, N>::Value& v, Status st,
               int iterations) const {
-    const T tol = T(opt_.rel_tol);
+    const T tol = tol_.request;
     r.omega = std::sqrt(x);
     r.iterations = iterations;
     r.multiplicity = 1;
@@ -814,8 +389,8 @@ class GyroscopicSolver {
       refine(work, lo, hi, n_lo);
       return;
     }
-    const T width_floor = std::max(T(opt_.rel_tol), 16 * eps()) * hi;
-    const bool splittable = hi - lo > width_floor && depth < 400;
+    const T width_floor = std::max(tol_.request, 16 * eps()) * hi;
+    const bool splittable = hi - lo > width_floor && depth < Tolerances<T>::max_bisection_depth;
     T mid = split(lo, hi);
     int n_mid = -1;
     // a point within rounding of a root gives no count: two more beside it
@@ -850,7 +425,7 @@ class GyroscopicSolver {
   // One simple root in (lo, hi): f has sign (−1)^k at lo and (−1)^(k+1) at hi.
   void refine(Work& work, T lo, T hi, int k) const {
     const T sign_lo = (k % 2) ? T(-1) : T(1);
-    const T tol = T(opt_.rel_tol);
+    const T tol = tol_.request;
     int it = work.bisections;
     work.bisections = 0;
     // first iterate: a Newton step from whichever end lands inside the bracket
@@ -897,7 +472,7 @@ class GyroscopicSolver {
   SolverOptions opt_;
   SpectralData<T, N> d_;
   typename CharacteristicFunction<T, N>::Inverses inv_;
-  T close_;  // cbrt(tolerance) / 16: see polish
+  Tolerances<T> tol_;
 };
 
 template <class T, int N>
@@ -956,8 +531,8 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
   for (const Root<T>& r : out.roots) st = worst(st, r.status);
   // Data that rounding has spoilt beyond the request cannot give an accurate root; beyond
   // 1e-6 (what ill_conditioned still promises) the values are not to be used at all.
-  if (d_.accuracy > T(opt_.rel_tol)) {
-    const Status flag = d_.accuracy > T(1e-6) ? Status::failed : Status::ill_conditioned;
+  if (d_.accuracy > tol_.request) {
+    const Status flag = d_.accuracy > T(Tolerances<T>::usable_limit) ? Status::failed : Status::ill_conditioned;
     st = worst(st, flag);
     for (Root<T>& r : out.roots) r.status = worst(r.status, flag);
   }

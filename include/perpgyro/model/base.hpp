@@ -1,6 +1,6 @@
 // The base of the X-beam: the springs with which each base kind resists the axial
-// translation U_p and the two tilts (MODEL.md §3; paper eqs. 2.13-2.15 and B5, B6, B8; the
-// square and rectangular plates through plate_stiffness.hpp).
+// translation U_p and the two tilts (docs/equations.md §4-§6; paper eqs. 2.13-2.15 and B5, B6, B8;
+// the square and rectangular plates through plate_stiffness.hpp).
 #pragma once
 
 #include <cmath>
@@ -8,15 +8,15 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "parameters.hpp"
-#include "plate_stiffness.hpp"
-#include "status.hpp"
+#include <perpgyro/model/parameters.hpp>
+#include <perpgyro/plate/stiffness.hpp>
+#include <perpgyro/solve/status.hpp>
 
 namespace perpgyro {
 
 /// Springs at the X-beam's base. The lateral translations and the twist are always held.
 /// The tilt about y (φ_y, the plate's deflection ∝ z) acts in the beam's (w, θy) plane, the tilt
-/// about z (φ_z, deflection ∝ y) in its (v, θz) plane (EQUATIONS.md §3, §4).
+/// about z (φ_z, deflection ∝ y) in its (v, θz) plane (docs/equations.md §4.1, §7.2).
 template <class T>
 struct BaseSprings {
   bool clamped = true;  ///< true: U_p and both tilts held (the springs below are infinite)
@@ -54,7 +54,7 @@ BaseSprings<T> base_springs(const Parameters<T>& p) {
   if (is_polygon_plate(p.base)) {
     if constexpr (!std::is_floating_point_v<T>) {
       // the plate solver is not differentiable through (sensitivities refuse these bases)
-      throw std::invalid_argument("square and rectangular plates need a floating-point scalar");
+      throw ParameterError("base", "square and rectangular plates need a floating-point scalar");
     } else {
       const PlateStiffness<T> k =
           rectangular_plate_stiffness(p.plate_side_y(), p.plate_side_z(), p.a_x, D);
@@ -83,7 +83,7 @@ BaseSprings<T> base_springs(const Parameters<T>& p) {
   return s;
 }
 
-#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see roots.hpp
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template BaseSprings<double> base_springs<double>(const Parameters<double>&);
 extern template BaseSprings<long double> base_springs<long double>(const Parameters<long double>&);
 #endif

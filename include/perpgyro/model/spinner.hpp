@@ -1,13 +1,13 @@
 // The spinner at the Z-beam's tip: its mass matrix M and gyroscopic matrix G in the tip
 // unknowns [u, v, w, θx, θy, θz], and the Hermitian dynamic stiffness
-// P(ω) = K − ω²M + iωΩG of any tip stiffness K (MODEL.md §4, §5).
+// P(ω) = K − ω²M + iωΩG of any tip stiffness K (docs/equations.md §3, §12.1).
 #pragma once
 
 #include <complex>
 
 #include <Eigen/Core>
 
-#include "junction.hpp"
+#include <perpgyro/model/junction.hpp>
 
 namespace perpgyro {
 

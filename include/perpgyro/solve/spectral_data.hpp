@@ -1,0 +1,173 @@
+// The Ω-independent data of a gyroscopic system with a rank-2 gyroscopic term, from which each
+// Ω point becomes a real polynomial equation in s = ω² (docs/equations.md §12.2, §12.6).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <perpgyro/solve/result.hpp>
+
+namespace perpgyro {
+namespace detail {
+
+/// Ascending eigenvalues of the pencil (K, diag(mass)) for the DOFs in `keep`, each taken from
+/// the form that resolves it to full relative precision: the large ones from M^{-1/2} K M^{-1/2},
+/// the small ones from the inverse of that matrix. Dynamic-size matrices: this runs once per
+/// parameter set, and one instantiation of the eigensolver serves every size.
+template <int N, class W, int M>
+std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
+                                    const Eigen::Matrix<W, M, 1>& mass,
+                                    const std::array<int, N>& keep) {
+  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
+  MatX Kt(N, N);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j)
+      Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
+  Kt = (Kt + Kt.transpose()).eval() / 2;
+  MatX Ft = Kt.llt().solve(MatX::Identity(N, N));
+  Ft = (Ft + Ft.transpose()).eval() / 2;
+  Eigen::SelfAdjointEigenSolver<MatX> ek(Kt, Eigen::EigenvaluesOnly);
+  const W lo = ek.eigenvalues()(0), hi = ek.eigenvalues()(N - 1);
+  std::array<W, N> out;
+  for (int i = 0; i < N; ++i) out[i] = ek.eigenvalues()(i);
+  ek.compute(Ft, Eigen::EigenvaluesOnly);
+  for (int i = 0; i < N; ++i) {
+    const W from_f = 1 / ek.eigenvalues()(N - 1 - i);
+    if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace detail
+
+/// The Ω-independent data of an N-DOF gyroscopic system K − ω²M + iωΩG (M diagonal, G of rank
+/// 2 coupling DOFs a and b) that turn each Ω point into a real degree-N equation in s = ω².
+template <class T, int N>
+struct SpectralData {
+  static_assert(N >= 3, "the gyroscopic pair and at least one other DOF");
+  std::array<T, N> lambda;   ///< squared frequencies of the non-spinning system, ascending
+  std::array<T, N - 2> mu;   ///< the same with DOFs a and b locked
+  std::array<T, N - 1> nu;   ///< the same with b alone locked
+  T c;                       ///< I1² det K_r / det K = I1² det F_ab  [s⁴]
+  T I1_over_I0;              ///< I1 / M_aa: slope of the nutation asymptote ω ~ (I1/I0) Ω
+  // A mode in which DOFs a and b do not move is a mode of all three pencils (λ = μ = ν): its
+  // frequency does not change with Ω and f(s) has the factor (1 − s/λ) in both terms. Such
+  // modes are taken out, and the solver works on the reduced sets below (the first
+  // N − decoupled, N − 2 − decoupled and N − 1 − decoupled entries).
+  int decoupled = 0;            ///< how many modes the gyroscopic pair does not reach
+  std::array<T, N> fixed{};     ///< their squared frequencies, ascending
+  std::array<T, N> fixed_gap{};  ///< 1/μ − 1/λ of each, in the precision of the computation
+  std::array<T, N> lambda_r{};  ///< λ without them
+  std::array<T, N> mu_r{};      ///< μ without them
+  std::array<T, N> nu_r{};      ///< ν without them
+  bool valid = true;  ///< every value finite and positive (false: the data could not be formed)
+  T accuracy = 0;     ///< estimated relative error of the data, from a lower-precision rerun
+};
+
+namespace detail {
+
+// Takes out the modes with λ = μ = ν (to 64 ε relative: the rounding of one mode computed from
+// three pencils, far below any accidental match of three spectra) and records the reduced sets.
+// A weakly coupled mode (λ and μ apart by more) stays in f. The gap of a mode taken out is kept
+// from the working precision W (lambda, mu: the values before rounding to T), where rounding
+// to T may have erased it: near a crossing with a moving branch a gap δ moves the pair by up to
+// √δ, which the solver checks at each Ω (check_decoupled).
+template <class T, int N, class W>
+void take_out_decoupled(SpectralData<T, N>& d, const std::array<W, N>& lambda,
+                        const std::array<W, N - 2>& mu) {
+  std::array<bool, N> used_mu{}, used_nu{};
+  int nl = 0;
+  d.decoupled = 0;
+  for (int i = 0; i < N; ++i) {
+    const T x = d.lambda[i],
+            tol = Tolerances<T>::decoupled_eps * std::numeric_limits<T>::epsilon() * x;
+    int j = -1, k = -1;
+    for (int m = 0; m < N - 2 && j < 0; ++m)
+      if (!used_mu[m] && std::abs(d.mu[m] - x) <= tol) j = m;
+    for (int m = 0; m < N - 1 && k < 0; ++m)
+      if (!used_nu[m] && std::abs(d.nu[m] - x) <= tol) k = m;
+    if (j >= 0 && k >= 0) {
+      used_mu[j] = used_nu[k] = true;
+      d.fixed_gap[d.decoupled] = static_cast<T>(1 / mu[j] - 1 / lambda[i]);
+      d.fixed[d.decoupled++] = x;
+    } else {
+      d.lambda_r[nl++] = x;
+    }
+  }
+  for (int m = 0, j = 0; m < N - 2; ++m)
+    if (!used_mu[m]) d.mu_r[j++] = d.mu[m];
+  for (int m = 0, k = 0; m < N - 1; ++m)
+    if (!used_nu[m]) d.nu_r[k++] = d.nu[m];
+  bool ok = std::isfinite(d.c) && d.c >= 0;
+  for (T x : d.lambda) ok &= std::isfinite(x) && x > 0;
+  for (T x : d.mu) ok &= std::isfinite(x) && x > 0;
+  for (T x : d.nu) ok &= std::isfinite(x) && x > 0;
+  d.valid = ok;
+}
+
+}  // namespace detail
+
+/// Spectral data of K − ω²M + iωΩG with G(a, b) = I1 = −G(b, a), from the flexibility F = K⁻¹
+/// (symmetric positive definite) and the diagonal of M, computed in the precision W.
+/// `F_double`, the same flexibility formed in double, lets the accuracy estimate see the
+/// rounding in F's own formation; without it only the eigenvalue step is rerun.
+template <class T, int N, class W>
+SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
+                                            const Eigen::Matrix<W, N, 1>& mass, int a, int b,
+                                            W I1,
+                                            const Eigen::Matrix<double, N, N>* F_double = nullptr) {
+  using MatN = Eigen::Matrix<W, N, N>;
+  F = (F + F.transpose()).eval() / 2;
+  MatN K = F.llt().solve(MatN::Identity());
+  K = (K + K.transpose()).eval() / 2;
+  std::array<int, N> all{};
+  std::array<int, N - 2> locked{};
+  std::array<int, N - 1> b_locked{};
+  for (int i = 0, l = 0, m = 0; i < N; ++i) {
+    all[i] = i;
+    if (i != a && i != b) locked[l++] = i;
+    if (i != b) b_locked[m++] = i;
+  }
+  const auto lambda = detail::pencil_eigenvalues<N>(K, mass, all);
+  const auto mu = detail::pencil_eigenvalues<N - 2>(K, mass, locked);
+  const auto nu = detail::pencil_eigenvalues<N - 1>(K, mass, b_locked);
+  SpectralData<T, N> d;
+  for (int i = 0; i < N; ++i) d.lambda[i] = static_cast<T>(lambda[i]);
+  for (int i = 0; i < N - 2; ++i) d.mu[i] = static_cast<T>(mu[i]);
+  for (int i = 0; i < N - 1; ++i) d.nu[i] = static_cast<T>(nu[i]);
+  d.c = static_cast<T>(I1 * I1 * (F(a, a) * F(b, b) - F(a, b) * F(b, a)));
+  d.I1_over_I0 = static_cast<T>(I1 / mass(a));
+  detail::take_out_decoupled<T, N, W>(d, lambda, mu);
+  // The rounding loss grows with the stiffness contrast; rerunning in double measures it, and
+  // the loss in W is smaller by about the ratio of the two machine epsilons.
+  if constexpr (!std::is_same_v<W, double>) {
+    using MatD = Eigen::Matrix<double, N, N>;
+    const MatD Fd = F_double ? MatD((*F_double + F_double->transpose()) / 2)
+                             : MatD(F.template cast<double>());
+    MatD Kd = Fd.llt().solve(MatD::Identity());
+    Kd = (Kd + Kd.transpose()).eval() / 2;
+    const Eigen::Matrix<double, N, 1> md = mass.template cast<double>();
+    const auto ld = detail::pencil_eigenvalues<N>(Kd, md, all);
+    const double ratio = double(std::numeric_limits<W>::epsilon()) /
+                         std::numeric_limits<double>::epsilon();
+    double gap = 0;
+    for (int i = 0; i < N; ++i) {
+      const double g = std::abs(ld[i] / double(lambda[i]) - 1);
+      gap = std::max(gap, std::isfinite(g) ? g : 1.0);
+    }
+    // 16: a margin, since rounding errors do not scale with ε exactly
+    d.accuracy = static_cast<T>(Tolerances<T>::accuracy_margin *
+                                 std::max(gap, 4 * std::numeric_limits<double>::epsilon()) * ratio);
+  }
+  return d;
+}
+
+}  // namespace perpgyro

@@ -1,0 +1,15 @@
+// Part of perpgyro::compiled: instantiations that PERPGYRO_EXTERN_TEMPLATES declares `extern`
+// (see solve/model_solver.hpp), compiled once here instead of in every file that uses them.
+// Split over several files so that a parallel build compiles them side by side.
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
+
+namespace perpgyro {
+
+template Matrix6<double> frame_tip_flexibility<double>(const Parameters<double>&);
+template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&);
+template std::array<double, 6> hermitian_eigenfrequencies<double>(const Matrix6<double>&,
+                                                                  const Parameters<double>&,
+                                                                  double);
+
+}  // namespace perpgyro

@@ -1,0 +1,12 @@
+// Part of perpgyro::compiled: instantiations that PERPGYRO_EXTERN_TEMPLATES declares `extern`
+// (see solve/model_solver.hpp), compiled once here instead of in every file that uses them.
+// Split over several files so that a parallel build compiles them side by side.
+#include <perpgyro/analysis/sensitivity.hpp>
+
+namespace perpgyro {
+
+template class SensitivitySolver<Solver<double>>;
+template class SensitivitySolver<ExCtbcSolver<double>>;
+template class SensitivitySolver<ParallelSolver<double>>;
+
+}  // namespace perpgyro

@@ -7,12 +7,21 @@
 #include <limits>
 #include <utility>
 
+#include "svg_doc.hpp"
+
 namespace perpgyro::cli {
 
 namespace {
 
+using svg::num;
+using svg::Scale;
+using svg::Anchor;
+using svg::text;
+using svg::line;
+
 constexpr double width = 820, height = 560;
 constexpr double left = 90, right = 640, top = 50, bottom = 470;
+constexpr svg::Frame frame{left, right, top, bottom};
 constexpr int levels = 48;  // colours of the colour map
 
 // Okabe–Ito, one colour per branch in the contour plot (as in the Campbell diagram).
@@ -31,12 +40,6 @@ constexpr std::array<std::array<double, 3>, 9> viridis = {{{68, 1, 84},
                                                            {173, 220, 48},
                                                            {253, 231, 37}}};
 
-std::string num(const char* format, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, x);
-  return buf;
-}
-
 std::string colour_of(double t) {  // t in [0, 1]
   t = std::clamp(t, 0.0, 1.0) * static_cast<double>(viridis.size() - 1);
   const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(t), viridis.size() - 2);
@@ -47,64 +50,6 @@ std::string colour_of(double t) {  // t in [0, 1]
     c[k] = static_cast<int>(std::lround(viridis[i][k] + f * (viridis[i + 1][k] - viridis[i][k])));
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
   return buf;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
-  return out;
-}
-
-std::string text(double x, double y, const char* anchor, const std::string& body,
-                 const std::string& extra = "") {
-  return "<text x=\"" + num("%.1f", x) + "\" y=\"" + num("%.1f", y) + "\" text-anchor=\"" +
-         anchor + "\"" + extra + ">" + escape(body) + "</text>\n";
-}
-
-std::string line(double x1, double y1, double x2, double y2, const std::string& style) {
-  return "<line x1=\"" + num("%.1f", x1) + "\" y1=\"" + num("%.1f", y1) + "\" x2=\"" +
-         num("%.1f", x2) + "\" y2=\"" + num("%.1f", y2) + "\" " + style + "/>\n";
-}
-
-std::string rect(double x, double y, double w, double h, const std::string& fill) {
-  return "<rect x=\"" + num("%.2f", x) + "\" y=\"" + num("%.2f", y) + "\" width=\"" +
-         num("%.2f", w) + "\" height=\"" + num("%.2f", h) + "\" fill=\"" + fill + "\"/>\n";
-}
-
-double tick_step(double span) {  // 1, 2 or 5 times a power of ten, about six intervals
-  const double raw = span / 6, mag = std::pow(10.0, std::floor(std::log10(raw))), f = raw / mag;
-  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * mag;
-}
-
-// Maps a value to the plot, linearly or logarithmically.
-struct Scale {
-  double lo, hi;
-  bool log;
-  double a, b;  // screen coordinates of lo and hi
-  double operator()(double v) const {
-    const double t = log ? std::log(v / lo) / std::log(hi / lo) : (v - lo) / (hi - lo);
-    return a + t * (b - a);
-  }
-};
-
-// Tick values of an axis: nice linear steps, or 1-2-5 per decade on a log axis.
-std::vector<double> tick_values(const Scale& s) {
-  std::vector<double> out;
-  if (s.log) {
-    // decades counted in integers: a float loop counter would carry rounding from one to the next
-    const int first = int(std::floor(std::log10(s.lo)));
-    const int last = int(std::floor(std::log10(s.hi * (1 + 1e-9))));
-    for (int e = first; e <= last; ++e) {
-      const double d = std::pow(10.0, e);
-      for (double m : {1.0, 2.0, 5.0})
-        if (m * d >= s.lo * (1 - 1e-9) && m * d <= s.hi * (1 + 1e-9)) out.push_back(m * d);
-    }
-    return out;
-  }
-  const double step = tick_step(s.hi - s.lo);
-  for (double k = std::ceil(s.lo / step - 1e-9); k * step <= s.hi + 1e-9 * step; ++k)
-    out.push_back(std::abs(k) < 1e-9 ? 0.0 : k * step);
-  return out;
 }
 
 // Cell edges around sample positions (midpoints, in the axis's own scale), screen coordinates.
@@ -154,15 +99,12 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
   if (!(y.hi > y.lo)) y.log ? (y.lo /= 1.1, y.hi *= 1.1) : (y.lo -= 1, y.hi += 1);
   const std::vector<double> xe = edges(gyricity_, x), ye = edges(param_, y);
 
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num("%g", width) + "\" height=\"" +
-         num("%g", height) + "\" viewBox=\"0 0 " + num("%g", width) + " " + num("%g", height) +
-         "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\">\n";
-  out += "<title>" + escape(title) + "</title>\n<desc>" + escape(desc) + "</desc>\n";
-  out += "<style>.axis{stroke:#000;stroke-width:1}.grid{stroke:#000;stroke-opacity:0.15}"
-         ".contour{fill:none;stroke-width:1.3}</style>\n";
-  out += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
-  out += text(width / 2, 28, "middle", title, " font-size=\"16\"");
+  std::string out =
+      svg::open_document({width, height, "Helvetica, Arial, sans-serif", 13}, title, desc);
+  out += svg::style(".axis{stroke:#000;stroke-width:1}.grid{stroke:#000;stroke-opacity:0.15}"
+                    ".contour{fill:none;stroke-width:1.3}");
+  out += svg::background("#fff");
+  out += text(width / 2, 28, Anchor::middle, title, " font-size=\"16\"");
 
   auto value = [&](std::size_t r, std::size_t c, int k) {
     return omega_[(r * kept_columns_ + c) * branches_ + k];
@@ -188,7 +130,7 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
         while (e < kept_columns_ && level(value(r, e, k)) == l) ++e;
         const std::string fill = l < 0 ? "#d0d0d0" : colour_of((l + 0.5) / levels);
         // rows run upwards: ye[r] is the lower edge on screen (larger y)
-        out += rect(xe[c], ye[r + 1], xe[e] - xe[c] + 0.3, ye[r] - ye[r + 1] + 0.3, fill);
+        out += svg::cell(xe[c], ye[r + 1], xe[e] - xe[c] + 0.3, ye[r] - ye[r + 1] + 0.3, fill);
         c = e;
       }
     out += "</g>\n";
@@ -196,19 +138,17 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
     const double bx = right + 30, bw = 18;
     for (int l = 0; l < levels; ++l) {
       const double y1 = bottom - (l + 1) * (bottom - top) / levels;
-      out += rect(bx, y1, bw, (bottom - top) / levels + 0.3, colour_of((l + 0.5) / levels));
+      out += svg::cell(bx, y1, bw, (bottom - top) / levels + 0.3, colour_of((l + 0.5) / levels));
     }
-    out += "<rect x=\"" + num("%g", bx) + "\" y=\"" + num("%g", top) + "\" width=\"" +
-           num("%g", bw) + "\" height=\"" + num("%g", bottom - top) +
-           "\" fill=\"none\" class=\"axis\"/>\n";
+    out += svg::rect("%g", bx, top, bw, bottom - top, " fill=\"none\" class=\"axis\"") + "\n";
     const Scale bar{lo, hi, false, bottom, top};
-    for (double v : tick_values(bar)) {
+    for (double v : svg::tick_values(bar)) {
       out += line(bx + bw, bar(v), bx + bw + 5, bar(v), "class=\"axis\"");
-      out += text(bx + bw + 8, bar(v) + 4, "start", num("%g", v));
+      out += text(bx + bw + 8, bar(v) + 4, Anchor::start, num("%g", v));
     }
     const double mid = (top + bottom) / 2, lx = bx + bw + 75;
-    out += text(lx, mid, "middle", "\u03c9" + std::string("_") + std::to_string(branch_) + " [rad/s]",
-                " transform=\"rotate(-90 " + num("%.1f", lx) + " " + num("%.1f", mid) + ")\"");
+    out += text(lx, mid, Anchor::middle, "\u03c9" + std::string("_") + std::to_string(branch_) + " [rad/s]",
+                " transform=\"rotate(-90 " + num(lx) + " " + num(mid) + ")\"");
   } else {
     // Contour lines of every branch, by marching squares on the kept cells' centres.
     int row = 0;
@@ -218,7 +158,7 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
         for (std::size_t c = 0; c < kept_columns_; ++c)
           if (std::isfinite(value(r, c, k))) lo = std::min(lo, value(r, c, k)), hi = std::max(hi, value(r, c, k));
       if (!(hi > lo)) continue;
-      const double step = tick_step((hi - lo) / 2);  // about twelve levels
+      const double step = svg::tick_step((hi - lo) / 2);  // about twelve levels
       const char* stroke = branch_colours[k % branch_colours.size()];
       std::string d;
       // levels counted in integers (a float counter would accumulate the step's rounding)
@@ -247,36 +187,29 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
               }
             }
             for (int i = 0; i + 1 < n; i += 2)  // 2 or 4 crossings: one or two segments
-              d += "M" + num("%.1f", cx[i]) + "," + num("%.1f", cy[i]) + "L" +
-                   num("%.1f", cx[i + 1]) + "," + num("%.1f", cy[i + 1]);
+              d += "M" + num(cx[i]) + "," + num(cy[i]) + "L" +
+                   num(cx[i + 1]) + "," + num(cy[i + 1]);
           }
       }
       out += "<path class=\"contour\" stroke=\"" + std::string(stroke) + "\" d=\"" + d + "\"/>\n";
       const double ly = top + 10 + 36 * row++;
       out += line(right + 20, ly, right + 50, ly,
                   "stroke=\"" + std::string(stroke) + "\" stroke-width=\"2.5\"");
-      out += text(right + 58, ly + 4, "start", "branch " + std::to_string(k + 1));
-      out += text(right + 58, ly + 20, "start", "every " + num("%g", step) + " rad/s",
+      out += text(right + 58, ly + 4, Anchor::start, "branch " + std::to_string(k + 1));
+      out += text(right + 58, ly + 20, Anchor::start, "every " + num("%g", step) + " rad/s",
                   " font-size=\"11\"");
     }
   }
   // axes on top of the cells
-  out += "<rect x=\"" + num("%g", left) + "\" y=\"" + num("%g", top) + "\" width=\"" +
-         num("%g", right - left) + "\" height=\"" + num("%g", bottom - top) +
-         "\" fill=\"none\" class=\"axis\"/>\n";
-  for (double v : tick_values(x)) {
-    out += line(x(v), bottom, x(v), bottom + 5, "class=\"axis\"");
-    out += text(x(v), bottom + 20, "middle", num("%g", v));
-  }
-  for (double v : tick_values(y)) {
-    out += line(left - 5, y(v), left, y(v), "class=\"axis\"");
-    out += text(left - 8, y(v) + 4, "end", num("%g", v));
-  }
-  out += text((left + right) / 2, bottom + 45, "middle", "gyricity \u03a9 [rad/s]");
+  out += svg::rect("%g", left, top, right - left, bottom - top, " fill=\"none\" class=\"axis\"") +
+         "\n";
+  out += svg::x_ticks(frame, x, svg::tick_values(x), false);
+  out += svg::y_ticks(frame, y, svg::tick_values(y), false);
+  out += text((left + right) / 2, bottom + 45, Anchor::middle, "gyricity \u03a9 [rad/s]");
   const double mid = (top + bottom) / 2;
-  out += text(24, mid, "middle", axes_.param_label,
-              " transform=\"rotate(-90 24 " + num("%.1f", mid) + ")\"");
-  out += "</svg>\n";
+  out += text(24, mid, Anchor::middle, axes_.param_label,
+              " transform=\"rotate(-90 24 " + num(mid) + ")\"");
+  out += svg::close_document();
   return out;
 }
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+
+#include "svg_doc.hpp"
 
 namespace perpgyro::cli {
 
@@ -10,35 +13,16 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", x);
-  return buf;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
-  return out;
-}
-
-std::string text(double x, double y, const std::string& body, const std::string& extra = "") {
-  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\"" + extra + ">" + escape(body) +
-         "</text>\n";
-}
-
-std::string polyline(const std::vector<std::array<double, 2>>& pts, const std::string& style) {
-  std::string s = "<polyline fill=\"none\" " + style + " points=\"";
-  for (const auto& q : pts) s += num(q[0]) + "," + num(q[1]) + " ";
-  return s + "\"/>\n";
-}
+using svg::circle;
+using svg::line;
+using svg::num;
+using svg::polyline;
+using svg::Anchor;
+using svg::text;
 
 std::string header(double w, double h, const std::string& title, const std::string& desc) {
-  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
-         "width=\"" + num(w) + "\" height=\"" + num(h) + "\" viewBox=\"0 0 " + num(w) + " " +
-         num(h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n<title>" + escape(title) +
-         "</title>\n<desc>" + escape(desc) + "</desc>\n<rect width=\"100%\" height=\"100%\" "
-         "fill=\"white\"/>\n" + text(w / 2, 24, title, " text-anchor=\"middle\" font-size=\"15\"");
+  return svg::open_document({w, h, "sans-serif", 12, "%.1f"}, title, desc) +
+         svg::background("white") + text(w / 2, 24, Anchor::middle, title, " font-size=\"15\"");
 }
 
 // Orthographic view from azimuth 35° off the +y axis towards +z, 20° above the y-z plane:
@@ -72,8 +56,7 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
       return std::array<double, 2>{ox + pw / 2 + (q[0] - c0[0]) * scale,
                                    oy + ph / 2 + 10 - (q[1] - c0[1]) * scale};
     };
-    s += "<rect x=\"" + num(ox + 4) + "\" y=\"" + num(oy + 4) + "\" width=\"" + num(pw - 8) +
-         "\" height=\"" + num(ph - 8) + "\" fill=\"none\" stroke=\"#ccc\"/>\n";
+    s += svg::rect("%.1f", ox + 4, oy + 4, pw - 8, ph - 8, " fill=\"none\" stroke=\"#ccc\"") + "\n";
     std::vector<std::array<double, 2>> rest = {page(-p.H, 0, 0), page(0, 0, 0), page(0, 0, p.L)};
     s += polyline(rest, "stroke=\"#999\" stroke-width=\"3\" stroke-dasharray=\"6,4\"");
     std::string caption = "branch " + std::to_string(m.branch) + ": " +
@@ -121,14 +104,12 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
     s += polyline(orbit, "stroke=\"#009E73\" stroke-width=\"1.5\"");
     // sense of the orbit: a dot at phase 0 and one a little later
     const auto a0 = orbit[0], a1 = orbit[4];
-    s += "<circle cx=\"" + num(a0[0]) + "\" cy=\"" + num(a0[1]) + "\" r=\"3\" fill=\"#009E73\"/>\n";
-    s += "<line x1=\"" + num(a0[0]) + "\" y1=\"" + num(a0[1]) + "\" x2=\"" + num(a1[0]) +
-         "\" y2=\"" + num(a1[1]) + "\" stroke=\"#009E73\" stroke-width=\"3\"/>\n";
+    s += circle(a0[0], a0[1], "3", "fill=\"#009E73\"");
+    s += line(a0[0], a0[1], a1[0], a1[1], "stroke=\"#009E73\" stroke-width=\"3\"");
     // spinner
     const auto tip = page(g * std::real(m.tip(0) * e), g * std::real(m.tip(1) * e),
                           p.L + g * std::real(m.tip(2) * e));
-    s += "<circle cx=\"" + num(tip[0]) + "\" cy=\"" + num(tip[1]) +
-         "\" r=\"6\" fill=\"#E69F00\" stroke=\"black\"/>\n";
+    s += circle(tip[0], tip[1], "6", "fill=\"#E69F00\" stroke=\"black\"");
     s += text(ox + pw / 2, oy + 22, caption, " text-anchor=\"middle\" font-weight=\"bold\"");
     char line[160];
     std::snprintf(line, sizeof line, "tip %s (ellipticity %.3g), spin axis %s",
@@ -142,7 +123,7 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
             " font-size=\"11\"");
   s += text(12, ly + 14, "Deflections scaled so that the largest is 20% of the frame; "
                          "shown at the phase where the motion is largest.", " font-size=\"11\"");
-  return s + "</svg>\n";
+  return s + svg::close_document();
 }
 
 namespace {
@@ -160,6 +141,45 @@ std::string diverging(double v) {
   return buf;
 }
 
+// The largest deflection over a period on the (nr + 1) x nt polar grid: one colour scale.
+double largest_deflection(const PlateField<double>& f, int nr, int nt) {
+  const double a = f.shapes.a, R = f.shapes.R;
+  double umax = 0;
+  for (int i = 0; i <= nr; ++i)
+    for (int j = 0; j < nt; ++j)
+      umax = std::max(umax, std::abs(f(a + (R - a) * i / nr, 2 * pi * j / nt)));
+  return umax > 0 ? umax : 1;
+}
+
+// The crest at `phase`, the largest deflection on a grid twice as fine: (r, theta).
+std::pair<double, double> crest(const PlateField<double>& f, double phase, int nr, int nt) {
+  const double a = f.shapes.a, R = f.shapes.R;
+  double best = -1e300, bt = 0, br = a;
+  for (int i = 0; i <= 2 * nr; ++i)
+    for (int j = 0; j < 2 * nt; ++j) {
+      const double r = a + (R - a) * std::pow(double(i) / (2 * nr), 1.5), t = pi * j / nt;
+      const double v = f.at_phase(r, t, phase);
+      if (v > best) best = v, bt = t, br = r;
+    }
+  return {br, bt};
+}
+
+// The plate's rim, the X-beam's base and the Z-beam's direction (+z, up on the page) on a disc
+// drawn at (cx, cy), `sc` page units per metre.
+std::string disc_marks(double cx, double cy, double sc, double a, double R) {
+  return circle(cx, cy, num(sc * R), "fill=\"none\" stroke=\"black\"") +
+         circle(cx, cy, num(std::max(2.0, sc * a)), "fill=\"black\"") +
+         line(cx, cy, cx, cy - 0.5 * sc * R, "stroke=\"#333\" stroke-width=\"2\"") +
+         text(cx + 4, cy - 0.5 * sc * R, "Z-beam", " font-size=\"10\"");
+}
+
+std::string travel_text(const PlateField<double>& f) {
+  const int sense = f.travel_sense();
+  return sense > 0   ? "the crest (ring) travels counterclockwise as seen from above (+x)"
+         : sense < 0 ? "the crest (ring) travels clockwise as seen from above (+x)"
+                     : "standing pattern (the tilt orbit is flat)";
+}
+
 }  // namespace
 
 std::string plate_svg(const PlateField<double>& f, int frames, const std::string& title,
@@ -169,12 +189,7 @@ std::string plate_svg(const PlateField<double>& f, int frames, const std::string
   std::string s = header(w, h, title, desc);
   const double a = f.shapes.a, R = f.shapes.R;
   const int nr = 18, nt = 72;
-  // colour scale: the largest deflection over the period
-  double umax = 0;
-  for (int i = 0; i <= nr; ++i)
-    for (int j = 0; j < nt; ++j)
-      umax = std::max(umax, std::abs(f(a + (R - a) * i / nr, 2 * pi * j / nt)));
-  if (!(umax > 0)) umax = 1;
+  const double umax = largest_deflection(f, nr, nt);
   // radial cells spaced so that the region near the inclusion, where the field varies fastest,
   // is resolved: r = a + (R − a) ((i / nr)^1.5)
   auto radius = [&](int i) { return a + (R - a) * std::pow(double(i) / nr, 1.5); };
@@ -198,37 +213,20 @@ std::string plate_svg(const PlateField<double>& f, int frames, const std::string
              "\" stroke-width=\"0.3\"/>\n";
       }
     s += "</g>\n";
-    s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(sc * R) +
-         "\" fill=\"none\" stroke=\"black\"/>\n";
-    s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(std::max(2.0, sc * a)) +
-         "\" fill=\"black\"/>\n";
-    // the Z-beam's direction (+z, up on the page)
-    s += "<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx) + "\" y2=\"" +
-         num(cy - 0.5 * sc * R) + "\" stroke=\"#333\" stroke-width=\"2\"/>\n";
-    s += text(cx + 4, cy - 0.5 * sc * R, "Z-beam", " font-size=\"10\"");
+    s += disc_marks(cx, cy, sc, a, R);
     // the crest: largest deflection at this phase
-    double best = -1e300, bt = 0, br = a;
-    for (int i = 0; i <= 2 * nr; ++i)
-      for (int j = 0; j < 2 * nt; ++j) {
-        const double r = a + (R - a) * std::pow(double(i) / (2 * nr), 1.5), t = pi * j / nt;
-        const double v = f.at_phase(r, t, phase);
-        if (v > best) best = v, bt = t, br = r;
-      }
-    s += "<circle cx=\"" + num(cx + sc * br * std::cos(bt)) + "\" cy=\"" +
-         num(cy - sc * br * std::sin(bt)) + "\" r=\"4\" fill=\"none\" stroke=\"black\" "
-         "stroke-width=\"1.5\"/>\n";
+    const auto [br, bt] = crest(f, phase, nr, nt);
+    s += circle(cx + sc * br * std::cos(bt), cy - sc * br * std::sin(bt), "4",
+                "fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"");
     char lab[64];
     std::snprintf(lab, sizeof lab, "ωt = %d°", static_cast<int>(std::lround(360.0 * k / frames)));
     s += text(cx, cy + 0.5 * cell - 8, lab, " text-anchor=\"middle\"");
   }
-  const int sense = f.travel_sense();
-  const std::string travel = sense > 0   ? "the crest (ring) travels counterclockwise as seen from above (+x)"
-                             : sense < 0 ? "the crest (ring) travels clockwise as seen from above (+x)"
-                                         : "standing pattern (the tilt orbit is flat)";
+  const std::string travel = travel_text(f);
   s += text(12, h - 40, "Viewed from above (+x): y to the right, z up. Red: deflection along +x, "
                         "blue: along -x; one scale for all frames.", " font-size=\"11\"");
   s += text(12, h - 24, travel + "; black disc: the X-beam's base (radius a_x).", " font-size=\"11\"");
-  return s + "</svg>\n";
+  return s + svg::close_document();
 }
 
 namespace {
@@ -253,11 +251,7 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
   std::string s = header(w, h, title, desc);
   const double a = f.shapes.a, R = f.shapes.R;
   const int nr = 18, nt = 72;
-  double umax = 0;
-  for (int i = 0; i <= nr; ++i)
-    for (int j = 0; j < nt; ++j)
-      umax = std::max(umax, std::abs(f(a + (R - a) * i / nr, 2 * pi * j / nt)));
-  if (!(umax > 0)) umax = 1;
+  const double umax = largest_deflection(f, nr, nt);
   auto radius = [&](int i) { return a + (R - a) * std::pow(double(i) / nr, 1.5); };
   const double cx = w / 2, cy = 50 + cell / 2, sc = 0.42 * cell / R;
   auto P = [&](double r, double t) {
@@ -292,24 +286,11 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
     }
   }
   s += "</g>\n";
-  s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(sc * R) +
-       "\" fill=\"none\" stroke=\"black\"/>\n";
-  s += "<circle cx=\"" + num(cx) + "\" cy=\"" + num(cy) + "\" r=\"" + num(std::max(2.0, sc * a)) +
-       "\" fill=\"black\"/>\n";
-  s += "<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx) + "\" y2=\"" +
-       num(cy - 0.5 * sc * R) + "\" stroke=\"#333\" stroke-width=\"2\"/>\n";
-  s += text(cx + 4, cy - 0.5 * sc * R, "Z-beam", " font-size=\"10\"");
+  s += disc_marks(cx, cy, sc, a, R);
   // the crest ring and the phase label, frame by frame
   std::string xs, ys;
   for (int k = 0; k < frames; ++k) {
-    const double phase = 2 * pi * k / frames;
-    double best = -1e300, bt = 0, br = a;
-    for (int i = 0; i <= 2 * nr; ++i)
-      for (int j = 0; j < 2 * nt; ++j) {
-        const double r = a + (R - a) * std::pow(double(i) / (2 * nr), 1.5), t = pi * j / nt;
-        const double v = f.at_phase(r, t, phase);
-        if (v > best) best = v, bt = t, br = r;
-      }
+    const auto [br, bt] = crest(f, 2 * pi * k / frames, nr, nt);
     xs += (k ? ";" : "") + num(cx + sc * br * std::cos(bt));
     ys += (k ? ";" : "") + num(cy - sc * br * std::sin(bt));
   }
@@ -324,12 +305,9 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
     std::snprintf(lab, sizeof lab, "ωt = %d°", static_cast<int>(std::lround(360.0 * k / frames)));
     s += "<text class=\"phase\" x=\"" + num(cx) + "\" y=\"" + num(cy + 0.5 * cell - 4) +
          "\" text-anchor=\"middle\" visibility=\"" + (k == 0 ? "visible" : "hidden") + "\">" +
-         escape(lab) + discrete_animation("visibility", vis) + "</text>\n";
+         svg::escape(lab) + discrete_animation("visibility", vis) + "</text>\n";
   }
-  const int sense = f.travel_sense();
-  const std::string travel = sense > 0   ? "the crest (ring) travels counterclockwise as seen from above (+x)"
-                             : sense < 0 ? "the crest (ring) travels clockwise as seen from above (+x)"
-                                         : "standing pattern (the tilt orbit is flat)";
+  const std::string travel = travel_text(f);
   char per[96];
   std::snprintf(per, sizeof per, "One period in 3 s, %d phases; ", frames);
   s += text(12, h - 56, std::string(per) + "viewed from above (+x): y to the right, z up.",
@@ -337,7 +315,7 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
   s += text(12, h - 40, "Red: deflection along +x, blue: along -x; black disc: the X-beam's base.",
             " font-size=\"11\"");
   s += text(12, h - 24, travel + ".", " font-size=\"11\"");
-  return s + "</svg>\n";
+  return s + svg::close_document();
 }
 
 }  // namespace perpgyro::cli

@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 #include "options.hpp"
 
@@ -52,11 +54,55 @@ extern "C" void remove_pending_and_exit(int sig) {
 
 std::string error_text(int err) { return std::strerror(err); }
 
+// The absolute path with "." and ".." resolved, and symbolic links as far as the path exists.
+std::filesystem::path normalized(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  if (ec) return fs::path(path).lexically_normal();
+  const fs::path resolved = fs::weakly_canonical(absolute, ec);
+  return ec ? absolute.lexically_normal() : resolved;
+}
+
 }  // namespace
 
 void install_cleanup_handlers() {
   for (int sig : {SIGINT, SIGTERM, SIGHUP})  // a signal ignored by the parent (nohup) stays so
     if (std::signal(sig, remove_pending_and_exit) == SIG_IGN) std::signal(sig, SIG_IGN);
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  if (a.empty() || b.empty()) return false;
+  std::error_code ec_a, ec_b;
+  if (fs::exists(a, ec_a) && fs::exists(b, ec_b)) {
+    std::error_code ec;
+    const bool same = fs::equivalent(a, b, ec);
+    if (!ec) return same;
+  }
+  return normalized(a) == normalized(b);
+}
+
+void check_distinct(const std::string& a, const char* a_option, const std::string& b,
+                    const char* b_option) {
+  if (same_file(a, b))
+    throw UsageError(std::string(a_option) + " and " + b_option + " name the same file '" + a +
+                     "'");
+}
+
+CommandOutputs::CommandOutputs(const std::string& output_path, const std::string& plot_path,
+                               bool table_optional) {
+  check_distinct(plot_path, "--plot", output_path, "--output");
+  if (!table_optional || !output_path.empty()) table.emplace(output_path, "--output");
+  if (!plot_path.empty()) plot.emplace(plot_path, "--plot");
+}
+
+void CommandOutputs::commit(std::string_view drawing) {
+  if (plot) {
+    plot->write(drawing);
+    plot->commit();
+  }
+  if (table) table->commit();
 }
 
 OutputFile::OutputFile(const std::string& path, const char* option) : path_(path) {

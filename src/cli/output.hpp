@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -30,6 +31,28 @@ class OutputFile {
   std::string temp_;    // empty when writing in place
   std::FILE* file_ = nullptr;
   bool committed_ = false;
+};
+
+/// Whether the paths `a` and `b` name one file: the same device and inode when both exist,
+/// else the same absolute path once normalized (symbolic links in its existing part resolved).
+/// An empty path names no file.
+bool same_file(const std::string& a, const std::string& b);
+
+/// Throws UsageError "<a_option> and <b_option> name the same file 'a'" when same_file(a, b).
+void check_distinct(const std::string& a, const char* a_option, const std::string& b,
+                    const char* b_option);
+
+/// A command's two outputs, --output (the table) and --plot (the drawing), checked to be two
+/// files and opened before anything is computed, so that either is bad input at once.
+/// `table_optional`: no table without --output (otherwise "" is stdout); no drawing without
+/// --plot.
+struct CommandOutputs {
+  CommandOutputs(const std::string& output_path, const std::string& plot_path,
+                 bool table_optional = false);
+  /// Writes `drawing` to the plot and commits it, then commits the table.
+  void commit(std::string_view drawing);
+
+  std::optional<OutputFile> table, plot;
 };
 
 /// Removes any uncommitted temporary file when the process gets SIGINT, SIGTERM or SIGHUP.

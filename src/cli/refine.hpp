@@ -36,9 +36,8 @@ class Refiner {
       const std::string& path = vm["crossings"].as<std::string>();
       if (path.empty() || path == "-")
         throw UsageError("--crossings needs a file name (without it the report goes to stderr)");
-      if (path == s.output || path == s.plot)
-        throw UsageError("--crossings and --" + std::string(path == s.output ? "output" : "plot") +
-                         " name the same file '" + path + "'");
+      check_distinct(path, "--crossings", s.output, "--output");
+      check_distinct(path, "--crossings", s.plot, "--plot");
       file_.emplace(path, "--crossings");
     }
     scanner_.emplace(s.grid);

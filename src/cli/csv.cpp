@@ -19,14 +19,15 @@ std::string shortest(double x) {
 }
 
 CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
-                     std::vector<std::string> sensitivities, std::vector<std::string> labels)
+                     std::vector<std::string> sensitivities, std::vector<std::string> labels,
+                     const std::string& lead)
     : out_(out),
       format_(format),
       families_(std::move(families)),
       sensitivities_(std::move(sensitivities)),
       labels_(std::move(labels)),
       named_(families_.size() > 1) {
-  std::string header = "Omega";
+  std::string header = (lead.empty() ? "" : lead + ",") + "Omega";
   if (format_ == Format::long_) {
     header += named_ ? ",model,branch,omega" : ",branch,omega";
     header += ",status";
@@ -53,6 +54,7 @@ void CsvWriter::format(std::string& out, double gyricity, const RootsView* views
   if (format_ == Format::long_) {
     for (std::size_t f = 0; f < n; ++f)
       for (int k = 0; k < views[f].branches; ++k) {
+        out += lead_;
         append_number(out, gyricity);
         if (named_) (out += ',') += families_[f].name;
         out += ',';
@@ -69,6 +71,7 @@ void CsvWriter::format(std::string& out, double gyricity, const RootsView* views
       }
     return;
   }
+  out += lead_;
   append_number(out, gyricity);
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < views[f].branches; ++k) {

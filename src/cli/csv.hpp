@@ -26,8 +26,13 @@ class CsvWriter {
   /// wide `domega_<k>_d<name>` after the status column, name-major; long `domega_d<name>`.
   /// `labels`: names of extra text columns per branch (single family only), after the
   /// sensitivities: wide `<name>_<k>`, name-major; long `<name>`.
+  /// `lead`: the name of a first column, before Omega (map: the varied parameter), whose value
+  /// set_lead() gives for the rows that follow.
   CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
-            std::vector<std::string> sensitivities = {}, std::vector<std::string> labels = {});
+            std::vector<std::string> sensitivities = {}, std::vector<std::string> labels = {},
+            const std::string& lead = "");
+  /// The lead column's text in the rows formatted from now on.
+  void set_lead(const std::string& value) { lead_ = value + ','; }
   /// The rows of one Ω point; views[f] holds family f's roots; `extra[k * names + p]` the
   /// sensitivity p of branch k (when sensitivities were named), `text[k * labels + l]` the
   /// label l of branch k (when labels were named).
@@ -50,6 +55,7 @@ class CsvWriter {
   std::vector<std::string> sensitivities_;
   std::vector<std::string> labels_;
   bool named_;       // more than one family: prefixed columns
+  std::string lead_;  // the lead column's value and its comma, or nothing
   std::string buf_;  // reused between blocks
 };
 

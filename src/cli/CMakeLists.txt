@@ -12,6 +12,7 @@ perpgyro_warnings(perpgyro_cli_core)
 
 add_executable(perpgyro_cli
   main.cpp
+  commands.cpp
   svg_doc.cpp
   svg.cpp
   sweep.cpp

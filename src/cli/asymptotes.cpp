@@ -39,10 +39,7 @@ int write_asymptotes(const Settings& s, const SolverT& solver) {
 
 }  // namespace
 
-int run_asymptotes(const std::vector<std::string>& args) {
-  const std::optional<Settings> parsed = parse(Command::asymptotes, args);
-  if (!parsed) return exit_ok;  // --help
-  const Settings& s = *parsed;
+int run_asymptotes(const Settings& s) {
   if (s.model == "parallel") return write_asymptotes(s, ParallelSolver<double>(s.params));
   if (s.model == "ex-ctbc") return write_asymptotes(s, ExCtbcSolver<double>(s.params));
   return write_asymptotes(s, Solver<double>(s.params));

@@ -47,15 +47,16 @@ int write_critical(const Settings& s, const std::vector<double>& orders, const S
 
 }  // namespace
 
-int run_critical(const std::vector<std::string>& args) {
+boost::program_options::options_description critical_options() {
   namespace po = boost::program_options;
   po::options_description extra("Critical speeds", 100);
   extra.add_options()("orders", po::value<std::string>()->value_name("K1,K2,..."),
                       "required: the excitation orders k of the lines omega = k Omega, each > 0 "
                       "(1: unbalance, 3: three-bladed rotor)");
-  const std::optional<Settings> parsed = parse(Command::critical, args, &extra);
-  if (!parsed) return exit_ok;  // --help
-  const Settings& s = *parsed;
+  return extra;
+}
+
+int run_critical(const Settings& s) {
   if (!s.values.count("orders")) throw UsageError("--orders is required, e.g. --orders 1,3");
   const std::vector<double> orders = parse_orders(s.values["orders"].as<std::string>());
   if (s.model == "parallel") return write_critical(s, orders, ParallelSolver<double>(s.params));

@@ -29,7 +29,7 @@ namespace po = boost::program_options;
 
 constexpr std::size_t max_count = 100000;
 
-const po::options_description& map_options() {
+const po::options_description& axis_options() {
   static const po::options_description d = [] {
     po::options_description o("Parameter axis (command line only)", 100);
     o.add_options()("vary", po::value<std::string>()->value_name("NAME"),
@@ -221,10 +221,9 @@ int run_model(const Settings& s, const std::string& model_title) {
 
 }  // namespace
 
-int run_map(const std::vector<std::string>& args) {
-  const std::optional<Settings> parsed = parse(Command::map, args, &map_options());
-  if (!parsed) return exit_ok;  // --help
-  const Settings& s = *parsed;
+po::options_description map_options() { return axis_options(); }
+
+int run_map(const Settings& s) {
   if (s.model == "parallel") return run_model<ParallelSolver<double>>(s, "Parallel gyroscope");
   if (s.model == "ex-ctbc") return run_model<ExCtbcSolver<double>>(s, "Ex-CTBC model");
   return run_model<Solver<double>>(s, "Perpendicular gyroscope");

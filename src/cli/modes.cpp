@@ -4,9 +4,9 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <string>
 #include <perpgyro/plate_field.hpp>
 #include <perpgyro/tip_modes.hpp>
-#include <perpgyro/version.hpp>
 
 #include "commands.hpp"
 #include "csv.hpp"
@@ -81,10 +81,6 @@ void append_head(std::string& out, const ModeT& m, bool has) {
   out += std::string(",") + to_string(m.status) + "," + std::to_string(m.tip_orbit.sense) + ",";
 }
 
-std::string provenance(const Settings& s, const char* command) {
-  return "perpgyro " + std::string(version) + " " + command + ", parameters:\n" + to_ini(s);
-}
-
 // modes --model ex-ctbc|parallel: the tip-level pencil's null vectors, tip columns only (these
 // models have no junction fields here).
 template <int N, class SolverT>
@@ -114,11 +110,10 @@ int run_tip_modes(const Settings& s, double Om, int only, const TipModes<double,
 
 }  // namespace
 
-int run_modes(const std::vector<std::string>& args) {
-  const po::options_description extra = mode_options(false);
-  const std::optional<Settings> parsed = parse(Command::modes, args, &extra);
-  if (!parsed) return exit_ok;
-  const Settings& s = *parsed;
+po::options_description modes_options() { return mode_options(false); }
+po::options_description plate_options() { return mode_options(true); }
+
+int run_modes(const Settings& s) {
   const double Om = gyricity_of(s);
   const int branches = s.model == "parallel" ? 5 : 6;
   const int only = s.values.count("branch") ? integer_of(s, "branch", 1, branches, "branch") : 0;
@@ -134,11 +129,7 @@ int run_modes(const std::vector<std::string>& args) {
     static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
     return run_tip_modes<6, ExCtbcSolver<double>>(s, Om, only, ex_ctbc_tip_modes(s.params), dofs);
   }
-  if (!s.plot.empty() && s.plot == s.output)
-    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
-  OutputFile csv(s.output, "--output");
-  std::optional<OutputFile> svg;
-  if (!s.plot.empty()) svg.emplace(s.plot, "--plot");
+  CommandOutputs files(s.output, s.plot);
 
   const ModeShapes<double> shapes(s.params);
   const auto all = shapes.modes(Solver<double>(s.params).solve(Om));
@@ -168,23 +159,19 @@ int run_modes(const std::vector<std::string>& args) {
     add_complex(out, m.phi_z);
     out += '\n';
   }
-  csv.write(out);
-  if (svg) {
+  files.table->write(out);
+  std::string drawing;
+  if (files.plot) {
     char t[160];
     std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, Omega = %g rad/s, %s base",
                   Om, to_string(s.params.base));
-    svg->write(modes_svg(s.params, chosen, t, provenance(s, "modes")));
-    svg->commit();
+    drawing = modes_svg(s.params, chosen, t, provenance(s, "modes"));
   }
-  csv.commit();
+  files.commit(drawing);
   return bad ? exit_incomplete : exit_ok;
 }
 
-int run_plate(const std::vector<std::string>& args) {
-  const po::options_description extra = mode_options(true);
-  const std::optional<Settings> parsed = parse(Command::plate, args, &extra);
-  if (!parsed) return exit_ok;
-  const Settings& s = *parsed;
+int run_plate(const Settings& s) {
   check_plate_model(s);
   const double Om = gyricity_of(s);
   if (!s.values.count("branch")) throw UsageError("--branch (1..6) is required");
@@ -197,11 +184,7 @@ int run_plate(const std::vector<std::string>& args) {
   if (animate && s.plot.empty()) throw UsageError("--animate draws an SVG and needs --plot FILE");
   if (s.plot.empty() && s.output.empty())
     throw UsageError("nothing to do: give --plot FILE.svg and/or -o FILE.csv");
-  if (!s.plot.empty() && s.plot == s.output)
-    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
-  std::optional<OutputFile> csv, svg;
-  if (!s.output.empty()) csv.emplace(s.output, "--output");
-  if (!s.plot.empty()) svg.emplace(s.plot, "--plot");
+  CommandOutputs files(s.output, s.plot, true);  // no CSV without -o
 
   const ModeShapes<double> shapes(s.params);
   const Mode<double> m = shapes.modes(Solver<double>(s.params).solve(Om))[branch - 1];
@@ -211,7 +194,7 @@ int run_plate(const std::vector<std::string>& args) {
     return exit_incomplete;
   }
   const PlateField<double> f = plate_field(s.params, m);
-  if (csv) {
+  if (files.table) {
     std::string out = "r,theta,y,z,u_re,u_im\n";
     const int nr = 40, nt = 72;
     const double a = s.params.a_x, R = s.params.R, pi = 3.14159265358979323846;
@@ -225,17 +208,17 @@ int run_plate(const std::vector<std::string>& args) {
         }
         out.back() = '\n';
       }
-    csv->write(out);
+    files.table->write(out);
   }
-  if (svg) {
+  std::string drawing;
+  if (files.plot) {
     char t[200];
     std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), Omega = %g rad/s, %s base",
                   branch, m.omega, Om, to_string(s.params.base));
-    svg->write(animate ? plate_animation_svg(f, frames, t, provenance(s, "plate"))
-                       : plate_svg(f, frames, t, provenance(s, "plate")));
-    svg->commit();
+    drawing = animate ? plate_animation_svg(f, frames, t, provenance(s, "plate"))
+                      : plate_svg(f, frames, t, provenance(s, "plate"));
   }
-  if (csv) csv->commit();
+  files.commit(drawing);
   return exit_ok;
 }
 

@@ -40,12 +40,10 @@ std::string springs_text(const Parameters<double>& p) {
 
 }  // namespace
 
-int run_params(const std::vector<std::string>& args) {
-  const std::optional<Settings> s = parse(Command::params, args);
-  if (!s) return exit_ok;  // --help
+int run_params(const Settings& s) {
   std::cout << "# perpgyro " << version << ": effective parameters, SI units.\n"
             << "# Read back with: perpgyro sweep --config FILE\n"
-            << to_ini(*s) << springs_text(s->params) << std::flush;
+            << to_ini(s) << springs_text(s.params) << std::flush;
   if (!std::cout) throw std::runtime_error("writing stdout failed");
   return exit_ok;
 }

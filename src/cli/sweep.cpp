@@ -445,12 +445,22 @@ int sweep_model(const Settings& s, const std::string& title, const SolverT& solv
 
 }  // namespace
 
-int run_sweep(const std::vector<std::string>& args) {
+po::options_description sweep_options() {
   po::options_description extra = campbell_options();
   extra.add(refine_options());
-  const std::optional<Settings> parsed = parse(Command::sweep, args, &extra);
-  if (!parsed) return exit_ok;  // --help
-  const Settings& s = *parsed;
+  return extra;
+}
+
+po::options_description compare_options() {
+  po::options_description extra("Several bases", 100);
+  extra.add_options()("bases", po::value<std::string>()->value_name("LIST"),
+                      "instead of the two models on --base: the perpendicular gyroscope on each "
+                      "base of the comma-separated LIST (e.g. circular-plate,square-plate), "
+                      "columns prefixed by the base");
+  return extra;
+}
+
+int run_sweep(const Settings& s) {
   // the plot-only options, and every list, checked before anything is computed or written
   if (s.plot.empty() && (s.values.count("orders") || s.values["asymptotes"].as<bool>()))
     throw UsageError(std::string(s.values.count("orders") ? "--orders" : "--asymptotes") +
@@ -470,15 +480,7 @@ int run_sweep(const std::vector<std::string>& args) {
   return sweep_model(s, "Perpendicular gyroscope, " + where, Solver<double>(s.params));
 }
 
-int run_compare(const std::vector<std::string>& args) {
-  boost::program_options::options_description extra("Several bases", 100);
-  extra.add_options()("bases", boost::program_options::value<std::string>()->value_name("LIST"),
-                      "instead of the two models on --base: the perpendicular gyroscope on each "
-                      "base of the comma-separated LIST (e.g. circular-plate,square-plate), "
-                      "columns prefixed by the base");
-  const std::optional<Settings> parsed = parse(Command::compare, args, &extra);
-  if (!parsed) return exit_ok;  // --help
-  const Settings& s = *parsed;
+int run_compare(const Settings& s) {
   if (s.values.count("bases")) return run_compare_bases(s, s.values["bases"].as<std::string>());
   const std::vector<Family> families = {{"perpendicular", Solver<double>::branches, true},
                                         {"parallel", ParallelSolver<double>::branches, false}};

@@ -152,14 +152,25 @@ cli_bad(map_bad_param "--H (X-beam length [m]) must be > 0" map --vary L --from 
 cli_bad(map_plot_is_output "--plot and --output name the same file"
         map --vary L --from 0.1 --to 1 -o out.csv --plot out.csv)
 
+# The command table: every command named by the unknown-command errors; help CMD.
+cli_bad(unknown_command_lists_all
+        "(commands: sweep, compare, map, params, critical, asymptotes, modes, plate)" frobnicate)
+cli_bad(option_before_command
+        "expected a command (sweep, compare, map, params, critical, asymptotes, modes or plate)"
+        --frobnicate)
+cli_bad(help_unknown_command "unknown command 'swep'" help swep)
+cli_bad(help_extra_argument "unexpected argument 'extra' after 'perpgyro help sweep'"
+        help sweep extra)
+
 # Output integrity: SIGINT, SIGTERM and a full disk (/dev/full) mid-sweep (interrupted.sh).
 foreach(case sigint sigterm dev_full dev_full_stdout)
   add_test(NAME cli.interrupted.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/interrupted.sh ${cli} ${case})
 endforeach()
 
-# modes and plate
-foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate)
+# modes and plate; the command table
+foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate help_command
+             unknown_command)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})

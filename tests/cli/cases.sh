@@ -533,4 +533,44 @@ PY
   [ "$(wc -c < a.svg)" -lt "$(( $(wc -c < g.svg) / 3 ))" ] || fail "animation not smaller"
 }
 
+# The commands as the top-level help lists them.
+help_commands() {
+  "$bin" --help | awk '/^Commands:/ { on = 1; next } /^$/ { on = 0 } on && /^  [a-z]/ { print $1 }'
+}
+
+case_help_command() {  # 'perpgyro help CMD' is 'perpgyro CMD --help', for every command
+  local commands rc
+  commands=$(help_commands)
+  [ "$(echo "$commands" | wc -l)" -ge 8 ] || fail "commands in the top-level help: $commands"
+  for c in $commands; do
+    rc=0
+    "$bin" help "$c" > a.txt 2> err.txt || rc=$?
+    expect_eq "$rc" 0 "exit code of 'help $c'"
+    [ ! -s err.txt ] || fail "help $c: stderr not empty: $(cat err.txt)"
+    "$bin" "$c" --help > b.txt
+    grep -q "^Usage: perpgyro $c " b.txt || fail "$c --help: no usage line"
+    cmp -s a.txt b.txt || fail "'help $c' differs from '$c --help'"
+  done
+  "$bin" help > a.txt
+  "$bin" --help | cmp -s - a.txt || fail "'help' differs from '--help'"
+}
+
+case_unknown_command() {  # exit 2, one line naming every command, nothing on stdout
+  local commands rc word
+  commands=$(help_commands)
+  for word in frobnicate swep --frobnicate "help frobnicate"; do
+    rc=0
+    # shellcheck disable=SC2086  # "help frobnicate" is two words
+    "$bin" $word > out.txt 2> err.txt || rc=$?
+    expect_eq "$rc" 2 "exit code of '$word'"
+    [ ! -s out.txt ] || fail "$word: stdout not empty"
+    expect_eq "$(wc -l < err.txt)" 1 "stderr lines of '$word'"
+    for c in $commands; do
+      grep -qw -- "$c" err.txt || fail "'$word': the error does not name '$c': $(cat err.txt)"
+    done
+  done
+  grep -qF "(commands: $(echo $commands | sed 's/ /, /g'))" <("$bin" frobnicate 2>&1) ||
+    fail "the unknown-command list is not the help's"
+}
+
 "case_$name"

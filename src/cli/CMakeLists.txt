@@ -15,6 +15,7 @@ add_executable(perpgyro_cli
   commands.cpp
   svg_doc.cpp
   svg.cpp
+  sweep_loop.cpp
   sweep.cpp
   params.cpp
   campbell.cpp

@@ -5,11 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <iostream>
 #include <optional>
 #include <perpgyro/ex_ctbc.hpp>
 #include <perpgyro/parallel.hpp>
-#include <perpgyro/version.hpp>
 #include <string>
 #include <vector>
 
@@ -20,6 +18,7 @@
 #include "heatmap.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "sweep_loop.hpp"
 
 namespace perpgyro::cli {
 
@@ -145,78 +144,41 @@ template <class SolverT>
 int run_model(const Settings& s, const std::string& model_title) {
   constexpr int branches = SolverT::branches;
   const Axis axis = parse_axis(s, branches);
-  if (!s.plot.empty() && s.plot == s.output)
-    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
-  OutputFile csv(s.output, "--output");
-  std::optional<OutputFile> svg_file;
-  if (!s.plot.empty()) svg_file.emplace(s.plot, "--plot");
+  CommandOutputs out(s.output, s.plot);
 
   const std::string name = axis.option->option;
-  const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
+  const std::size_t points = s.grid.size();
   std::optional<MapPlot> plot;
-  if (svg_file)
+  if (out.plot)
     plot.emplace(axis.values.size(), points, branches, axis.branch,
                  MapPlot::Axes{axis.option->what, axis.log});
-  csv.write(name + ",Omega,branch,omega,status\n");
-  std::vector<typename SolverT::spectrum_type> buf(block);
-  std::string out;
-  std::size_t failed = 0, flagged = 0;
+  // the sweep's long rows, each after the parameter's value
+  const std::vector<Family> families = {{"", branches}};
+  CsvWriter csv(*out.table, Format::long_, families, {}, {}, name);
+  Report report(families, {"map", "points", "its rows"});
   for (std::size_t j = 0; j < axis.values.size(); ++j) {
     const double v = axis.values[j];
     Parameters<double> p = s.params;
     set(p, *axis.option, v);
     const SolverT solver(p);  // once per parameter value
-    std::string prefix;
-    append_number(prefix, v);
-    prefix += ',';
-    for (std::size_t first = 0; first < points; first += block) {
-      const std::size_t count = std::min(block, points - first);
-      solve_range(solver, s.grid, first, count, buf.data(), s.threads);
-      for (std::size_t i = 0; i < count; ++i) {
-        const auto& sp = buf[i];
-        const double gyricity = s.grid.at(first + i);
-        for (int k = 0; k < branches; ++k) {
-          out += prefix;
-          append_number(out, gyricity);
-          out += ',';
-          out += std::to_string(k + 1);
-          out += ',';
-          append_number(out, sp.roots[k].omega);
-          (out += ',') += to_string(sp.roots[k].status);
-          out += '\n';
-        }
-        if (!usable(sp.status)) {
-          if (++failed <= 5)
-            std::cerr << "error: " << name << " = " << shortest(v) << ", Omega = "
-                      << shortest(gyricity) << " rad/s: " << to_string(sp.status)
-                      << " (written, with that status, to its rows)\n";
-        } else if (sp.status != Status::ok) {
-          ++flagged;
-        }
-        if (plot) plot->add(j, first + i, v, gyricity, sp.roots.data());
-      }
-      csv.write(out);
-      out.clear();
-    }
+    csv.set_lead(shortest(v));
+    report.set_place(name + " = " + shortest(v) + ", ");
+    SolverTuple<SolverT> sources(solver);
+    sweep_blocks(s.grid, s.threads, sources, csv, nullptr, nullptr,
+                 [&](std::size_t i, double gyricity, const RootsView* views) {
+                   report.add(gyricity, views, nullptr);
+                   if (plot) plot->add(j, i, v, gyricity, views[0].roots);
+                 });
   }
-  if (svg_file) {
+  std::string drawing;
+  if (plot) {
     const std::string what = axis.branch > 0 ? "branch " + std::to_string(axis.branch)
                                              : std::string("contours of every branch");
-    svg_file->write(plot->svg(model_title + " (" + to_string(s.params.base) + " base): " + what,
-                              "perpgyro " + std::string(version) + " map --vary " + name +
-                                  ", parameters:\n" + to_ini(s)));
-    svg_file->commit();
+    drawing = plot->svg(model_title + " (" + to_string(s.params.base) + " base): " + what,
+                        provenance(s, "map --vary " + name));
   }
-  csv.commit();
-  const std::size_t total = points * axis.values.size();
-  if (failed > 5) std::cerr << "error: ... and " << failed - 5 << " more such points\n";
-  if (failed)
-    std::cerr << "error: map incomplete: " << failed << " of " << total
-              << " points have no usable values\n";
-  if (flagged && !s.quiet)
-    std::cerr << "note: " << flagged << " points carry a multiple or ill_conditioned status; "
-              << "their values are usable\n";
-  return failed ? exit_incomplete : exit_ok;
+  out.commit(drawing);
+  return report.finish(points * axis.values.size(), s.quiet);
 }
 
 }  // namespace

@@ -1,28 +1,17 @@
-#include <unistd.h>
-
+// `perpgyro sweep` and `perpgyro compare`: one or more models (or bases) over the Omega grid,
+// as one CSV and optionally one Campbell diagram.
 #include <algorithm>
-#include <boost/program_options/value_semantic.hpp>
-#include <limits>
-#include <array>
-#include <chrono>
-#include <cstdio>
-#include <iostream>
-#include <optional>
 #include <boost/program_options.hpp>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <perpgyro/ex_ctbc.hpp>
 #include <perpgyro/parallel.hpp>
 #include <perpgyro/tip_modes.hpp>
-#include <perpgyro/version.hpp>
-#include <tuple>
+#include <string>
 #include <utility>
 #include <vector>
-
-#include <functional>
-#include <memory>
-
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 
 #include "campbell.hpp"
 #include "commands.hpp"
@@ -31,273 +20,49 @@
 #include "output.hpp"
 #include "refine.hpp"
 #include "svg.hpp"
+#include "sweep_loop.hpp"
 
 namespace perpgyro::cli {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// A progress bar on stderr, only when stderr is a terminal and the sweep takes more than a
-// second: short runs and redirected output stay clean.
-class Progress {
- public:
-  Progress(bool enabled, std::size_t total)
-      : enabled_(enabled && ::isatty(STDERR_FILENO)), total_(total), start_(Clock::now()) {}
-
-  void advance(std::size_t n) {
-    done_ += n;
-    if (!enabled_) return;
-    const Clock::time_point now = Clock::now();
-    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100))
-      return;
-    last_ = now;
-    const int width = 40, filled = static_cast<int>(width * done_ / total_);
-    std::fprintf(stderr, "\r[%s%s] %3d%% of %zu points", std::string(filled, '#').c_str(),
-                 std::string(width - filled, '.').c_str(), static_cast<int>(100 * done_ / total_),
-                 total_);
-    shown_ = true;
-  }
-
-  void clear() {
-    if (shown_) std::fputs("\r\033[K", stderr);
-    shown_ = false;
-  }
-
- private:
-  bool enabled_;
-  std::size_t total_, done_ = 0;
-  Clock::time_point start_, last_;
-  bool shown_ = false;
-};
-
-// Points whose values are unusable are reported on stderr (the first few, as they come) and
-// make the exit status 3; flagged but usable points only get a note.
-class Report {
- public:
-  static constexpr std::size_t max_lines = 5;
-
-  explicit Report(const std::vector<Family>& families) : families_(families) {}
-
-  void add(double gyricity, const RootsView* views, Progress& progress) {
-    std::string bad;
-    bool flagged = false;
-    for (std::size_t f = 0; f < families_.size(); ++f) {
-      if (usable(views[f].status)) {
-        flagged |= views[f].status != Status::ok;
-        continue;
-      }
-      if (!bad.empty()) bad += ", ";
-      if (families_.size() > 1) bad += families_[f].name + " ";
-      bad += to_string(views[f].status);
-    }
-    if (bad.empty()) {
-      flagged_ += flagged;
-      return;
-    }
-    if (++failed_ > max_lines) return;
-    progress.clear();
-    std::cerr << "error: Omega = " << shortest(gyricity) << " rad/s: " << bad
-              << " (written, with that status, to its row)\n";
-  }
-
-  int finish(std::size_t points, bool quiet) const {
-    if (failed_ > max_lines)
-      std::cerr << "error: ... and " << failed_ - max_lines << " more such points\n";
-    if (failed_ > 0)
-      std::cerr << "error: sweep incomplete: " << failed_ << " of " << points
-                << " Omega points have no usable values\n";
-    if (flagged_ > 0 && !quiet)
-      std::cerr << "note: " << flagged_ << " Omega points carry a multiple or ill_conditioned "
-                << "status; their values are usable\n";
-    return failed_ > 0 ? exit_incomplete : exit_ok;
-  }
-
- private:
-  const std::vector<Family>& families_;
-  std::size_t failed_ = 0, flagged_ = 0;
-};
-
 // What `sweep --orders/--asymptotes/--sensitivity/--whirl` adds: lines and markers on the
 // plot, per-point sensitivity columns and per-branch text columns in the CSV.
 struct SweepExtras {
   Overlay overlay;
-  std::vector<std::string> columns;  // sensitivity names, in CSV order
-  std::function<void(double, const RootsView&, std::vector<double>&)> compute;
-  std::vector<std::string> labels;   // text column names (whirl)
-  // writes labels.size() texts per branch, branch-major; const and thread-safe
-  std::function<void(double, const RootsView&, const char**)> label;
+  RowExtras row;
 };
 
 std::string base_text(const Settings& s) { return std::string(to_string(s.params.base)) + " base"; }
 std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L) + " m"; }
 
-// The views of every family's spectrum at one point of a block (compare: up to three models,
-// or the five bases).
-constexpr std::size_t max_families = 8;
-struct Views {
-  std::array<RootsView, max_families> v{};
-  const RootsView* data() const { return v.data(); }
-  const RootsView& operator[](std::size_t f) const { return v[f]; }
-};
-
-// The families' solvers as the block loop sees them: solvers of different types, fixed at
-// compile time (a tuple), ...
-template <class... Solvers>
-class SolverTuple {
- public:
-  static_assert(sizeof...(Solvers) >= 1 && sizeof...(Solvers) <= max_families);
-  explicit SolverTuple(const Solvers&... solvers) : solvers_(solvers...) {}
-  std::size_t size() const { return sizeof...(Solvers); }
-  void resize(std::size_t block) {
-    std::apply([&](auto&... b) { (b.resize(block), ...); }, buffers_);
-  }
-  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, int threads) {
-    solve_each(grid, first, count, threads, std::index_sequence_for<Solvers...>{});
-  }
-  Views at(std::size_t i) const {
-    Views out;
-    std::size_t f = 0;
-    std::apply([&](const auto&... b) { ((out.v[f++] = view(b[i])), ...); }, buffers_);
-    return out;
-  }
-
- private:
-  template <std::size_t... I>
-  void solve_each(const Grid<double>& grid, std::size_t first, std::size_t count, int threads,
-                  std::index_sequence<I...>) {
-    (solve_range(std::get<I>(solvers_), grid, first, count, std::get<I>(buffers_).data(),
-                 threads),
-     ...);
-  }
-  std::tuple<const Solvers&...> solvers_;
-  std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers_;
-};
-
-// ... or solvers of one type, as many as given at run time (a list: compare --bases).
-template <class SolverT>
-class SolverList {
- public:
-  explicit SolverList(const std::vector<SolverT>& solvers) : solvers_(solvers) {
-    if (solvers.empty() || solvers.size() > max_families)
-      throw UsageError("between 1 and " + std::to_string(max_families) + " families, got " +
-                       std::to_string(solvers.size()));
-  }
-  std::size_t size() const { return solvers_.size(); }
-  void resize(std::size_t block) {
-    buffers_.assign(solvers_.size(), std::vector<typename SolverT::spectrum_type>(block));
-  }
-  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, int threads) {
-    for (std::size_t f = 0; f < solvers_.size(); ++f)
-      solve_range(solvers_[f], grid, first, count, buffers_[f].data(), threads);
-  }
-  Views at(std::size_t i) const {
-    Views out;
-    for (std::size_t f = 0; f < buffers_.size(); ++f) out.v[f] = view(buffers_[f][i]);
-    return out;
-  }
-
- private:
-  const std::vector<SolverT>& solvers_;
-  std::vector<std::vector<typename SolverT::spectrum_type>> buffers_;
-};
-
-// Sweeps the grid with every family's solver, block by block, and writes one table (and plot)
-// whose families are the solvers' results in the order given; observe(Ω, views) sees each point.
+// Sweeps the grid with every family's solver and writes one table (and plot) whose families
+// are the solvers' results in the order given; observe(Omega, views) sees each point. The
+// outputs are opened first (output.hpp), the block loop solves, labels and formats
+// (sweep_loop.hpp), the plot and the report see every point, and the outputs are committed
+// last.
 template <class Observe, class Sources>
 int run_observed(const Settings& s, const char* command, const std::vector<Family>& families,
                  const std::string& title, const SweepExtras* extras, Observe&& observe,
                  Sources&& sources) {
-  if (!s.plot.empty() && s.plot == s.output)
-    throw UsageError("--plot and --output name the same file '" + s.plot + "'");
-
-  // Open every output before computing: an unwritable path is bad input, reported at once.
-  OutputFile csv_file(s.output, "--output");
-  std::optional<OutputFile> svg_file;
-  if (!s.plot.empty()) svg_file.emplace(s.plot, "--plot");
-
-  const std::size_t points = s.grid.size(), block = std::min<std::size_t>(4096, points);
-  CsvWriter csv(csv_file, s.format, families,
-                extras ? extras->columns : std::vector<std::string>{},
-                extras && extras->label ? extras->labels : std::vector<std::string>{});
+  CommandOutputs out(s.output, s.plot);  // an unwritable path is bad input, reported at once
+  const std::size_t points = s.grid.size();
+  CsvWriter csv(*out.table, s.format, families,
+                extras ? extras->row.columns : std::vector<std::string>{},
+                extras && extras->row.label ? extras->row.labels : std::vector<std::string>{});
   std::optional<CampbellPlot> plot;
-  if (svg_file) plot.emplace(points, families);
+  if (out.plot) plot.emplace(points, families);
   if (plot && extras) plot->set_overlay(extras->overlay);
-  const bool with_values = extras && extras->compute;
-  const bool with_labels = extras && extras->label;
-  const std::size_t label_width =
-      with_labels ? extras->labels.size() * static_cast<std::size_t>(families.front().branches) : 0;
-  std::vector<double> extra_values;
-  std::vector<const char*> labels;
   Progress progress(!s.quiet, points);
   Report report(families);
-#if defined(_OPENMP)
-  const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
-#else
-  const int threads = 1;
-#endif
-  std::vector<std::string> chunks;
-  sources.resize(block);
-  for (std::size_t first = 0; first < points; first += block) {
-    const std::size_t count = std::min(block, points - first);
-    sources.solve(s.grid, first, count, s.threads);
-    if (with_labels) {  // a mode per branch and point: worth the threads
-      labels.resize(count * label_width);
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threads) if (threads > 1 && count > 64)
-#endif
-      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(count); ++i)
-        extras->label(s.grid.at(first + static_cast<std::size_t>(i)),
-                      sources.at(static_cast<std::size_t>(i))[0],
-                      labels.data() + static_cast<std::size_t>(i) * label_width);
-    }
-    auto labels_at = [&](std::size_t i) {
-      return with_labels ? labels.data() + i * label_width : nullptr;
-    };
-    if (with_values) {  // sensitivity columns: computed and formatted point by point
-      for (std::size_t i = 0; i < count; ++i) {
-        const double gyricity = s.grid.at(first + i);
-        const Views views = sources.at(i);
-        extras->compute(gyricity, views[0], extra_values);
-        csv.add(gyricity, views.data(), extra_values.data(), labels_at(i));
-      }
-    } else {
-      // Formatting the numbers costs about half as much as solving: the threads format
-      // consecutive parts of the block into their own strings, written in order.
-      const int parts = std::max(1, std::min<int>(threads, static_cast<int>(count / 256)));
-      chunks.resize(static_cast<std::size_t>(parts));
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static, 1) num_threads(parts) if (parts > 1)
-#endif
-      for (int part = 0; part < parts; ++part) {
-        // a local string, moved in and out (keeping its capacity): appending to neighbouring
-        // elements of `chunks` would share their cache line and halve the speed on 2 threads
-        std::string out = std::move(chunks[static_cast<std::size_t>(part)]);
-        out.clear();
-        for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
-          csv.format(out, s.grid.at(first + i), sources.at(i).data(), nullptr, labels_at(i));
-        chunks[static_cast<std::size_t>(part)] = std::move(out);
-      }
-      for (const std::string& c : chunks) csv.write(c);
-    }
-    for (std::size_t i = 0; i < count; ++i) {
-      const double gyricity = s.grid.at(first + i);
-      const Views views = sources.at(i);
-      if (plot) plot->add(gyricity, views.data());
-      report.add(gyricity, views.data(), progress);
-      observe(gyricity, views.data());
-    }
-    csv.flush();
-    progress.advance(count);
-  }
+  sweep_blocks(s.grid, s.threads, sources, csv, extras ? &extras->row : nullptr, &progress,
+               [&](std::size_t, double gyricity, const RootsView* views) {
+                 if (plot) plot->add(gyricity, views);
+                 report.add(gyricity, views, &progress);
+                 observe(gyricity, views);
+               });
   progress.clear();
-
-  if (svg_file) {
-    svg_file->write(plot->svg(title, "perpgyro " + std::string(version) + " " + command +
-                                         ", parameters:\n" + to_ini(s)));
-    svg_file->commit();
-  }
-  csv_file.commit();
+  out.commit(plot ? plot->svg(title, provenance(s, command)) : std::string());
   return report.finish(points, s.quiet);
 }
 
@@ -407,9 +172,9 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
   if (vm["asymptotes"].as<bool>()) add_asymptotes(x.overlay, solver, s.grid);
   if (vm.count("sensitivity")) {
     const std::vector<Sensitivity> list = parse_sensitivities(vm["sensitivity"].as<std::string>());
-    for (Sensitivity p : list) x.columns.push_back(to_string(p));
+    for (Sensitivity p : list) x.row.columns.push_back(to_string(p));
     const auto sens = std::make_shared<const SensitivitySolver<SolverT>>(solver);
-    x.compute = [sens, list](double gyricity, const RootsView& v, std::vector<double>& out) {
+    x.row.compute = [sens, list](double gyricity, const RootsView& v, std::vector<double>& out) {
       Spectrum<double, N> sp;
       sp.gyricity = gyricity;
       sp.status = v.status;
@@ -423,8 +188,8 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
     };
   }
   if (vm["whirl"].as<bool>()) {
-    x.labels = {"whirl"};
-    x.label = whirl_labels(solver);
+    x.row.labels = {"whirl"};
+    x.row.label = whirl_labels(solver);
   }
   return x;
 }

@@ -152,6 +152,18 @@ cli_bad(map_bad_param "--H (X-beam length [m]) must be > 0" map --vary L --from 
 cli_bad(map_plot_is_output "--plot and --output name the same file"
         map --vary L --from 0.1 --to 1 -o out.csv --plot out.csv)
 
+# The same-file check compares files, not names: ./out.csv is out.csv (a symbolic link too,
+# in cases.sh same_file).
+cli_bad(plot_is_output_dot "--plot and --output name the same file" sweep -o out.csv --plot ./out.csv)
+cli_bad(map_plot_is_output_dot "--plot and --output name the same file"
+        map --vary L --from 0.1 --to 1 -o ./out.csv --plot out.csv)
+cli_bad(modes_plot_is_output_dot "--plot and --output name the same file"
+        modes --Omega 1 -o out.csv --plot ./out.csv)
+cli_bad(plate_plot_is_output_path "--plot and --output name the same file"
+        plate --base circular-plate --Omega 1 --branch 1 -o out.csv --plot ../work/out.csv)
+cli_bad(crossings_is_output_dot "--crossings and --output name the same file"
+        sweep --crossings ./out.csv -o out.csv)
+
 # The command table: every command named by the unknown-command errors; help CMD.
 cli_bad(unknown_command_lists_all
         "(commands: sweep, compare, map, params, critical, asymptotes, modes, plate)" frobnicate)
@@ -168,9 +180,9 @@ foreach(case sigint sigterm dev_full dev_full_stdout)
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/interrupted.sh ${cli} ${case})
 endforeach()
 
-# modes and plate; the command table
+# modes and plate; the command table; the same-file check
 foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate help_command
-             unknown_command)
+             unknown_command same_file)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})

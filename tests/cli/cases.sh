@@ -573,4 +573,38 @@ case_unknown_command() {  # exit 2, one line naming every command, nothing on st
     fail "the unknown-command list is not the help's"
 }
 
+case_same_file() {  # --plot, --output and --crossings: one file under two names is refused
+  local rc
+  same() {  # EXPECT ARGS...: exit 2, the message, x.csv and its link untouched, no temporaries
+    local expect=$1
+    shift
+    rc=0
+    "$bin" "$@" > out.txt 2> err.txt || rc=$?
+    expect_eq "$rc" 2 "exit code of $*"
+    grep -qF -- "$expect" err.txt || fail "$*: stderr lacks '$expect': $(cat err.txt)"
+    cmp -s x.csv keep.csv || fail "$*: x.csv changed"
+    expect_eq "$(ls -A | tr '\n' ' ')" "err.txt keep.csv link.csv out.txt sub x.csv " \
+      "directory contents after $*"
+  }
+  printf 'Omega,old\n1,2\n' > x.csv
+  cp x.csv keep.csv
+  ln -s x.csv link.csv
+  mkdir sub
+  local plot="--plot and --output name the same file" pair a b
+  for pair in "x.csv ./x.csv" "x.csv link.csv" "x.csv sub/../x.csv" "x.csv $PWD/x.csv" \
+              "new.csv ./new.csv"; do
+    read -r a b <<< "$pair"
+    same "$plot" sweep --omax 1 -o "$a" --plot "$b"
+    same "$plot" compare --omax 1 -o "$b" --plot "$a"
+    same "$plot" map --vary L --from 0.1 --to 0.2 --count 2 --omax 1 -o "$a" --plot "$b"
+    same "$plot" modes --Omega 1 -o "$a" --plot "$b"
+    same "$plot" plate --base circular-plate --Omega 1 --branch 1 -o "$a" --plot "$b"
+    same "--crossings and --output name the same file" sweep --omax 1 --crossings "$b" -o "$a"
+    same "--crossings and --plot name the same file" sweep --omax 1 --crossings "$a" --plot "$b"
+  done
+  # two files of the same name in different directories are two files
+  "$bin" sweep --omax 1 -o x.csv --plot sub/x.csv || fail "sub/x.csv taken for x.csv"
+  [ -s sub/x.csv ] && head -n 1 x.csv | grep -q '^Omega,omega_1' || fail "outputs not written"
+}
+
 "case_$name"

@@ -1,0 +1,75 @@
+#include "sweep_loop.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+namespace perpgyro::cli {
+
+Progress::Progress(bool enabled, std::size_t total)
+    : enabled_(enabled && ::isatty(STDERR_FILENO)), total_(total), start_(Clock::now()) {}
+
+void Progress::advance(std::size_t n) {
+  done_ += n;
+  if (!enabled_) return;
+  const Clock::time_point now = Clock::now();
+  if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100))
+    return;
+  last_ = now;
+  const int width = 40, filled = static_cast<int>(width * done_ / total_);
+  std::fprintf(stderr, "\r[%s%s] %3d%% of %zu points", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), static_cast<int>(100 * done_ / total_),
+               total_);
+  shown_ = true;
+}
+
+void Progress::clear() {
+  if (shown_) std::fputs("\r\033[K", stderr);
+  shown_ = false;
+}
+
+void Report::add(double gyricity, const RootsView* views, Progress* progress) {
+  std::string bad;
+  bool flagged = false;
+  for (std::size_t f = 0; f < families_.size(); ++f) {
+    if (usable(views[f].status)) {
+      flagged |= views[f].status != Status::ok;
+      continue;
+    }
+    if (!bad.empty()) bad += ", ";
+    if (families_.size() > 1) bad += families_[f].name + " ";
+    bad += to_string(views[f].status);
+  }
+  if (bad.empty()) {
+    flagged_ += flagged;
+    return;
+  }
+  if (++failed_ > max_lines) return;
+  if (progress) progress->clear();
+  std::cerr << "error: " << place_ << "Omega = " << shortest(gyricity) << " rad/s: " << bad
+            << " (written, with that status, to " << words_.rows << ")\n";
+}
+
+int Report::finish(std::size_t points, bool quiet) const {
+  if (failed_ > max_lines)
+    std::cerr << "error: ... and " << failed_ - max_lines << " more such points\n";
+  if (failed_ > 0)
+    std::cerr << "error: " << words_.run << " incomplete: " << failed_ << " of " << points << " "
+              << words_.points << " have no usable values\n";
+  if (flagged_ > 0 && !quiet)
+    std::cerr << "note: " << flagged_ << " " << words_.points
+              << " carry a multiple or ill_conditioned status; their values are usable\n";
+  return failed_ > 0 ? exit_incomplete : exit_ok;
+}
+
+int worker_threads(int threads_option) {
+#if defined(_OPENMP)
+  return threads_option > 0 ? threads_option : omp_get_max_threads();
+#else
+  (void)threads_option;
+  return 1;
+#endif
+}
+
+}  // namespace perpgyro::cli

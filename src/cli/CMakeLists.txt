@@ -12,7 +12,10 @@ perpgyro_warnings(perpgyro_cli_core)
 
 add_executable(perpgyro_cli
   main.cpp
+  commands.cpp
+  svg_doc.cpp
   svg.cpp
+  sweep_loop.cpp
   sweep.cpp
   params.cpp
   campbell.cpp

@@ -20,7 +20,11 @@ constexpr unsigned help_width = 100;
 
 namespace {
 
-const std::vector<std::string> models = {"perpendicular", "ex-ctbc", "parallel"};
+const std::vector<std::string> models = [] {
+  std::vector<std::string> names;
+  for (Model m : all_models) names.emplace_back(to_string(m));
+  return names;
+}();
 const std::vector<std::string> bases = {"clamped", "log-plate", "circular-plate", "square-plate",
                                         "rectangular-plate"};
 const std::vector<std::string> formats = {"wide", "long"};
@@ -245,7 +249,10 @@ void validate(const Settings& s) {
 Settings settings_from(const po::variables_map& vm, Command command) {
   auto get = [&](const char* key) { return vm[key].as<std::string>(); };
   Settings s;
-  s.model = command == Command::compare ? "" : parse_name("model", get("model"), models);
+  if (command == Command::compare)
+    s.model.reset();
+  else
+    s.model = parse_model(parse_name("model", get("model"), models));
   s.params.base = *parse_base(parse_name("base", get("base"), bases));
   for (const GridOption& o : grid_options)
     if (vm.count(o.option)) s.grid.*o.field = parse_number(o.option, get(o.option), o.what);
@@ -314,7 +321,7 @@ std::string to_ini(const Settings& s) {
     line.resize(std::max<std::size_t>(line.size() + 2, 22), ' ');
     return line + "# " + what + "\n";
   };
-  std::string out = (s.model.empty() ? "" : "model = " + s.model + "\n") + "base = " +
+  std::string out = (s.model ? "model = " + std::string(to_string(*s.model)) + "\n" : "") + "base = " +
                     to_string(s.params.base) + "\n\n# " + grid_heading + "\n";
   for (const GridOption& o : grid_options)
     out += entry(o.option, shortest(s.grid.*o.field), o.what);

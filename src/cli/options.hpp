@@ -55,7 +55,7 @@ inline const auto& param_options() { return parameter_table<double>; }
 
 /// Everything a command needs, after parsing and validation.
 struct Settings {
-  std::string model = "perpendicular";  ///< empty for compare, which runs two models
+  std::optional<Model> model = Model::perpendicular;  ///< empty for compare: two models
   Parameters<double> params;
   Grid<double> grid;
   // sweep output (command line only)
@@ -93,5 +93,14 @@ std::string closest(std::string_view word, const std::vector<std::string>& candi
 /// ", did you mean 'x'?" for the nearest candidate, or "" when there is none.
 std::string suggestion(std::string_view word, const std::vector<std::string>& candidates,
                        std::string_view prefix = "");
+
+/// Calls `f(solver)` with the solver of the settings' model for its parameters: the tool's one
+/// dispatch from a model to its code.
+template <class F>
+decltype(auto) with_solver(const Settings& s, F&& f) {
+  return visit_model(s.model.value_or(Model::perpendicular), [&](auto m) -> decltype(auto) {
+    return f(ModelSolver<double, decltype(m)::value>(s.params));
+  });
+}
 
 }  // namespace perpgyro::cli

@@ -56,6 +56,7 @@ template <>
 struct ModelTraits<Model::perpendicular> {
   static constexpr int dofs = 6;
   static constexpr const char* name = "perpendicular";
+  static constexpr const char* title = "Perpendicular gyroscope";
   static constexpr std::array<const char*, 6> dof_names = {"u",       "v",       "w",
                                                            "theta_x", "theta_y", "theta_z"};
   static constexpr int gyro_a = dof::theta_x, gyro_b = dof::theta_y;
@@ -81,6 +82,7 @@ template <>
 struct ModelTraits<Model::ex_ctbc> {
   static constexpr int dofs = 6;
   static constexpr const char* name = "ex-ctbc";
+  static constexpr const char* title = "Ex-CTBC model";
   static constexpr std::array<const char*, 6> dof_names = ModelTraits<Model::perpendicular>::dof_names;
   static constexpr int gyro_a = dof::theta_x, gyro_b = dof::theta_y;
   static constexpr OrbitPlane orbit = ModelTraits<Model::perpendicular>::orbit;
@@ -106,6 +108,7 @@ template <>
 struct ModelTraits<Model::parallel> {
   static constexpr int dofs = 5;
   static constexpr const char* name = "parallel";
+  static constexpr const char* title = "Parallel gyroscope";
   static constexpr std::array<const char*, 5> dof_names = {"u", "v", "w", "theta_y", "theta_z"};
   static constexpr int gyro_a = parallel_dof::theta_y, gyro_b = parallel_dof::theta_z;
   static constexpr OrbitPlane orbit = {parallel_dof::v, parallel_dof::w, parallel_dof::theta_z,

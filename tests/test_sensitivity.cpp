@@ -48,6 +48,7 @@ void check_against_fd(const P& p, double gyricity) {
   const auto d = sens.at(spectrum);
   for (int s = 0; s < sensitivity_count; ++s) {
     const Sensitivity which = static_cast<Sensitivity>(s);
+    if (!has_sensitivity(which)) continue;  // an optional parameter (I_z, the plate's sides)
     std::array<double, N> plus{}, minus{};
     double h = 0, scale_p = 1;
     if (which == Sensitivity::gyricity) {
@@ -137,5 +138,6 @@ TEST_CASE("sensitivities: zero where a parameter does not enter, multiple at a d
   }
   REQUIRE(parse_sensitivity("E_x") == Sensitivity::E_x);
   REQUIRE(parse_sensitivity("Omega") == Sensitivity::gyricity);
+  REQUIRE(std::string(sensitivity_parameter(Sensitivity::h)->option) == "thickness");
   REQUIRE(!parse_sensitivity("Ex"));
 }

@@ -34,19 +34,28 @@ std::vector<double> parse_orders(const std::string& text) {
   return out;
 }
 
+std::string sensitivity_name(Sensitivity s) {
+  const ParamOption* p = sensitivity_parameter(s);
+  return p ? p->option : "Omega";
+}
+
 std::string sensitivity_names() {
   std::string list;
   for (int i = 0; i < sensitivity_count; ++i)
     if (has_sensitivity(static_cast<Sensitivity>(i)))
-      list += (list.empty() ? "" : "|") + std::string(to_string(static_cast<Sensitivity>(i)));
+      list += (list.empty() ? "" : "|") + sensitivity_name(static_cast<Sensitivity>(i));
   return list;
 }
 
 std::vector<Sensitivity> parse_sensitivities(const std::string& text) {
   std::vector<Sensitivity> out;
   for (const std::string& item : split(text)) {
-    const auto s = parse_sensitivity(item);
-    if (!s || item != to_string(*s))  // the option's name, as everywhere on the command line
+    std::optional<Sensitivity> s;  // by the option's name, as everywhere on the command line
+    for (int i = 0; i < sensitivity_count; ++i)
+      if (has_sensitivity(static_cast<Sensitivity>(i)) &&
+          item == sensitivity_name(static_cast<Sensitivity>(i)))
+        s = static_cast<Sensitivity>(i);
+    if (!s)
       throw UsageError("--sensitivity must be a comma-separated list of " + sensitivity_names() +
                        ", got '" + item + "'");
     out.push_back(*s);

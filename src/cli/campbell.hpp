@@ -23,6 +23,10 @@ std::vector<double> parse_orders(const std::string& text);
 /// "--sensitivity P1,P2,..." as parameters; throws UsageError listing the valid names.
 std::vector<Sensitivity> parse_sensitivities(const std::string& text);
 
+/// A sensitivity's name on the command line and in CSV headers: "Omega", else the parameter's
+/// option name ("thickness").
+std::string sensitivity_name(Sensitivity s);
+
 /// The valid --sensitivity names, "|"-separated.
 std::string sensitivity_names();
 

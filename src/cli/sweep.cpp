@@ -168,7 +168,7 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
   if (vm["asymptotes"].as<bool>()) add_asymptotes(x.overlay, solver, s.grid);
   if (vm.count("sensitivity")) {
     const std::vector<Sensitivity> list = parse_sensitivities(vm["sensitivity"].as<std::string>());
-    for (Sensitivity p : list) x.row.columns.push_back(to_string(p));
+    for (Sensitivity p : list) x.row.columns.push_back(sensitivity_name(p));
     const auto sens = std::make_shared<const SensitivitySolver<SolverT>>(solver);
     x.row.compute = [sens, list](double gyricity, const RootsView& v, std::vector<double>& out) {
       Spectrum<double, N> sp;

@@ -117,7 +117,7 @@ cli_bad(critical_bad_value "--I1 (spinner inertia about the spin axis [kg m^2]) 
         critical --orders 1 --I1 0)
 cli_bad(critical_unwritable "--output: cannot write 'no-such-dir/x.csv'"
         critical --orders 1 -o no-such-dir/x.csv)
-cli_bad(bad_sensitivity "--sensitivity must be a comma-separated list of Omega|H|L|m|I0|I1"
+cli_bad(bad_sensitivity "--sensitivity must be a comma-separated list of Omega|H|ax|Ex|Gx|L"
         sweep --sensitivity L,Lz)
 cli_bad(asymptotes_no_plot_option "unknown option '--plot'" asymptotes --plot p.svg)
 cli_bad(crossings_is_output "--crossings and --output name the same file"

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <perpgyro/sweep.hpp>
+#include <perpgyro/version.hpp>
 
 int main() {
   const double reference[6] = {6.39034786575, 50.0918490808, 177.914589103,

@@ -63,18 +63,18 @@ inline bool has_sensitivity(Sensitivity s) noexcept {
   return s == Sensitivity::gyricity || (p && p->field);
 }
 
-/// The user's name: "Omega" for the gyricity, else the parameter's option name ("thickness").
+/// The library's name: "Omega" for the gyricity, else the Parameters member's name ("h"). A
+/// user interface names it by the table's option instead (sensitivity_parameter(s)->option).
 inline const char* to_string(Sensitivity s) noexcept {
   const ParameterSpec<double>* p = sensitivity_parameter(s);
-  return s == Sensitivity::gyricity ? "Omega" : p ? p->option : "";
+  return s == Sensitivity::gyricity ? "Omega" : p ? p->member : "";
 }
 
-/// The sensitivity named by an option name or a member name ("thickness" or "h"), if any.
+/// The sensitivity named by to_string, if any.
 inline std::optional<Sensitivity> parse_sensitivity(std::string_view name) noexcept {
   for (int i = 0; i < sensitivity_count; ++i) {
     const auto s = static_cast<Sensitivity>(i);
-    const ParameterSpec<double>* p = sensitivity_parameter(s);
-    if (has_sensitivity(s) && (name == to_string(s) || (p && name == p->member))) return s;
+    if (has_sensitivity(s) && name == to_string(s)) return s;
   }
   return std::nullopt;
 }

@@ -53,7 +53,7 @@ inline constexpr int sensitivity_count = 1 + parameter_count;
 /// The table's row of a sensitivity, nullptr for the gyricity.
 inline const ParameterSpec<double>* sensitivity_parameter(Sensitivity s) noexcept {
   const int i = static_cast<int>(s);
-  return i >= 1 && i < sensitivity_count ? &parameter_table<double>[i - 1] : nullptr;
+  return i >= 1 && i < sensitivity_count ? &parameter_row<double>(i - 1) : nullptr;
 }
 
 /// Whether dω/dp is available: the gyricity and every parameter with a value of its own
@@ -137,7 +137,7 @@ SensitivitySolver<SolverT>::SensitivitySolver(const SolverT& solver)
         which == Sensitivity::I1)
       continue;  // inertia only: F does not depend on them
     Parameters<D> q = detail::cast_parameters<D>(p);
-    (q.*parameter_table<D>[i - 1].field).d = 1;
+    (q.*parameter_row<D>(i - 1).field).d = 1;
     const auto dsys = model_system<D>(solver, q);
     MatW dF;
     for (int r = 0; r < N; ++r)

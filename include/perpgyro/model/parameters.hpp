@@ -194,6 +194,12 @@ inline constexpr std::array<ParameterSpec<T>, 18> parameter_table = {{
 
 inline constexpr int parameter_count = 18;
 
+/// Row i of parameter_table.
+template <class T>
+constexpr const ParameterSpec<T>& parameter_row(int i) noexcept {
+  return *(parameter_table<T>.data() + i);
+}
+
 /// The table's row for a user name or a member name; nullptr if there is none.
 template <class T = double>
 constexpr const ParameterSpec<T>* find_parameter(std::string_view name) noexcept {
@@ -275,8 +281,8 @@ template <class W, class T>
 Parameters<W> cast_parameters(const Parameters<T>& p) {
   Parameters<W> q;
   for (int i = 0; i < parameter_count; ++i) {
-    const ParameterSpec<T>& from = parameter_table<T>[i];
-    if (from.is_set(p)) parameter_table<W>[i].set(q, W(from.given(p)));
+    const ParameterSpec<T>& from = parameter_row<T>(i);
+    if (from.is_set(p)) parameter_row<W>(i).set(q, W(from.given(p)));
   }
   q.base = p.base;
   return q;

@@ -22,6 +22,7 @@ namespace {
 
 const std::vector<std::string> models = [] {
   std::vector<std::string> names;
+  names.reserve(all_models.size());
   for (Model m : all_models) names.emplace_back(to_string(m));
   return names;
 }();

@@ -63,6 +63,7 @@ add_library(perpgyro_compiled STATIC
   src/instances/assembly.cpp
   src/instances/reference.cpp
   src/instances/critical.cpp
+  src/instances/modes.cpp
   src/instances/sensitivity.cpp)
 add_library(perpgyro::compiled ALIAS perpgyro_compiled)
 set_target_properties(perpgyro_compiled PROPERTIES EXPORT_NAME compiled

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -14,23 +15,22 @@ namespace {
 
 // Positive eigenfrequencies of K − ω²M + iωΩG with G(a, b) = I1: the 2N×2N Hermitian matrix
 // [[0, S], [S, iΩ M^-1/2 G M^-1/2]], S = (M^-1/2 K M^-1/2)^1/2, has eigenvalues ±ω.
-template <int N>
-std::array<double, N> direct(const Eigen::Matrix<double, N, N>& K,
-                             const Eigen::Matrix<double, N, 1>& m, int a, int b, double I1,
-                             double Omega) {
+// Dynamic sizes: one instantiation of the eigensolvers serves every N (compile time).
+std::vector<double> direct(const Eigen::MatrixXd& K, const Eigen::VectorXd& m, int a, int b,
+                           double I1, double Omega) {
   using C = std::complex<double>;
-  const Eigen::Matrix<double, N, 1> d = m.cwiseSqrt().cwiseInverse();
-  const Eigen::Matrix<double, N, N> Kt = d.asDiagonal() * K * d.asDiagonal();
-  const Eigen::Matrix<double, N, N> S =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(Kt).operatorSqrt();
-  Eigen::Matrix<C, 2 * N, 2 * N> H = Eigen::Matrix<C, 2 * N, 2 * N>::Zero();
-  H.template topRightCorner<N, N>() = S.template cast<C>();
-  H.template bottomLeftCorner<N, N>() = S.template cast<C>();
+  const Eigen::Index N = K.rows();
+  const Eigen::VectorXd d = m.cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd Kt = d.asDiagonal() * K * d.asDiagonal();
+  const Eigen::MatrixXd S = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Kt).operatorSqrt();
+  Eigen::MatrixXcd H = Eigen::MatrixXcd::Zero(2 * N, 2 * N);
+  H.topRightCorner(N, N) = S.cast<C>();
+  H.bottomLeftCorner(N, N) = S.cast<C>();
   H(N + a, N + b) = C(0, Omega * I1 * d(a) * d(b));
   H(N + b, N + a) = C(0, -Omega * I1 * d(a) * d(b));
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<C, 2 * N, 2 * N>> es(H, Eigen::EigenvaluesOnly);
-  std::array<double, N> w;
-  for (int i = 0; i < N; ++i) w[i] = es.eigenvalues()(N + i);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(H, Eigen::EigenvaluesOnly);
+  std::vector<double> w(static_cast<std::size_t>(N));
+  for (Eigen::Index i = 0; i < N; ++i) w[static_cast<std::size_t>(i)] = es.eigenvalues()(N + i);
   return w;
 }
 
@@ -56,7 +56,7 @@ void check_random_systems(unsigned seed) {
         SolverOptions{});
     for (double Omega : {0.0, 0.3, 3.0, 30.0, 300.0}) {
       const auto s = solver.solve(Omega);
-      const auto w = direct<N>(K, m, a, b, I1, Omega);
+      const auto w = direct(K, m, a, b, I1, Omega);
       INFO("N = " << N << " sample " << n << " Omega " << Omega);
       REQUIRE(usable(s.status));
       for (int k = 0; k < N; ++k)
@@ -85,7 +85,7 @@ TEST_CASE("repeated frequencies of a symmetric system", "[gyroscopic]") {
                                                        m.cast<long double>(), 2, 3, 0.4),
       SolverOptions{});
   const auto at_rest = solver.solve(0.0);
-  const auto w0 = direct<4>(K, m, 2, 3, 0.4, 0.0);
+  const auto w0 = direct(K, m, 2, 3, 0.4, 0.0);
   REQUIRE(at_rest.status == Status::multiple);
   for (int k = 0; k < 4; ++k) {
     CHECK(at_rest.roots[k].multiplicity == 2);
@@ -94,7 +94,7 @@ TEST_CASE("repeated frequencies of a symmetric system", "[gyroscopic]") {
   CHECK(at_rest.roots[0].omega == at_rest.roots[1].omega);
   CHECK(at_rest.roots[2].omega == at_rest.roots[3].omega);
   const auto spun = solver.solve(0.7);
-  const auto w = direct<4>(K, m, 2, 3, 0.4, 0.7);
+  const auto w = direct(K, m, 2, 3, 0.4, 0.7);
   REQUIRE(spun.status == Status::ok);
   for (int k = 0; k < 4; ++k) CHECK(spun.roots[k].omega == Approx(w[k]).epsilon(1e-13));
   CHECK(spun.roots[1].omega > spun.roots[0].omega * (1 + 1e-3));

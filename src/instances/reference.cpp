@@ -11,5 +11,6 @@ template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&);
 template std::array<double, 6> hermitian_eigenfrequencies<double>(const Matrix6<double>&,
                                                                   const Parameters<double>&,
                                                                   double);
+template int inertia_count<double>(const Matrix6<std::complex<double>>&);
 
 }  // namespace perpgyro

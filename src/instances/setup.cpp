@@ -8,5 +8,11 @@ namespace perpgyro {
 template class ModelSolver<double, Model::perpendicular>;
 template class ModelSolver<double, Model::ex_ctbc>;
 template class ModelSolver<double, Model::parallel>;
+template SpectralData<double, 6> gyroscopic_spectral_data<double, 6, long double>(
+    Eigen::Matrix<long double, 6, 6>, const Eigen::Matrix<long double, 6, 1>&, int, int,
+    long double, const Eigen::Matrix<double, 6, 6>*);
+template SpectralData<double, 5> gyroscopic_spectral_data<double, 5, long double>(
+    Eigen::Matrix<long double, 5, 5>, const Eigen::Matrix<long double, 5, 1>&, int, int,
+    long double, const Eigen::Matrix<double, 5, 5>*);
 
 }  // namespace perpgyro

@@ -219,14 +219,7 @@ class ModeShapes {
       : ModeShapes((p.validate(), p), s, 0) {}
 
  private:
-  ModeShapes(const Parameters<T>& p, const BaseSprings<T>& s, int)
-      : p_(p),
-        springs_(s),
-        K_X_(junction_stiffness(p, s)),
-        q_(assemble_q(p, s)),
-        e_(equilibrate(q_)),
-        K_tip_(q_.tip_stiffness()),
-        mass_scale_(spinner_mass(p).cwiseSqrt().cwiseInverse()) {}
+  ModeShapes(const Parameters<T>& p, const BaseSprings<T>& s, int);
 
  public:
   const Parameters<T>& parameters() const noexcept { return p_; }
@@ -236,82 +229,14 @@ class ModeShapes {
 
   /// The mode at eigenfrequency ω [rad/s] (a root of det Q at gyricity Ω). `root_status` is
   /// the solver's: a root not usable or multiple gives no vector.
-  Mode<T> mode(T omega, T gyricity, int branch = 0, Status root_status = Status::ok) const {
-    using Cx = std::complex<T>;
-    Mode<T> m;
-    m.branch = branch;
-    m.omega = omega;
-    m.gyricity = gyricity;
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    m.junction.setConstant(Cx(nan, nan));
-    m.tip = m.junction;
-    m.U_p = m.phi_y = m.phi_z = Cx(nan, nan);
-    if (!usable(root_status) || !std::isfinite(static_cast<double>(omega)) ||
-        !std::isfinite(static_cast<double>(gyricity))) {
-      m.status = Status::failed;
-      return m;
-    }
-    const Matrix6<Cx> Qs = e_.row.template cast<Cx>().asDiagonal() * q_(omega, gyricity) *
-                           e_.col.template cast<Cx>().asDiagonal();
-    const Eigen::JacobiSVD<Matrix6<Cx>> svd(Qs, Eigen::ComputeFullV);
-    const Vector6<T>& sv = svd.singularValues();
-    m.separation = separation(omega, gyricity);
-    if (root_status == Status::multiple || !(m.separation >= repeated_threshold)) {
-      m.status = Status::multiple;
-      return m;
-    }
-    m.status = m.separation < close_threshold ? worst(root_status, Status::ill_conditioned)
-                                              : root_status;
-    CVector6<T> r = e_.col.template cast<Cx>().asDiagonal() * svd.matrixV().col(5);
-    int k = 0;
-    r.cwiseAbs().maxCoeff(&k);
-    r /= r(k);
-    r(k) = Cx(1);
-    m.junction = r;
-    const CVector6<T> y = e_.col.cwiseInverse().template cast<Cx>().asDiagonal() * r;
-    m.residual = (Qs * y).norm() / (sv(0) * y.norm());
-    fill_fields(m);
-    return m;
-  }
+  Mode<T> mode(T omega, T gyricity, int branch = 0, Status root_status = Status::ok) const;
 
   /// The modes of every branch of one solved spectrum.
-  std::array<Mode<T>, 6> modes(const Spectrum<T, 6>& s) const {
-    std::array<Mode<T>, 6> out;
-    for (int k = 0; k < 6; ++k)
-      out[k] = mode(s.roots[k].omega, s.gyricity, k + 1, s.roots[k].status);
-    return out;
-  }
+  std::array<Mode<T>, 6> modes(const Spectrum<T, 6>& s) const;
 
  private:
-  T separation(T omega, T gyricity) const {
-    using Cx = std::complex<T>;
-    const Matrix6<Cx> P = mass_scale_.template cast<Cx>().asDiagonal() *
-                          dynamic_stiffness(K_tip_, p_, omega, gyricity) *
-                          mass_scale_.template cast<Cx>().asDiagonal();
-    Vector6<T> ev = Eigen::SelfAdjointEigenSolver<Matrix6<Cx>>(P, Eigen::EigenvaluesOnly)
-                        .eigenvalues()
-                        .cwiseAbs();
-    std::sort(ev.data(), ev.data() + 6);
-    return ev(1) / ev(5);
-  }
-
-  void fill_fields(Mode<T>& m) const {
-    const CVector6<T>& r = m.junction;
-    m.x_beam = x_beam_field(p_, K_X_, r, springs_);
-    m.z_beam.re = z_beam_field(p_, K_X_, r.real().eval());
-    m.z_beam.im = z_beam_field(p_, K_X_, r.imag().eval());
-    m.tip = m.z_beam.kinematics(p_.L);
-    m.U_p = m.x_beam.U_p;
-    m.phi_y = m.x_beam.phi_y;
-    m.phi_z = m.x_beam.phi_z;
-    using namespace dof;
-    m.tip_orbit = orbit(m.tip(u), m.tip(v));
-    m.junction_orbit = orbit(r(u), r(v));
-    m.axis_orbit = orbit(m.tip(theta_y), -m.tip(theta_x));
-    m.whirl = whirl_of(m.tip_orbit, m.gyricity);
-    m.junction_whirl = whirl_of(m.junction_orbit, m.gyricity);
-    m.axis_whirl = whirl_of(m.axis_orbit, m.gyricity);
-  }
+  T separation(T omega, T gyricity) const;
+  void fill_fields(Mode<T>& m) const;
 
   Parameters<T> p_;
   BaseSprings<T> springs_;
@@ -322,11 +247,106 @@ class ModeShapes {
   Vector6<T> mass_scale_;  // M^-½
 };
 
+// Out of the class, so that `extern template` (PERPGYRO_EXTERN_TEMPLATES) keeps them out of
+// every caller's translation unit.
+template <class T>
+ModeShapes<T>::ModeShapes(const Parameters<T>& p, const BaseSprings<T>& s, int)
+    : p_(p),
+      springs_(s),
+      K_X_(junction_stiffness(p, s)),
+      q_(assemble_q(p, s)),
+      e_(equilibrate(q_)),
+      K_tip_(q_.tip_stiffness()),
+      mass_scale_(spinner_mass(p).cwiseSqrt().cwiseInverse()) {}
+
+template <class T>
+Mode<T> ModeShapes<T>::mode(T omega, T gyricity, int branch, Status root_status) const {
+  using Cx = std::complex<T>;
+  Mode<T> m;
+  m.branch = branch;
+  m.omega = omega;
+  m.gyricity = gyricity;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  m.junction.setConstant(Cx(nan, nan));
+  m.tip = m.junction;
+  m.U_p = m.phi_y = m.phi_z = Cx(nan, nan);
+  if (!usable(root_status) || !std::isfinite(static_cast<double>(omega)) ||
+      !std::isfinite(static_cast<double>(gyricity))) {
+    m.status = Status::failed;
+    return m;
+  }
+  const Matrix6<Cx> Qs = e_.row.template cast<Cx>().asDiagonal() * q_(omega, gyricity) *
+                         e_.col.template cast<Cx>().asDiagonal();
+  const Eigen::JacobiSVD<Matrix6<Cx>> svd(Qs, Eigen::ComputeFullV);
+  const Vector6<T>& sv = svd.singularValues();
+  m.separation = separation(omega, gyricity);
+  if (root_status == Status::multiple || !(m.separation >= repeated_threshold)) {
+    m.status = Status::multiple;
+    return m;
+  }
+  m.status = m.separation < close_threshold ? worst(root_status, Status::ill_conditioned)
+                                            : root_status;
+  CVector6<T> r = e_.col.template cast<Cx>().asDiagonal() * svd.matrixV().col(5);
+  int k = 0;
+  r.cwiseAbs().maxCoeff(&k);
+  r /= r(k);
+  r(k) = Cx(1);
+  m.junction = r;
+  const CVector6<T> y = e_.col.cwiseInverse().template cast<Cx>().asDiagonal() * r;
+  m.residual = (Qs * y).norm() / (sv(0) * y.norm());
+  fill_fields(m);
+  return m;
+}
+
+template <class T>
+std::array<Mode<T>, 6> ModeShapes<T>::modes(const Spectrum<T, 6>& s) const {
+  std::array<Mode<T>, 6> out;
+  for (int k = 0; k < 6; ++k)
+    out[k] = mode(s.roots[k].omega, s.gyricity, k + 1, s.roots[k].status);
+  return out;
+}
+
+template <class T>
+T ModeShapes<T>::separation(T omega, T gyricity) const {
+  using Cx = std::complex<T>;
+  const Matrix6<Cx> P = mass_scale_.template cast<Cx>().asDiagonal() *
+                        dynamic_stiffness(K_tip_, p_, omega, gyricity) *
+                        mass_scale_.template cast<Cx>().asDiagonal();
+  Vector6<T> ev = Eigen::SelfAdjointEigenSolver<Matrix6<Cx>>(P, Eigen::EigenvaluesOnly)
+                      .eigenvalues()
+                      .cwiseAbs();
+  std::sort(ev.data(), ev.data() + 6);
+  return ev(1) / ev(5);
+}
+
+template <class T>
+void ModeShapes<T>::fill_fields(Mode<T>& m) const {
+  const CVector6<T>& r = m.junction;
+  m.x_beam = x_beam_field(p_, K_X_, r, springs_);
+  m.z_beam.re = z_beam_field(p_, K_X_, r.real().eval());
+  m.z_beam.im = z_beam_field(p_, K_X_, r.imag().eval());
+  m.tip = m.z_beam.kinematics(p_.L);
+  m.U_p = m.x_beam.U_p;
+  m.phi_y = m.x_beam.phi_y;
+  m.phi_z = m.x_beam.phi_z;
+  using namespace dof;
+  m.tip_orbit = orbit(m.tip(u), m.tip(v));
+  m.junction_orbit = orbit(r(u), r(v));
+  m.axis_orbit = orbit(m.tip(theta_y), -m.tip(theta_x));
+  m.whirl = whirl_of(m.tip_orbit, m.gyricity);
+  m.junction_whirl = whirl_of(m.junction_orbit, m.gyricity);
+  m.axis_whirl = whirl_of(m.axis_orbit, m.gyricity);
+}
+
 /// Convenience: the six modes of `p` at gyricity Ω [rad/s].
 template <class T>
 std::array<Mode<T>, 6> modes(const Parameters<T>& p, T gyricity) {
   const Solver<T> solver(p);
   return ModeShapes<T>(solver).modes(solver.solve(gyricity));
 }
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template class ModeShapes<double>;
+#endif
 
 }  // namespace perpgyro

@@ -55,93 +55,21 @@ class TipModes {
 
   /// K: tip stiffness; mass: diagonal of M (each > 0); a, b: the gyroscopic pair; plane: the
   /// orbit's DOFs. Throws ParameterError on an index outside 0..N−1 or a bad mass.
-  TipModes(const Matrix& K, const Vector& mass, int a, int b, T I1, OrbitPlane plane)
-      : K_(K), mass_(mass), a_(a), b_(b), I1_(I1), plane_(plane),
-        scale_(mass.cwiseSqrt().cwiseInverse()) {
-    for (int i : {a, b, plane.a1, plane.a2, plane.t1, plane.t2})
-      if (i < 0 || i >= N) throw ParameterError("plane", "TipModes: DOF index must be in [0, N)");
-    if (a == b) throw ParameterError("b", "TipModes: the gyroscopic pair needs two DOFs");
-    if (!(mass.minCoeff() > 0) || !std::isfinite(static_cast<double>(mass.maxCoeff())))
-      throw ParameterError("mass", "TipModes: every mass must be finite and > 0");
-  }
+  TipModes(const Matrix& K, const Vector& mass, int a, int b, T I1, OrbitPlane plane);
 
   const Matrix& stiffness() const noexcept { return K_; }
 
   /// P(ω, Ω), Hermitian for real ω.
-  CMatrix pencil(T omega, T gyricity) const {
-    CMatrix P = K_.template cast<std::complex<T>>();
-    for (int i = 0; i < N; ++i) P(i, i) -= omega * omega * mass_(i);
-    const std::complex<T> g(0, omega * gyricity * I1_);
-    P(a_, b_) += g;
-    P(b_, a_) -= g;
-    return P;
-  }
+  CMatrix pencil(T omega, T gyricity) const;
 
   /// The mode at eigenfrequency ω [rad/s] of gyricity Ω; as ModeShapes::mode, a root that is
   /// not usable or multiple gives no vector.
-  TipMode<T, N> mode(T omega, T gyricity, int branch = 0, Status root_status = Status::ok) const {
-    using Cx = std::complex<T>;
-    TipMode<T, N> m;
-    m.branch = branch;
-    m.omega = omega;
-    m.gyricity = gyricity;
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    m.tip.setConstant(Cx(nan, nan));
-    if (!usable(root_status) || !std::isfinite(static_cast<double>(omega)) ||
-        !std::isfinite(static_cast<double>(gyricity)))
-      return m;
-    const CMatrix P = pencil(omega, gyricity);
-    const CMatrix S = scale_.template cast<Cx>().asDiagonal() * P *
-                      scale_.template cast<Cx>().asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<CMatrix> es(S);
-    const Vector ev = es.eigenvalues().cwiseAbs();
-    int i0 = 0;
-    ev.minCoeff(&i0);
-    Vector sorted = ev;
-    std::sort(sorted.data(), sorted.data() + N);
-    m.separation = sorted(1) / sorted(N - 1);
-    if (root_status == Status::multiple || !(m.separation >= repeated_threshold)) {
-      m.status = Status::multiple;
-      return m;
-    }
-    m.status = m.separation < close_threshold ? worst(root_status, Status::ill_conditioned)
-                                              : root_status;
-    Eigen::Matrix<Cx, N, 1> x = scale_.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
-    int k = 0;
-    x.cwiseAbs().maxCoeff(&k);
-    x /= x(k);
-    x(k) = Cx(1);
-    m.tip = x;
-    const T norm_P = Eigen::SelfAdjointEigenSolver<CMatrix>(P, Eigen::EigenvaluesOnly)
-                         .eigenvalues()
-                         .cwiseAbs()
-                         .maxCoeff();
-    m.residual = (P * x).norm() / (norm_P * x.norm());
-    // An orbit of rounding noise (the parallel gyroscope's axial mode has v = w = 0 exactly)
-    // is no orbit: flat, rather than a sense picked by the noise.
-    const T energy = (mass_.cwiseSqrt().template cast<Cx>().asDiagonal() * x).norm();
-    auto planar = [&](int i, int j, T sign) {
-      Orbit<T> o = orbit(x(i), sign * x(j));
-      if (!(o.major * std::sqrt(std::max(mass_(i), mass_(j))) > noise_floor() * energy))
-        o = Orbit<T>{o.major, T(0), T(0), 0};
-      return o;
-    };
-    m.tip_orbit = planar(plane_.a1, plane_.a2, T(1));
-    m.axis_orbit = planar(plane_.t1, plane_.t2, T(plane_.t2_sign));
-    m.whirl = whirl_of(m.tip_orbit, gyricity);
-    m.axis_whirl = whirl_of(m.axis_orbit, gyricity);
-    return m;
-  }
+  TipMode<T, N> mode(T omega, T gyricity, int branch = 0, Status root_status = Status::ok) const;
 
   /// An orbit smaller than this, relative to the whole mode (mass-weighted), is rounding noise.
   static constexpr T noise_floor() { return T(1e-10); }
 
-  std::array<TipMode<T, N>, N> modes(const Spectrum<T, N>& s) const {
-    std::array<TipMode<T, N>, N> out;
-    for (int k = 0; k < N; ++k)
-      out[k] = mode(s.roots[k].omega, s.gyricity, k + 1, s.roots[k].status);
-    return out;
-  }
+  std::array<TipMode<T, N>, N> modes(const Spectrum<T, N>& s) const;
 
  private:
   Matrix K_;
@@ -151,6 +79,93 @@ class TipModes {
   OrbitPlane plane_;
   Vector scale_;  // M^-½
 };
+
+// Out of the class, so that `extern template` (PERPGYRO_EXTERN_TEMPLATES) keeps them out of
+// every caller's translation unit.
+template <class T, int N>
+TipModes<T, N>::TipModes(const Matrix& K, const Vector& mass, int a, int b, T I1,
+                       OrbitPlane plane)
+    : K_(K), mass_(mass), a_(a), b_(b), I1_(I1), plane_(plane),
+      scale_(mass.cwiseSqrt().cwiseInverse()) {
+  for (int i : {a, b, plane.a1, plane.a2, plane.t1, plane.t2})
+    if (i < 0 || i >= N) throw ParameterError("plane", "TipModes: DOF index must be in [0, N)");
+  if (a == b) throw ParameterError("b", "TipModes: the gyroscopic pair needs two DOFs");
+  if (!(mass.minCoeff() > 0) || !std::isfinite(static_cast<double>(mass.maxCoeff())))
+    throw ParameterError("mass", "TipModes: every mass must be finite and > 0");
+}
+
+template <class T, int N>
+typename TipModes<T, N>::CMatrix TipModes<T, N>::pencil(T omega, T gyricity) const {
+  CMatrix P = K_.template cast<std::complex<T>>();
+  for (int i = 0; i < N; ++i) P(i, i) -= omega * omega * mass_(i);
+  const std::complex<T> g(0, omega * gyricity * I1_);
+  P(a_, b_) += g;
+  P(b_, a_) -= g;
+  return P;
+}
+
+template <class T, int N>
+TipMode<T, N> TipModes<T, N>::mode(T omega, T gyricity, int branch, Status root_status) const {
+  using Cx = std::complex<T>;
+  TipMode<T, N> m;
+  m.branch = branch;
+  m.omega = omega;
+  m.gyricity = gyricity;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  m.tip.setConstant(Cx(nan, nan));
+  if (!usable(root_status) || !std::isfinite(static_cast<double>(omega)) ||
+      !std::isfinite(static_cast<double>(gyricity)))
+    return m;
+  const CMatrix P = pencil(omega, gyricity);
+  const CMatrix S = scale_.template cast<Cx>().asDiagonal() * P *
+                    scale_.template cast<Cx>().asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<CMatrix> es(S);
+  const Vector ev = es.eigenvalues().cwiseAbs();
+  int i0 = 0;
+  ev.minCoeff(&i0);
+  Vector sorted = ev;
+  std::sort(sorted.data(), sorted.data() + N);
+  m.separation = sorted(1) / sorted(N - 1);
+  if (root_status == Status::multiple || !(m.separation >= repeated_threshold)) {
+    m.status = Status::multiple;
+    return m;
+  }
+  m.status = m.separation < close_threshold ? worst(root_status, Status::ill_conditioned)
+                                            : root_status;
+  Eigen::Matrix<Cx, N, 1> x = scale_.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
+  int k = 0;
+  x.cwiseAbs().maxCoeff(&k);
+  x /= x(k);
+  x(k) = Cx(1);
+  m.tip = x;
+  const T norm_P = Eigen::SelfAdjointEigenSolver<CMatrix>(P, Eigen::EigenvaluesOnly)
+                       .eigenvalues()
+                       .cwiseAbs()
+                       .maxCoeff();
+  m.residual = (P * x).norm() / (norm_P * x.norm());
+  // An orbit of rounding noise (the parallel gyroscope's axial mode has v = w = 0 exactly)
+  // is no orbit: flat, rather than a sense picked by the noise.
+  const T energy = (mass_.cwiseSqrt().template cast<Cx>().asDiagonal() * x).norm();
+  auto planar = [&](int i, int j, T sign) {
+    Orbit<T> o = orbit(x(i), sign * x(j));
+    if (!(o.major * std::sqrt(std::max(mass_(i), mass_(j))) > noise_floor() * energy))
+      o = Orbit<T>{o.major, T(0), T(0), 0};
+    return o;
+  };
+  m.tip_orbit = planar(plane_.a1, plane_.a2, T(1));
+  m.axis_orbit = planar(plane_.t1, plane_.t2, T(plane_.t2_sign));
+  m.whirl = whirl_of(m.tip_orbit, gyricity);
+  m.axis_whirl = whirl_of(m.axis_orbit, gyricity);
+  return m;
+}
+
+template <class T, int N>
+std::array<TipMode<T, N>, N> TipModes<T, N>::modes(const Spectrum<T, N>& s) const {
+  std::array<TipMode<T, N>, N> out;
+  for (int k = 0; k < N; ++k)
+    out[k] = mode(s.roots[k].omega, s.gyricity, k + 1, s.roots[k].status);
+  return out;
+}
 
 /// The tip modes of model M for `p`, whose base springs `s` (in the work precision) are
 /// already computed: K is the model's tip stiffness (model/system.hpp), formed in extended
@@ -187,5 +202,16 @@ TipModes<T, 5> parallel_tip_modes(const Parameters<T>& p) {
   p.validate();
   return model_tip_modes<Model::parallel>(p, base_springs(detail::cast_parameters<W>(p)));
 }
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template class TipModes<double, 6>;
+extern template class TipModes<double, 5>;
+extern template TipModes<double, 6> model_tip_modes<Model::perpendicular, double>(
+    const Parameters<double>&, const BaseSprings<long double>&);
+extern template TipModes<double, 6> model_tip_modes<Model::ex_ctbc, double>(
+    const Parameters<double>&, const BaseSprings<long double>&);
+extern template TipModes<double, 5> model_tip_modes<Model::parallel, double>(
+    const Parameters<double>&, const BaseSprings<long double>&);
+#endif
 
 }  // namespace perpgyro

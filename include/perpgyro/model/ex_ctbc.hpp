@@ -135,4 +135,13 @@ QMatrix<T> assemble_ex_ctbc(const Parameters<T>& p) {
   return assemble_ex_ctbc(p, base_springs(p));
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template QMatrix<double> assemble_ex_ctbc<double>(const Parameters<double>&,
+                                                         const BaseSprings<double>&);
+extern template QMatrix<long double> assemble_ex_ctbc<long double>(
+    const Parameters<long double>&, const BaseSprings<long double>&);
+extern template QMatrix<double> assemble_ex_ctbc<double>(const Parameters<double>&);
+extern template QMatrix<long double> assemble_ex_ctbc<long double>(const Parameters<long double>&);
+#endif
+
 }  // namespace perpgyro

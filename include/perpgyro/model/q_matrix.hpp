@@ -89,13 +89,22 @@ struct QMatrix {
   }
 
   /// K_tip = B A⁻¹: the tip stiffness implied by the polynomial route.
-  Matrix6<T> tip_stiffness() const { return A.transpose().lu().solve(B.transpose()).transpose(); }
+  Matrix6<T> tip_stiffness() const;
 
   /// F_tip = A B⁻¹: the tip flexibility implied by the polynomial route.
-  Matrix6<T> tip_flexibility() const {
-    return B.transpose().lu().solve(A.transpose()).transpose();
-  }
+  Matrix6<T> tip_flexibility() const;
 };
+
+// Out of the class, for `extern template` (PERPGYRO_EXTERN_TEMPLATES): each LU costs seconds.
+template <class T>
+Matrix6<T> QMatrix<T>::tip_stiffness() const {
+  return A.transpose().lu().solve(B.transpose()).transpose();
+}
+
+template <class T>
+Matrix6<T> QMatrix<T>::tip_flexibility() const {
+  return B.transpose().lu().solve(A.transpose()).transpose();
+}
 
 /// Assembles Q for `p` (any base) with its base springs `s` already computed. Expects
 /// validated parameters.
@@ -148,6 +157,8 @@ std::complex<T> scaled_det_q(const QMatrix<T>& q, const Equilibration<T>& e, T o
 }
 
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template struct QMatrix<double>;
+extern template struct QMatrix<long double>;
 extern template QMatrix<double> assemble_q<double>(const Parameters<double>&);
 extern template QMatrix<long double> assemble_q<long double>(const Parameters<long double>&);
 extern template QMatrix<double> assemble_q<double>(const Parameters<double>&,

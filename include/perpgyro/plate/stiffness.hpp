@@ -103,11 +103,13 @@ enum class PlateProblem { axial, tilt_about_z, tilt_about_y };
 
 /// One inclusion problem solved by least squares. Returns the stiffness (load per unit rigid
 /// motion). `step` is 4 when the outline has the square's diagonal mirrors, else 2 (axial only).
-inline plate_real trefftz_stiffness(const std::vector<EdgePoint>& edge, plate_real a,
-                                    plate_real D, PlateProblem problem, int max_order,
-                                    int axial_step) {
-  using Matrix = Eigen::Matrix<plate_real, Eigen::Dynamic, Eigen::Dynamic>;
-  using Vector = Eigen::Matrix<plate_real, Eigen::Dynamic, 1>;
+/// A template only so that the QR is instantiated where a plate is solved, not in every file
+/// that includes this header.
+template <class R = plate_real>
+R trefftz_stiffness(const std::vector<EdgePoint>& edge, R a, R D, PlateProblem problem,
+                    int max_order, int axial_step) {
+  using Matrix = Eigen::Matrix<R, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<R, Eigen::Dynamic, 1>;
   const plate_real pi = 3.14159265358979323846264338327950288L;
   const bool axial = problem == PlateProblem::axial;
   const bool sine = problem == PlateProblem::tilt_about_y;
@@ -210,9 +212,9 @@ PlateStiffness<T> plate_stiffness_from(const std::vector<EdgePoint>& fine_edge,
   T* error[3] = {&out.error_axial, &out.error_tilt_y, &out.error_tilt_z};
   for (int i = 0; i < 3; ++i) {
     const plate_real fine =
-        trefftz_stiffness(fine_edge, a, D, problems[i], max_order, axial_step);
+        trefftz_stiffness<plate_real>(fine_edge, a, D, problems[i], max_order, axial_step);
     const plate_real coarse =
-        trefftz_stiffness(coarse_edge, a, D, problems[i], coarse_order, axial_step);
+        trefftz_stiffness<plate_real>(coarse_edge, a, D, problems[i], coarse_order, axial_step);
     *value[i] = T(fine);
     *error[i] = T(std::abs(fine - coarse));
     Status s = Status::failed;

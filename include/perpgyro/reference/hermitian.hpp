@@ -69,6 +69,7 @@ int inertia_count(const Matrix6<std::complex<T>>& P) {
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template std::array<double, 6> hermitian_eigenfrequencies<double>(
     const Matrix6<double>&, const Parameters<double>&, double);
+extern template int inertia_count<double>(const Matrix6<std::complex<double>>&);
 #endif
 
 }  // namespace perpgyro

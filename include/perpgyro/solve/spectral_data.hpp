@@ -170,4 +170,13 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
   return d;
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template SpectralData<double, 6> gyroscopic_spectral_data<double, 6, long double>(
+    Eigen::Matrix<long double, 6, 6>, const Eigen::Matrix<long double, 6, 1>&, int, int,
+    long double, const Eigen::Matrix<double, 6, 6>*);
+extern template SpectralData<double, 5> gyroscopic_spectral_data<double, 5, long double>(
+    Eigen::Matrix<long double, 5, 5>, const Eigen::Matrix<long double, 5, 1>&, int, int,
+    long double, const Eigen::Matrix<double, 5, 5>*);
+#endif
+
 }  // namespace perpgyro

@@ -2,8 +2,10 @@ find_package(Catch2 2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 include(Catch)
 
-add_library(perpgyro_test_main STATIC main.cpp)
+# main.cpp: the Catch2 main; support/small_systems.cpp: the solver at 3 and 4 DOFs, once.
+add_library(perpgyro_test_main STATIC main.cpp support/small_systems.cpp)
 target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::compiled)
+perpgyro_warnings(perpgyro_test_main)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(perpgyro_test_main PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -18,6 +18,8 @@
 #include <perpgyro/solve/model_solver.hpp>
 #include <perpgyro/solve/sweep.hpp>
 
+#include "support/small_systems.hpp"
+
 using namespace perpgyro;
 using LD = long double;
 

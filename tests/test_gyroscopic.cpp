@@ -9,6 +9,8 @@
 
 #include <perpgyro/solve/gyroscopic.hpp>
 
+#include "support/small_systems.hpp"
+
 using namespace perpgyro;
 
 namespace {

@@ -172,7 +172,8 @@ TEST_CASE("high-gyricity asymptotes", "[roots]") {
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 2; ++j) Ktt(i, j) = K(t[i], t[j]);
       const Eigen::Matrix2d Kc = Ktt - Krt.transpose() * Kr.ldlt().solve(Krt);
-      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix4d> locked(Kr, Mr);
+      // dynamic sizes: one instantiation of the eigensolver for both checks (compile time)
+      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> locked(Kr, Mr);
       const Solver<double> solver(p);
       const double top0 = std::sqrt(solver.spectral().lambda[5]);
       const double Om = 1e5 * top0;
@@ -255,7 +256,7 @@ TEST_CASE("coincident roots are reported with their multiplicity", "[roots]") {
   const double EI = p.x_section().EI, H = p.H;
   Eigen::Matrix2d K, M = Eigen::Vector2d(p.m, p.I0).asDiagonal();
   K << 12 * EI / (H * H * H), 6 * EI / (H * H), 6 * EI / (H * H), 4 * EI / H;
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> pencil(K, M);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> pencil(K, M);
   int pairs = 0;
   for (int k = 0; k + 1 < 6; ++k) {
     if (s.roots[k].multiplicity != 2) continue;

@@ -261,6 +261,10 @@ Matrix6<T> frame_tip_stiffness(const Parameters<T>& p) {
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template Matrix6<double> frame_tip_flexibility<double>(const Parameters<double>&);
 extern template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&);
+extern template Matrix6<long double> frame_tip_flexibility<long double>(
+    const Parameters<long double>&);
+extern template Matrix6<long double> frame_tip_stiffness<long double>(
+    const Parameters<long double>&);
 #endif
 
 }  // namespace perpgyro

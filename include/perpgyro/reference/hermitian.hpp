@@ -70,6 +70,9 @@ int inertia_count(const Matrix6<std::complex<T>>& P) {
 extern template std::array<double, 6> hermitian_eigenfrequencies<double>(
     const Matrix6<double>&, const Parameters<double>&, double);
 extern template int inertia_count<double>(const Matrix6<std::complex<double>>&);
+extern template std::array<long double, 6> hermitian_eigenfrequencies<long double>(
+    const Matrix6<long double>&, const Parameters<long double>&, long double);
+extern template int inertia_count<long double>(const Matrix6<std::complex<long double>>&);
 #endif
 
 }  // namespace perpgyro

@@ -200,18 +200,23 @@ constexpr const ParameterSpec<T>& parameter_row(int i) noexcept {
   return *(parameter_table<T>.data() + i);
 }
 
+/// Index of a row in parameter_table (by member or option name), or -1. An index, not a
+/// pointer: GCC's -fsanitize=undefined cannot compare pointers into the table in a constant
+/// expression (Sensitivity's values are computed here).
+constexpr int parameter_index(std::string_view name) noexcept {
+  int i = 0;
+  for (const ParameterSpec<double>& s : parameter_table<double>) {
+    if (name == std::string_view(s.option) || name == std::string_view(s.member)) return i;
+    ++i;
+  }
+  return -1;
+}
+
 /// The table's row for a user name or a member name; nullptr if there is none.
 template <class T = double>
 constexpr const ParameterSpec<T>* find_parameter(std::string_view name) noexcept {
-  for (const ParameterSpec<T>& s : parameter_table<T>)
-    if (name == std::string_view(s.option) || name == std::string_view(s.member)) return &s;
-  return nullptr;
-}
-
-/// Index of a row in parameter_table (by member or option name), or -1.
-constexpr int parameter_index(std::string_view name) noexcept {
-  const ParameterSpec<double>* s = find_parameter<double>(name);
-  return s ? static_cast<int>(s - parameter_table<double>.data()) : -1;
+  const int i = parameter_index(name);
+  return i < 0 ? nullptr : &parameter_row<T>(i);
 }
 
 namespace detail {

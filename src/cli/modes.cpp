@@ -131,6 +131,13 @@ int run_modes(const Settings& s) {
     static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
     return run_tip_modes(s, Om, only, ExCtbcSolver<double>(s.params), dofs);
   }
+  if (s.params.junction_angle != 90) {  // beam fields and the frame drawing: the right angle only
+    if (!s.plot.empty())
+      throw UsageError("--plot draws the frame at --junction-angle 90 only; at other angles "
+                       "give -o FILE or nothing (tip columns in the tip frame)");
+    static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
+    return run_tip_modes(s, Om, only, Solver<double>(s.params), dofs);
+  }
   CommandOutputs files(s.output, s.plot);
 
   const Solver<double> solver(s.params);
@@ -185,6 +192,9 @@ int run_plate(const Settings& s) {
                      " has no circular plate to draw; use circular-plate or log-plate");
   const bool animate = s.values["animate"].as<bool>();
   if (animate && s.plot.empty()) throw UsageError("--animate draws an SVG and needs --plot FILE");
+  if (s.params.junction_angle != 90)
+    throw UsageError("--junction-angle must be 90 for the plate field (the mode's beam fields "
+                     "are the right angle's), got " + shortest(s.params.junction_angle));
   if (s.plot.empty() && s.output.empty())
     throw UsageError("nothing to do: give --plot FILE.svg and/or -o FILE.csv");
   CommandOutputs files(s.output, s.plot, true);  // no CSV without -o

@@ -135,18 +135,20 @@ const char* whirl_label(const ModeT& m) {
   return m.status == Status::ok ? to_string(m.whirl) : to_string(Whirl::undetermined);
 }
 
-// The perpendicular model's whirl from the null vector of Q, as `perpgyro modes` computes it.
-std::function<void(double, const RootsView&, const char**)> whirl_labels(const Solver<double>& s) {
-  const auto shapes = std::make_shared<const ModeShapes<double>>(s);  // the solver's springs
+template <int N>
+std::function<void(double, const RootsView&, const char**)> tip_whirl_labels(TipModes<double, N> m) {
+  const auto shapes = std::make_shared<const TipModes<double, N>>(std::move(m));
   return [shapes](double gyricity, const RootsView& v, const char** out) {
     for (int k = 0; k < v.branches; ++k)
       out[k] = whirl_label(shapes->mode(v.roots[k].omega, gyricity, k + 1, v.roots[k].status));
   };
 }
 
-template <int N>
-std::function<void(double, const RootsView&, const char**)> tip_whirl_labels(TipModes<double, N> m) {
-  const auto shapes = std::make_shared<const TipModes<double, N>>(std::move(m));
+// The perpendicular model's whirl from the null vector of Q, as `perpgyro modes` computes it
+// (at the right angle; at others from the tip pencil, as for the tip-level models).
+std::function<void(double, const RootsView&, const char**)> whirl_labels(const Solver<double>& s) {
+  if (!right_angle(s.parameters())) return tip_whirl_labels(tip_modes(s));  // no beam fields
+  const auto shapes = std::make_shared<const ModeShapes<double>>(s);  // the solver's springs
   return [shapes](double gyricity, const RootsView& v, const char** out) {
     for (int k = 0; k < v.branches; ++k)
       out[k] = whirl_label(shapes->mode(v.roots[k].omega, gyricity, k + 1, v.roots[k].status));

@@ -1,6 +1,6 @@
 // A forward-mode dual number x + x' ε (ε² = 0), so that the templated assembly of the tip
-// flexibility (q_matrix.hpp, junction.hpp, base.hpp, parallel.hpp) yields its exact derivative
-// with respect to one parameter alongside its value. Internal to the sensitivities.
+// flexibility (q_matrix.hpp, angle.hpp, junction.hpp, base.hpp, parallel.hpp) yields its exact
+// derivative with respect to one parameter alongside its value. Internal to the sensitivities.
 #pragma once
 
 #include <cmath>
@@ -51,6 +51,16 @@ struct Dual {
   friend Dual log(const Dual& a) {
     using std::log;
     return {log(a.v), a.d / a.v};
+  }
+  friend Dual sin(const Dual& a) {
+    using std::cos;
+    using std::sin;
+    return {sin(a.v), a.d * cos(a.v)};
+  }
+  friend Dual cos(const Dual& a) {
+    using std::cos;
+    using std::sin;
+    return {cos(a.v), -a.d * sin(a.v)};
   }
   friend bool isfinite(const Dual& a) {
     using std::isfinite;

@@ -226,7 +226,13 @@ class ModeShapes {
         q_(assemble_q(p, s)),
         e_(equilibrate(q_)),
         K_tip_(q_.tip_stiffness()),
-        mass_scale_(spinner_mass(p).cwiseSqrt().cwiseInverse()) {}
+        mass_scale_(spinner_mass(p).cwiseSqrt().cwiseInverse()) {
+    // the beam fields are the paper's, for the right angle (docs/equations.md §23.3)
+    if (!right_angle(p))
+      throw ParameterError("junction_angle",
+                           "ModeShapes: beam fields need junction_angle = 90; at other angles "
+                           "use the tip modes (tip_modes.hpp)");
+  }
 
  public:
   const Parameters<T>& parameters() const noexcept { return p_; }

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <perpgyro/model/angle.hpp>
 #include <perpgyro/model/base.hpp>
 #include <perpgyro/model/q_matrix.hpp>
 #include <perpgyro/model/spinner.hpp>
@@ -120,6 +121,18 @@ QMatrix<T> assemble_ex_ctbc(const Parameters<T>& p, const BaseSprings<T>& spring
   kin.row(5) = e.theta_z + L / Z.GJ * e.Mz;
   const Row tip_loads[6] = {e.Fx, e.Fy, e.Fz, e.Mx + L * e.Fy, e.My - L * e.Fx, e.Mz};
   for (int i = 0; i < 6; ++i) load.row(i) = tip_loads[i];
+  if (!right_angle(p)) {
+    // Any angle (docs/equations.md §23.3): the end state carried rigidly to the tip, the tip
+    // load (F, M − r × F), both turned into the tip frame, plus the Z-beam's own bending.
+    Eigen::Matrix<T, 6, detail::xcoef::count> end_kin, end_load;
+    const Row kinematics[6] = {e.u, e.v, e.w, e.tau, e.theta_y, e.theta_z};
+    const Row loads[6] = {e.Fx, e.Fy, e.Fz, e.Mx, e.My, e.Mz};
+    for (int i = 0; i < 6; ++i) end_kin.row(i) = kinematics[i], end_load.row(i) = loads[i];
+    const Matrix6<T> Tr = junction_to_tip(p), Lam = tip_frame_6(p);
+    const Matrix6<T> Tr_inv_t = (2 * Matrix6<T>::Identity() - Tr).transpose();  // (I + N)⁻¹ = I − N
+    load = Lam * (Tr_inv_t * end_load);
+    kin = Lam * (Tr * end_kin) + z_beam_flexibility(p) * load;
+  }
   const Eigen::Matrix<T, detail::xcoef::count, 6> c = detail::x_beam_coefficients(p, e, springs);
   QMatrix<T> q;
   q.A = kin * c;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include <perpgyro/solve/status.hpp>
 
@@ -82,12 +83,15 @@ struct Parameters {
   T a_x = T(0.02);  ///< radius [m]
   T E_x = 70e9;     ///< Young's modulus [Pa]
   T G_x = 26e9;     ///< shear modulus [Pa]
-  // Z-beam (horizontal, junction at z = 0, spinner at z = L)
+  // Z-beam (from the junction to the spinner; along z at the paper's right angle)
   T L = T(0.5);     ///< length [m]
+  /// angle between the X-beam (junction to base) and the Z-beam (junction to tip) [deg];
+  /// 90 is the paper's model (docs/equations.md §23.1)
+  T junction_angle = 90;
   T a_z = T(0.02);  ///< radius [m]
   T E_z = 70e9;     ///< Young's modulus [Pa]
   T G_z = 26e9;     ///< shear modulus [Pa]
-  // spinner at the Z-beam's tip, spin axis along z
+  // spinner at the Z-beam's tip, spin axis along the Z-beam
   T m = 1;   ///< mass [kg]
   T I0 = 4;  ///< inertia about the two transverse axes [kg m^2]
   T I1 = 2;  ///< inertia about the spin axis, multiplies the gyricity [kg m^2]
@@ -130,13 +134,14 @@ struct ParameterSpec {
   const char* group;   ///< heading of the group it opens in help and config files, or ""
   const char* what;    ///< description
   const char* unit;    ///< SI unit, "-" for none
-  double lo, hi;       ///< valid values: the open interval (lo, hi), finite
+  double lo, hi;       ///< valid values: the open interval (lo, hi), finite (see hi_included)
   bool plate;          ///< used by the plate bases only
   T Parameters<T>::*field = nullptr;  ///< the member, or nullptr for an optional one
   /// For an optional parameter: the member, its value when unset, and what unset means.
   std::optional<T> Parameters<T>::*optional = nullptr;
   T (Parameters<T>::*effective)() const = nullptr;
   const char* unset = nullptr;
+  bool hi_included = false;  ///< valid values are (lo, hi] instead
 
   /// "X-beam radius [m]"
   std::string described() const { return std::string(what) + " [" + unit + "]"; }
@@ -151,25 +156,48 @@ struct ParameterSpec {
     else
       (p.*optional).emplace(x);
   }
-  /// "> 0" or "in (lo, hi)".
+  /// "> 0", "in (lo, hi)" or "in (lo, hi]".
   std::string range() const;
+  bool in_range(double x) const { return x > lo && (x < hi || (hi_included && x == hi)); }
 };
 
 namespace detail {
 inline constexpr double unbounded = std::numeric_limits<double>::infinity();
+
+/// sin and cos of an angle in degrees, exact at 90 and 180 (so that the paper's right angle
+/// and the straight beam carry no rounding); for a dual number, the plain formulas.
+template <class T>
+struct SinCos {
+  T sin, cos;
+};
+template <class T>
+SinCos<T> sin_cos_degrees(const T& degrees) {
+  if constexpr (std::is_floating_point_v<T>) {
+    if (degrees == 90) return {T(1), T(0)};
+    if (degrees == 180) return {T(0), T(-1)};
+  }
+  using std::cos;
+  using std::sin;
+  const T a = degrees * T(3.14159265358979323846264338327950288L) / 180;
+  return {sin(a), cos(a)};
 }
+inline double cos_degrees(double degrees) { return sin_cos_degrees(degrees).cos; }
+}  // namespace detail
 
 /// Every physical parameter, in help and config order. The one list: adding a parameter is a
 /// member in Parameters and a row here.
 template <class T>
-inline constexpr std::array<ParameterSpec<T>, 18> parameter_table = {{
+inline constexpr std::array<ParameterSpec<T>, 19> parameter_table = {{
     {"H", "H", "X-beam (vertical, from the base to the junction)", "X-beam length", "m", 0,
      detail::unbounded, false, &Parameters<T>::H},
     {"ax", "a_x", "", "X-beam radius", "m", 0, detail::unbounded, false, &Parameters<T>::a_x},
     {"Ex", "E_x", "", "X-beam Young's modulus", "Pa", 0, detail::unbounded, false, &Parameters<T>::E_x},
     {"Gx", "G_x", "", "X-beam shear modulus", "Pa", 0, detail::unbounded, false, &Parameters<T>::G_x},
-    {"L", "L", "Z-beam (horizontal, from the junction to the spinner)", "Z-beam length", "m", 0,
+    {"L", "L", "Z-beam (from the junction to the spinner)", "Z-beam length", "m", 0,
      detail::unbounded, false, &Parameters<T>::L},
+    {"junction-angle", "junction_angle", "",
+     "angle between the X-beam (to the base) and the Z-beam (to the tip)", "deg",
+     0, 180, false, &Parameters<T>::junction_angle, nullptr, nullptr, nullptr, true},
     {"az", "a_z", "", "Z-beam radius", "m", 0, detail::unbounded, false, &Parameters<T>::a_z},
     {"Ez", "E_z", "", "Z-beam Young's modulus", "Pa", 0, detail::unbounded, false, &Parameters<T>::E_z},
     {"Gz", "G_z", "", "Z-beam shear modulus", "Pa", 0, detail::unbounded, false, &Parameters<T>::G_z},
@@ -192,7 +220,7 @@ inline constexpr std::array<ParameterSpec<T>, 18> parameter_table = {{
      &Parameters<T>::side_z, &Parameters<T>::plate_side_z, "2R"},
 }};
 
-inline constexpr int parameter_count = 18;
+inline constexpr int parameter_count = 19;
 
 /// Row i of parameter_table.
 template <class T>
@@ -228,7 +256,7 @@ template <class T>
 template <class T>
 std::string ParameterSpec<T>::range() const {
   if (lo == 0 && hi == detail::unbounded) return "> 0";
-  return "in (" + detail::shortest(lo) + ", " + detail::shortest(hi) + ")";
+  return "in (" + detail::shortest(lo) + ", " + detail::shortest(hi) + (hi_included ? "]" : ")");
 }
 
 template <class T>
@@ -236,14 +264,21 @@ void Parameters<T>::validate() const {
   for (const ParameterSpec<T>& s : parameter_table<T>) {
     if ((s.plate && !is_plate(base)) || !s.is_set(*this)) continue;
     const T x = s.given(*this);
-    if (!std::isfinite(static_cast<double>(x)) || !(x > T(s.lo) && x < T(s.hi)))
+    if (!std::isfinite(static_cast<double>(x)) || !s.in_range(static_cast<double>(x)))
       detail::out_of_range(s, s.range(), x);
   }
-  if (!is_plate(base)) return;
   const auto& spec = [](const char* member) -> const ParameterSpec<T>& {
     return *find_parameter<T>(member);
   };
   using detail::shortest;
+  // The tip must stay above the base: H − L cos(angle) > 0, i.e. angle > acos(H/L) when L > H.
+  const double H_ = static_cast<double>(H), L_ = static_cast<double>(L);
+  if (!(H_ - L_ * detail::cos_degrees(static_cast<double>(junction_angle)) > 0))
+    detail::out_of_range(spec("junction_angle"),
+                         "> acos({H}/{L}) = " + shortest(std::acos(H_ / L_) * 180 / 3.14159265358979323846) +
+                             ", so that the tip stays above the base ({H} - {L} cos(angle) > 0)",
+                         junction_angle);
+  if (!is_plate(base)) return;
   if (!is_polygon_plate(base)) {
     if (!(a_x < R))
       detail::out_of_range(spec("a_x"),

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <perpgyro/model/angle.hpp>
 #include <perpgyro/model/base.hpp>
 #include <perpgyro/model/ex_ctbc.hpp>
 #include <perpgyro/model/parallel.hpp>
@@ -51,7 +52,8 @@ struct GyroscopicSystem {
 template <Model M>
 struct ModelTraits;
 
-/// The paper's model: F = A B⁻¹ of Q (docs/equations.md §10.2).
+/// The paper's model: F = A B⁻¹ of Q (docs/equations.md §10.2) at the right angle, the angled
+/// tip flexibility otherwise (docs/equations.md §23.2). Tip DOFs in the tip frame.
 template <>
 struct ModelTraits<Model::perpendicular> {
   static constexpr int dofs = 6;
@@ -65,11 +67,13 @@ struct ModelTraits<Model::perpendicular> {
 
   template <class W>
   static Eigen::Matrix<W, 6, 6> tip_flexibility(const Parameters<W>& p, const BaseSprings<W>& s) {
-    return assemble_q(p, s).tip_flexibility();
+    if (right_angle(p)) return assemble_q(p, s).tip_flexibility();
+    return angled_tip_flexibility(p, s);
   }
   template <class W>
   static Eigen::Matrix<W, 6, 6> tip_stiffness(const Parameters<W>& p, const BaseSprings<W>& s) {
-    return assemble_q(p, s).tip_stiffness();
+    if (right_angle(p)) return assemble_q(p, s).tip_stiffness();
+    return tip_flexibility(p, s).inverse();
   }
   template <class W>
   static Eigen::Matrix<W, 6, 1> mass(const Parameters<W>& p) {

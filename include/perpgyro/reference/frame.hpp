@@ -1,7 +1,7 @@
 // Formulation B (docs/equations.md §16): the two massless beams as standard 3-D Euler–Bernoulli
 // frame elements, assembled with the base conditions of docs/equations.md §4 and reduced to the 6x6
 // tip stiffness K seen by the spinner, in the tip unknowns [u, v, w, θx, θy, θz] of
-// docs/equations.md §2. This route shares nothing with the polynomial fields of
+// docs/equations.md §2 (at a junction angle other than 90°, in the tip frame of §23.1). This route shares nothing with the polynomial fields of
 // docs/equations.md §7-§10 and the junction closed forms, so it can check them.
 #pragma once
 
@@ -157,7 +157,13 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
   using Vector18 = Eigen::Matrix<W, 18, 1>;
   constexpr int base = 0, junction = 6, tip = 12;  // first DOF of each node
   const Matrix3<W> R_x = frame_rotation<W>(Vector3<W>::UnitX(), Vector3<W>::UnitY());
-  const Matrix3<W> R_z = frame_rotation<W>(Vector3<W>::UnitZ(), Vector3<W>::UnitY());
+  // The Z-beam and the tip frame: the global axes turned about y by α − 90° (docs/equations.md
+  // §23.1), so that the Z-beam runs along the turned z. The identity at α = 90°.
+  const W turn = (p.junction_angle - 90) * W(3.14159265358979323846264338327950288L) / 180;
+  const Matrix3<W> turned =
+      p.junction_angle == 90 ? Matrix3<W>::Identity()
+                             : Matrix3<W>(Eigen::AngleAxis<W>(turn, Vector3<W>::UnitY()));
+  const Matrix3<W> R_z = frame_rotation<W>(turned.col(2), Vector3<W>::UnitY());
   const Section<W> X = p.x_section(), Z = p.z_section();
 
   Matrix18 K = Matrix18::Zero();
@@ -230,6 +236,11 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
     }
     F.col(j) = hi.template segment<6>(tip) + lo.template segment<6>(tip);
   }
+  // global components to the tip frame's: F' = Λ F Λᵀ, Λ = diag(turnedᵀ, turnedᵀ)
+  Matrix6<W> Lam = Matrix6<W>::Zero();
+  Lam.template topLeftCorner<3, 3>() = turned.transpose();
+  Lam.template bottomRightCorner<3, 3>() = turned.transpose();
+  F = Lam * F * Lam.transpose();
   return (F + F.transpose()) / 2;
 }
 

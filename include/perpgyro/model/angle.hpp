@@ -1,0 +1,88 @@
+// The Z-beam at any junction angle α (docs/equations.md §23): the tip frame, the rigid transport
+// from the junction to the tip, and the tip flexibility F = Λ T C_X Tᵀ Λᵀ + C_Z written in the
+// tip frame, whose third axis is the spin axis, so that M and G keep their form at every angle.
+// At α = 90° the models take the paper's Q route instead (model/system.hpp); this one agrees
+// with it there to rounding, which the tests check.
+#pragma once
+
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include <perpgyro/model/junction.hpp>
+
+namespace perpgyro {
+
+/// Whether `p` is the paper's right angle, where the models keep the Q route bit for bit. A dual
+/// number always takes the angled route, which carries the angle's derivative.
+template <class W>
+bool right_angle(const Parameters<W>& p) {
+  if constexpr (std::is_floating_point_v<W>)
+    return p.junction_angle == 90;
+  else
+    return false;
+}
+
+/// Rows: the tip frame's axes in global components, e1 = (sin α, 0, cos α), e2 = y and
+/// e3 = (−cos α, 0, sin α) along the Z-beam (docs/equations.md §23.1). The identity at 90°.
+template <class T>
+Eigen::Matrix<T, 3, 3> tip_frame(const Parameters<T>& p) {
+  const detail::SinCos<T> a = detail::sin_cos_degrees(p.junction_angle);
+  Eigen::Matrix<T, 3, 3> R;
+  R << a.sin, T(0), a.cos, T(0), T(1), T(0), -a.cos, T(0), a.sin;
+  return R;
+}
+
+/// The rigid transport T from junction to tip in global components: u_tip = u + θ × r with
+/// r = L e3, θ_tip = θ (docs/equations.md §23.2).
+template <class T>
+Matrix6<T> junction_to_tip(const Parameters<T>& p) {
+  const detail::SinCos<T> a = detail::sin_cos_degrees(p.junction_angle);
+  const T rx = -p.L * a.cos, rz = p.L * a.sin;  // r = (rx, 0, rz)
+  Matrix6<T> Tr = Matrix6<T>::Identity();
+  // θ × r = (θy rz, θz rx − θx rz, −θy rx)
+  Tr(dof::u, dof::theta_y) = rz;
+  Tr(dof::v, dof::theta_x) = -rz;
+  Tr(dof::v, dof::theta_z) = rx;
+  Tr(dof::w, dof::theta_y) = -rx;
+  return Tr;
+}
+
+/// The Z-beam's cantilever flexibility (clamped at the junction, loaded at the tip) in the tip
+/// frame, where the beam lies along the third axis (docs/equations.md §9.2).
+template <class T>
+Matrix6<T> z_beam_flexibility(const Parameters<T>& p) {
+  using namespace dof;
+  const Section<T> Z = p.z_section();
+  const T L = p.L;
+  Matrix6<T> C = Matrix6<T>::Zero();
+  C(u, u) = C(v, v) = L * L * L / (3 * Z.EI);
+  C(u, theta_y) = C(theta_y, u) = L * L / (2 * Z.EI);
+  C(v, theta_x) = C(theta_x, v) = -L * L / (2 * Z.EI);
+  C(theta_x, theta_x) = C(theta_y, theta_y) = L / Z.EI;
+  C(w, w) = L / Z.EA;
+  C(theta_z, theta_z) = L / Z.GJ;
+  return C;
+}
+
+/// Λ = diag(R, R), R = tip_frame(p): global components to the tip frame's, for a 6-vector.
+template <class T>
+Matrix6<T> tip_frame_6(const Parameters<T>& p) {
+  const Eigen::Matrix<T, 3, 3> R = tip_frame(p);
+  Matrix6<T> Lam = Matrix6<T>::Zero();
+  Lam.template topLeftCorner<3, 3>() = R;
+  Lam.template bottomRightCorner<3, 3>() = R;
+  return Lam;
+}
+
+/// Tip flexibility in the tip frame at any junction angle: the X-beam's junction flexibility
+/// carried rigidly to the tip and turned into the tip frame, plus the Z-beam's own
+/// (docs/equations.md §23.2). Sums of flexibilities keep the soft directions' accuracy.
+template <class T>
+Matrix6<T> angled_tip_flexibility(const Parameters<T>& p, const BaseSprings<T>& s) {
+  const Matrix6<T> LT = tip_frame_6(p) * junction_to_tip(p);
+  const Matrix6<T> F = LT * junction_flexibility(p, s) * LT.transpose() + z_beam_flexibility(p);
+  return (F + F.transpose()) / 2;
+}
+
+}  // namespace perpgyro

@@ -279,7 +279,7 @@ TEST_CASE("junction angle: sensitivity per degree against central differences", 
     const Solver<double> solver(p);
     const auto spectrum = solver.solve(Om);
     const auto d = SensitivitySolver<Solver<double>>(solver).at(spectrum);
-    const int angle = 1 + parameter_index("junction_angle");
+    const auto angle = Sensitivity::junction_angle;
     const double h = 1e-3;  // degrees
     P lo = p, hi = p;
     lo.junction_angle -= h;
@@ -288,7 +288,7 @@ TEST_CASE("junction angle: sensitivity per degree against central differences", 
     for (int k = 0; k < 6; ++k) {
       INFO("base " << to_string(base) << " angle " << p.junction_angle << " branch " << k + 1);
       const double fd = (b.roots[k].omega - a.roots[k].omega) / (2 * h);
-      REQUIRE(d[k].d[angle] == Approx(fd).epsilon(1e-5).margin(1e-9 * spectrum.roots[k].omega));
+      REQUIRE(d[k][angle] == Approx(fd).epsilon(1e-5).margin(1e-9 * spectrum.roots[k].omega));
     }
   }
 }

@@ -20,6 +20,7 @@ double P::*member(Sensitivity s) {
   switch (s) {
     case Sensitivity::H: return &P::H;
     case Sensitivity::L: return &P::L;
+    case Sensitivity::junction_angle: return &P::junction_angle;
     case Sensitivity::m: return &P::m;
     case Sensitivity::I0: return &P::I0;
     case Sensitivity::I1: return &P::I1;

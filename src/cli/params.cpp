@@ -41,7 +41,7 @@ std::string springs_text(const Parameters<double>& p) {
 }  // namespace
 
 int run_params(const Settings& s) {
-  std::cout << "# perpgyro " << version << ": effective parameters, SI units.\n"
+  std::cout << "# perpgyro " << version << ": effective parameters, SI units (angles in degrees).\n"
             << "# Read back with: perpgyro sweep --config FILE\n"
             << to_ini(s) << springs_text(s.params) << std::flush;
   if (!std::cout) throw std::runtime_error("writing stdout failed");

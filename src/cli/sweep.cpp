@@ -118,7 +118,8 @@ po::options_description campbell_options() {
       "with --plot: draw the high-spin asymptotes of the branches as dotted lines")(
       "sensitivity", po::value<std::string>()->value_name("P1,P2,..."),
       ("extra CSV columns d omega_k / d P for each P of " + sensitivity_names() +
-       " (Omega: the branch slope); wide: domega_<k>_d<P> after status, long: domega_d<P>; "
+       " (Omega: the branch slope), in rad/s per unit of P as its option states it (per degree "
+       "for junction-angle); wide: domega_<k>_d<P> after status, long: domega_d<P>; "
        "nan where a root is multiple or unusable")
           .c_str())(
       "whirl", po::bool_switch(),

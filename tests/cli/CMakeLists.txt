@@ -174,6 +174,23 @@ cli_bad(help_unknown_command "unknown command 'swep'" help swep)
 cli_bad(help_extra_argument "unexpected argument 'extra' after 'perpgyro help sweep'"
         help sweep extra)
 
+# The junction angle: good input (cases.sh junction_angle) and bad.
+add_test(NAME cli.junction_angle
+         COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
+                 junction_angle)
+set(angle_what "--junction-angle (angle between the X-beam (to the base) and the Z-beam (to the tip) [deg])")
+cli_bad(junction_angle_zero "${angle_what} must be in (0, 180], got 0" sweep --junction-angle 0)
+cli_bad(junction_angle_200 "${angle_what} must be in (0, 180], got 200" sweep --junction-angle 200)
+cli_bad(junction_angle_nan "${angle_what} must be a finite number, got 'nan'"
+        sweep --junction-angle nan)
+cli_bad(junction_angle_tip_below_base
+        "so that the tip stays above the base (--H - --L cos(angle) > 0), got 45"
+        sweep --L 2 --junction-angle 45)
+cli_bad(junction_angle_map "--vary junction-angle = 30 (value 1 of 3): ${angle_what} must be > acos(--H/--L)"
+        map --vary junction-angle --from 30 --to 90 --count 3 --L 1.5)
+cli_bad(junction_angle_modes_plot "--plot draws the frame at --junction-angle 90 only"
+        modes --Omega 1 --junction-angle 120 --plot m.svg)
+
 # Output integrity: SIGINT, SIGTERM and a full disk (/dev/full) mid-sweep (interrupted.sh).
 foreach(case sigint sigterm dev_full dev_full_stdout)
   add_test(NAME cli.interrupted.${case}

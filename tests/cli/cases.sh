@@ -607,4 +607,50 @@ case_same_file() {  # --plot, --output and --crossings: one file under two names
   [ -s sub/x.csv ] && head -n 1 x.csv | grep -q '^Omega,omega_1' || fail "outputs not written"
 }
 
+case_junction_angle() {  # --junction-angle reaches every command through the parameter table
+  "$bin" sweep --omax 50 > a.csv
+  "$bin" sweep --omax 50 --junction-angle 90 > b.csv
+  cmp -s a.csv b.csv || fail "--junction-angle 90 changed the sweep"
+  # 180: a straight clamped beam of length H + L = 1.5, as the parallel gyroscope with H = 1.5,
+  # plus the twist sqrt(GJ / (1.5 I1))
+  "$bin" sweep --omin 300 --omax 300 --junction-angle 180 > s.csv
+  "$bin" sweep --omin 300 --omax 300 --model parallel --H 1.5 > p.csv
+  python3 - s.csv p.csv <<'PY' || fail "180 degrees is not the straight beam"
+import csv, math, sys
+s = [float(x) for x in list(csv.reader(open(sys.argv[1])))[1][1:7]]
+p = [float(x) for x in list(csv.reader(open(sys.argv[2])))[1][1:6]]
+twist = math.sqrt(26e9 * math.pi * 0.02**4 / 2 / (1.5 * 2))
+want = sorted(p + [twist])
+bad = [(a, b) for a, b in zip(s, want) if abs(a / b - 1) > 1e-10]
+sys.exit(1 if bad else 0)
+PY
+  "$bin" sweep --omax 20 --junction-angle 120 --sensitivity junction-angle --whirl > w.csv
+  head -n 1 w.csv | grep -q ',domega_1_djunction-angle,' || fail "sensitivity column: $(head -n 1 w.csv)"
+  expect_eq "$(tail -n +2 w.csv | cut -d, -f8 | sort -u)" ok "sweep statuses"
+  "$bin" compare --omax 20 --junction-angle 120 > c.csv || fail "compare"
+  "$bin" map --vary junction-angle --from 60 --to 180 --count 3 --omax 20 -o m.csv
+  expect_eq "$(tail -n +2 m.csv | cut -d, -f1 | uniq | tr '\n' ' ')" "60 120 180 " "map values"
+  "$bin" sweep --junction-angle 120 --omax 20 --format long | tail -n +2 > s120.csv
+  awk -F, '$1 == 120' m.csv | cut -d, -f2- | cmp -s - s120.csv || fail "map at 120 differs from sweep"
+  "$bin" critical --orders 1 --junction-angle 120 > k.csv
+  expect_eq "$(tail -n +2 k.csv | cut -d, -f5 | sort -u)" ok "critical statuses"
+  "$bin" asymptotes -q --junction-angle 120 > as.csv
+  expect_eq "$(tail -n 1 as.csv | cut -d, -f3)" 0.5 "nutation slope"
+  "$bin" modes --Omega 100 --junction-angle 120 > mo.csv
+  expect_eq "$(tail -n +2 mo.csv | wc -l)" 6 "modes rows"
+  "$bin" params --junction-angle 120 > pa.ini
+  grep -q '^junction-angle = 120 ' pa.ini || fail "params: $(grep junction pa.ini)"
+  "$bin" sweep --omax 0 --config pa.ini | tail -n 1 > r1.csv
+  "$bin" sweep --omax 0 --junction-angle 120 | tail -n 1 > r2.csv
+  cmp -s r1.csv r2.csv || fail "params round trip"
+  "$bin" sweep --omax 20 --model ex-ctbc --junction-angle 120 > e.csv
+  "$bin" sweep --omax 20 --junction-angle 120 > q.csv
+  python3 - e.csv q.csv <<'PY' || fail "ex-ctbc differs from perpendicular at 120 degrees"
+import csv, sys
+e = list(csv.reader(open(sys.argv[1])))[1:]
+q = list(csv.reader(open(sys.argv[2])))[1:]
+sys.exit(1 if any(abs(float(a) / float(b) - 1) > 1e-10 for r, t in zip(e, q) for a, b in zip(r[1:7], t[1:7])) else 0)
+PY
+}
+
 "case_$name"

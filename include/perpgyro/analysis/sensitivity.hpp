@@ -34,6 +34,7 @@ enum class Sensitivity : int {
   gyricity = 0,
   H = 1 + parameter_index("H"),
   L = 1 + parameter_index("L"),
+  junction_angle = 1 + parameter_index("junction_angle"),  ///< per degree
   m = 1 + parameter_index("m"),
   I0 = 1 + parameter_index("I0"),
   I1 = 1 + parameter_index("I1"),
@@ -79,7 +80,8 @@ inline std::optional<Sensitivity> parse_sensitivity(std::string_view name) noexc
   return std::nullopt;
 }
 
-/// dω/dp of one root for every parameter p [rad/s per unit of p].
+/// dω/dp of one root for every parameter p [rad/s per unit of p, as parameter_table states it:
+/// per degree for the junction angle].
 template <class T>
 struct RootSensitivity {
   std::array<T, sensitivity_count> d;  ///< indexed by Sensitivity; NaN unless status usable

@@ -175,9 +175,16 @@ TEST_CASE("junction angle 180: the straight two-section beam in closed form", "[
 TEST_CASE("junction angle: random angles on every base against the frame route", "[angle]") {
   std::mt19937_64 g(4242);
   double worst_F = 0, worst_h = 0, worst_ex = 0;
+  const BaseKind bases[] = {BaseKind::clamped, BaseKind::log_plate, BaseKind::circular_plate,
+                            BaseKind::square_plate, BaseKind::rectangular_plate};
   for (int n = 0; n < 20; ++n) {
-    for (BaseKind base : perpgyro_test::all_bases) {
+    for (BaseKind base : bases) {
+      if (is_polygon_plate(base) && n % 4 != 0) continue;  // a plate solve each
       P p = perpgyro_test::random_parameters(g, base);
+      if (base == BaseKind::rectangular_plate) {
+        p.side_y = 2 * p.R;
+        p.side_z = 2 * p.R * perpgyro_test::log_uniform(g, 0.4, 2.5);
+      }
       p.junction_angle = random_angle(g, p);
       INFO("set " << n << " base " << to_string(base) << " angle " << p.junction_angle);
       const Solver<double> solver(p);

@@ -15,7 +15,9 @@
 //     quantities carried along the massless Z-beam in closed form, give the rows of
 //     Q_ex(ω, Ω) = Q0 + ω² Q2 + iωΩ Q1 acting on r.
 // The unknowns r are the same six numbers as the junction unknowns of the two-beam model, so
-// Q_ex must equal the paper's Q entry by entry; the tests check that, and the roots.
+// Q_ex must equal the paper's Q entry by entry; the tests check that, and the roots. At a
+// junction angle other than 90° the Z-beam's transfer is carried along the turned beam and the
+// rows are written in the tip frame (docs/equations.md §23.3).
 #pragma once
 
 #include <Eigen/Core>

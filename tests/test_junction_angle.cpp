@@ -49,7 +49,8 @@ double random_angle(std::mt19937_64& g, const P& p) {
 GyroscopicSolver<double, 6> solver_for(const Matrix6<LD>& F, const P& p) {
   const Parameters<LD> q = detail::cast_parameters<LD>(p);
   return GyroscopicSolver<double, 6>(
-      gyroscopic_spectral_data<double, 6, LD>(F, spinner_mass(q), dof::theta_x, dof::theta_y, q.I1),
+      gyroscopic_spectral_data<double, 6, LD>(F, spinner_mass(q), dof::theta_x, dof::theta_y,
+                                              q.I1),
       SolverOptions{});
 }
 
@@ -58,7 +59,9 @@ GyroscopicSolver<double, 6> solver_for(const Matrix6<LD>& F, const P& p) {
 std::vector<LD> bending_roots(LD a, LD b, LD c, LD m, LD I0, LD I1, LD Om) {
   std::vector<LD> out;
   for (int sgn : {1, -1}) {
-    const auto g = [&](LD w) { return (a - m * w * w) * (c - I0 * w * w + sgn * I1 * Om * w) - b * b; };
+    const auto g = [&](LD w) {
+      return (a - m * w * w) * (c - I0 * w * w + sgn * I1 * Om * w) - b * b;
+    };
     LD w0 = 1e-4L, g0 = g(w0);
     for (int i = 1; i <= 40000; ++i) {
       const LD w1 = 1e-4L * std::pow(10.0L, i * 10.0L / 40000), g1 = g(w1);
@@ -250,7 +253,7 @@ TEST_CASE("junction angle: inertia count, Omega -> -Omega, and the locked-tilt a
         REQUIRE(inertia_count(dynamic_stiffness(K, p, om, Om)) == below);
       }
       // locked tilts: the frame's stiffness with θx, θy held, against the asymptotes and the
-      // middle branches at Ω = 1e6
+      // middle branches at Ω = 1e7
       const Matrix6<double> Kf = frame_tip_stiffness(p);
       const int keep[4] = {dof::u, dof::v, dof::w, dof::theta_z};
       Eigen::Matrix4d Kr, Mr = Eigen::Matrix4d::Zero();
@@ -261,11 +264,16 @@ TEST_CASE("junction angle: inertia count, Omega -> -Omega, and the locked-tilt a
       }
       const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix4d> locked(Kr, Mr);
       const auto a = asymptotes(solver);
-      const auto high = solver.solve(1e6);
+      const auto high = solver.solve(1e7);
       for (int j = 0; j < 4; ++j) {
         const double mu = std::sqrt(locked.eigenvalues()(j));
         REQUIRE(a.locked[j] == Approx(mu).epsilon(1e-9));
-        REQUIRE(high.roots[j + 1].omega == Approx(mu).epsilon(1e-5));
+        // ω = √μ (1 + correction/Ω² + O(Ω⁻⁴)) at Ω = 1e7, where that is already asymptotic
+        // (where two μ nearly coincide, as near 180°, the expansion needs a larger Ω)
+        const double e = high.roots[j + 1].omega / mu - 1, c = a.correction[j + 1] * 1e-14;
+        INFO("branch " << j + 2 << " sqrt(mu) " << mu << " correction/Omega^2 " << c
+                       << " error " << e);
+        if (std::abs(c) < 1e-8) REQUIRE(std::abs(e - c) <= 1e-2 * std::abs(c) + 1e-10);
       }
       // precession P = 1 / (I1 √det F_ab) from the frame's tilt flexibility
       const Matrix6<double> Ff = frame_tip_flexibility(p);
@@ -324,7 +332,8 @@ TEST_CASE("junction angle: validation names the parameter and its range", "[angl
   const std::string m = message(p);
   REQUIRE(m.find("> acos({H}/{L}) = 60") == std::string::npos);  // members are rendered
   REQUIRE(m.find("junction_angle") == 0);
-  REQUIRE(m.find("must be > acos(H/L) = ") != std::string::npos);
+  REQUIRE(m.find("must be > acos(H/L) = 60, so that the tip stays above the base") !=
+          std::string::npos);
   REQUIRE(m.find("H - L cos(angle) > 0") != std::string::npos);
   p.junction_angle = 60.001;
   REQUIRE(message(p).empty());

@@ -184,7 +184,7 @@ cli_bad(junction_angle_200 "${angle_what} must be in (0, 180], got 200" sweep --
 cli_bad(junction_angle_nan "${angle_what} must be a finite number, got 'nan'"
         sweep --junction-angle nan)
 cli_bad(junction_angle_tip_below_base
-        "so that the tip stays above the base (--H - --L cos(angle) > 0), got 45"
+        "must be > acos(--H/--L) = 60, so that the tip stays above the base (--H - --L cos(angle) > 0), got 45"
         sweep --L 2 --junction-angle 45)
 cli_bad(junction_angle_map "--vary junction-angle = 30 (value 1 of 3): ${angle_what} must be > acos(--H/--L)"
         map --vary junction-angle --from 30 --to 90 --count 3 --L 1.5)

@@ -131,7 +131,8 @@ QMatrix<T> assemble_ex_ctbc(const Parameters<T>& p, const BaseSprings<T>& spring
     const Row loads[6] = {e.Fx, e.Fy, e.Fz, e.Mx, e.My, e.Mz};
     for (int i = 0; i < 6; ++i) end_kin.row(i) = kinematics[i], end_load.row(i) = loads[i];
     const Matrix6<T> Tr = junction_to_tip(p), Lam = tip_frame_6(p);
-    const Matrix6<T> Tr_inv_t = (2 * Matrix6<T>::Identity() - Tr).transpose();  // (I + N)⁻¹ = I − N
+    // T = I + N with N² = 0, so T⁻¹ = I − N
+    const Matrix6<T> Tr_inv_t = (2 * Matrix6<T>::Identity() - Tr).transpose();
     load = Lam * (Tr_inv_t * end_load);
     kin = Lam * (Tr * end_kin) + z_beam_flexibility(p) * load;
   }

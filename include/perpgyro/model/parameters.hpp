@@ -273,11 +273,13 @@ void Parameters<T>::validate() const {
   using detail::shortest;
   // The tip must stay above the base: H − L cos(angle) > 0, i.e. angle > acos(H/L) when L > H.
   const double H_ = static_cast<double>(H), L_ = static_cast<double>(L);
-  if (!(H_ - L_ * detail::cos_degrees(static_cast<double>(junction_angle)) > 0))
+  if (!(H_ - L_ * detail::cos_degrees(static_cast<double>(junction_angle)) > 0)) {
+    const double limit = std::acos(H_ / L_) * 180 / 3.14159265358979323846;
     detail::out_of_range(spec("junction_angle"),
-                         "> acos({H}/{L}) = " + shortest(std::acos(H_ / L_) * 180 / 3.14159265358979323846) +
+                         "> acos({H}/{L}) = " + shortest(std::round(limit * 1e9) / 1e9) +
                              ", so that the tip stays above the base ({H} - {L} cos(angle) > 0)",
                          junction_angle);
+  }
   if (!is_plate(base)) return;
   if (!is_polygon_plate(base)) {
     if (!(a_x < R))

@@ -1,7 +1,8 @@
 // Formulation B (docs/equations.md §16): the two massless beams as standard 3-D Euler–Bernoulli
 // frame elements, assembled with the base conditions of docs/equations.md §4 and reduced to the 6x6
 // tip stiffness K seen by the spinner, in the tip unknowns [u, v, w, θx, θy, θz] of
-// docs/equations.md §2 (at a junction angle other than 90°, in the tip frame of §23.1). This route shares nothing with the polynomial fields of
+// docs/equations.md §2 (at a junction angle other than 90°, in the tip frame of
+// docs/equations.md §23.1). This route shares nothing with the polynomial fields of
 // docs/equations.md §7-§10 and the junction closed forms, so it can check them.
 #pragma once
 

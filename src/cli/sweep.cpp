@@ -118,7 +118,8 @@ po::options_description campbell_options() {
       "with --plot: draw the high-spin asymptotes of the branches as dotted lines")(
       "sensitivity", po::value<std::string>()->value_name("P1,P2,..."),
       ("extra CSV columns d omega_k / d P for each P of " + sensitivity_names() +
-       " (Omega: the branch slope); wide: domega_<k>_d<P> after status, long: domega_d<P>; "
+       " (Omega: the branch slope), in rad/s per unit of P as its option states it (per degree "
+       "for junction-angle); wide: domega_<k>_d<P> after status, long: domega_d<P>; "
        "nan where a root is multiple or unusable")
           .c_str())(
       "whirl", po::bool_switch(),
@@ -135,18 +136,20 @@ const char* whirl_label(const ModeT& m) {
   return m.status == Status::ok ? to_string(m.whirl) : to_string(Whirl::undetermined);
 }
 
-// The perpendicular model's whirl from the null vector of Q, as `perpgyro modes` computes it.
-std::function<void(double, const RootsView&, const char**)> whirl_labels(const Solver<double>& s) {
-  const auto shapes = std::make_shared<const ModeShapes<double>>(s);  // the solver's springs
+template <int N>
+std::function<void(double, const RootsView&, const char**)> tip_whirl_labels(TipModes<double, N> m) {
+  const auto shapes = std::make_shared<const TipModes<double, N>>(std::move(m));
   return [shapes](double gyricity, const RootsView& v, const char** out) {
     for (int k = 0; k < v.branches; ++k)
       out[k] = whirl_label(shapes->mode(v.roots[k].omega, gyricity, k + 1, v.roots[k].status));
   };
 }
 
-template <int N>
-std::function<void(double, const RootsView&, const char**)> tip_whirl_labels(TipModes<double, N> m) {
-  const auto shapes = std::make_shared<const TipModes<double, N>>(std::move(m));
+// The perpendicular model's whirl from the null vector of Q, as `perpgyro modes` computes it
+// (at the right angle; at others from the tip pencil, as for the tip-level models).
+std::function<void(double, const RootsView&, const char**)> whirl_labels(const Solver<double>& s) {
+  if (!right_angle(s.parameters())) return tip_whirl_labels(tip_modes(s));  // no beam fields
+  const auto shapes = std::make_shared<const ModeShapes<double>>(s);  // the solver's springs
   return [shapes](double gyricity, const RootsView& v, const char** out) {
     for (int k = 0; k < v.branches; ++k)
       out[k] = whirl_label(shapes->mode(v.roots[k].omega, gyricity, k + 1, v.roots[k].status));

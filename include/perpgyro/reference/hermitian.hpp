@@ -39,8 +39,9 @@ std::array<T, 6> hermitian_eigenfrequencies(const Matrix6<T>& K_tip, const Param
   const Vector6<W> mass = spinner_mass(p).template cast<W>();
   Vector6<W> scale;
   for (int i = 0; i < 6; ++i) scale(i) = 1 / sqrt(mass(i));
-  const Matrix6<W> K = K_tip.template cast<W>();
-  const Matrix6<W> Kt = scale.asDiagonal() * ((K + K.transpose()) / 2) * scale.asDiagonal();
+  const Matrix6<W> K_sym =
+      (K_tip.template cast<W>() + K_tip.transpose().template cast<W>()) / 2;
+  const Matrix6<W> Kt = scale.asDiagonal() * K_sym * scale.asDiagonal();
   const Matrix6<W> Gt =
       scale.asDiagonal() * gyroscopic_matrix(p).template cast<W>() * scale.asDiagonal();
   const Matrix6<W> S = Eigen::SelfAdjointEigenSolver<Matrix6<W>>(Kt).operatorSqrt();

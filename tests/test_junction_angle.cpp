@@ -19,6 +19,7 @@
 #include <perpgyro/reference/frame.hpp>
 #include <perpgyro/reference/hermitian.hpp>
 
+#include "inertia_check.hpp"
 #include "random_parameters.hpp"
 
 using namespace perpgyro;
@@ -239,19 +240,7 @@ TEST_CASE("junction angle: inertia count, Omega -> -Omega, and the locked-tilt a
       const auto s = solver.solve(Om), r = solver.solve(-Om);
       REQUIRE(s.status == Status::ok);
       for (int k = 0; k < 6; ++k) REQUIRE(r.roots[k].omega == s.roots[k].omega);
-      REQUIRE(inertia_count(dynamic_stiffness(K, p, s.roots[0].omega * 1e-3, Om)) == 0);
-      REQUIRE(inertia_count(dynamic_stiffness(K, p, s.roots[5].omega * 1.01, Om)) == 6);
-      for (int t = 0; t < 20; ++t) {
-        const double om = s.roots[5].omega * perpgyro_test::log_uniform(g, 1e-3, 1.5);
-        int below = 0;
-        bool near = false;
-        for (const auto& root : s.roots) {
-          below += root.omega < om;
-          near |= std::abs(root.omega / om - 1) < 1e-6;
-        }
-        if (near) continue;
-        REQUIRE(inertia_count(dynamic_stiffness(K, p, om, Om)) == below);
-      }
+      perpgyro_test::check_inertia_brackets(K, p, s, Om, g);
       // locked tilts: the frame's stiffness with θx, θy held, against the asymptotes and the
       // middle branches at Ω = 1e7
       const Matrix6<double> Kf = frame_tip_stiffness(p);

@@ -13,6 +13,7 @@
 #include <perpgyro/solve/model_solver.hpp>
 
 #include "random_parameters.hpp"
+#include "inertia_check.hpp"
 #include "reference_roots.hpp"
 
 using namespace perpgyro;
@@ -91,22 +92,10 @@ TEST_CASE("inertia count brackets every root", "[roots]") {
       REQUIRE(s.status == Status::ok);
       const CharacteristicFunction<double, 6> f(solver.spectral(), std::abs(Om));
       INFO("sample " << n << " base " << to_string(base) << " Omega " << Om);
-      // 0 just above zero, 6 above the top root
-      REQUIRE(inertia_count(dynamic_stiffness(K, p, s.roots[0].omega * 1e-3, Om)) == 0);
-      REQUIRE(inertia_count(dynamic_stiffness(K, p, s.roots[5].omega * 1.01, Om)) == 6);
-      for (int t = 0; t < 20; ++t) {
-        const double om = s.roots[5].omega * perpgyro_test::log_uniform(g, 1e-3, 1.5);
-        int below = 0;
-        bool near = false;
-        for (const auto& r : s.roots) {
-          below += r.omega < om;
-          near |= std::abs(r.omega / om - 1) < 1e-6;
-        }
-        if (near) continue;
-        INFO("omega " << om);
-        REQUIRE(inertia_count(dynamic_stiffness(K, p, om, Om)) == below);
-        REQUIRE(f.count_below(om * om) == below);  // the solver's own fast count
-      }
+      // 0 just above zero, 6 above the top root, and the solver's own fast count agrees
+      perpgyro_test::check_inertia_brackets(K, p, s, Om, g, [&](double om, int below) {
+        REQUIRE(f.count_below(om * om) == below);
+      });
     }
   }
 }

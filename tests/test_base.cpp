@@ -3,9 +3,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Dense>
+#include <boost/math/constants/constants.hpp>
+#include <boost/multiprecision/cpp_dec_float.hpp>
 
+#include <perpgyro/analysis/dual.hpp>
 #include <perpgyro/model/base.hpp>
 #include <perpgyro/model/junction.hpp>
 #include <perpgyro/solve/model_solver.hpp>
@@ -54,6 +58,80 @@ TEST_CASE("exact and logarithmic springs converge as a_x/R -> 0, like 1/|ln eps|
     CHECK(tilt == Approx(1 / (std::abs(std::log(eps)) - 1)).epsilon(1e-3));
     CHECK(axial < 10 * eps * eps * std::log(eps) * std::log(eps) + 1e-15);
     previous = tilt;
+  }
+}
+
+namespace {
+using Big = boost::multiprecision::cpp_dec_float_50;
+
+// The circular plate's springs and their derivatives in a_x, from the formulas of
+// docs/equations.md §5.1 as written, in 50 digits (central differences with h = 1e-20 a_x).
+struct BigSprings {
+  Big k_axial, k_tilt, dk_axial, dk_tilt;
+};
+BigSprings big_springs(double a_x, double R, double D) {
+  const Big pi = boost::math::constants::pi<Big>();
+  auto at = [&](const Big& a, Big& ka, Big& kt) {
+    const Big e = a / Big(R), e2 = e * e, l = log(e);
+    const Big gamma = 1 - e2 + (1 + e2) * l, eta = (1 - e2) * (1 - e2) - 4 * e2 * l * l;
+    ka = 16 * pi * D * (1 - e2) / (Big(R) * Big(R) * eta);
+    kt = -4 * pi * D * (1 + e2) / gamma;
+  };
+  BigSprings s;
+  at(Big(a_x), s.k_axial, s.k_tilt);
+  const Big h = Big(a_x) * Big("1e-20");
+  Big ka_p, kt_p, ka_m, kt_m;
+  at(Big(a_x) + h, ka_p, kt_p);
+  at(Big(a_x) - h, ka_m, kt_m);
+  s.dk_axial = (ka_p - ka_m) / (2 * h);
+  s.dk_tilt = (kt_p - kt_m) / (2 * h);
+  return s;
+}
+double rel(double x, const Big& ref) { return static_cast<double>(abs(Big(x) / ref - 1)); }
+}  // namespace
+
+TEST_CASE("circular-plate springs keep their digits on a thin ring and a tiny inclusion",
+          "[base]") {
+  // ε = a_x/R from a tiny inclusion to a ring of plate 1e-12 R wide; the reference takes the
+  // same double inputs, so the only error measured is the evaluation's.
+  std::vector<double> eps{1e-300, 1e-30, 1e-3, 0.1, 0.3, 0.5, 0.6, 0.9};
+  for (int k = 2; k <= 12; ++k) eps.push_back(1 - std::pow(10.0, -k));
+  for (const double e : eps) {
+    P p;
+    p.base = BaseKind::circular_plate;
+    p.R = 0.75;
+    p.a_x = e * p.R;
+    const double D = p.plate_rigidity();
+    const auto s = base_springs(p);
+    const BigSprings ref = big_springs(p.a_x, p.R, D);
+    INFO("a_x/R = " << e << ", 1 - a_x/R = " << (p.R - p.a_x) / p.R);
+    CHECK(rel(s.k_axial, ref.k_axial) < 1e-14);
+    CHECK(rel(s.k_tilt_y, ref.k_tilt) < 1e-14);
+    CHECK(s.k_tilt_z == s.k_tilt_y);
+    // the derivatives the sensitivities take through the same code (forward-mode duals)
+    using Dd = detail::Dual<double>;
+    Parameters<Dd> q;
+    q.base = BaseKind::circular_plate;
+    q.R = Dd(p.R, 0);
+    q.a_x = Dd(p.a_x, 1);
+    const auto d = base_springs(q);
+    // Below 1e-3 the axial spring's derivative, of order ε² ln²ε, moves k_axial by less than
+    // the 50-digit differences resolve.
+    if (e >= 1e-3) {
+      CHECK(rel(d.k_axial.d, ref.dk_axial) < 1e-12);
+      CHECK(rel(d.k_tilt_y.d, ref.dk_tilt) < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("the plate rigidity keeps its digits as nu -> -1", "[base]") {
+  for (const double gap : {1e-3, 1e-8, 1e-12}) {
+    P p;
+    p.nu_p = -1 + gap;
+    const Big ref = Big(p.E_p) * Big(p.h) * Big(p.h) * Big(p.h) /
+                    (12 * (1 - Big(p.nu_p) * Big(p.nu_p)));
+    INFO("1 + nu = " << gap);
+    CHECK(rel(p.plate_rigidity(), ref) < 1e-15);
   }
 }
 

@@ -52,6 +52,35 @@ struct Dual {
     using std::log;
     return {log(a.v), a.d / a.v};
   }
+  friend Dual log1p(const Dual& a) {
+    using std::log1p;
+    return {log1p(a.v), a.d / (1 + a.v)};
+  }
+  friend Dual exp(const Dual& a) {
+    using std::exp;
+    const W e = exp(a.v);
+    return {e, a.d * e};
+  }
+  friend Dual expm1(const Dual& a) {
+    using std::exp;
+    using std::expm1;
+    return {expm1(a.v), a.d * exp(a.v)};
+  }
+  friend Dual sinh(const Dual& a) {
+    using std::cosh;
+    using std::sinh;
+    return {sinh(a.v), a.d * cosh(a.v)};
+  }
+  friend Dual cosh(const Dual& a) {
+    using std::cosh;
+    using std::sinh;
+    return {cosh(a.v), a.d * sinh(a.v)};
+  }
+  friend Dual tanh(const Dual& a) {
+    using std::tanh;
+    const W t = tanh(a.v);
+    return {t, a.d * (1 - t * t)};
+  }
   friend Dual sin(const Dual& a) {
     using std::cos;
     using std::sin;

@@ -41,6 +41,46 @@ BaseSprings<W> cast_springs(const BaseSprings<T>& s) {
 }
 }  // namespace detail
 
+namespace detail {
+/// u = ln(R / a_x) > 0 to full relative accuracy (docs/equations.md §5.4): near a_x = R through
+/// the exact difference a_x − R, elsewhere through the ratio, whose logarithm is at least ln 2.
+template <class T>
+T log_radius_ratio(const T& a_x, const T& R) {
+  using std::log;
+  using std::log1p;
+  return a_x > R / 2 ? -log1p((a_x - R) / R) : log(R / a_x);
+}
+
+/// The exact circular plate's springs of docs/equations.md §5.1, in the forms of §5.4 that do not
+/// cancel as u → 0 (a thin ring of plate) and do not overflow as u → ∞. pi_D = π D.
+template <class T>
+void circular_plate_springs(const T& pi_D, const T& R, const T& u, T& k_axial, T& k_tilt) {
+  using std::cosh;
+  using std::exp;
+  using std::expm1;
+  using std::sinh;
+  using std::tanh;
+  if (u < 2) {
+    // g = sinh u − u and f = u cosh u − sinh u by their series: the k-th terms are
+    // u^(2k+1)/(2k+1)! and 2k times that; 16 terms reach 1e-22 of the sum at u = 2.
+    const T u2 = u * u;
+    T term = u * u2 / 6, g = 0, f = 0;
+    for (int k = 1; k <= 16; ++k) {
+      g += term;
+      f += 2 * k * term;
+      term *= u2 / T((2 * k + 2) * (2 * k + 3));
+    }
+    const T sh = sinh(u);
+    k_axial = 8 * pi_D * exp(u) * sh / (R * R * g * (sh + u));
+    k_tilt = 4 * pi_D * cosh(u) / f;
+  } else {
+    const T r = u / sinh(u);  // → 0 without overflow: sinh(u) = inf gives r = 0
+    k_axial = 16 * pi_D / (R * R * -expm1(-2 * u) * (1 - r * r));
+    k_tilt = 4 * pi_D / (u - tanh(u));
+  }
+}
+}  // namespace detail
+
 /// The base springs for `p.base`. Expects validated parameters. For the square and rectangular
 /// plates this runs the plate solver (tens of milliseconds): compute once per geometry.
 template <class T>
@@ -68,17 +108,13 @@ BaseSprings<T> base_springs(const Parameters<T>& p) {
       return s;
     }
   }
-  const T eps = p.a_x / p.R;
-  const T ln_eps = log(eps);
+  const T u = detail::log_radius_ratio(p.a_x, p.R);
   if (p.base == BaseKind::log_plate) {
     s.k_axial = 16 * pi * D / (p.R * p.R);
-    s.k_tilt_y = s.k_tilt_z = -4 * pi * D / ln_eps;
+    s.k_tilt_y = s.k_tilt_z = 4 * pi * D / u;
   } else {
-    const T e2 = eps * eps;
-    const T gamma = 1 - e2 + (1 + e2) * ln_eps;  // < 0 for 0 < eps < 1
-    const T eta = (1 - e2) * (1 - e2) - 4 * e2 * ln_eps * ln_eps;
-    s.k_axial = 16 * pi * D * (1 - e2) / (p.R * p.R * eta);
-    s.k_tilt_y = s.k_tilt_z = -4 * pi * D * (1 + e2) / gamma;
+    detail::circular_plate_springs(pi * D, p.R, u, s.k_axial, s.k_tilt_y);
+    s.k_tilt_z = s.k_tilt_y;
   }
   return s;
 }

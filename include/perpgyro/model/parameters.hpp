@@ -118,8 +118,9 @@ struct Parameters {
     return base == BaseKind::square_plate ? plate_side_y() : side_z ? *side_z : 2 * R;
   }
 
-  /// Plate flexural rigidity D = E_p h^3 / (12 (1 - nu_p^2)) [Pa m^3].
-  T plate_rigidity() const { return E_p * h * h * h / (12 * (1 - nu_p * nu_p)); }
+  /// Plate flexural rigidity D = E_p h^3 / (12 (1 - nu_p^2)) [Pa m^3]; 1 - nu_p^2 is formed as
+  /// (1 - nu_p)(1 + nu_p), which keeps its digits as nu_p -> -1 (docs/equations.md §1.2).
+  T plate_rigidity() const { return E_p * h * h * h / (12 * ((1 - nu_p) * (1 + nu_p))); }
 
   /// Rejects every non-physical value with a ParameterError naming it and its valid range
   /// (the ranges of parameter_table, then the plate's geometry).

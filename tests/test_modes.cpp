@@ -325,12 +325,45 @@ TEST_CASE("modes: a repeated root gives a status, not a vector", "[modes]") {
   }
   const auto [w4, w5] = gap(lo);
   p.I_z = lo;
-  const Mode<double> m4 = ModeShapes<double>(p).mode(w4, 0.0, 4);
+  const ModeShapes<double> shapes(p);
+  const Root<double> r4 = eigenfrequencies(p, 0.0).roots[3];
+  const Mode<double> m4 = shapes.mode(w4, 0.0, 4, r4.status);
   INFO("I_z = " << lo << ": " << w4 << ", relative gap " << (w5 - w4) / w5 << ", separation "
-                << m4.separation);
+                << m4.separation << ", root " << to_string(r4.status));
   REQUIRE(std::abs(w5 - w4) < 1e-8 * w5);
-  REQUIRE(m4.status == Status::multiple);
-  REQUIRE(m4.separation < ModeShapes<double>::repeated_threshold);
-  REQUIRE(std::isnan(m4.junction(0).real()));
-  REQUIRE(m4.whirl == Whirl::undetermined);
+  REQUIRE(m4.status == r4.status);
+  if (r4.status != Status::multiple) {  // two roots the solver tells apart: a vector (a mix)
+    REQUIRE(m4.separation < ModeShapes<double>::close_threshold);
+    REQUIRE(m4.residual < 1e-10);
+  }
+  // the solver's `multiple` alone decides that there is no single mode
+  const Mode<double> m = shapes.mode(w4, 0.0, 4, Status::multiple);
+  REQUIRE(m.status == Status::multiple);
+  REQUIRE(std::isnan(m.junction(0).real()));
+  REQUIRE(m.whirl == Whirl::undetermined);
+}
+
+TEST_CASE("modes: a mode's status is its root's, as a sweep writes it", "[modes]") {
+  // Issue 17: badly scaled sets whose roots are well apart (a_x = 3e-5 m; Ω = 1e12 rad/s)
+  // have a tiny separation; the modes must not call those roots multiple.
+  struct Case {
+    double a_x, gyricity;
+  };
+  for (const Case c : {Case{3e-5, 10.0}, Case{0.02, 1e12}, Case{0.02, 400.0}}) {
+    Parameters<double> p;
+    p.a_x = c.a_x;
+    const Solver<double> solver(p);
+    const Spectrum<double, 6> s = solver.solve(c.gyricity);
+    const auto ms = ModeShapes<double>(solver).modes(s);
+    for (int k = 0; k < 6; ++k) {
+      INFO("a_x " << c.a_x << ", Omega " << c.gyricity << ", branch " << k + 1 << ": root "
+                  << to_string(s.roots[k].status) << ", mode " << to_string(ms[k].status)
+                  << ", separation " << ms[k].separation);
+      // roots well apart: the solver's verdict, not a tie
+      if (k > 0) REQUIRE(s.roots[k].omega > s.roots[k - 1].omega * (1 + 1e-6));
+      REQUIRE(s.roots[k].status != Status::multiple);
+      REQUIRE(ms[k].status == s.roots[k].status);
+      REQUIRE(std::isfinite(ms[k].junction(0).real()));  // a vector for every usable root
+    }
+  }
 }

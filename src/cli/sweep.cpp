@@ -129,11 +129,13 @@ po::options_description campbell_options() {
   return o;
 }
 
-// A branch's whirl label, or "undetermined" when its mode is anything but ok: a flagged root
-// or a nearly repeated one has no trustworthy orbit.
+// A branch's whirl label, or "undetermined" when its root is anything but ok or its mode has a
+// close neighbour: a flagged root or a nearly repeated one has no trustworthy orbit.
 template <class ModeT>
 const char* whirl_label(const ModeT& m) {
-  return m.status == Status::ok ? to_string(m.whirl) : to_string(Whirl::undetermined);
+  const bool trusted =
+      m.status == Status::ok && !(m.separation < ModeShapes<double>::close_threshold);
+  return to_string(trusted ? m.whirl : Whirl::undetermined);
 }
 
 template <int N>

@@ -173,7 +173,8 @@ struct Mode {
   int branch = 0;  ///< 1-based branch number, 0 when not known
   T omega = std::numeric_limits<T>::quiet_NaN();  ///< [rad/s]
   T gyricity = 0;                                 ///< Ω [rad/s]
-  Status status = Status::failed;  ///< multiple: a repeated root, no vector given (NaN)
+  /// the root's, as the solver gives it; multiple or not usable: no vector given (NaN)
+  Status status = Status::failed;
   /// ‖Q̂ ŷ‖ / (‖Q̂‖₂ ‖ŷ‖) for the equilibrated Q̂ = D_r Q D_c and ŷ = D_c⁻¹ r.
   T residual = std::numeric_limits<T>::quiet_NaN();
   /// |λ₂| / max|λ| of the mass-scaled Hermitian M^-½ P(ω) M^-½ (P = K − ω²M + iωΩG), λ₂ its
@@ -198,11 +199,9 @@ struct Mode {
 template <class T = double>
 class ModeShapes {
  public:
-  /// `separation` below this: a repeated root (or one closer than the eigenfrequencies'
-  /// own accuracy, 1e-12, can tell), with no single mode.
-  static constexpr T repeated_threshold = T(1e-10);
-  /// Below this, but above repeated_threshold: a nearly repeated root, whose vector carries
-  /// errors of about ε / separation; given, flagged ill_conditioned.
+  /// `separation` below this: a nearly repeated root, whose vector carries errors of about
+  /// ε / separation (a mix of two modes when they coincide); the vector is given, and its
+  /// status stays the root's.
   static constexpr T close_threshold = T(1e-8);
 
   /// Computes the base springs of `p` (once).
@@ -276,22 +275,24 @@ Mode<T> ModeShapes<T>::mode(T omega, T gyricity, int branch, Status root_status)
   m.junction.setConstant(Cx(nan, nan));
   m.tip = m.junction;
   m.U_p = m.phi_y = m.phi_z = Cx(nan, nan);
-  if (!usable(root_status) || !std::isfinite(static_cast<double>(omega)) ||
+  if (!usable(root_status) || root_status == Status::multiple) {
+    m.status = root_status;
+    return m;
+  }
+  if (!std::isfinite(static_cast<double>(omega)) ||
       !std::isfinite(static_cast<double>(gyricity))) {
     m.status = Status::failed;
     return m;
   }
+  // The root's status, as a sweep writes it: only the solver (its inertia count) calls a root
+  // multiple. The separation, relative to the largest eigenvalue, falls below any threshold on
+  // badly scaled sets whose roots are well apart (a_x = 3e-5 m; Ω = 1e12 rad/s).
+  m.status = root_status;
+  m.separation = separation(omega, gyricity);
   const Matrix6<Cx> Qs = e_.row.template cast<Cx>().asDiagonal() * q_(omega, gyricity) *
                          e_.col.template cast<Cx>().asDiagonal();
   const Eigen::JacobiSVD<Matrix6<Cx>> svd(Qs, Eigen::ComputeFullV);
   const Vector6<T>& sv = svd.singularValues();
-  m.separation = separation(omega, gyricity);
-  if (root_status == Status::multiple || !(m.separation >= repeated_threshold)) {
-    m.status = Status::multiple;
-    return m;
-  }
-  m.status = m.separation < close_threshold ? worst(root_status, Status::ill_conditioned)
-                                            : root_status;
   CVector6<T> r = e_.col.template cast<Cx>().asDiagonal() * svd.matrixV().col(5);
   int k = 0;
   r.cwiseAbs().maxCoeff(&k);

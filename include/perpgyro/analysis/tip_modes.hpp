@@ -50,7 +50,6 @@ class TipModes {
   using CMatrix = Eigen::Matrix<std::complex<T>, N, N>;
   using Vector = Eigen::Matrix<T, N, 1>;
   static constexpr int branches = N;
-  static constexpr T repeated_threshold = ModeShapes<T>::repeated_threshold;
   static constexpr T close_threshold = ModeShapes<T>::close_threshold;
 
   /// K: tip stiffness; mass: diagonal of M (each > 0); a, b: the gyroscopic pair; plane: the
@@ -113,9 +112,13 @@ TipMode<T, N> TipModes<T, N>::mode(T omega, T gyricity, int branch, Status root_
   m.gyricity = gyricity;
   const T nan = std::numeric_limits<T>::quiet_NaN();
   m.tip.setConstant(Cx(nan, nan));
-  if (!usable(root_status) || !std::isfinite(static_cast<double>(omega)) ||
-      !std::isfinite(static_cast<double>(gyricity)))
+  m.status = root_status;  // the root's, as a sweep writes it (see ModeShapes::mode)
+  if (!usable(root_status) || root_status == Status::multiple) return m;
+  if (!std::isfinite(static_cast<double>(omega)) ||
+      !std::isfinite(static_cast<double>(gyricity))) {
+    m.status = Status::failed;
     return m;
+  }
   const CMatrix P = pencil(omega, gyricity);
   const CMatrix S = scale_.template cast<Cx>().asDiagonal() * P *
                     scale_.template cast<Cx>().asDiagonal();
@@ -126,12 +129,6 @@ TipMode<T, N> TipModes<T, N>::mode(T omega, T gyricity, int branch, Status root_
   Vector sorted = ev;
   std::sort(sorted.data(), sorted.data() + N);
   m.separation = sorted(1) / sorted(N - 1);
-  if (root_status == Status::multiple || !(m.separation >= repeated_threshold)) {
-    m.status = Status::multiple;
-    return m;
-  }
-  m.status = m.separation < close_threshold ? worst(root_status, Status::ill_conditioned)
-                                            : root_status;
   Eigen::Matrix<Cx, N, 1> x = scale_.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
   int k = 0;
   x.cwiseAbs().maxCoeff(&k);

@@ -142,18 +142,19 @@ TEST_CASE("omax between grid points, and on one", "[edge][sweep]") {
     Grid<double> g;
     std::size_t points;
   };
-  // omin + i·step for every i with omin + i·step <= omax (+ 1e-9 of a step, documented)
+  // omin + i·step for every i with omin + i·step <= omax: the decimal points land on omax
+  // (0.3 with step 0.1), and a point a hair above omax is left out (issue 17)
   const Case cases[] = {
       {{0, 2.5, 1}, 3},          {{0, 3, 1}, 4},           {{-1, 1, 0.3}, 7},
-      {{0, 0.3, 0.1}, 4},        {{0, 3 - 1e-8, 1}, 3},    {{0, 3 - 1e-11, 1}, 4},
+      {{0, 0.3, 0.1}, 4},        {{0, 3 - 1e-8, 1}, 3},    {{0, 3 - 1e-11, 1}, 3},
       {{-1, 1, 0.5}, 5},         {{0, 1599.5, 1}, 1600},   {{10, 10.999999, 1}, 1},
   };
   for (const Case& c : cases) {
     INFO("grid " << c.g.omin << " .. " << c.g.omax << " step " << c.g.step);
     REQUIRE(c.g.size() == c.points);
     const double last = c.g.at(c.points - 1);
-    CHECK(last <= c.g.omax + 1e-9 * c.g.step);
-    CHECK(c.g.at(c.points) > c.g.omax + 1e-9 * c.g.step);
+    CHECK(last <= c.g.omax);
+    CHECK(c.g.at(c.points) > c.g.omax);
   }
   // Ω = 0 on a grid through zero is exactly zero, and the sweep there is the solve at rest
   const Grid<double> through_zero{-1, 1, 0.5};

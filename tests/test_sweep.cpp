@@ -2,7 +2,10 @@
 // block streaming.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <perpgyro/model/ex_ctbc.hpp>
@@ -22,6 +25,49 @@ TEST_CASE("grid sizes: omax included when it lies on the grid", "[sweep]") {
   const Grid<double> g{100, 200, 0.25};
   CHECK(g.at(0) == 100);
   CHECK(g.at(g.size() - 1) == 200);
+}
+
+TEST_CASE("grid points are the decimals omin + i step means, never above omax", "[sweep]") {
+  // Issue 17: the sums 0.1 + 2 * 0.1 = 0.30000000000000004 and 9 * 0.001 = 0.009000000000000001
+  // were solved and written. The expected values are decimal literals, read by strtod.
+  auto literal = [](const std::string& s) { return std::strtod(s.c_str(), nullptr); };
+  const Grid<double> a{0.1, 0.3, 0.1};
+  REQUIRE(a.size() == 3);
+  CHECK(a.at(2) == literal("0.3"));
+  CHECK(a.at(2) == a.omax);
+  const Grid<double> b{0, 1600, 0.001};
+  REQUIRE(b.size() == 1600001);
+  const GridPoints<double> pb = b.points();
+  for (std::size_t i : {std::size_t(9), std::size_t(1599889), std::size_t(1600000)}) {
+    // i / 1000 written out by integer arithmetic
+    const std::string frac = std::to_string(1000 + i % 1000).substr(1);
+    CHECK(pb.at(i) == literal(std::to_string(i / 1000) + "." + frac));
+  }
+  std::mt19937 rng(17);
+  for (int n = 0; n < 2000; ++n) {  // random points: the literal, and at() agrees with points()
+    const std::size_t i = rng() % b.size();
+    const std::string frac = std::to_string(1000 + i % 1000).substr(1);
+    REQUIRE(pb.at(i) == literal(std::to_string(i / 1000) + "." + frac));
+    REQUIRE(b.at(i) == pb.at(i));
+  }
+  CHECK(Grid<double>{-0.3, 0.3, 0.1}.at(3) == 0.0);  // the sum is 5.55e-17
+  CHECK(!std::signbit(Grid<double>{-0.3, 0.3, 0.1}.at(3)));
+  CHECK(Grid<double>{-1.25, 0, 0.05}.at(7) == literal("-0.9"));
+  CHECK(Grid<double>{1e-7, 1, 1e-7}.at(3) == literal("4e-7"));
+  // omax a hair below a grid point, within the size tolerance: that point is left out
+  const Grid<double> c{0, 0.29999999999, 0.1};
+  REQUIRE(c.size() == 3);
+  CHECK(c.at(c.size() - 1) == literal("0.2"));
+  for (const Grid<double>& g : {a, Grid<double>{0, 1, 0.1}, Grid<double>{0.7, 2.1, 0.7},
+                                Grid<double>{-5, 5, 0.3}, c})
+    CHECK(g.at(g.size() - 1) <= g.omax);
+  // beyond exact decimal arithmetic (a tiny step on a huge omin): the plain sums
+  const Grid<double> d{1e6, 1e6 + 1e-6, 1.23456789e-7};
+  for (std::size_t i = 0; i < d.size(); ++i)
+    CHECK(d.at(i) == 1e6 + static_cast<double>(i) * d.step);
+  // the solve gets the same value
+  const auto swept = sweep(Solver<double>(Parameters<double>{}), a, 1);
+  CHECK(swept[2].gyricity == literal("0.3"));
 }
 
 TEST_CASE("grid validation names the bad value", "[sweep]") {

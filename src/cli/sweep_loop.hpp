@@ -164,6 +164,7 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
   const bool with_values = extras && extras->compute;
   const bool with_labels = extras && extras->label;
   const int threads = worker_threads(threads_option);
+  const GridPoints<double> gyricities = grid.points();  // written as solved
   std::size_t label_width = 0;  // labels per point, known once the first block is solved
   std::vector<double> extra_values;
   std::vector<const char*> labels;
@@ -180,7 +181,7 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads) if (threads > 1 && count > 64)
 #endif
       for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(count); ++i)
-        extras->label(grid.at(first + static_cast<std::size_t>(i)),
+        extras->label(gyricities.at(first + static_cast<std::size_t>(i)),
                       sources.at(static_cast<std::size_t>(i))[0],
                       labels.data() + static_cast<std::size_t>(i) * label_width);
     }
@@ -190,7 +191,7 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
     // format
     if (with_values) {  // sensitivity columns: computed and formatted point by point
       for (std::size_t i = 0; i < count; ++i) {
-        const double gyricity = grid.at(first + i);
+        const double gyricity = gyricities.at(first + i);
         const Views views = sources.at(i);
         extras->compute(gyricity, views[0], extra_values);
         csv.add(gyricity, views.data(), extra_values.data(), labels_at(i));
@@ -210,14 +211,14 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
         std::string out = std::move(chunks[static_cast<std::size_t>(part)]);
         out.clear();
         for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
-          csv.format(out, grid.at(first + i), sources.at(i).data(), nullptr, labels_at(i));
+          csv.format(out, gyricities.at(first + i), sources.at(i).data(), nullptr, labels_at(i));
         chunks[static_cast<std::size_t>(part)] = std::move(out);
       }
       for (const std::string& c : chunks) csv.write(c);
     }
     for (std::size_t i = 0; i < count; ++i) {
       const Views views = sources.at(i);
-      visit(first + i, grid.at(first + i), views.data());
+      visit(first + i, gyricities.at(first + i), views.data());
     }
     if (progress) progress->advance(count);
   }

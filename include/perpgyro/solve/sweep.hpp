@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
@@ -19,8 +21,85 @@
 
 namespace perpgyro {
 
-/// Ω = omin + i·step for i = 0 .. size() − 1; omax is included when it lies on the grid
-/// (to within a relative 1e-9 of a step, so that decimal steps such as 0.1 behave).
+namespace detail {
+
+/// `v` as m·10^e, m an integer of at most 17 digits, read from its shortest round-trip text:
+/// the decimal the user typed. False for a non-finite v.
+inline bool decimal_parts(double v, long long& m, int& e) {
+  std::array<char, 32> buf;
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  if (r.ec != std::errc()) return false;
+  const char* p = buf.data();
+  const bool negative = *p == '-';
+  p += negative;
+  long long mantissa = 0;
+  int decimals = 0, digits = 0;
+  bool fraction = false;
+  for (; p < r.ptr && *p != 'e'; ++p) {
+    if (*p == '.') {
+      fraction = true;
+      continue;
+    }
+    if (*p < '0' || *p > '9') return false;  // inf, nan
+    mantissa = mantissa * 10 + (*p - '0');
+    decimals += fraction;
+    if (mantissa > 0 && ++digits > 17) return false;
+  }
+  int exponent = 0;
+  if (p < r.ptr && std::from_chars(p + 1 + (p[1] == '+'), r.ptr, exponent).ec != std::errc())
+    return false;
+  m = negative ? -mantissa : mantissa;
+  e = exponent - decimals;
+  return true;
+}
+
+}  // namespace detail
+
+/// The points of a grid, worked out once: omin + i·step as the decimal it means when omin and
+/// step are decimals (0.1 + 2·0.1 is 0.3, not 0.30000000000000004), else the plain sum. The
+/// decimal is (A + i·B) / 10^k with integers A, B and A + i·B below 2^53 and k <= 22: every
+/// operand exact, so the one division rounds the exact decimal correctly (Clinger's fast
+/// path); grids beyond that (a tiny step on a huge omin) keep the sums.
+template <class T>
+class GridPoints {
+ public:
+  GridPoints(T omin, T step, std::size_t points) : omin_(omin), step_(step) {
+    if constexpr (std::is_same_v<T, double>) {
+      long long ma = 0, mb = 0;
+      int ea = 0, eb = 0;
+      if (!detail::decimal_parts(omin, ma, ea) || !detail::decimal_parts(step, mb, eb)) return;
+      // 10^n for n <= 22: exact doubles
+      constexpr double ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+      const int k = std::max({0, -ea, -eb});  // decimal places
+      if (k > 22 || points == 0) return;
+      auto scaled = [&](long long m, int e) {  // m·10^(e + k), an integer
+        return m == 0 ? 0.0 : e + k > 22 ? HUGE_VAL : static_cast<double>(m) * ten[e + k];
+      };
+      const double a = scaled(ma, ea), b = scaled(mb, eb);
+      constexpr double exact = 9007199254740992.0;  // 2^53: integers below it are exact
+      if (!(std::abs(a) + static_cast<double>(points - 1) * std::abs(b) < exact)) return;
+      a_ = a;
+      b_ = b;
+      divisor_ = ten[k];
+      decimal_ = true;
+    }
+  }
+  T at(std::size_t i) const {
+    if (decimal_) return static_cast<T>((a_ + static_cast<double>(i) * b_) / divisor_);
+    return omin_ + static_cast<T>(i) * step_;
+  }
+
+ private:
+  T omin_, step_;
+  bool decimal_ = false;
+  double a_ = 0, b_ = 0, divisor_ = 1;
+};
+
+/// Ω = omin + i·step for i = 0 .. size() − 1 (GridPoints: the decimal it means); omax is
+/// included when it lies on the grid, and no point lies above it (the count allows 1e-9 of a
+/// step for the quotient's rounding; a last point that then lies above omax is left out).
 template <class T = double>
 struct Grid {
   static constexpr std::size_t max_points = 100000000;  ///< 10^8
@@ -51,10 +130,19 @@ struct Grid {
   }
 
   std::size_t size() const {
+    const std::size_t n = count();
+    // within the tolerance, but above omax: left out
+    return n > 1 && GridPoints<T>(omin, step, n).at(n - 1) > omax ? n - 1 : n;
+  }
+  /// The points, for loops (at() works them out anew on every call).
+  GridPoints<T> points() const { return GridPoints<T>(omin, step, count()); }
+  T at(std::size_t i) const { return points().at(i); }
+
+ private:
+  std::size_t count() const {
     return static_cast<std::size_t>(
                std::floor((static_cast<long double>(omax) - omin) / step + 1e-9L)) + 1;
   }
-  T at(std::size_t i) const { return omin + static_cast<T>(i) * step; }
 };
 
 namespace detail {
@@ -85,6 +173,7 @@ void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
 #else
   (void)threads;
 #endif
+  const GridPoints<T> points = grid.points();
   if constexpr (detail::continuable<SolverT, T>::value) {
     if (count == 0) return;
     constexpr std::size_t run = detail::continuation_run;
@@ -101,7 +190,7 @@ void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
       Continuation<T, SolverT::branches> c;
       // points before `first` in the first run are solved only to continue from them
       for (std::size_t i = begin; i < end; ++i) {
-        auto result = solver.solve(grid.at(i), c);  // noexcept
+        auto result = solver.solve(points.at(i), c);  // noexcept
         if (i >= first) out[i - first] = result;
       }
     }
@@ -110,7 +199,7 @@ void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static) num_threads(nt) if (n > 64)
 #endif
-    for (long long i = 0; i < n; ++i) out[i] = solver.solve(grid.at(first + i));  // noexcept
+    for (long long i = 0; i < n; ++i) out[i] = solver.solve(points.at(first + i));  // noexcept
   }
 }
 

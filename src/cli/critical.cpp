@@ -1,6 +1,7 @@
 // perpgyro critical: the exact crossings of every branch with the lines omega = k Omega.
 #include <boost/program_options/value_semantic.hpp>
 #include <iostream>
+#include <limits>
 #include <perpgyro/analysis/critical.hpp>
 
 #include "campbell.hpp"
@@ -24,9 +25,10 @@ int write_critical(const Settings& s, const std::vector<double>& orders, const S
     for (int i = 0; i < cs.count; ++i) {
       const auto& c = cs.crossings[i];
       csv += shortest(k) + "," + std::to_string(c.branch) + ",";
-      append_number(csv, c.gyricity);
+      const double nan = std::numeric_limits<double>::quiet_NaN();  // a failed crossing
+      append_number(csv, usable(c.status) ? c.gyricity : nan);
       csv += ',';
-      append_number(csv, c.omega);
+      append_number(csv, usable(c.status) ? c.omega : nan);
       csv += std::string(",") + to_string(c.status) + "\n";
       if (!usable(c.status)) {
         unusable = true;

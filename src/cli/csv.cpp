@@ -2,14 +2,24 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <limits>
 #include <utility>
 
 namespace perpgyro::cli {
 
 void append_number(std::string& out, double x) {
+  if (std::isnan(x)) {  // to_chars writes "-nan" for a NaN with its sign bit set
+    out += "nan";
+    return;
+  }
   std::array<char, 32> buf;  // the longest shortest form of a double has 24 characters
   const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
   out.append(buf.data(), ec == std::errc() ? end : buf.data());
+}
+
+void append_root(std::string& out, const Root<double>& r) {
+  append_number(out, usable(r.status) ? r.omega : std::numeric_limits<double>::quiet_NaN());
 }
 
 std::string shortest(double x) {
@@ -60,7 +70,7 @@ void CsvWriter::format(std::string& out, double gyricity, const RootsView* views
         out += ',';
         out += std::to_string(k + 1);
         out += ',';
-        append_number(out, views[f].roots[k].omega);
+        append_root(out, views[f].roots[k]);
         (out += ',') += to_string(views[f].roots[k].status);
         for (std::size_t p = 0; p < np; ++p) {
           out += ',';
@@ -76,7 +86,7 @@ void CsvWriter::format(std::string& out, double gyricity, const RootsView* views
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < views[f].branches; ++k) {
       out += ',';
-      append_number(out, views[f].roots[k].omega);
+      append_root(out, views[f].roots[k]);
     }
   for (std::size_t f = 0; f < n; ++f) (out += ',') += to_string(views[f].status);
   for (std::size_t p = 0; p < np; ++p)

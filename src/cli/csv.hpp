@@ -12,8 +12,11 @@
 
 namespace perpgyro::cli {
 
-/// Appends the shortest decimal text that reads back to exactly `x` ("nan" for NaN).
+/// Appends the shortest decimal text that reads back to exactly `x` ("nan" for any NaN).
 void append_number(std::string& out, double x);
+/// Appends a root's ω, or "nan" when its status is not usable (failed, not_converged): the
+/// value a failed solve leaves is no eigenfrequency.
+void append_root(std::string& out, const Root<double>& r);
 std::string shortest(double x);
 
 /// Writes the header on construction, then the rows of each Ω point added. Wide layout: one

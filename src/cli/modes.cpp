@@ -74,7 +74,7 @@ void add_complex(std::string& row, std::complex<double> z) {
 template <class ModeT>
 void append_head(std::string& out, const ModeT& m, bool has) {
   out += std::to_string(m.branch) + ',';
-  append_number(out, m.omega);
+  append_number(out, usable(m.status) ? m.omega : NAN);  // a failed root is no frequency
   out += std::string(",") + to_string(has ? m.whirl : Whirl::undetermined) + ',';
   append_number(out, has ? m.tip_orbit.ellipticity : NAN);
   out += ',';

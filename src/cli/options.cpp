@@ -1,12 +1,18 @@
 #include "options.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <array>
 #include <boost/program_options.hpp>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "csv.hpp"
@@ -280,8 +286,22 @@ Settings settings_from(const po::variables_map& vm, Command command) {
 
 void read_config(const std::string& path, const po::options_description& keys,
                  po::variables_map& vm) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("--config: cannot read " + quoted(path));
+  // fopen, not ifstream: errno gives the reason, and a directory is refused, not read as empty
+  auto cannot = [&](int err) {
+    throw UsageError("--config: cannot read " + quoted(path) + ": " + std::strerror(err));
+  };
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "r"),
+                                                              &std::fclose);
+  if (!file) cannot(errno);
+  struct stat st {};
+  if (::fstat(::fileno(file.get()), &st) != 0) cannot(errno);
+  if (S_ISDIR(st.st_mode)) cannot(EISDIR);
+  std::string text;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), file.get())) > 0;)
+    text.append(buf.data(), n);
+  if (std::ferror(file.get())) cannot(errno);
+  std::istringstream in(text);
   try {
     po::store(po::parse_config_file(in, keys), vm);
   } catch (const po::unknown_option& e) {

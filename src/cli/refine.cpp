@@ -1,6 +1,7 @@
 #include "refine.hpp"
 
 #include <boost/program_options.hpp>
+#include <limits>
 
 #include "csv.hpp"
 
@@ -30,7 +31,10 @@ std::string crossings_header() {
 
 void append_crossing(std::string& out, const GapMinimum<double>& m) {
   out += std::to_string(m.lower) + ',' + std::to_string(m.lower + 1) + ',';
-  for (double x : {m.gyricity, m.gyricity_error, m.gap, m.omega_lower, m.omega_upper}) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();  // from roots not usable
+  const bool ok = usable(m.status);
+  for (double x : {m.gyricity, m.gyricity_error, ok ? m.gap : nan, ok ? m.omega_lower : nan,
+                   ok ? m.omega_upper : nan}) {
     append_number(out, x);
     out += ',';
   }

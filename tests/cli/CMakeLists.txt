@@ -81,7 +81,9 @@ cli_bad(no_command "no command given")
 cli_bad(missing_value "--H" sweep --H)
 cli_bad(repeated_option "--H" sweep --H 1 --H 2)
 cli_bad(stray_argument "unexpected argument" sweep 0.5)
-cli_bad(missing_config "--config: cannot read 'none.ini'" sweep --config none.ini)
+cli_bad(missing_config "--config: cannot read 'none.ini': No such file or directory"
+        sweep --config none.ini)
+cli_bad(config_is_directory "/tests/cli/data': Is a directory" sweep --config ${data})
 cli_bad(malformed_config "invalid line" sweep --config ${data}/malformed.ini)
 cli_bad(unknown_config_key "did you mean 'H'?" sweep --config ${data}/unknown_key.ini)
 cli_bad(non_numeric_config_value "--L" sweep --config ${data}/non_numeric.ini)
@@ -199,7 +201,7 @@ endforeach()
 
 # modes and plate; the command table; the same-file check
 foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate help_command
-             unknown_command same_file)
+             unknown_command same_file decimal_grid failed_roots_nan modes_match_sweep)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})

@@ -653,4 +653,99 @@ sys.exit(1 if any(abs(float(a) / float(b) - 1) > 1e-10 for r, t in zip(e, q) for
 PY
 }
 
+# Issue 17, item 4: the written Omega values, against decimal literals (Python's Decimal).
+omegas_are() {  # FILE COLUMN OMIN STEP COUNT OMAX: the column's values, in order of first
+  # appearance, are the literals omin + i step (i < COUNT), and none exceeds OMAX
+  python3 - "$@" <<'PY' || fail "Omega column of $1 (omin $3, step $4)"
+import csv, sys
+from decimal import Decimal
+path, col, omin, step, count, omax = sys.argv[1:7]
+col, count = int(col) - 1, int(count)
+exact = [Decimal(omin) + i * Decimal(step) for i in range(count)]
+# the text is the literal where the decimal has at most 15 digits, else its nearest double
+want = [format(d.normalize(), "f") if len(d.normalize().as_tuple().digits) <= 15
+        else repr(float(d)) for d in exact]
+column = [r[col] for r in list(csv.reader(open(path)))[1:]]
+seen = list(dict.fromkeys(column))
+if [float(v) for v in seen] != [float(d) for d in exact] or seen != want:
+    print("got", seen[:5], "...", seen[-3:], len(seen), "want", want[:5], "...", want[-3:], len(want))
+    sys.exit(1)
+if max(float(v) for v in column) > float(omax):
+    sys.exit("a value above omax")
+PY
+}
+
+case_decimal_grid() {  # every command that writes an Omega grid writes the intended decimals
+  "$bin" sweep --omin 0.1 --omax 0.3 --step 0.1 > a.csv
+  omegas_are a.csv 1 0.1 0.1 3 0.3
+  awk -F, '$1 == 0.3 { n++ } END { exit n != 1 }' a.csv || fail "no row with Omega == 0.3"
+  "$bin" sweep --omin 0 --omax 0.02 --step 0.001 --format long > b.csv
+  omegas_are b.csv 1 0 0.001 21 0.02
+  grep -q '^0.009,' b.csv || fail "0.009 not written as 0.009"
+  "$bin" sweep --omin 1599.8 --omax 1599.9 --step 0.001 --whirl > c.csv
+  omegas_are c.csv 1 1599.8 0.001 101 1599.9
+  grep -q '^1599.889,' c.csv || fail "1599.889 not written as 1599.889"
+  "$bin" sweep --omin 0 --omax 0.5 --step 0.1 --sensitivity Omega > d.csv
+  omegas_are d.csv 1 0 0.1 6 0.5
+  "$bin" compare --omin -0.3 --omax 0.3 --step 0.1 > e.csv  # -0.3 + 3 * 0.1 is 0
+  omegas_are e.csv 1 -0.3 0.1 7 0.3
+  "$bin" compare --bases clamped,log-plate --omin 0.7 --omax 2.1 --step 0.7 > f.csv
+  omegas_are f.csv 1 0.7 0.7 3 2.1
+  "$bin" map -q --vary L --from 0.1 --to 0.2 --count 2 --omin 0.1 --omax 0.3 --step 0.1 > g.csv
+  omegas_are g.csv 2 0.1 0.1 3 0.3
+  # omax a hair below a grid point: that point is left out, not written above omax
+  "$bin" sweep --omin 0 --omax 0.29999999999 --step 0.1 > h.csv
+  omegas_are h.csv 1 0 0.1 3 0.29999999999
+  # 15 digits: 3 * 0.333333333333333 is 0.999999999999999, not the sum 0.9999999999999989
+  "$bin" sweep --omin 0 --omax 1 --step 0.333333333333333 > i.csv
+  omegas_are i.csv 1 0 0.333333333333333 4 1
+  # a tiny step on a huge omin, beyond exact decimal arithmetic: the plain sums, all distinct
+  "$bin" sweep --omin 1e6 --omax 1000000.000001 --step 1.23456789e-7 > j.csv
+  python3 - j.csv <<'PY' || fail "omin 1e6, step 1.23456789e-7"
+import csv, sys
+col = [float(r[0]) for r in list(csv.reader(open(sys.argv[1])))[1:]]
+sys.exit(col != [1e6 + i * 1.23456789e-7 for i in range(9)])
+PY
+}
+
+# Issue 17, item 5: a root that is not usable is written nan, in both layouts; never -nan.
+case_failed_roots_nan() {
+  local rc=0
+  "$bin" sweep --base circular-plate --thickness 1e-7 --omax 40 --format long -q > long.csv ||
+    rc=$?
+  "$bin" sweep --base circular-plate --thickness 1e-7 --omax 40 -q > wide.csv || rc=$?
+  python3 - long.csv wide.csv <<'PY' || fail "failed roots carry numbers"
+import csv, sys
+long = list(csv.reader(open(sys.argv[1])))[1:]
+wide = list(csv.reader(open(sys.argv[2])))[1:]
+bad = {(r[0], int(r[1])) for r in long if r[3] in ("failed", "not_converged")}
+if not bad:
+    sys.exit("no failed root: the case no longer tests anything")
+for r in long:
+    if ((r[0], int(r[1])) in bad) != (r[2] == "nan"):
+        sys.exit("long row " + ",".join(r))
+for r in wide:
+    for k in range(1, 7):
+        if ((r[0], k) in bad) != (r[k] == "nan"):
+            sys.exit("wide row " + ",".join(r))
+PY
+  rc=0
+  "$bin" critical --orders 1e-300 > c.csv 2> /dev/null || rc=$?
+  ! grep -q -- '-nan' c.csv || fail "critical wrote -nan"
+  grep -q ',nan,' c.csv || fail "critical --orders 1e-300 has no nan: $(cat c.csv)"
+  for f in long.csv wide.csv; do ! grep -q -- '-nan' "$f" || fail "$f has -nan"; done
+}
+
+# Issue 17, item 6: modes and sweep give the same status to the same root.
+case_modes_match_sweep() {
+  local args omega
+  for args in "--ax 3e-5 --Omega 10" "--Omega 1e12" "--Omega 400" "--base log-plate --Omega 1600"; do
+    omega=${args##*--Omega }
+    "$bin" modes $args > m.csv || true
+    "$bin" sweep ${args%--Omega*} --omin "$omega" --omax "$omega" --format long -q > s.csv || true
+    expect_eq "$(tail -n +2 m.csv | cut -d, -f6 | tr '\n' ' ')" \
+      "$(tail -n +2 s.csv | cut -d, -f4 | tr '\n' ' ')" "modes and sweep statuses ($args)"
+  done
+}
+
 "case_$name"

@@ -40,68 +40,118 @@ extern "C" void remove_pending_and_exit(int sig) {
   bool removed = false;
   for (auto& slot : pending)
     if (const char* p = slot.load()) removed |= ::unlink(p) == 0;  // async-signal-safe
-  // write(2), not iostreams: only async-signal-safe calls here
-  const char* what = sig == SIGINT ? "error: interrupted (SIGINT)"
-                     : sig == SIGTERM ? "error: terminated (SIGTERM)"
-                                      : "error: hung up (SIGHUP)";
-  const char* rest = removed ? "; the unfinished output file was removed\n" : "\n";
-  if (::write(STDERR_FILENO, what, std::strlen(what)) < 0 ||
-      ::write(STDERR_FILENO, rest, std::strlen(rest)) < 0) {
-  }  // nothing more can be done about a failed error message
+  // A closed pipe ends the run as it ends any filter (`| head`): by the signal, silently.
+  if (sig != SIGPIPE) {
+    // write(2), not iostreams: only async-signal-safe calls here
+    const char* what = sig == SIGINT ? "error: interrupted (SIGINT)"
+                       : sig == SIGTERM ? "error: terminated (SIGTERM)"
+                                        : "error: hung up (SIGHUP)";
+    const char* rest = removed ? "; the unfinished output file was removed\n" : "\n";
+    if (::write(STDERR_FILENO, what, std::strlen(what)) < 0 ||
+        ::write(STDERR_FILENO, rest, std::strlen(rest)) < 0) {
+    }  // nothing more can be done about a failed error message
+  }
   std::signal(sig, SIG_DFL);
   std::raise(sig);  // the exit status tells the parent which signal ended the run
 }
 
 std::string error_text(int err) { return std::strerror(err); }
 
-// The absolute path with "." and ".." resolved, and symbolic links as far as the path exists.
-std::filesystem::path normalized(const std::string& path) {
+// The absolute path at which `path` is (or would be) created: symbolic links followed, also a
+// dangling one to the file it would create, and the folder canonical.
+std::string creation_path(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path absolute = fs::absolute(path, ec);
-  if (ec) return fs::path(path).lexically_normal();
-  const fs::path resolved = fs::weakly_canonical(absolute, ec);
-  return ec ? absolute.lexically_normal() : resolved;
+  fs::path p = fs::absolute(path, ec);
+  if (ec) return fs::path(path).lexically_normal().string();
+  for (int hops = 0; hops < 40; ++hops) {  // 40: the kernel's own limit on links in a path
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) break;
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  const fs::path folder = fs::canonical(p.parent_path(), ec);
+  return ec ? p.lexically_normal().string() : (folder / p.filename()).string();
+}
+
+// What an output names, for the same-file check: the file (device, inode) when it exists,
+// else the path it would be created at. "-" is stdout: the file it writes to when that is a
+// file, "stdout" when a terminal. Other devices (/dev/null) are never the same output:
+// writing one twice loses nothing.
+struct FileKey {
+  bool compared = false, has_inode = false;
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string path;
+};
+
+FileKey file_key(const std::string& path) {
+  FileKey k;
+  if (path.empty()) return k;  // no file
+  struct stat st {};
+  const bool is_stdout = path == "-";
+  if (is_stdout ? ::fstat(STDOUT_FILENO, &st) == 0 : ::stat(path.c_str(), &st) == 0) {
+    if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) {
+      if (!is_stdout) return k;
+      k.compared = true;
+      k.path = "-";  // stdout on a terminal: the same as stdout only
+      return k;
+    }
+    k.compared = k.has_inode = true;
+    k.dev = st.st_dev;
+    k.ino = st.st_ino;
+    return k;
+  }
+  if (is_stdout) return k;  // closed: nothing written there
+  k.compared = true;
+  k.path = creation_path(path);
+  return k;
 }
 
 }  // namespace
 
 void install_cleanup_handlers() {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP})  // a signal ignored by the parent (nohup) stays so
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE})  // ignored by the parent (nohup): kept so
     if (std::signal(sig, remove_pending_and_exit) == SIG_IGN) std::signal(sig, SIG_IGN);
 }
 
 bool same_file(const std::string& a, const std::string& b) {
-  namespace fs = std::filesystem;
-  if (a.empty() || b.empty()) return false;
-  std::error_code ec_a, ec_b;
-  if (fs::exists(a, ec_a) && fs::exists(b, ec_b)) {
-    std::error_code ec;
-    const bool same = fs::equivalent(a, b, ec);
-    if (!ec) return same;
-  }
-  return normalized(a) == normalized(b);
+  const FileKey x = file_key(a), y = file_key(b);
+  if (!x.compared || !y.compared || x.has_inode != y.has_inode) return false;
+  return x.has_inode ? x.dev == y.dev && x.ino == y.ino : x.path == y.path;
 }
 
 void check_distinct(const std::string& a, const char* a_option, const std::string& b,
                     const char* b_option) {
-  if (same_file(a, b))
-    throw UsageError(std::string(a_option) + " and " + b_option + " name the same file '" + a +
-                     "'");
+  if (!same_file(a, b)) return;
+  auto option = [](const std::string& path, const char* name) {
+    return std::string(name) + (path == "-" ? " (stdout)" : "");
+  };
+  const std::string& named = a == "-" ? b : a;
+  throw UsageError(option(a, a_option) + " and " + option(b, b_option) + " name the same file" +
+                   (named == "-" ? std::string() : " '" + named + "'"));
 }
 
 CommandOutputs::CommandOutputs(const std::string& output_path, const std::string& plot_path,
                                bool table_optional) {
-  check_distinct(plot_path, "--plot", output_path, "--output");
+  // the table goes to stdout unless optional: then "" is no table
+  check_distinct(plot_path, "--plot",
+                 output_path.empty() && !table_optional ? std::string("-") : output_path,
+                 "--output");
   if (!table_optional || !output_path.empty()) table.emplace(output_path, "--output");
   if (!plot_path.empty()) plot.emplace(plot_path, "--plot");
 }
 
 void CommandOutputs::commit(std::string_view drawing) {
+  // Every byte written out before either file is renamed into place: a full disk or a closed
+  // stdout then leaves neither.
   if (plot) {
     plot->write(drawing);
-    plot->commit();
+    plot->flush();
   }
+  if (table) table->flush();
+  if (plot) plot->commit();
   if (table) table->commit();
 }
 
@@ -113,23 +163,27 @@ OutputFile::OutputFile(const std::string& path, const char* option) : path_(path
   auto fail = [&](int err) {
     throw UsageError(std::string(option) + ": cannot write '" + path + "': " + error_text(err));
   };
-  target_ = path;
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) fail(EISDIR);
   if (exists && !S_ISREG(st.st_mode)) {  // a device or pipe: write in place
+    target_ = path;
     file_ = std::fopen(path.c_str(), "w");
     if (!file_) fail(errno);
     return;
   }
-  // Replace the file a symbolic link points to, not the link itself.
+  // Replace the file a symbolic link points to, not the link itself (a dangling one too).
+  target_ = creation_path(path);
   if (exists) {
     if (char* real = ::realpath(path.c_str(), nullptr)) {
       target_ = real;
       std::free(real);
     }
   }
-  temp_ = target_ + ".tmp.XXXXXX";
+  // Hidden, and named as unfinished, so that a run killed outright (SIGKILL, power loss)
+  // leaves nothing that looks like output.
+  const std::filesystem::path t(target_);
+  temp_ = (t.parent_path() / ("." + t.filename().string() + ".perpgyro-partial.XXXXXX")).string();
   const int fd = ::mkstemp(temp_.data());
   if (fd < 0) {
     const int err = errno;
@@ -165,25 +219,31 @@ OutputFile::~OutputFile() {
 void OutputFile::write(std::string_view data) {
   // Fail at the first short write (a full disk, a closed pipe) rather than sweeping on to
   // the end; the destructor then removes the temporary file.
-  if (std::fwrite(data.data(), 1, data.size(), file_) != data.size() || std::ferror(file_)) {
-    const int err = errno;
-    throw std::runtime_error("writing " +
-                             (is_stdout() ? std::string("stdout") : "'" + path_ + "'") +
-                             " failed: " + error_text(err));
-  }
+  if (std::fwrite(data.data(), 1, data.size(), file_) != data.size() || std::ferror(file_))
+    failed(errno);
+}
+
+void OutputFile::failed(int err) const {
+  if (err == EPIPE) throw PipeClosed();
+  throw std::runtime_error("writing " + (is_stdout() ? std::string("stdout") : "'" + path_ + "'") +
+                           " failed: " + error_text(err));
+}
+
+void OutputFile::flush() {
+  if (std::fflush(file_) != 0 || std::ferror(file_)) failed(errno);
 }
 
 void OutputFile::commit() {
-  const std::string where = is_stdout() ? std::string("stdout") : "'" + path_ + "'";
-  if (std::fflush(file_) != 0 || std::ferror(file_))
-    throw std::runtime_error("writing " + where + " failed: " + error_text(errno));
+  flush();
   if (is_stdout()) return;
+  // on the disk before the rename: a crash then leaves the old file or the whole new one
+  if (!temp_.empty() && ::fsync(::fileno(file_)) != 0) failed(errno);
   const int closed = std::fclose(file_);
   file_ = nullptr;
-  if (closed != 0) throw std::runtime_error("writing " + where + " failed: " + error_text(errno));
+  if (closed != 0) failed(errno);
   if (temp_.empty()) return;
   if (std::rename(temp_.c_str(), target_.c_str()) != 0)
-    throw std::runtime_error("cannot replace " + where + ": " + error_text(errno));
+    throw std::runtime_error("cannot replace '" + path_ + "': " + error_text(errno));
   committed_ = true;
   untrack(temp_.c_str());
 }

@@ -1,13 +1,22 @@
-// Output files that appear only when complete: a regular file is written to a temporary file
-// beside it and renamed over it on commit(), so a failed run leaves the old file untouched.
+// Output files that appear only when complete: a regular file is written to a hidden temporary
+// file beside it (.<name>.perpgyro-partial.XXXXXX) and renamed over it on commit(), so a failed
+// or killed run leaves the old file untouched.
 #pragma once
 
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace perpgyro::cli {
+
+/// A write to a pipe whose reader has gone, with SIGPIPE ignored: the run ends quietly, exit 1
+/// (with SIGPIPE at its default the signal ends it, as any filter).
+class PipeClosed : public std::runtime_error {
+ public:
+  PipeClosed() : std::runtime_error("the reader of the output pipe has gone") {}
+};
 
 class OutputFile {
  public:
@@ -20,12 +29,16 @@ class OutputFile {
   OutputFile& operator=(const OutputFile&) = delete;
 
   void write(std::string_view data);
+  /// Hands everything written to the system; throws as commit() does.
+  void flush();
   /// Flushes and, for a regular file, renames the temporary file into place. Throws
   /// std::runtime_error when any write failed (disk full, closed pipe).
   void commit();
   bool is_stdout() const { return file_ == stdout; }
 
  private:
+  [[noreturn]] void failed(int err) const;  // throws PipeClosed or the one-line error
+
   std::string path_;    // what the user named
   std::string target_;  // where the data ends up (symbolic links resolved)
   std::string temp_;    // empty when writing in place
@@ -33,12 +46,14 @@ class OutputFile {
   bool committed_ = false;
 };
 
-/// Whether the paths `a` and `b` name one file: the same device and inode when both exist,
-/// else the same absolute path once normalized (symbolic links in its existing part resolved).
-/// An empty path names no file.
+/// Whether the outputs `a` and `b` are one file: the same device and inode when both exist,
+/// else the same path they would be created at (absolute, the folder canonical, symbolic links
+/// followed, dangling ones too). "-" is stdout (the file it is redirected to, if any); "" names
+/// no file; devices such as /dev/null are never the same output.
 bool same_file(const std::string& a, const std::string& b);
 
-/// Throws UsageError "<a_option> and <b_option> name the same file 'a'" when same_file(a, b).
+/// Throws UsageError "<a_option> and <b_option> name the same file 'a'" when same_file(a, b)
+/// ("<option> (stdout)" for an option whose path is "-").
 void check_distinct(const std::string& a, const char* a_option, const std::string& b,
                     const char* b_option);
 
@@ -55,7 +70,8 @@ struct CommandOutputs {
   std::optional<OutputFile> table, plot;
 };
 
-/// Removes any uncommitted temporary file when the process gets SIGINT, SIGTERM or SIGHUP.
+/// Removes any uncommitted temporary file when the process gets SIGINT, SIGTERM, SIGHUP or
+/// SIGPIPE, then ends by the signal (SIGPIPE silently).
 void install_cleanup_handlers();
 
 }  // namespace perpgyro::cli

@@ -1,4 +1,3 @@
-#include <iostream>
 #include <sstream>
 #include <perpgyro/model/base.hpp>
 #include <perpgyro/version.hpp>
@@ -7,6 +6,7 @@
 #include "commands.hpp"
 #include "csv.hpp"
 #include "options.hpp"
+#include "output.hpp"
 
 namespace perpgyro::cli {
 
@@ -41,10 +41,12 @@ std::string springs_text(const Parameters<double>& p) {
 }  // namespace
 
 int run_params(const Settings& s) {
-  std::cout << "# perpgyro " << version << ": effective parameters, SI units (angles in degrees).\n"
-            << "# Read back with: perpgyro sweep --config FILE\n"
-            << to_ini(s) << springs_text(s.params) << std::flush;
-  if (!std::cout) throw std::runtime_error("writing stdout failed");
+  OutputFile out("", "stdout");  // a full disk or a closed pipe as for every other command
+  out.write("# perpgyro " + std::string(version) +
+            ": effective parameters, SI units (angles in degrees).\n"
+            "# Read back with: perpgyro sweep --config FILE\n" +
+            to_ini(s) + springs_text(s.params));
+  out.commit();
   return exit_ok;
 }
 

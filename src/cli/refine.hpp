@@ -36,7 +36,8 @@ class Refiner {
       const std::string& path = vm["crossings"].as<std::string>();
       if (path.empty() || path == "-")
         throw UsageError("--crossings needs a file name (without it the report goes to stderr)");
-      check_distinct(path, "--crossings", s.output, "--output");
+      check_distinct(path, "--crossings", s.output.empty() ? std::string("-") : s.output,
+                     "--output");  // no --output: the table goes to stdout
       check_distinct(path, "--crossings", s.plot, "--plot");
       file_.emplace(path, "--crossings");
     }
@@ -45,9 +46,15 @@ class Refiner {
 
   bool active() const { return scanner_.has_value(); }
 
+  /// Renames the report written by finish() into place.
+  void commit() {
+    if (file_) file_->commit();
+  }
+
   void add(const RootsView* views) { scanner_->add(views[0].roots); }
 
-  /// Locates every minimum found and writes the report; returns how many were not located.
+  /// Locates every minimum found and writes the report (to the file: written, not yet
+  /// committed); returns how many were not located.
   std::size_t finish(const SolverT& solver) {
     std::string out = crossings_header();
     std::size_t missed = 0;
@@ -58,7 +65,7 @@ class Refiner {
     }
     if (file_) {
       file_->write(out);
-      file_->commit();
+      file_->flush();
     } else {
       std::cerr << out << std::flush;
     }

@@ -40,11 +40,11 @@ std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L
 // are the solvers' results in the order given; observe(Omega, views) sees each point. The
 // outputs are opened first (output.hpp), the block loop solves, labels and formats
 // (sweep_loop.hpp), the plot and the report see every point, and the outputs are committed
-// last.
-template <class Observe, class Sources>
+// last; before_commit() runs between the two (--crossings writes its report there).
+template <class Observe, class Sources, class BeforeCommit = void (*)()>
 int run_observed(const Settings& s, const char* command, const std::vector<Family>& families,
                  const std::string& title, const SweepExtras* extras, Observe&& observe,
-                 Sources&& sources) {
+                 Sources&& sources, BeforeCommit&& before_commit = [] {}) {
   CommandOutputs out(s.output, s.plot);  // an unwritable path is bad input, reported at once
   const std::size_t points = s.grid.size();
   CsvWriter csv(*out.table, s.format, families,
@@ -62,6 +62,7 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
                  observe(gyricity, views);
                });
   progress.clear();
+  before_commit();
   out.commit(plot ? plot->svg(title, provenance(s, command)) : std::string());
   return report.finish(points, s.quiet);
 }
@@ -202,10 +203,11 @@ int sweep_model(const Settings& s, const std::string& title, const SolverT& solv
   const SweepExtras x = sweep_extras(s, solver);
   const std::vector<Family> families = {{"", SolverT::branches}};
   if (!refine.active()) return run_families(s, "sweep", families, title, &x, solver);
+  // the report is written before, and renamed into place after, the table and the plot
   const int code = run_observed(s, "sweep", families, title, &x,
                                 [&](double, const RootsView* v) { refine.add(v); },
-                                SolverTuple<SolverT>(solver));
-  refine.finish(solver);
+                                SolverTuple<SolverT>(solver), [&] { refine.finish(solver); });
+  refine.commit();
   return code;
 }
 

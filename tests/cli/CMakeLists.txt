@@ -193,15 +193,17 @@ cli_bad(junction_angle_map "--vary junction-angle = 30 (value 1 of 3): ${angle_w
 cli_bad(junction_angle_modes_plot "--plot draws the frame at --junction-angle 90 only"
         modes --Omega 1 --junction-angle 120 --plot m.svg)
 
-# Output integrity: SIGINT, SIGTERM and a full disk (/dev/full) mid-sweep (interrupted.sh).
-foreach(case sigint sigterm dev_full dev_full_stdout)
+# Output integrity: SIGINT, SIGTERM, SIGKILL and a full disk (/dev/full) mid-sweep, a full
+# disk and a closed pipe for every command (interrupted.sh).
+foreach(case sigint sigterm sigkill dev_full dev_full_stdout dev_full_all closed_pipe)
   add_test(NAME cli.interrupted.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/interrupted.sh ${cli} ${case})
 endforeach()
 
 # modes and plate; the command table; the same-file check
 foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate help_command
-             unknown_command same_file decimal_grid failed_roots_nan modes_match_sweep)
+             unknown_command same_file config_errors decimal_grid failed_roots_nan
+             modes_match_sweep)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})

@@ -583,9 +583,9 @@ case_same_file() {  # --plot, --output and --crossings: one file under two names
     expect_eq "$rc" 2 "exit code of $*"
     grep -qF -- "$expect" err.txt || fail "$*: stderr lacks '$expect': $(cat err.txt)"
     cmp -s x.csv keep.csv || fail "$*: x.csv changed"
-    expect_eq "$(ls -A | tr '\n' ' ')" "err.txt keep.csv link.csv out.txt sub x.csv " \
-      "directory contents after $*"
+    expect_eq "$(ls -A | tr '\n' ' ')" "$listing" "directory contents after $*"
   }
+  local listing="err.txt keep.csv link.csv out.txt sub x.csv "
   printf 'Omega,old\n1,2\n' > x.csv
   cp x.csv keep.csv
   ln -s x.csv link.csv
@@ -602,9 +602,67 @@ case_same_file() {  # --plot, --output and --crossings: one file under two names
     same "--crossings and --output name the same file" sweep --omax 1 --crossings "$b" -o "$a"
     same "--crossings and --plot name the same file" sweep --omax 1 --crossings "$a" --plot "$b"
   done
+  # a hard link, a dangling symbolic link to a new file, "./" before a new file (issue 17)
+  ln x.csv hard.csv
+  listing="err.txt hard.csv keep.csv link.csv out.txt sub x.csv "
+  same "$plot" sweep --omax 1 -o x.csv --plot hard.csv
+  same "$plot" modes --Omega 1 -o hard.csv --plot x.csv
+  same "--crossings and --plot name the same file" sweep --omax 1 --crossings hard.csv --plot x.csv
+  rm hard.csv
+  ln -s new.csv dangling.csv
+  listing="dangling.csv err.txt keep.csv link.csv out.txt sub x.csv "
+  same "$plot" sweep --omax 1 -o new.csv --plot dangling.csv
+  same "$plot" compare --omax 1 -o dangling.csv --plot ./new.csv
+  rm dangling.csv
+  listing="err.txt keep.csv link.csv out.txt sub x.csv "
+  same "$plot" sweep --omax 1 -o ./a.csv --plot a.csv
+  same "$plot" map --vary L --from 0.1 --to 0.2 --count 2 --omax 1 -o a.csv --plot sub/../a.csv
+  # the table on stdout, redirected into the plot's or the crossings' file (appending, so that
+  # the shell truncates nothing), or the plot sent to stdout too
+  local inode option
+  inode=$(stat -c %i x.csv)
+  for option in --plot --crossings; do
+    rc=0
+    "$bin" sweep --omax 1 "$option" x.csv >> x.csv 2> err.txt || rc=$?
+    expect_eq "$rc" 2 "exit code of $option x.csv >> x.csv"
+    grep -qF -- "$option and --output (stdout) name the same file 'x.csv'" err.txt ||
+      fail "stdout into the $option file: $(cat err.txt)"
+    cmp -s x.csv keep.csv || fail "x.csv changed"
+    expect_eq "$(stat -c %i x.csv)" "$inode" "inode of x.csv"
+  done
+  same "--plot (stdout) and --output (stdout) name the same file" sweep --omax 1 --plot -
+  # devices are not files to lose: /dev/null twice is fine
+  "$bin" sweep --omax 1 -o /dev/null --plot /dev/null || fail "/dev/null twice refused"
   # two files of the same name in different directories are two files
   "$bin" sweep --omax 1 -o x.csv --plot sub/x.csv || fail "sub/x.csv taken for x.csv"
   [ -s sub/x.csv ] && head -n 1 x.csv | grep -q '^Omega,omega_1' || fail "outputs not written"
+  # a dangling symbolic link is written through, to the file it names
+  ln -s made.svg sub/link.svg
+  "$bin" sweep --omax 1 -o /dev/null --plot sub/link.svg || fail "dangling link refused"
+  [ -L sub/link.svg ] && [ -s sub/made.svg ] || fail "the link was replaced, not written through"
+}
+
+case_config_errors() {  # issue 17, item 2: a config that cannot be read names the reason
+  local rc
+  printf 'H = 2\n' > ok.ini
+  bad() {  # EXPECT PATH
+    rc=0
+    "$bin" sweep --omax 1 --config "$2" > out.txt 2> err.txt || rc=$?
+    expect_eq "$rc" 2 "exit code for --config $2"
+    expect_eq "$(wc -l < err.txt)" 1 "stderr lines for --config $2"
+    grep -qF -- "$1" err.txt || fail "--config $2: stderr lacks '$1': $(cat err.txt)"
+    [ ! -s out.txt ] || fail "--config $2 wrote output"
+  }
+  mkdir dir.ini
+  bad "error: --config: cannot read 'dir.ini': Is a directory" dir.ini
+  bad "error: --config: cannot read 'none.ini': No such file or directory" none.ini
+  bad "error: --config: cannot read 'ok.ini/x.ini': Not a directory" ok.ini/x.ini
+  if [ "$(id -u)" -ne 0 ]; then  # root reads any file
+    cp ok.ini locked.ini
+    chmod 000 locked.ini
+    bad "error: --config: cannot read 'locked.ini': Permission denied" locked.ini
+  fi
+  "$bin" params --config ok.ini | grep -q '^H = 2 ' || fail "a readable config not read"
 }
 
 case_junction_angle() {  # --junction-angle reaches every command through the parameter table

@@ -1,13 +1,20 @@
 # Installs the package into a temporary prefix, checks that its config declares every
 # dependency its headers include, then configures, builds and runs a consumer project that
 # finds it with find_package(perpgyro), once header-only and once with perpgyro::compiled.
+# Each step's output is captured and repeated in its failure message, so that the reason is
+# the last thing the test prints.
 file(REMOVE_RECURSE ${WORK_DIR})
+
+# run(<what> COMMAND ...): runs the command; on failure stops with its exit status and output.
+function(run what)
+  execute_process(${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(rc)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
 set(prefix ${WORK_DIR}/prefix)
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix}
-                RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "install failed: ${rc}")
-endif()
+run(install COMMAND ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix})
 
 # Every library the installed headers include (an include path with a folder, other than
 # perpgyro's own) must be a find_dependency of the config and a link of the target.
@@ -55,20 +62,10 @@ if(NOT found MATCHES "Eigen")
   message(FATAL_ERROR "no Eigen include found in the installed headers: the scan is broken")
 endif()
 
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build
-                        -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "consumer configure failed: ${rc}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2 RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "consumer build failed: ${rc}")
-endif()
+run("consumer configure" COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build
+                                 -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run("consumer build" COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
 foreach(consumer consumer_header_only consumer_compiled)
-  execute_process(COMMAND ${WORK_DIR}/build/${consumer} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  run("${consumer} run" COMMAND ${WORK_DIR}/build/${consumer})
   message(STATUS "${consumer}:\n${out}")
-  if(rc)
-    message(FATAL_ERROR "${consumer} run failed: ${rc}")
-  endif()
 endforeach()

@@ -16,6 +16,7 @@
 
 #include <perpgyro/model/base.hpp>
 #include <perpgyro/model/junction.hpp>
+#include <perpgyro/model/member.hpp>
 #include <perpgyro/model/parameters.hpp>
 #include <perpgyro/model/spinner.hpp>
 
@@ -26,9 +27,6 @@ template <class T>
 using Matrix3 = Eigen::Matrix<T, 3, 3>;
 template <class T>
 using Vector3 = Eigen::Matrix<T, 3, 1>;
-template <class T>
-using Matrix12 = Eigen::Matrix<T, 12, 12>;
-
 // The assembled system mixes EA/ℓ with EI/ℓ³, whose ratio (ℓ/radius)² reaches 1e5-1e6 for
 // slender beams; extended precision keeps the soft directions at full double accuracy.
 template <class T>

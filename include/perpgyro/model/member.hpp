@@ -1,0 +1,193 @@
+// One uniform Euler–Bernoulli member with distributed mass: its exact dynamic stiffness in local
+// axes and the number of its clamped–clamped natural frequencies below ω (docs/equations.md
+// §26.1-§26.3). The node DOFs and signs are those of the static frame element
+// (docs/equations.md §16.1), to which the dynamic stiffness reduces at ω = 0.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include <perpgyro/model/parameters.hpp>
+
+namespace perpgyro {
+namespace detail {
+template <class T>
+using Matrix12 = Eigen::Matrix<T, 12, 12>;
+}  // namespace detail
+
+/// A uniform member: stiffnesses, mass per length ρA (axial and bending) and torsional inertia
+/// per length ρJ, length. Zero masses give the massless (static) member.
+template <class T>
+struct Member {
+  Section<T> section;
+  T rhoA = 0;  ///< [kg/m]
+  T rhoJ = 0;  ///< [kg m]
+  T length = 1;
+};
+
+/// A solid circular member of radius a, moduli E, G, density ρ.
+template <class T>
+Member<T> circular_member(T radius, T E, T G, T rho, T length) {
+  const T pi = T(3.14159265358979323846264338327950288L);
+  const T a2 = radius * radius;
+  return {circular_section(radius, E, G), rho * pi * a2, rho * pi * a2 * a2 / 2, length};
+}
+
+namespace detail {
+
+/// The six dimensionless bending coefficients of docs/equations.md §26.2 at λ = βℓ: at λ = 0
+/// they are the static 12, 6, 12, 6, 4, 2.
+template <class T>
+struct BendingCoefficients {
+  T a, b, c, d, e, q;
+};
+
+template <class T>
+BendingCoefficients<T> bending_coefficients(T lambda) {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  if (lambda < 1) {
+    // Power series reduced by their leading powers: no 0/0 and no cancellation for small λ.
+    const T t = lambda * lambda * lambda * lambda;
+    T delta = 0, f = 0, ss = 0, g = 0, sp = 0, cm = 0, sm = 0;
+    T tj = 1, sj = 1;  // t^j and (−4)^j
+    T fact = 1;        // (4j)!
+    for (int j = 0; j < 12; ++j) {
+      const T f1 = fact * (4 * j + 1), f2 = f1 * (4 * j + 2), f3 = f2 * (4 * j + 3);
+      const T f4 = f3 * (4 * j + 4);
+      f += 2 * sj * tj / f1;
+      ss += 2 * sj * tj / f2;
+      g += 4 * sj * tj / f3;
+      sp += 2 * tj / f1;
+      cm += 2 * tj / f2;
+      sm += 2 * tj / f3;
+      delta += 4 * sj * tj / f4;  // −(−4)^{j+1} t^j / (4j+4)!
+      tj *= t;
+      sj *= -4;
+      fact = f4;
+    }
+    return {f / delta, ss / delta, sp / delta, cm / delta, g / delta, sm / delta};
+  }
+  // Everything divided by cosh λ, formed from e^{−λ}: no overflow at large λ.
+  const T e = exp(-lambda), e2 = e * e;
+  const T sech = 2 * e / (1 + e2), th = (1 - e2) / (1 + e2);
+  const T s = sin(lambda), c = cos(lambda);
+  const T delta = sech - c;
+  const T l2 = lambda * lambda, l3 = l2 * lambda;
+  return {l3 * (s + c * th) / delta, l2 * s * th / delta,      l3 * (th + s * sech) / delta,
+          l2 * (1 - c * sech) / delta, lambda * (s - c * th) / delta,
+          lambda * (th - s * sech) / delta};
+}
+
+/// x cot x and x / sin x (both 1 at x = 0): the axial and torsional coefficients.
+template <class T>
+void rod_coefficients(T x, T& diagonal, T& off) {
+  using std::cos;
+  using std::sin;
+  if (x == 0) {
+    diagonal = off = 1;
+    return;
+  }
+  const T s = sin(x);
+  diagonal = x * cos(x) / s;
+  off = x / s;
+}
+
+/// λ = βℓ, β⁴ = ρA ω² / EI.
+template <class T>
+T bending_lambda(const Member<T>& m, T omega) {
+  using std::sqrt;
+  return m.length * sqrt(sqrt(m.rhoA / m.section.EI) * omega);
+}
+
+}  // namespace detail
+
+/// Exact dynamic stiffness (end forces per end displacement at frequency ω) in local axes,
+/// node DOFs [u', v', w', θx', θy', θz'] at each end, docs/equations.md §26.1, §26.2. Symmetric
+/// and real; infinite entries at the clamped–clamped frequencies (poles of the member).
+template <class T>
+detail::Matrix12<T> member_dynamic_stiffness(const Member<T>& m, T omega) {
+  using std::sqrt;
+  const T l = m.length;
+  detail::Matrix12<T> k = detail::Matrix12<T>::Zero();
+  const auto rod = [&](int i, T stiffness, T inertia) {
+    T diag, off;
+    detail::rod_coefficients(omega * l * sqrt(inertia / stiffness), diag, off);
+    k(i, i) = k(i + 6, i + 6) = stiffness / l * diag;
+    k(i, i + 6) = k(i + 6, i) = -stiffness / l * off;
+  };
+  rod(0, m.section.EA, m.rhoA);
+  rod(3, m.section.GJ, m.rhoJ);
+  const detail::BendingCoefficients<T> c = detail::bending_coefficients(detail::bending_lambda(m, omega));
+  const T EI_l = m.section.EI / l;
+  // (deflection 1, rotation 1, deflection 2, rotation 2) with the rotation +v' (§16.1's order)
+  const T b[4][4] = {{c.a / (l * l), c.b / l, -c.c / (l * l), c.d / l},
+                     {c.b / l, c.e, -c.d / l, c.q},
+                     {-c.c / (l * l), -c.d / l, c.a / (l * l), -c.b / l},
+                     {c.d / l, c.q, -c.b / l, c.e}};
+  const auto plane = [&](int d1, int r1, int d2, int r2, T sign) {
+    const int idx[4] = {d1, r1, d2, r2};
+    const T sg[4] = {1, sign, 1, sign};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) k(idx[i], idx[j]) = EI_l * b[i][j] * sg[i] * sg[j];
+  };
+  plane(1, 5, 7, 11, T(1));   // v', θz'
+  plane(2, 4, 8, 10, T(-1));  // w', θy' = −w'
+  return k;
+}
+
+/// λ_n, the n-th root (n ≥ 1) of cos λ cosh λ = 1, by Newton on cos λ − sech λ from (n + ½)π
+/// (docs/equations.md §26.3); λ_1 = 4.73004…
+template <class T>
+T clamped_bending_root(int n) {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  const T pi = T(3.14159265358979323846264338327950288L);
+  T x = (n + T(0.5)) * pi;
+  for (int it = 0; it < 20; ++it) {
+    const T e = exp(-x), sech = 2 * e / (1 + e * e), th = (1 - e * e) / (1 + e * e);
+    const T step = (cos(x) - sech) / (-sin(x) + sech * th);
+    x -= step;
+    if (!(std::abs(step) > 4 * std::numeric_limits<T>::epsilon() * x)) break;
+  }
+  return x;
+}
+
+/// Number of clamped–clamped natural frequencies of the member strictly below ω (axial,
+/// torsion, bending in both planes), docs/equations.md §26.3: J₀ of the member.
+template <class T>
+int member_clamped_count(const Member<T>& m, T omega) {
+  using std::cos;
+  using std::exp;
+  using std::floor;
+  using std::sqrt;
+  if (!(omega > 0)) return 0;
+  const T pi = T(3.14159265358979323846264338327950288L);
+  // n with nπ < x
+  const auto rod = [&](T x) {
+    if (!(x > 0)) return 0;  // a massless member has no interior frequency
+    const T q = floor(x / pi);
+    return static_cast<int>(std::min(q, T(1 << 20))) - (q * pi >= x ? 1 : 0);
+  };
+  const T l = m.length;
+  int n = rod(omega * l * sqrt(m.rhoA / m.section.EA)) + rod(omega * l * sqrt(m.rhoJ / m.section.GJ));
+  // Bending: λ_q lies in (qπ, (q+1)π), where cos λ − sech λ starts with the sign (−1)^q; it has
+  // passed λ_q once that sign has flipped.
+  const T lambda = detail::bending_lambda(m, omega);
+  const T q = floor(lambda / pi);
+  if (q >= 1) {
+    const int qi = static_cast<int>(std::min(q, T(1 << 20)));
+    const T e = exp(-lambda);
+    const T h = cos(lambda) - 2 * e / (1 + e * e);
+    const int passed = (qi % 2 == 0 ? h : -h) < 0 ? 1 : 0;
+    n += 2 * (qi - 1 + passed);
+  }
+  return n;
+}
+
+}  // namespace perpgyro

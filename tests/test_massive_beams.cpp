@@ -1,0 +1,251 @@
+// Beams with mass (docs/equations.md §26): the member's exact dynamic stiffness and clamped
+// count, against independent routes: the static element and the consistent mass matrix (the
+// ω → 0 expansion), finite elements with consistent mass refined and extrapolated, textbook
+// beam roots.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <perpgyro/model/member.hpp>
+#include <perpgyro/reference/frame.hpp>
+
+#include "random_parameters.hpp"
+
+using namespace perpgyro;
+using LD = long double;
+using MatrixL = Eigen::Matrix<LD, Eigen::Dynamic, Eigen::Dynamic>;
+using perpgyro_test::log_uniform;
+
+namespace {
+
+const LD kPi = 3.14159265358979323846264338327950288L;
+
+// The consistent mass matrix of a frame element in local axes (linear axial and torsional
+// shape functions, cubic Hermite bending), written from the textbook, with the same DOF order
+// and rotation signs as the stiffness.
+detail::Matrix12<LD> consistent_mass(const Member<LD>& m) {
+  const LD l = m.length;
+  detail::Matrix12<LD> M = detail::Matrix12<LD>::Zero();
+  const auto rod = [&](int i, LD mu) {
+    M(i, i) = M(i + 6, i + 6) = mu * l / 3;
+    M(i, i + 6) = M(i + 6, i) = mu * l / 6;
+  };
+  rod(0, m.rhoA);
+  rod(3, m.rhoJ);
+  const LD b[4][4] = {{156, 22 * l, 54, -13 * l},
+                      {22 * l, 4 * l * l, 13 * l, -3 * l * l},
+                      {54, 13 * l, 156, -22 * l},
+                      {-13 * l, -3 * l * l, -22 * l, 4 * l * l}};
+  const LD c = m.rhoA * l / 420;
+  const auto plane = [&](int d1, int r1, int d2, int r2, LD sign) {
+    const int idx[4] = {d1, r1, d2, r2};
+    const LD sg[4] = {1, sign, 1, sign};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) M(idx[i], idx[j]) = c * b[i][j] * sg[i] * sg[j];
+  };
+  plane(1, 5, 7, 11, 1);
+  plane(2, 4, 8, 10, -1);
+  return M;
+}
+
+Member<LD> aluminium_member(LD length) {
+  return circular_member<LD>(0.02L, 70e9L, 26e9L, 2700, length);
+}
+
+// A member cut into n consistent-mass elements, its interior nodes condensed out at ω: the
+// finite-element estimate of the member's dynamic stiffness, errors O(h²) and O(h⁴).
+detail::Matrix12<LD> fe_member_dynamic_stiffness(const Member<LD>& m, int n, LD omega) {
+  Member<LD> e = m;
+  e.length = m.length / n;
+  const detail::Matrix12<LD> k =
+      detail::frame_element_stiffness(e.section, e.length) - omega * omega * consistent_mass(e);
+  const int N = 6 * (n + 1);
+  MatrixL A = MatrixL::Zero(N, N);
+  for (int i = 0; i < n; ++i) A.block(6 * i, 6 * i, 12, 12) += k;
+  // order: end DOFs (first node, last node), then the interior
+  std::vector<int> order;
+  for (int j = 0; j < 6; ++j) order.push_back(j);
+  for (int j = 0; j < 6; ++j) order.push_back(6 * n + j);
+  for (int j = 6; j < 6 * n; ++j) order.push_back(j);
+  MatrixL B(N, N);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) B(i, j) = A(order[i], order[j]);
+  const int ni = N - 12;
+  const MatrixL X = B.bottomRightCorner(ni, ni).partialPivLu().solve(B.bottomLeftCorner(ni, 12));
+  const MatrixL S = B.topLeftCorner(12, 12) - B.topRightCorner(12, ni) * X;
+  return S;
+}
+
+// Richardson steps on values at n, 2n, 4n, ...: the errors in h², h⁴, h⁶, ... removed in turn.
+template <class V>
+V richardson(const std::vector<V>& v) {
+  std::vector<V> r = v;
+  LD f = 4;
+  for (int level = 1; level < static_cast<int>(v.size()); ++level, f *= 4)
+    for (int i = 0; i + level < static_cast<int>(v.size()); ++i)
+      r[i] = (f * r[i + 1] - r[i]) / (f - 1);
+  return r[0];
+}
+
+// Largest |A_ij − B_ij| / sqrt(|B_ii B_jj|), the error on each entry's own scale.
+template <class MA, class MB>
+LD scaled_difference(const MA& A, const MB& B) {
+  LD worst = 0;
+  for (int i = 0; i < A.rows(); ++i)
+    for (int j = 0; j < A.cols(); ++j) {
+      const LD s = std::sqrt(std::abs(LD(B(i, i)) * LD(B(j, j))));
+      if (s > 0) worst = std::max(worst, std::abs(LD(A(i, j)) - LD(B(i, j))) / s);
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("member dynamic stiffness: the static element at ω = 0, consistent mass next",
+          "[massive]") {
+  const Member<LD> m = aluminium_member(0.8L);
+  const detail::Matrix12<LD> K = detail::frame_element_stiffness(m.section, m.length);
+  CHECK(scaled_difference(member_dynamic_stiffness(m, LD(0)), K) < 1e-18L);
+  // D(ω) = K − ω² M_consistent + O(ω⁴): the consistent mass is the first Taylor coefficient.
+  const LD omega = 0.2L;  // βℓ ≈ 0.05: the ω⁴ term is ~1e-8 of the ω² term
+  const detail::Matrix12<LD> M = consistent_mass(m);
+  const detail::Matrix12<LD> slope = (K - member_dynamic_stiffness(m, omega)) / (omega * omega);
+  LD worst = 0;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      worst = std::max(worst, std::abs(slope(i, j) - M(i, j)) / std::sqrt(M(i, i) * M(j, j)));
+  INFO("consistent-mass slope error " << double(worst));
+  CHECK(worst < 1e-7L);
+}
+
+TEST_CASE("member dynamic stiffness: symmetric; series and closed forms meet at βℓ = 1",
+          "[massive]") {
+  const Member<LD> m = aluminium_member(1);
+  for (LD omega : {LD(10), LD(500), LD(3000), LD(2e4), LD(1e6)}) {
+    const detail::Matrix12<LD> D = member_dynamic_stiffness(m, omega);
+    CHECK((D - D.transpose()).cwiseAbs().maxCoeff() == 0);
+  }
+  // The two branches of the bending coefficients either side of λ = 1.
+  const auto lo = detail::bending_coefficients(LD(1) - 1e-17L);
+  const auto hi = detail::bending_coefficients(LD(1));
+  const LD a[6] = {lo.a, lo.b, lo.c, lo.d, lo.e, lo.q};
+  const LD b[6] = {hi.a, hi.b, hi.c, hi.d, hi.e, hi.q};
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(a[i] / b[i] - 1) < 1e-14L);
+  // The unscaled textbook forms at λ = 0.7 and 3 (moderate, so that they are accurate here).
+  for (LD l : {LD(0.7), LD(3)}) {
+    const LD s = std::sin(l), c = std::cos(l), sh = std::sinh(l), ch = std::cosh(l);
+    const LD d = 1 - c * ch;
+    const auto k = detail::bending_coefficients(l);
+    CHECK(std::abs(k.a / (l * l * l * (s * ch + c * sh) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.b / (l * l * s * sh / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.c / (l * l * l * (s + sh) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.d / (l * l * (ch - c) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.e / (l * (s * ch - c * sh) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.q / (l * (sh - s) / d) - 1) < 1e-14L);
+  }
+}
+
+TEST_CASE("member dynamic stiffness against condensed consistent-mass finite elements",
+          "[massive]") {
+  const Member<LD> m = aluminium_member(1);
+  // below the first clamped frequency, then past two, then past three bending poles and the
+  // first torsional one (each well away from a pole, where the FE poles, shifted, would dominate)
+  for (LD omega : {LD(300), LD(2000), LD(4000), LD(9000)}) {
+    std::vector<detail::Matrix12<LD>> v;
+    for (int n : {8, 16, 32, 64, 128}) v.push_back(fe_member_dynamic_stiffness(m, n, omega));
+    const detail::Matrix12<LD> D = member_dynamic_stiffness(m, omega);
+    const LD err = scaled_difference(richardson(v), D);
+    INFO("omega " << double(omega) << ": extrapolated FE error " << double(err));
+    CHECK(err < 1e-8L);
+  }
+}
+
+TEST_CASE("member clamped count: jumps exactly at the closed-form frequencies", "[massive]") {
+  // textbook roots of cos λ cosh λ = 1
+  CHECK(std::abs(clamped_bending_root<LD>(1) - 4.730040744862704L) < 1e-14L);
+  CHECK(std::abs(clamped_bending_root<LD>(2) - 7.853204624095838L) < 1e-14L);
+  CHECK(std::abs(clamped_bending_root<LD>(3) - 10.99560783800167L) < 1e-13L);
+  const Member<LD> m = aluminium_member(1.3L);
+  const LD c_a = std::sqrt(m.section.EA / m.rhoA), c_t = std::sqrt(m.section.GJ / m.rhoJ);
+  const LD bend = std::sqrt(m.section.EI / m.rhoA) / (m.length * m.length);
+  struct Jump {
+    LD omega;
+    int size;
+  };
+  std::vector<Jump> jumps;
+  for (int n = 1; n <= 200; ++n) {
+    jumps.push_back({n * kPi * c_a / m.length, 1});
+    jumps.push_back({n * kPi * c_t / m.length, 1});
+    const LD l = clamped_bending_root<LD>(n);
+    jumps.push_back({l * l * bend, 2});
+  }
+  std::sort(jumps.begin(), jumps.end(), [](const Jump& a, const Jump& b) { return a.omega < b.omega; });
+  int below = 0;
+  for (std::size_t i = 0; i + 1 < jumps.size() && jumps[i].omega < 1e6L; ++i) {
+    const LD w = jumps[i].omega;
+    INFO("jump " << i << " at " << double(w));
+    CHECK(member_clamped_count(m, w * (1 - 1e-12L)) == below);
+    below += jumps[i].size;
+    CHECK(member_clamped_count(m, w * (1 + 1e-12L)) == below);
+  }
+  // The poles: the member's entries change sign through infinity there (bending, then torsion).
+  const LD w1 = clamped_bending_root<LD>(1) * clamped_bending_root<LD>(1) * bend;
+  const LD K11 = member_dynamic_stiffness(m, LD(0))(1, 1);
+  const LD dm = member_dynamic_stiffness(m, w1 * (1 - 1e-9L))(1, 1);
+  const LD dp = member_dynamic_stiffness(m, w1 * (1 + 1e-9L))(1, 1);
+  CHECK(std::abs(dm) > 1e6L * K11);
+  CHECK(dm * dp < 0);
+  const LD wt = kPi * c_t / m.length;
+  const LD tm = member_dynamic_stiffness(m, wt * (1 - 1e-9L))(3, 3);
+  const LD tp = member_dynamic_stiffness(m, wt * (1 + 1e-9L))(3, 3);
+  CHECK(tm * tp < 0);
+}
+
+TEST_CASE("member clamped frequencies against clamped consistent-mass finite elements",
+          "[massive]") {
+  // The lowest bending frequency of the member clamped at both ends, from its interior nodes:
+  // FE with consistent mass converges from above as h⁴; extrapolated it gives λ₁.
+  const Member<LD> m = aluminium_member(1);
+  std::vector<LD> est;
+  for (int n : {8, 16, 32, 64}) {
+    Member<LD> e = m;
+    e.length = m.length / n;
+    const detail::Matrix12<LD> k = detail::frame_element_stiffness(e.section, e.length);
+    const detail::Matrix12<LD> mm = consistent_mass(e);
+    const int N = 6 * (n + 1);
+    MatrixL K = MatrixL::Zero(N, N), M = MatrixL::Zero(N, N);
+    for (int i = 0; i < n; ++i) {
+      K.block(6 * i, 6 * i, 12, 12) += k;
+      M.block(6 * i, 6 * i, 12, 12) += mm;
+    }
+    // bending in x'-y' (v, θz) at the interior nodes only
+    std::vector<int> idx;
+    for (int node = 1; node < n; ++node) idx.insert(idx.end(), {6 * node + 1, 6 * node + 5});
+    const int r = static_cast<int>(idx.size());
+    MatrixL Kr(r, r), Mr(r, r);
+    for (int i = 0; i < r; ++i)
+      for (int j = 0; j < r; ++j) Kr(i, j) = K(idx[i], idx[j]), Mr(i, j) = M(idx[i], idx[j]);
+    const Eigen::LLT<MatrixL> llt(Mr);
+    const MatrixL Li = llt.matrixL().solve(MatrixL::Identity(r, r));
+    const MatrixL A = Li * Kr * Li.transpose();
+    const Eigen::SelfAdjointEigenSolver<MatrixL> es(A, Eigen::EigenvaluesOnly);
+    est.push_back(std::sqrt(es.eigenvalues()(0)));
+  }
+  const LD l1 = clamped_bending_root<LD>(1);
+  const LD exact = l1 * l1 * std::sqrt(m.section.EI / m.rhoA) / (m.length * m.length);
+  const LD extrapolated = richardson(est);
+  INFO("FE " << double(est.back()) << ", extrapolated " << double(extrapolated) << ", exact "
+             << double(exact));
+  CHECK(std::abs(extrapolated / exact - 1) < 1e-10L);
+  // The count of the member jumps there.
+  CHECK(member_clamped_count(m, extrapolated * (1 - 1e-8L)) == 0);
+  CHECK(member_clamped_count(m, extrapolated * (1 + 1e-8L)) == 2);
+}

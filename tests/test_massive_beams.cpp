@@ -1,11 +1,13 @@
 // Beams with mass (docs/equations.md §26): the member's exact dynamic stiffness and clamped
-// count, against independent routes: the static element and the consistent mass matrix (the
-// ω → 0 expansion), finite elements with consistent mass refined and extrapolated, textbook
-// beam roots.
+// count, the frame's tip dynamic stiffness and Wittrick–Williams count, against independent
+// routes: the static element and the consistent mass matrix (the ω → 0 expansion), finite
+// elements with consistent mass refined and extrapolated, textbook beam roots, the massless
+// frame route and its inertia count.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <random>
 #include <vector>
 
@@ -14,8 +16,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include <perpgyro/model/massive_frame.hpp>
 #include <perpgyro/model/member.hpp>
 #include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
 
 #include "random_parameters.hpp"
 
@@ -248,4 +252,28 @@ TEST_CASE("member clamped frequencies against clamped consistent-mass finite ele
   // The count of the member jumps there.
   CHECK(member_clamped_count(m, extrapolated * (1 - 1e-8L)) == 0);
   CHECK(member_clamped_count(m, extrapolated * (1 + 1e-8L)) == 2);
+}
+
+TEST_CASE("massless frame: tip dynamic stiffness is the frame route's K, the count its inertia",
+          "[massive]") {
+  std::mt19937_64 g(2612);
+  for (const Parameters<double>& p : perpgyro_test::parameter_sets(2612, 3)) {
+    const Parameters<LD> pl = detail::cast_parameters<LD>(p);
+    const MassiveFrame<LD> frame(pl, BeamDensities<LD>{}, base_springs(pl));
+    const Matrix6<double> K = frame_tip_stiffness(p);
+    const Matrix6<LD> D = frame.state(LD(123)).D_tip;
+    const LD err = scaled_difference(D, K);
+    INFO("base " << to_string(p.base) << ": scaled difference " << double(err));
+    CHECK(err < 1e-10L);
+    for (int t = 0; t < 20; ++t) {
+      const double Om = log_uniform(g, 1, 3000);
+      const std::array<double, 6> roots = hermitian_eigenfrequencies(K, p, Om);
+      const double om = roots[5] * log_uniform(g, 1e-3, 1.5);
+      bool near = false;
+      for (double r : roots) near |= std::abs(r / om - 1) < 1e-6;
+      if (near) continue;
+      CHECK(frame_count(frame, LD(om), LD(Om)).count ==
+            inertia_count(dynamic_stiffness(K, p, om, Om)));
+    }
+  }
 }

@@ -75,14 +75,66 @@ Matrix3<T> frame_rotation(const Vector3<T>& axis, const Vector3<T>& ref) {
   return R;
 }
 
-/// The element's stiffness in global DOFs: Λᵀ k Λ with Λ = diag(R, R, R, R).
+/// A local element matrix in global DOFs: Λᵀ k Λ with Λ = diag(R, R, R, R).
 template <class T>
-Matrix12<T> frame_element_global(const Section<T>& s, T length, const Matrix3<T>& R) {
+Matrix12<T> element_to_global(const Matrix12<T>& local, const Matrix3<T>& R) {
   Matrix12<T> Lam = Matrix12<T>::Zero();
   for (int b = 0; b < 4; ++b) Lam.template block<3, 3>(3 * b, 3 * b) = R;
-  return Lam.transpose() * frame_element_stiffness(s, length) * Lam;
+  return Lam.transpose() * local * Lam;
 }
 
+template <class T>
+Matrix12<T> frame_element_global(const Section<T>& s, T length, const Matrix3<T>& R) {
+  return element_to_global(frame_element_stiffness(s, length), R);
+}
+
+
+/// What the assembly of the two members shares between the static and the dynamic routes
+/// (docs/equations.md §16.2, §26.4): the element rotations, the tip frame, the base springs and
+/// the held DOFs of the 18 (base, junction, tip).
+template <class W>
+struct FrameLayout {
+  Matrix3<W> R_x, R_z;  ///< direction cosines of the X- and Z-beam's elements
+  Matrix3<W> turned;    ///< columns: the tip frame's axes in global components (§23.1)
+  bool held[18] = {};
+  Eigen::Matrix<W, 18, 1> spring = Eigen::Matrix<W, 18, 1>::Zero();
+
+  /// Adds the base springs; a held DOF becomes a decoupled unit equation (zero load gives
+  /// exactly zero there, the size stays fixed and its eigenvalue 1 counts as positive).
+  template <class Matrix>
+  void apply_base(Matrix& K) const {
+    for (int i = 0; i < 18; ++i) K(i, i) += spring(i);
+    for (int i = 0; i < 18; ++i) {
+      if (!held[i]) continue;
+      K.row(i).setZero();
+      K.col(i).setZero();
+      K(i, i) = 1;
+    }
+  }
+};
+
+template <class W>
+FrameLayout<W> frame_layout(const Parameters<W>& p, const BaseSprings<W>& s) {
+  constexpr int base = 0;
+  FrameLayout<W> lay;
+  lay.R_x = frame_rotation<W>(Vector3<W>::UnitX(), Vector3<W>::UnitY());
+  // The Z-beam and the tip frame: the global axes turned about y by α − 90° (docs/equations.md
+  // §23.1), so that the Z-beam runs along the turned z. The identity at α = 90°.
+  const W turn = (p.junction_angle - 90) * W(3.14159265358979323846264338327950288L) / 180;
+  lay.turned = p.junction_angle == 90
+                   ? Matrix3<W>::Identity()
+                   : Matrix3<W>(Eigen::AngleAxis<W>(turn, Vector3<W>::UnitY()));
+  lay.R_z = frame_rotation<W>(lay.turned.col(2), Vector3<W>::UnitY());
+  lay.held[base + dof::v] = lay.held[base + dof::w] = lay.held[base + dof::theta_x] = true;
+  if (s.clamped) {
+    lay.held[base + dof::u] = lay.held[base + dof::theta_y] = lay.held[base + dof::theta_z] = true;
+  } else {
+    lay.spring(base + dof::u) = s.k_axial;
+    lay.spring(base + dof::theta_y) = s.k_tilt_y;
+    lay.spring(base + dof::theta_z) = s.k_tilt_z;
+  }
+  return lay;
+}
 
 // A displacement carried to about twice the working precision as hi + lo. The flexibility
 // solve needs it: where a stiff beam meets a soft one, the stiff beam's deformation is a tiny
@@ -155,40 +207,16 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
   using Matrix18 = Eigen::Matrix<W, 18, 18>;
   using Vector18 = Eigen::Matrix<W, 18, 1>;
   constexpr int base = 0, junction = 6, tip = 12;  // first DOF of each node
-  const Matrix3<W> R_x = frame_rotation<W>(Vector3<W>::UnitX(), Vector3<W>::UnitY());
-  // The Z-beam and the tip frame: the global axes turned about y by α − 90° (docs/equations.md
-  // §23.1), so that the Z-beam runs along the turned z. The identity at α = 90°.
-  const W turn = (p.junction_angle - 90) * W(3.14159265358979323846264338327950288L) / 180;
-  const Matrix3<W> turned =
-      p.junction_angle == 90 ? Matrix3<W>::Identity()
-                             : Matrix3<W>(Eigen::AngleAxis<W>(turn, Vector3<W>::UnitY()));
-  const Matrix3<W> R_z = frame_rotation<W>(turned.col(2), Vector3<W>::UnitY());
+  const FrameLayout<W> lay = frame_layout(p, base_springs(p));
+  const Matrix3<W>&R_x = lay.R_x, &R_z = lay.R_z, &turned = lay.turned;
   const Section<W> X = p.x_section(), Z = p.z_section();
+  const Vector18& spring = lay.spring;
+  const bool* held = lay.held;
 
   Matrix18 K = Matrix18::Zero();
   K.template block<12, 12>(base, base) += frame_element_global(X, p.H, R_x);
   K.template block<12, 12>(junction, junction) += frame_element_global(Z, p.L, R_z);
-
-  const BaseSprings<W> s = base_springs(p);
-  bool held[18] = {};
-  held[base + dof::v] = held[base + dof::w] = held[base + dof::theta_x] = true;
-  Vector18 spring = Vector18::Zero();
-  if (s.clamped) {
-    held[base + dof::u] = held[base + dof::theta_y] = held[base + dof::theta_z] = true;
-  } else {
-    spring(base + dof::u) = s.k_axial;
-    spring(base + dof::theta_y) = s.k_tilt_y;
-    spring(base + dof::theta_z) = s.k_tilt_z;
-  }
-  K.diagonal() += spring;
-  // A held DOF becomes a decoupled unit equation with zero load: the size stays fixed (no heap)
-  // and the solution there is exactly zero.
-  for (int i = 0; i < 18; ++i) {
-    if (!held[i]) continue;
-    K.row(i).setZero();
-    K.col(i).setZero();
-    K(i, i) = 1;
-  }
+  lay.apply_base(K);
 
   Matrix6<W> F;
   const Eigen::LLT<Matrix18> llt(K);

@@ -20,6 +20,8 @@
 #include <perpgyro/model/member.hpp>
 #include <perpgyro/reference/frame.hpp>
 #include <perpgyro/reference/hermitian.hpp>
+#include <perpgyro/solve/massive.hpp>
+#include <perpgyro/solve/model_solver.hpp>
 
 #include "random_parameters.hpp"
 
@@ -274,6 +276,242 @@ TEST_CASE("massless frame: tip dynamic stiffness is the frame route's K, the cou
       if (near) continue;
       CHECK(frame_count(frame, LD(om), LD(Om)).count ==
             inertia_count(dynamic_stiffness(K, p, om, Om)));
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The whole frame by finite elements: each beam cut into n consistent-mass elements on the
+// frame route's layout, the spinner at the last node, and the eigenfrequencies of that finite
+// system found by bisection on the inertia of its banded Hermitian K − ω²M + iωΩG (§12.3 holds
+// for it: its K and M are positive definite).
+
+namespace {
+
+struct FeFrame {
+  int n = 0, size = 0;
+  static constexpr int band = 11;  // an element couples 12 consecutive DOFs
+  MatrixL K, M, G;
+};
+
+FeFrame fe_frame(const Parameters<double>& p, const BeamDensities<double>& rho, int n) {
+  const Parameters<LD> pl = detail::cast_parameters<LD>(p);
+  const detail::FrameLayout<LD> lay = detail::frame_layout(pl, base_springs(pl));
+  FeFrame f;
+  f.n = n;
+  f.size = 6 * (2 * n + 1);
+  f.K = MatrixL::Zero(f.size, f.size);
+  f.M = MatrixL::Zero(f.size, f.size);
+  f.G = MatrixL::Zero(f.size, f.size);
+  const auto beam = [&](const Member<LD>& whole, const detail::Matrix3<LD>& R, int first) {
+    Member<LD> e = whole;
+    e.length = whole.length / n;
+    const detail::Matrix12<LD> k =
+        detail::element_to_global(detail::frame_element_stiffness(e.section, e.length), R);
+    const detail::Matrix12<LD> m = detail::element_to_global(consistent_mass(e), R);
+    for (int i = 0; i < n; ++i) {
+      f.K.block(6 * (first + i), 6 * (first + i), 12, 12) += k;
+      f.M.block(6 * (first + i), 6 * (first + i), 12, 12) += m;
+    }
+  };
+  beam(circular_member<LD>(pl.a_x, pl.E_x, pl.G_x, rho.rho_x, pl.H), lay.R_x, 0);
+  beam(circular_member<LD>(pl.a_z, pl.E_z, pl.G_z, rho.rho_z, pl.L), lay.R_z, n);
+  for (int i = 0; i < 6; ++i) {
+    f.K(i, i) += lay.spring(i);
+    if (!lay.held[i]) continue;
+    f.K.row(i).setZero(), f.K.col(i).setZero(), f.M.row(i).setZero(), f.M.col(i).setZero();
+    f.K(i, i) = 1;
+  }
+  // the spinner, given in the tip frame, in global components
+  Matrix6<LD> Lam = Matrix6<LD>::Zero();
+  Lam.topLeftCorner<3, 3>() = lay.turned.transpose();
+  Lam.bottomRightCorner<3, 3>() = lay.turned.transpose();
+  const Vector6<LD> mass = spinner_mass(pl);
+  const int t = 6 * 2 * n;
+  f.M.block(t, t, 6, 6) += Lam.transpose() * mass.asDiagonal() * Lam;
+  f.G.block(t, t, 6, 6) += Lam.transpose() * gyroscopic_matrix(pl) * Lam;
+  return f;
+}
+
+// Negative pivots of the LDLᴴ factorisation (no pivoting, banded) of K − ω²M + iωΩG.
+int fe_count(const FeFrame& f, LD omega, LD Om) {
+  using C = std::complex<LD>;
+  const int N = f.size, bw = FeFrame::band;
+  std::vector<C> L(static_cast<std::size_t>(N) * (bw + 1));  // L(i, j) at [i * (bw+1) + i − j]
+  std::vector<LD> d(N);
+  const auto A = [&](int i, int j) {
+    return C(f.K(i, j) - omega * omega * f.M(i, j), omega * Om * f.G(i, j));
+  };
+  const auto l = [&](int i, int j) -> C& { return L[i * (bw + 1) + (i - j)]; };
+  int neg = 0;
+  for (int j = 0; j < N; ++j) {
+    LD dj = A(j, j).real();
+    for (int k = std::max(0, j - bw); k < j; ++k) dj -= std::norm(l(j, k)) * d[k];
+    d[j] = dj;
+    neg += dj < 0 ? 1 : 0;
+    for (int i = j + 1; i <= std::min(N - 1, j + bw); ++i) {
+      C s = A(i, j);
+      for (int k = std::max(0, i - bw); k < j; ++k) s -= l(i, k) * std::conj(l(j, k)) * d[k];
+      l(i, j) = s / dj;
+    }
+  }
+  return neg;
+}
+
+// The k-th (1-based) eigenfrequency of the finite system, near `guess`, to long-double rounding.
+LD fe_root(const FeFrame& f, int k, LD guess, LD Om) {
+  LD lo = guess * 0.8L, hi = guess * 1.25L;
+  while (fe_count(f, lo, Om) >= k) lo /= 1.5L;
+  while (fe_count(f, hi, Om) < k) hi *= 1.5L;
+  for (int it = 0; it < 80 && hi - lo > 1e-18L * hi; ++it) {
+    const LD mid = (lo + hi) / 2;
+    (fe_count(f, mid, Om) >= k ? hi : lo) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
+// The extrapolated finite-element roots 1..count at Ω, started near `guess`.
+std::vector<LD> fe_roots(const Parameters<double>& p, const BeamDensities<double>& rho, double Om,
+                         const std::vector<double>& guess) {
+  std::vector<std::vector<LD>> per_root(guess.size());
+  for (int n : {8, 16, 32, 64}) {
+    const FeFrame f = fe_frame(p, rho, n);
+    for (std::size_t k = 0; k < guess.size(); ++k)
+      per_root[k].push_back(fe_root(f, static_cast<int>(k) + 1, guess[k], Om));
+  }
+  std::vector<LD> out;
+  for (const auto& v : per_root) out.push_back(richardson(v));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("massive solver: densities → 0 give the massless solver's roots", "[massive]") {
+  for (const Parameters<double>& p : perpgyro_test::parameter_sets(2613, 2)) {
+    const Solver<double> massless(p);
+    for (double rho : {0.0, 2.7e-9}) {
+      const MassiveSolver<double> s(p, BeamDensities<double>{rho, rho * 3});
+      for (double Om : {0.0, 65.0, 400.0, 1600.0}) {
+        const Spectrum<double> ref = massless.solve(Om);
+        const MassiveSpectrum<double> r = s.solve(Om, 6);
+        REQUIRE(r.status == Status::ok);
+        for (int k = 0; k < 6; ++k) {
+          INFO("base " << to_string(p.base) << ", rho " << rho << ", Omega " << Om << ", branch "
+                       << k + 1);
+          CHECK(std::abs(r.roots[k].omega / ref.roots[k].omega - 1) < 1e-9);
+        }
+      }
+    }
+  }
+  const Parameters<double> p;
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{}).solve(0, 7), ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{1, 1}).solve(0, 201),
+                  ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{-1, 1}), ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{1, NAN}), ParameterError);
+}
+
+TEST_CASE("massive solver: the lowest 10 branches against extrapolated finite elements",
+          "[massive]") {
+  struct Case {
+    BaseKind base;
+    double angle, rho_x, rho_z, Om, spinner;
+  };
+  const Case cases[] = {{BaseKind::clamped, 90, 2700, 2700, 0, 1},
+                        {BaseKind::clamped, 90, 2700, 7800, 400, 1},
+                        {BaseKind::log_plate, 90, 2700, 2700, 65, 1},
+                        {BaseKind::circular_plate, 120, 7800, 2700, 800, 1},
+                        // the spinner all but gone: the L-frame's own frequencies
+                        {BaseKind::clamped, 90, 2700, 2700, 0, 1e-12}};
+  for (const Case& c : cases) {
+    Parameters<double> p;
+    p.base = c.base;
+    p.junction_angle = c.angle;
+    p.m *= c.spinner, p.I0 *= c.spinner, p.I1 *= c.spinner;
+    const BeamDensities<double> rho{c.rho_x, c.rho_z};
+    const MassiveSpectrum<double> r = MassiveSolver<double>(p, rho).solve(c.Om, 10);
+    REQUIRE(r.status == Status::ok);
+    std::vector<double> guess;
+    for (const auto& x : r.roots) guess.push_back(x.omega);
+    const std::vector<LD> fe = fe_roots(p, rho, c.Om, guess);
+    for (int k = 0; k < 10; ++k) {
+      const double err = double(std::abs(LD(r.roots[k].omega) / fe[k] - 1));
+      INFO(to_string(c.base) << " angle " << c.angle << " Omega " << c.Om << " spinner "
+                             << c.spinner << ": branch " << k + 1 << " " << r.roots[k].omega
+                             << " vs FE " << double(fe[k]) << ", relative " << err);
+      CHECK(err < 1e-8);
+    }
+  }
+}
+
+TEST_CASE("massive solver: a vanishing spinner on a straight beam gives the cantilever's roots",
+          "[massive]") {
+  // At 180° the frame is one uniform cantilever of length H + L: bending roots of
+  // 1 + cos λ cosh λ = 0 (twice, two planes), axial and torsional (2n − 1)πc / (2ℓ).
+  Parameters<double> p;
+  p.junction_angle = 180;
+  p.m = p.I0 = p.I1 = 1e-20;  // its inertia shifts the roots by about 1e-20 / (ρJ ℓ) ~ 1e-17
+  const double rho = 2700;
+  const MassiveSpectrum<double> r = MassiveSolver<double>(p, BeamDensities<double>{rho, rho}).solve(0, 10);
+  const LD l = LD(p.H) + LD(p.L);
+  const Member<LD> m = circular_member<LD>(0.02L, 70e9L, 26e9L, rho, l);
+  std::vector<LD> exact;
+  for (int n = 1; n <= 6; ++n) {
+    LD x = (n - 0.5L) * kPi;  // Newton on cos λ + sech λ
+    for (int it = 0; it < 30; ++it) {
+      const LD e = std::exp(-x), sech = 2 * e / (1 + e * e), th = (1 - e * e) / (1 + e * e);
+      x -= (std::cos(x) + sech) / (-std::sin(x) - sech * th);
+    }
+    const LD w = x * x / (l * l) * std::sqrt(m.section.EI / m.rhoA);
+    exact.insert(exact.end(), {w, w});
+    exact.push_back((2 * n - 1) * kPi / (2 * l) * std::sqrt(m.section.EA / m.rhoA));
+    exact.push_back((2 * n - 1) * kPi / (2 * l) * std::sqrt(m.section.GJ / m.rhoJ));
+  }
+  std::sort(exact.begin(), exact.end());
+  CHECK(std::abs(exact[0] / 79.5L - 1) < 0.01L);  // the textbook 3.516 √(EI/ρA)/ℓ²
+  for (int k = 0; k < 10; ++k) {
+    INFO("branch " << k + 1 << ": " << r.roots[k].omega << " vs " << double(exact[k]));
+    CHECK(usable(r.roots[k].status));
+    CHECK(std::abs(r.roots[k].omega / exact[k] - 1) < 1e-10);
+  }
+  CHECK(r.roots[0].status == Status::multiple);
+  CHECK(r.roots[0].multiplicity == 2);
+}
+
+TEST_CASE("massive solver: random densities, the count at random ω, heavier beams lower",
+          "[massive]") {
+  std::mt19937_64 g(2614);
+  for (int trial = 0; trial < 12; ++trial) {
+    const Parameters<double> p = perpgyro_test::random_parameters(
+        g, perpgyro_test::all_bases[trial % 3]);
+    const BeamDensities<double> rho{log_uniform(g, 1, 2e4), log_uniform(g, 1, 2e4)};
+    const double Om = trial % 2 ? 0.0 : log_uniform(g, 1, 3000);
+    const MassiveSolver<double> s(p, rho);
+    const MassiveSpectrum<double> r = s.solve(Om, 8);
+    INFO("trial " << trial << ", rho " << rho.rho_x << ", " << rho.rho_z << ", Omega " << Om);
+    REQUIRE(r.status == Status::ok);
+    for (int k = 1; k < 8; ++k) CHECK(r.roots[k].omega > r.roots[k - 1].omega);
+    for (int t = 0; t < 20; ++t) {
+      const double om = r.roots[7].omega * log_uniform(g, 1e-3, 1.0);
+      int below = 0;
+      bool near = false;
+      for (const auto& x : r.roots) {
+        below += x.omega < om;
+        near |= std::abs(x.omega / om - 1) < 1e-9;
+      }
+      if (!near) CHECK(s.count(om, Om) == below);
+    }
+    // The determinant changes sign across each root (where no member pole lies between).
+    for (const auto& x : r.roots) {
+      const LD a = LD(x.omega) * (1 - 1e-8L), b = LD(x.omega) * (1 + 1e-8L);
+      const auto fa = frame_count(s.frame(), a, LD(Om)), fb = frame_count(s.frame(), b, LD(Om));
+      if (fb.count == fa.count + 1) CHECK((fa.det < 0) != (fb.det < 0));
+    }
+    if (Om == 0) {  // more mass, lower frequencies (Rayleigh's quotient)
+      const MassiveSpectrum<double> heavy =
+          MassiveSolver<double>(p, BeamDensities<double>{rho.rho_x * 1.5, rho.rho_z * 1.5})
+              .solve(0, 8);
+      for (int k = 0; k < 8; ++k) CHECK(heavy.roots[k].omega < r.roots[k].omega);
     }
   }
 }

@@ -10,8 +10,11 @@
 #include <perpgyro/model/ex_ctbc.hpp>
 #include <perpgyro/reference/frame.hpp>
 #include <perpgyro/solve/gyroscopic.hpp>
+#include <perpgyro/solve/massive.hpp>
 #include <perpgyro/reference/hermitian.hpp>
 #include <perpgyro/model/junction.hpp>
+#include <perpgyro/model/massive_frame.hpp>
+#include <perpgyro/model/member.hpp>
 #include <perpgyro/analysis/modes.hpp>
 #include <perpgyro/model/parallel.hpp>
 #include <perpgyro/model/parameters.hpp>

@@ -193,7 +193,8 @@ TEST_CASE("member clamped count: jumps exactly at the closed-form frequencies", 
     const LD l = clamped_bending_root<LD>(n);
     jumps.push_back({l * l * bend, 2});
   }
-  std::sort(jumps.begin(), jumps.end(), [](const Jump& a, const Jump& b) { return a.omega < b.omega; });
+  std::sort(jumps.begin(), jumps.end(),
+            [](const Jump& a, const Jump& b) { return a.omega < b.omega; });
   int below = 0;
   for (std::size_t i = 0; i + 1 < jumps.size() && jumps[i].omega < 1e6L; ++i) {
     const LD w = jumps[i].omega;
@@ -452,7 +453,8 @@ TEST_CASE("massive solver: a vanishing spinner on a straight beam gives the cant
   p.junction_angle = 180;
   p.m = p.I0 = p.I1 = 1e-20;  // its inertia shifts the roots by about 1e-20 / (ρJ ℓ) ~ 1e-17
   const double rho = 2700;
-  const MassiveSpectrum<double> r = MassiveSolver<double>(p, BeamDensities<double>{rho, rho}).solve(0, 10);
+  const MassiveSpectrum<double> r =
+      MassiveSolver<double>(p, BeamDensities<double>{rho, rho}).solve(0, 10);
   const LD l = LD(p.H) + LD(p.L);
   const Member<LD> m = circular_member<LD>(0.02L, 70e9L, 26e9L, rho, l);
   std::vector<LD> exact;

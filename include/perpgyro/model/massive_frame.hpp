@@ -107,7 +107,8 @@ struct FrameCount {
 template <class W>
 FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
   const MassiveFrameState<W> st = frame.state(omega);
-  const Matrix6<std::complex<W>> P = dynamic_stiffness(st.D_tip, frame.parameters(), omega, gyricity);
+  const Matrix6<std::complex<W>> P =
+      dynamic_stiffness(st.D_tip, frame.parameters(), omega, gyricity);
   const Eigen::SelfAdjointEigenSolver<Matrix6<std::complex<W>>> es(P, Eigen::EigenvaluesOnly);
   FrameCount<W> r;
   r.count = st.members + st.interior;

@@ -122,7 +122,8 @@ detail::Matrix12<T> member_dynamic_stiffness(const Member<T>& m, T omega) {
   };
   rod(0, m.section.EA, m.rhoA);
   rod(3, m.section.GJ, m.rhoJ);
-  const detail::BendingCoefficients<T> c = detail::bending_coefficients(detail::bending_lambda(m, omega));
+  const detail::BendingCoefficients<T> c =
+      detail::bending_coefficients(detail::bending_lambda(m, omega));
   const T EI_l = m.section.EI / l;
   // (deflection 1, rotation 1, deflection 2, rotation 2) with the rotation +v' (§16.1's order)
   const T b[4][4] = {{c.a / (l * l), c.b / l, -c.c / (l * l), c.d / l},
@@ -175,7 +176,8 @@ int member_clamped_count(const Member<T>& m, T omega) {
     return static_cast<int>(std::min(q, T(1 << 20))) - (q * pi >= x ? 1 : 0);
   };
   const T l = m.length;
-  int n = rod(omega * l * sqrt(m.rhoA / m.section.EA)) + rod(omega * l * sqrt(m.rhoJ / m.section.GJ));
+  int n = rod(omega * l * sqrt(m.rhoA / m.section.EA)) +
+          rod(omega * l * sqrt(m.rhoJ / m.section.GJ));
   // Bending: λ_q lies in (qπ, (q+1)π), where cos λ − sech λ starts with the sign (−1)^q; it has
   // passed λ_q once that sign has flipped.
   const T lambda = detail::bending_lambda(m, omega);

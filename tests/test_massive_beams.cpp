@@ -1,0 +1,519 @@
+// Beams with mass (docs/equations.md §26): the member's exact dynamic stiffness and clamped
+// count, the frame's tip dynamic stiffness and Wittrick–Williams count, against independent
+// routes: the static element and the consistent mass matrix (the ω → 0 expansion), finite
+// elements with consistent mass refined and extrapolated, textbook beam roots, the massless
+// frame route and its inertia count.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <random>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <perpgyro/model/massive_frame.hpp>
+#include <perpgyro/model/member.hpp>
+#include <perpgyro/reference/frame.hpp>
+#include <perpgyro/reference/hermitian.hpp>
+#include <perpgyro/solve/massive.hpp>
+#include <perpgyro/solve/model_solver.hpp>
+
+#include "random_parameters.hpp"
+
+using namespace perpgyro;
+using LD = long double;
+using MatrixL = Eigen::Matrix<LD, Eigen::Dynamic, Eigen::Dynamic>;
+using perpgyro_test::log_uniform;
+
+namespace {
+
+const LD kPi = 3.14159265358979323846264338327950288L;
+
+// The consistent mass matrix of a frame element in local axes (linear axial and torsional
+// shape functions, cubic Hermite bending), written from the textbook, with the same DOF order
+// and rotation signs as the stiffness.
+detail::Matrix12<LD> consistent_mass(const Member<LD>& m) {
+  const LD l = m.length;
+  detail::Matrix12<LD> M = detail::Matrix12<LD>::Zero();
+  const auto rod = [&](int i, LD mu) {
+    M(i, i) = M(i + 6, i + 6) = mu * l / 3;
+    M(i, i + 6) = M(i + 6, i) = mu * l / 6;
+  };
+  rod(0, m.rhoA);
+  rod(3, m.rhoJ);
+  const LD b[4][4] = {{156, 22 * l, 54, -13 * l},
+                      {22 * l, 4 * l * l, 13 * l, -3 * l * l},
+                      {54, 13 * l, 156, -22 * l},
+                      {-13 * l, -3 * l * l, -22 * l, 4 * l * l}};
+  const LD c = m.rhoA * l / 420;
+  const auto plane = [&](int d1, int r1, int d2, int r2, LD sign) {
+    const int idx[4] = {d1, r1, d2, r2};
+    const LD sg[4] = {1, sign, 1, sign};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) M(idx[i], idx[j]) = c * b[i][j] * sg[i] * sg[j];
+  };
+  plane(1, 5, 7, 11, 1);
+  plane(2, 4, 8, 10, -1);
+  return M;
+}
+
+Member<LD> aluminium_member(LD length) {
+  return circular_member<LD>(0.02L, 70e9L, 26e9L, 2700, length);
+}
+
+// A member cut into n consistent-mass elements, its interior nodes condensed out at ω: the
+// finite-element estimate of the member's dynamic stiffness, errors O(h²) and O(h⁴).
+detail::Matrix12<LD> fe_member_dynamic_stiffness(const Member<LD>& m, int n, LD omega) {
+  Member<LD> e = m;
+  e.length = m.length / n;
+  const detail::Matrix12<LD> k =
+      detail::frame_element_stiffness(e.section, e.length) - omega * omega * consistent_mass(e);
+  const int N = 6 * (n + 1);
+  MatrixL A = MatrixL::Zero(N, N);
+  for (int i = 0; i < n; ++i) A.block(6 * i, 6 * i, 12, 12) += k;
+  // order: end DOFs (first node, last node), then the interior
+  std::vector<int> order;
+  for (int j = 0; j < 6; ++j) order.push_back(j);
+  for (int j = 0; j < 6; ++j) order.push_back(6 * n + j);
+  for (int j = 6; j < 6 * n; ++j) order.push_back(j);
+  MatrixL B(N, N);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) B(i, j) = A(order[i], order[j]);
+  const int ni = N - 12;
+  const MatrixL X = B.bottomRightCorner(ni, ni).partialPivLu().solve(B.bottomLeftCorner(ni, 12));
+  const MatrixL S = B.topLeftCorner(12, 12) - B.topRightCorner(12, ni) * X;
+  return S;
+}
+
+// Richardson steps on values at n, 2n, 4n, ...: the errors in h², h⁴, h⁶, ... removed in turn.
+template <class V>
+V richardson(const std::vector<V>& v) {
+  std::vector<V> r = v;
+  LD f = 4;
+  for (int level = 1; level < static_cast<int>(v.size()); ++level, f *= 4)
+    for (int i = 0; i + level < static_cast<int>(v.size()); ++i)
+      r[i] = (f * r[i + 1] - r[i]) / (f - 1);
+  return r[0];
+}
+
+// Largest |A_ij − B_ij| / sqrt(|B_ii B_jj|), the error on each entry's own scale.
+template <class MA, class MB>
+LD scaled_difference(const MA& A, const MB& B) {
+  LD worst = 0;
+  for (int i = 0; i < A.rows(); ++i)
+    for (int j = 0; j < A.cols(); ++j) {
+      const LD s = std::sqrt(std::abs(LD(B(i, i)) * LD(B(j, j))));
+      if (s > 0) worst = std::max(worst, std::abs(LD(A(i, j)) - LD(B(i, j))) / s);
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("member dynamic stiffness: the static element at ω = 0, consistent mass next",
+          "[massive]") {
+  const Member<LD> m = aluminium_member(0.8L);
+  const detail::Matrix12<LD> K = detail::frame_element_stiffness(m.section, m.length);
+  CHECK(scaled_difference(member_dynamic_stiffness(m, LD(0)), K) < 1e-18L);
+  // D(ω) = K − ω² M_consistent + O(ω⁴): the consistent mass is the first Taylor coefficient.
+  const LD omega = 0.2L;  // βℓ ≈ 0.05: the ω⁴ term is ~1e-8 of the ω² term
+  const detail::Matrix12<LD> M = consistent_mass(m);
+  const detail::Matrix12<LD> slope = (K - member_dynamic_stiffness(m, omega)) / (omega * omega);
+  LD worst = 0;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      worst = std::max(worst, std::abs(slope(i, j) - M(i, j)) / std::sqrt(M(i, i) * M(j, j)));
+  INFO("consistent-mass slope error " << double(worst));
+  CHECK(worst < 1e-7L);
+}
+
+TEST_CASE("member dynamic stiffness: symmetric; series and closed forms meet at βℓ = 1",
+          "[massive]") {
+  const Member<LD> m = aluminium_member(1);
+  for (LD omega : {LD(10), LD(500), LD(3000), LD(2e4), LD(1e6)}) {
+    const detail::Matrix12<LD> D = member_dynamic_stiffness(m, omega);
+    CHECK((D - D.transpose()).cwiseAbs().maxCoeff() == 0);
+  }
+  // The two branches of the bending coefficients either side of λ = 1.
+  const auto lo = detail::bending_coefficients(LD(1) - 1e-17L);
+  const auto hi = detail::bending_coefficients(LD(1));
+  const LD a[6] = {lo.a, lo.b, lo.c, lo.d, lo.e, lo.q};
+  const LD b[6] = {hi.a, hi.b, hi.c, hi.d, hi.e, hi.q};
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(a[i] / b[i] - 1) < 1e-14L);
+  // The unscaled textbook forms at λ = 0.7 and 3 (moderate, so that they are accurate here).
+  for (LD l : {LD(0.7), LD(3)}) {
+    const LD s = std::sin(l), c = std::cos(l), sh = std::sinh(l), ch = std::cosh(l);
+    const LD d = 1 - c * ch;
+    const auto k = detail::bending_coefficients(l);
+    CHECK(std::abs(k.a / (l * l * l * (s * ch + c * sh) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.b / (l * l * s * sh / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.c / (l * l * l * (s + sh) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.d / (l * l * (ch - c) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.e / (l * (s * ch - c * sh) / d) - 1) < 1e-14L);
+    CHECK(std::abs(k.q / (l * (sh - s) / d) - 1) < 1e-14L);
+  }
+}
+
+TEST_CASE("member dynamic stiffness against condensed consistent-mass finite elements",
+          "[massive]") {
+  const Member<LD> m = aluminium_member(1);
+  // below the first clamped frequency, then past two, then past three bending poles and the
+  // first torsional one (each well away from a pole, where the FE poles, shifted, would dominate)
+  for (LD omega : {LD(300), LD(2000), LD(4000), LD(9000)}) {
+    std::vector<detail::Matrix12<LD>> v;
+    for (int n : {8, 16, 32, 64, 128}) v.push_back(fe_member_dynamic_stiffness(m, n, omega));
+    const detail::Matrix12<LD> D = member_dynamic_stiffness(m, omega);
+    const LD err = scaled_difference(richardson(v), D);
+    INFO("omega " << double(omega) << ": extrapolated FE error " << double(err));
+    CHECK(err < 1e-8L);
+  }
+}
+
+TEST_CASE("member clamped count: jumps exactly at the closed-form frequencies", "[massive]") {
+  // textbook roots of cos λ cosh λ = 1
+  CHECK(std::abs(clamped_bending_root<LD>(1) - 4.730040744862704L) < 1e-14L);
+  CHECK(std::abs(clamped_bending_root<LD>(2) - 7.853204624095838L) < 1e-14L);
+  CHECK(std::abs(clamped_bending_root<LD>(3) - 10.99560783800167L) < 1e-13L);
+  const Member<LD> m = aluminium_member(1.3L);
+  const LD c_a = std::sqrt(m.section.EA / m.rhoA), c_t = std::sqrt(m.section.GJ / m.rhoJ);
+  const LD bend = std::sqrt(m.section.EI / m.rhoA) / (m.length * m.length);
+  struct Jump {
+    LD omega;
+    int size;
+  };
+  std::vector<Jump> jumps;
+  for (int n = 1; n <= 200; ++n) {
+    jumps.push_back({n * kPi * c_a / m.length, 1});
+    jumps.push_back({n * kPi * c_t / m.length, 1});
+    const LD l = clamped_bending_root<LD>(n);
+    jumps.push_back({l * l * bend, 2});
+  }
+  std::sort(jumps.begin(), jumps.end(),
+            [](const Jump& a, const Jump& b) { return a.omega < b.omega; });
+  int below = 0;
+  for (std::size_t i = 0; i + 1 < jumps.size() && jumps[i].omega < 1e6L; ++i) {
+    const LD w = jumps[i].omega;
+    INFO("jump " << i << " at " << double(w));
+    CHECK(member_clamped_count(m, w * (1 - 1e-12L)) == below);
+    below += jumps[i].size;
+    CHECK(member_clamped_count(m, w * (1 + 1e-12L)) == below);
+  }
+  // The poles: the member's entries change sign through infinity there (bending, then torsion).
+  const LD w1 = clamped_bending_root<LD>(1) * clamped_bending_root<LD>(1) * bend;
+  const LD K11 = member_dynamic_stiffness(m, LD(0))(1, 1);
+  const LD dm = member_dynamic_stiffness(m, w1 * (1 - 1e-9L))(1, 1);
+  const LD dp = member_dynamic_stiffness(m, w1 * (1 + 1e-9L))(1, 1);
+  CHECK(std::abs(dm) > 1e6L * K11);
+  CHECK(dm * dp < 0);
+  const LD wt = kPi * c_t / m.length;
+  const LD tm = member_dynamic_stiffness(m, wt * (1 - 1e-9L))(3, 3);
+  const LD tp = member_dynamic_stiffness(m, wt * (1 + 1e-9L))(3, 3);
+  CHECK(tm * tp < 0);
+}
+
+TEST_CASE("member clamped frequencies against clamped consistent-mass finite elements",
+          "[massive]") {
+  // The lowest bending frequency of the member clamped at both ends, from its interior nodes:
+  // FE with consistent mass converges from above as h⁴; extrapolated it gives λ₁.
+  const Member<LD> m = aluminium_member(1);
+  std::vector<LD> est;
+  for (int n : {8, 16, 32, 64}) {
+    Member<LD> e = m;
+    e.length = m.length / n;
+    const detail::Matrix12<LD> k = detail::frame_element_stiffness(e.section, e.length);
+    const detail::Matrix12<LD> mm = consistent_mass(e);
+    const int N = 6 * (n + 1);
+    MatrixL K = MatrixL::Zero(N, N), M = MatrixL::Zero(N, N);
+    for (int i = 0; i < n; ++i) {
+      K.block(6 * i, 6 * i, 12, 12) += k;
+      M.block(6 * i, 6 * i, 12, 12) += mm;
+    }
+    // bending in x'-y' (v, θz) at the interior nodes only
+    std::vector<int> idx;
+    for (int node = 1; node < n; ++node) idx.insert(idx.end(), {6 * node + 1, 6 * node + 5});
+    const int r = static_cast<int>(idx.size());
+    MatrixL Kr(r, r), Mr(r, r);
+    for (int i = 0; i < r; ++i)
+      for (int j = 0; j < r; ++j) Kr(i, j) = K(idx[i], idx[j]), Mr(i, j) = M(idx[i], idx[j]);
+    const Eigen::LLT<MatrixL> llt(Mr);
+    const MatrixL Li = llt.matrixL().solve(MatrixL::Identity(r, r));
+    const MatrixL A = Li * Kr * Li.transpose();
+    const Eigen::SelfAdjointEigenSolver<MatrixL> es(A, Eigen::EigenvaluesOnly);
+    est.push_back(std::sqrt(es.eigenvalues()(0)));
+  }
+  const LD l1 = clamped_bending_root<LD>(1);
+  const LD exact = l1 * l1 * std::sqrt(m.section.EI / m.rhoA) / (m.length * m.length);
+  const LD extrapolated = richardson(est);
+  INFO("FE " << double(est.back()) << ", extrapolated " << double(extrapolated) << ", exact "
+             << double(exact));
+  CHECK(std::abs(extrapolated / exact - 1) < 1e-10L);
+  // The count of the member jumps there.
+  CHECK(member_clamped_count(m, extrapolated * (1 - 1e-8L)) == 0);
+  CHECK(member_clamped_count(m, extrapolated * (1 + 1e-8L)) == 2);
+}
+
+TEST_CASE("massless frame: tip dynamic stiffness is the frame route's K, the count its inertia",
+          "[massive]") {
+  std::mt19937_64 g(2612);
+  for (const Parameters<double>& p : perpgyro_test::parameter_sets(2612, 3)) {
+    const Parameters<LD> pl = detail::cast_parameters<LD>(p);
+    const MassiveFrame<LD> frame(pl, BeamDensities<LD>{}, base_springs(pl));
+    const Matrix6<double> K = frame_tip_stiffness(p);
+    const Matrix6<LD> D = frame.state(LD(123)).D_tip;
+    const LD err = scaled_difference(D, K);
+    INFO("base " << to_string(p.base) << ": scaled difference " << double(err));
+    CHECK(err < 1e-10L);
+    for (int t = 0; t < 20; ++t) {
+      const double Om = log_uniform(g, 1, 3000);
+      const std::array<double, 6> roots = hermitian_eigenfrequencies(K, p, Om);
+      const double om = roots[5] * log_uniform(g, 1e-3, 1.5);
+      bool near = false;
+      for (double r : roots) near |= std::abs(r / om - 1) < 1e-6;
+      if (near) continue;
+      CHECK(frame_count(frame, LD(om), LD(Om)).count ==
+            inertia_count(dynamic_stiffness(K, p, om, Om)));
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The whole frame by finite elements: each beam cut into n consistent-mass elements on the
+// frame route's layout, the spinner at the last node, and the eigenfrequencies of that finite
+// system found by bisection on the inertia of its banded Hermitian K − ω²M + iωΩG (§12.3 holds
+// for it: its K and M are positive definite).
+
+namespace {
+
+struct FeFrame {
+  int n = 0, size = 0;
+  static constexpr int band = 11;  // an element couples 12 consecutive DOFs
+  MatrixL K, M, G;
+};
+
+FeFrame fe_frame(const Parameters<double>& p, const BeamDensities<double>& rho, int n) {
+  const Parameters<LD> pl = detail::cast_parameters<LD>(p);
+  const detail::FrameLayout<LD> lay = detail::frame_layout(pl, base_springs(pl));
+  FeFrame f;
+  f.n = n;
+  f.size = 6 * (2 * n + 1);
+  f.K = MatrixL::Zero(f.size, f.size);
+  f.M = MatrixL::Zero(f.size, f.size);
+  f.G = MatrixL::Zero(f.size, f.size);
+  const auto beam = [&](const Member<LD>& whole, const detail::Matrix3<LD>& R, int first) {
+    Member<LD> e = whole;
+    e.length = whole.length / n;
+    const detail::Matrix12<LD> k =
+        detail::element_to_global(detail::frame_element_stiffness(e.section, e.length), R);
+    const detail::Matrix12<LD> m = detail::element_to_global(consistent_mass(e), R);
+    for (int i = 0; i < n; ++i) {
+      f.K.block(6 * (first + i), 6 * (first + i), 12, 12) += k;
+      f.M.block(6 * (first + i), 6 * (first + i), 12, 12) += m;
+    }
+  };
+  beam(circular_member<LD>(pl.a_x, pl.E_x, pl.G_x, rho.rho_x, pl.H), lay.R_x, 0);
+  beam(circular_member<LD>(pl.a_z, pl.E_z, pl.G_z, rho.rho_z, pl.L), lay.R_z, n);
+  for (int i = 0; i < 6; ++i) {
+    f.K(i, i) += lay.spring(i);
+    if (!lay.held[i]) continue;
+    f.K.row(i).setZero(), f.K.col(i).setZero(), f.M.row(i).setZero(), f.M.col(i).setZero();
+    f.K(i, i) = 1;
+  }
+  // the spinner, given in the tip frame, in global components
+  Matrix6<LD> Lam = Matrix6<LD>::Zero();
+  Lam.topLeftCorner<3, 3>() = lay.turned.transpose();
+  Lam.bottomRightCorner<3, 3>() = lay.turned.transpose();
+  const Vector6<LD> mass = spinner_mass(pl);
+  const int t = 6 * 2 * n;
+  f.M.block(t, t, 6, 6) += Lam.transpose() * mass.asDiagonal() * Lam;
+  f.G.block(t, t, 6, 6) += Lam.transpose() * gyroscopic_matrix(pl) * Lam;
+  return f;
+}
+
+// Negative pivots of the LDLᴴ factorisation (no pivoting, banded) of K − ω²M + iωΩG.
+int fe_count(const FeFrame& f, LD omega, LD Om) {
+  using C = std::complex<LD>;
+  const int N = f.size, bw = FeFrame::band;
+  std::vector<C> L(static_cast<std::size_t>(N) * (bw + 1));  // L(i, j) at [i * (bw+1) + i − j]
+  std::vector<LD> d(N);
+  const auto A = [&](int i, int j) {
+    return C(f.K(i, j) - omega * omega * f.M(i, j), omega * Om * f.G(i, j));
+  };
+  const auto l = [&](int i, int j) -> C& { return L[i * (bw + 1) + (i - j)]; };
+  int neg = 0;
+  for (int j = 0; j < N; ++j) {
+    LD dj = A(j, j).real();
+    for (int k = std::max(0, j - bw); k < j; ++k) dj -= std::norm(l(j, k)) * d[k];
+    d[j] = dj;
+    neg += dj < 0 ? 1 : 0;
+    for (int i = j + 1; i <= std::min(N - 1, j + bw); ++i) {
+      C s = A(i, j);
+      for (int k = std::max(0, i - bw); k < j; ++k) s -= l(i, k) * std::conj(l(j, k)) * d[k];
+      l(i, j) = s / dj;
+    }
+  }
+  return neg;
+}
+
+// The k-th (1-based) eigenfrequency of the finite system, near `guess`, to long-double rounding.
+LD fe_root(const FeFrame& f, int k, LD guess, LD Om) {
+  LD lo = guess * 0.8L, hi = guess * 1.25L;
+  while (fe_count(f, lo, Om) >= k) lo /= 1.5L;
+  while (fe_count(f, hi, Om) < k) hi *= 1.5L;
+  for (int it = 0; it < 80 && hi - lo > 1e-18L * hi; ++it) {
+    const LD mid = (lo + hi) / 2;
+    (fe_count(f, mid, Om) >= k ? hi : lo) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
+// The extrapolated finite-element roots 1..count at Ω, started near `guess`.
+std::vector<LD> fe_roots(const Parameters<double>& p, const BeamDensities<double>& rho, double Om,
+                         const std::vector<double>& guess) {
+  std::vector<std::vector<LD>> per_root(guess.size());
+  for (int n : {8, 16, 32, 64}) {
+    const FeFrame f = fe_frame(p, rho, n);
+    for (std::size_t k = 0; k < guess.size(); ++k)
+      per_root[k].push_back(fe_root(f, static_cast<int>(k) + 1, guess[k], Om));
+  }
+  std::vector<LD> out;
+  for (const auto& v : per_root) out.push_back(richardson(v));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("massive solver: densities → 0 give the massless solver's roots", "[massive]") {
+  for (const Parameters<double>& p : perpgyro_test::parameter_sets(2613, 2)) {
+    const Solver<double> massless(p);
+    for (double rho : {0.0, 2.7e-9}) {
+      const MassiveSolver<double> s(p, BeamDensities<double>{rho, rho * 3});
+      for (double Om : {0.0, 65.0, 400.0, 1600.0}) {
+        const Spectrum<double> ref = massless.solve(Om);
+        const MassiveSpectrum<double> r = s.solve(Om, 6);
+        REQUIRE(r.status == Status::ok);
+        for (int k = 0; k < 6; ++k) {
+          INFO("base " << to_string(p.base) << ", rho " << rho << ", Omega " << Om << ", branch "
+                       << k + 1);
+          CHECK(std::abs(r.roots[k].omega / ref.roots[k].omega - 1) < 1e-9);
+        }
+      }
+    }
+  }
+  const Parameters<double> p;
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{}).solve(0, 7), ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{1, 1}).solve(0, 201),
+                  ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{-1, 1}), ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{1, NAN}), ParameterError);
+}
+
+TEST_CASE("massive solver: the lowest 10 branches against extrapolated finite elements",
+          "[massive]") {
+  struct Case {
+    BaseKind base;
+    double angle, rho_x, rho_z, Om, spinner;
+  };
+  const Case cases[] = {{BaseKind::clamped, 90, 2700, 2700, 0, 1},
+                        {BaseKind::clamped, 90, 2700, 7800, 400, 1},
+                        {BaseKind::log_plate, 90, 2700, 2700, 65, 1},
+                        {BaseKind::circular_plate, 120, 7800, 2700, 800, 1},
+                        // the spinner all but gone: the L-frame's own frequencies
+                        {BaseKind::clamped, 90, 2700, 2700, 0, 1e-12}};
+  for (const Case& c : cases) {
+    Parameters<double> p;
+    p.base = c.base;
+    p.junction_angle = c.angle;
+    p.m *= c.spinner, p.I0 *= c.spinner, p.I1 *= c.spinner;
+    const BeamDensities<double> rho{c.rho_x, c.rho_z};
+    const MassiveSpectrum<double> r = MassiveSolver<double>(p, rho).solve(c.Om, 10);
+    REQUIRE(r.status == Status::ok);
+    std::vector<double> guess;
+    for (const auto& x : r.roots) guess.push_back(x.omega);
+    const std::vector<LD> fe = fe_roots(p, rho, c.Om, guess);
+    for (int k = 0; k < 10; ++k) {
+      const double err = double(std::abs(LD(r.roots[k].omega) / fe[k] - 1));
+      INFO(to_string(c.base) << " angle " << c.angle << " Omega " << c.Om << " spinner "
+                             << c.spinner << ": branch " << k + 1 << " " << r.roots[k].omega
+                             << " vs FE " << double(fe[k]) << ", relative " << err);
+      CHECK(err < 1e-8);
+    }
+  }
+}
+
+TEST_CASE("massive solver: a vanishing spinner on a straight beam gives the cantilever's roots",
+          "[massive]") {
+  // At 180° the frame is one uniform cantilever of length H + L: bending roots of
+  // 1 + cos λ cosh λ = 0 (twice, two planes), axial and torsional (2n − 1)πc / (2ℓ).
+  Parameters<double> p;
+  p.junction_angle = 180;
+  p.m = p.I0 = p.I1 = 1e-20;  // its inertia shifts the roots by about 1e-20 / (ρJ ℓ) ~ 1e-17
+  const double rho = 2700;
+  const MassiveSpectrum<double> r =
+      MassiveSolver<double>(p, BeamDensities<double>{rho, rho}).solve(0, 10);
+  const LD l = LD(p.H) + LD(p.L);
+  const Member<LD> m = circular_member<LD>(0.02L, 70e9L, 26e9L, rho, l);
+  std::vector<LD> exact;
+  for (int n = 1; n <= 6; ++n) {
+    LD x = (n - 0.5L) * kPi;  // Newton on cos λ + sech λ
+    for (int it = 0; it < 30; ++it) {
+      const LD e = std::exp(-x), sech = 2 * e / (1 + e * e), th = (1 - e * e) / (1 + e * e);
+      x -= (std::cos(x) + sech) / (-std::sin(x) - sech * th);
+    }
+    const LD w = x * x / (l * l) * std::sqrt(m.section.EI / m.rhoA);
+    exact.insert(exact.end(), {w, w});
+    exact.push_back((2 * n - 1) * kPi / (2 * l) * std::sqrt(m.section.EA / m.rhoA));
+    exact.push_back((2 * n - 1) * kPi / (2 * l) * std::sqrt(m.section.GJ / m.rhoJ));
+  }
+  std::sort(exact.begin(), exact.end());
+  CHECK(std::abs(exact[0] / 79.5L - 1) < 0.01L);  // the textbook 3.516 √(EI/ρA)/ℓ²
+  for (int k = 0; k < 10; ++k) {
+    INFO("branch " << k + 1 << ": " << r.roots[k].omega << " vs " << double(exact[k]));
+    CHECK(usable(r.roots[k].status));
+    CHECK(std::abs(r.roots[k].omega / exact[k] - 1) < 1e-10);
+  }
+  CHECK(r.roots[0].status == Status::multiple);
+  CHECK(r.roots[0].multiplicity == 2);
+}
+
+TEST_CASE("massive solver: random densities, the count at random ω, heavier beams lower",
+          "[massive]") {
+  std::mt19937_64 g(2614);
+  for (int trial = 0; trial < 12; ++trial) {
+    const Parameters<double> p = perpgyro_test::random_parameters(
+        g, perpgyro_test::all_bases[trial % 3]);
+    const BeamDensities<double> rho{log_uniform(g, 1, 2e4), log_uniform(g, 1, 2e4)};
+    const double Om = trial % 2 ? 0.0 : log_uniform(g, 1, 3000);
+    const MassiveSolver<double> s(p, rho);
+    const MassiveSpectrum<double> r = s.solve(Om, 8);
+    INFO("trial " << trial << ", rho " << rho.rho_x << ", " << rho.rho_z << ", Omega " << Om);
+    REQUIRE(r.status == Status::ok);
+    for (int k = 1; k < 8; ++k) CHECK(r.roots[k].omega > r.roots[k - 1].omega);
+    for (int t = 0; t < 20; ++t) {
+      const double om = r.roots[7].omega * log_uniform(g, 1e-3, 1.0);
+      int below = 0;
+      bool near = false;
+      for (const auto& x : r.roots) {
+        below += x.omega < om;
+        near |= std::abs(x.omega / om - 1) < 1e-9;
+      }
+      if (!near) CHECK(s.count(om, Om) == below);
+    }
+    // The determinant changes sign across each root (where no member pole lies between).
+    for (const auto& x : r.roots) {
+      const LD a = LD(x.omega) * (1 - 1e-8L), b = LD(x.omega) * (1 + 1e-8L);
+      const auto fa = frame_count(s.frame(), a, LD(Om)), fb = frame_count(s.frame(), b, LD(Om));
+      if (fb.count == fa.count + 1) CHECK((fa.det < 0) != (fb.det < 0));
+    }
+    if (Om == 0) {  // more mass, lower frequencies (Rayleigh's quotient)
+      const MassiveSpectrum<double> heavy =
+          MassiveSolver<double>(p, BeamDensities<double>{rho.rho_x * 1.5, rho.rho_z * 1.5})
+              .solve(0, 8);
+      for (int k = 0; k < 8; ++k) CHECK(heavy.roots[k].omega < r.roots[k].omega);
+    }
+  }
+}

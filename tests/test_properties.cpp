@@ -75,11 +75,13 @@ P wide_parameters(std::mt19937_64& g, BaseKind base) {
   p.I1 = p.I0 * (uniform(g, 0, 1) < 0.1 ? log_uniform(g, 2, 50) : log_uniform(g, 0.05, 2));
   if (uniform(g, 0, 1) < 0.5) p.I_z = p.I1 * log_uniform(g, 0.1, 10);
   // Plate: radius above the X-beam's, rigidity from the requested stiffness ratio.
-  // One set in ten each: a thin ring of plate (1 - a_x/R down to 1e-12), a Poisson's ratio
-  // within 1e-12..1e-2 of either limit, and a Z-beam equal to the X-beam (near-coincident
-  // frequencies), the regions where closed forms cancel and roots crowd.
-  const double ring = uniform(g, 0, 1), poisson = uniform(g, 0, 1), twin = uniform(g, 0, 1);
-  p.R = ring < 0.1 ? p.a_x / (1 - log_uniform(g, 1e-12, 1e-2)) : p.a_x * log_uniform(g, 1.5, 1e4);
+  // One set in ten each: a thin ring of plate (1 - a_x/R down to 1e-12; the exact circular
+  // plate only, as the logarithmic springs assume a_x << R), a Poisson's ratio within
+  // 1e-12..1e-2 of either limit, and a Z-beam equal to the X-beam (near-coincident
+  // frequencies): the regions where closed forms cancel and roots crowd.
+  const bool ring = uniform(g, 0, 1) < 0.1 && base == BaseKind::circular_plate;
+  const double poisson = uniform(g, 0, 1), twin = uniform(g, 0, 1);
+  p.R = ring ? p.a_x / (1 - log_uniform(g, 1e-12, 1e-2)) : p.a_x * log_uniform(g, 1.5, 1e4);
   if (poisson < 0.1)
     p.nu_p = -1 + log_uniform(g, 1e-12, 1e-2);
   else if (poisson < 0.2)
@@ -93,7 +95,7 @@ P wide_parameters(std::mt19937_64& g, BaseKind base) {
   // the tilt spring is about 4 pi D / u for a wide plate and 12 pi D / u^3 for a thin ring,
   // u = ln(R / a_x)
   const double u = std::log(p.R / p.a_x);
-  const double D = ratio * p.x_section().EI / p.H * (ring < 0.1 ? u * u * u / 3 : u) / (4 * pi);
+  const double D = ratio * p.x_section().EI / p.H * (ring ? u * u * u / 3 : u) / (4 * pi);
   p.h = std::cbrt(12 * (1 - p.nu_p) * (1 + p.nu_p) * D / p.E_p);
   return p;
 }
@@ -412,12 +414,15 @@ void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
         }
         continue;
       }
-      const double top = std::sqrt(solver.spectral().lambda[5]);
+      // Where the set-up could not form the spectral data (every root then `failed`, which
+      // check_point verifies), the gyricities are scaled by 1 rad/s and no sweep is continued.
+      const bool formed = solver.spectral().valid;
+      const double top = formed ? std::sqrt(solver.spectral().lambda[5]) : 1.0;
       const double sign = (n / 3) % 2 ? 1 : -1;
       const double gyricities[] = {
           0.0, sign * std::min(1e7, top * log_uniform(g, 1e-3, 1e3)), log_uniform(g, 1, 1e10)};
       for (double Om : gyricities) check_point(solver, K, p, Om, g, t);
-      check_continued(solver, std::abs(gyricities[1]) + top, p, where.str(), t);
+      if (formed) check_continued(solver, std::abs(gyricities[1]) + top, p, where.str(), t);
     } catch (const std::exception& e) {
       t.fail(where.str() + ": threw " + e.what(), p, 0);
     }

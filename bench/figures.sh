@@ -15,7 +15,7 @@ echo "== NumPy peer"
 "$here/compare_peer.sh" "$build" | grep -v '^ *[0-9.]* *]$'
 echo "== whole process: perpgyro sweep -q --omax N --threads T"
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'rm -rf "$tmp"; [ -z "${load:-}" ] || kill "$load" 2>/dev/null; true' EXIT
 for n in 100000 1000000; do
   for t in 1 2; do
     printf 'N = %s, T = %s, CSV to /dev/null: ' "$n" "$t"
@@ -23,6 +23,27 @@ for n in 100000 1000000; do
       "$tool" sweep -q --omax "$n" --threads "$t" -o /dev/null 2>&1
   done
 done
+# Contention: the same 10^6-point sweep (CSV to /dev/null) with the default thread count (all
+# cores) against --threads 1, run in turn, 5 pairs; the median of the pairs' ratios. Loaded:
+# one core kept busy by a shell loop in a session of its own (setsid), as another user's job
+# or a build in another terminal would be; the kernel then shares the cores between sessions.
+wall() { /usr/bin/time -f %e -o "$tmp/wall" "$@" > /dev/null 2>&1; cat "$tmp/wall"; }
+contention() {  # LABEL
+  for _ in 1 2 3 4 5; do
+    a=$(wall "$tool" sweep -q --step 0.001 --omax 1000 -o /dev/null)
+    b=$(wall "$tool" sweep -q --step 0.001 --omax 1000 --threads 1 -o /dev/null)
+    echo "$a $b"
+  done | awk '{ print $1 / $2, $1, $2 }' | sort -n | sed -n 3p |
+    awk -v l="$1" '{ printf "%s: default threads / --threads 1 = %.3f (%s s / %s s)\n", l, $1, $2, $3 }'
+}
+echo "== contention: sweep -q --step 0.001 --omax 1000 -o /dev/null (10^6 points)"
+contention idle
+setsid sh -c 'while :; do :; done' &
+load=$!
+sleep 1
+contention "one core busy"
+kill "$load"
+load=
 printf 'N = 1000000, T = 2, CSV to a file: '
 /usr/bin/time -f '%e s wall, %U s user, %S s sys, %M kB max RSS' \
   "$tool" sweep -q --omax 1000000 --threads 2 -o "$tmp/big.csv" 2>&1

@@ -1,13 +1,16 @@
-// The block loop shared by `sweep`, `compare` and `map`: the grid solved block by block with
-// one or more solvers ("families"), each block's per-branch labels and extra values computed,
-// its CSV rows formatted on the threads and written in order, then every point handed on (to
+// The sweep loop shared by `sweep`, `compare` and `map`: the grid solved chunk by chunk on the
+// threads with one or more solvers ("families"), each chunk's per-branch labels computed and
+// its CSV rows formatted there, the chunks written in order, then every point handed on (to
 // the plot, the report, --refine). Also the progress bar and the report of unusable points.
 #pragma once
 
 #include <array>
 #include <chrono>
+#include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <perpgyro/sweep.hpp>
 #include <string>
 #include <tuple>
@@ -80,64 +83,65 @@ struct Views {
 };
 
 /// The families' solvers as the block loop sees them: solvers of different types, fixed at
-/// compile time (a tuple), ...
+/// compile time (a tuple), ... Each chunk of the grid has Buffers of its own, so that the
+/// threads solve different chunks at once.
 template <class... Solvers>
 class SolverTuple {
  public:
   static_assert(sizeof...(Solvers) >= 1 && sizeof...(Solvers) <= max_families);
+  using Buffers = std::tuple<std::vector<typename Solvers::spectrum_type>...>;
   explicit SolverTuple(const Solvers&... solvers) : solvers_(solvers...) {}
   std::size_t size() const { return sizeof...(Solvers); }
-  void resize(std::size_t block) {
-    std::apply([&](auto&... b) { (b.resize(block), ...); }, buffers_);
+  static void resize(Buffers& b, std::size_t n) {
+    std::apply([&](auto&... v) { (v.resize(n), ...); }, b);
   }
-  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, int threads) {
-    solve_each(grid, first, count, threads, std::index_sequence_for<Solvers...>{});
+  /// Solves points first .. first + count - 1 on the calling thread.
+  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, Buffers& b) const {
+    solve_each(grid, first, count, b, std::index_sequence_for<Solvers...>{});
   }
-  Views at(std::size_t i) const {
+  static Views at(const Buffers& b, std::size_t i) {
     Views out;
     std::size_t f = 0;
-    std::apply([&](const auto&... b) { ((out.v[f++] = view(b[i])), ...); }, buffers_);
+    std::apply([&](const auto&... v) { ((out.v[f++] = view(v[i])), ...); }, b);
     return out;
   }
 
  private:
   template <std::size_t... I>
-  void solve_each(const Grid<double>& grid, std::size_t first, std::size_t count, int threads,
-                  std::index_sequence<I...>) {
-    (solve_range(std::get<I>(solvers_), grid, first, count, std::get<I>(buffers_).data(),
-                 threads),
-     ...);
+  void solve_each(const Grid<double>& grid, std::size_t first, std::size_t count, Buffers& b,
+                  std::index_sequence<I...>) const {
+    (solve_range(std::get<I>(solvers_), grid, first, count, std::get<I>(b).data(), 1), ...);
   }
   std::tuple<const Solvers&...> solvers_;
-  std::tuple<std::vector<typename Solvers::spectrum_type>...> buffers_;
 };
 
 /// ... or solvers of one type, as many as given at run time (a list: compare --bases).
 template <class SolverT>
 class SolverList {
  public:
+  using Buffers = std::vector<std::vector<typename SolverT::spectrum_type>>;
   explicit SolverList(const std::vector<SolverT>& solvers) : solvers_(solvers) {
     if (solvers.empty() || solvers.size() > max_families)
       throw UsageError("between 1 and " + std::to_string(max_families) + " families, got " +
                        std::to_string(solvers.size()));
   }
   std::size_t size() const { return solvers_.size(); }
-  void resize(std::size_t block) {
-    buffers_.assign(solvers_.size(), std::vector<typename SolverT::spectrum_type>(block));
+  void resize(Buffers& b, std::size_t n) const {
+    b.resize(solvers_.size());
+    for (auto& v : b) v.resize(n);
   }
-  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, int threads) {
+  void solve(const Grid<double>& grid, std::size_t first, std::size_t count, Buffers& b) const {
     for (std::size_t f = 0; f < solvers_.size(); ++f)
-      solve_range(solvers_[f], grid, first, count, buffers_[f].data(), threads);
+      solve_range(solvers_[f], grid, first, count, b[f].data(), 1);
   }
-  Views at(std::size_t i) const {
+  static Views at(const Buffers& b, std::size_t i) {
     Views out;
-    for (std::size_t f = 0; f < buffers_.size(); ++f) out.v[f] = view(buffers_[f][i]);
+    for (std::size_t f = 0; f < b.size(); ++f) out.v[f] = view(b[f][i]);
     return out;
   }
 
  private:
   const std::vector<SolverT>& solvers_;
-  std::vector<std::vector<typename SolverT::spectrum_type>> buffers_;
 };
 
 /// What a single-family sweep adds to each CSV row (sweep --sensitivity, --whirl).
@@ -153,75 +157,125 @@ struct RowExtras {
 /// The threads that label and format a block: --threads, or all cores when 0.
 int worker_threads(int threads_option);
 
-/// Sweeps the grid block by block with `sources` (a SolverTuple or SolverList): solves a block,
-/// computes its labels and extra values (`extras`, may be null), writes its CSV rows, then calls
-/// visit(index, gyricity, views) for each of its points, in order, and advances `progress`
-/// (may be null).
+/// Sweeps the grid with `sources` (a SolverTuple or SolverList): the threads take chunks of the
+/// grid in turn and solve each, label it and format its CSV rows (`extras`, may be null); the
+/// chunks are written in order, then visit(index, gyricity, views) sees each of their points,
+/// in order, and `progress` (may be null) advances. Any exception ends the sweep and is
+/// rethrown here.
+///
+/// Why a pipeline: a thread that finishes a chunk does not wait for the others. Whichever
+/// thread completes the next chunk to be written writes it (one writer at a time, in order)
+/// while the others go on solving, so a thread slowed by a busy core delays only its own chunk,
+/// and the waits block instead of spinning. The chunks are whole continuation runs, so the
+/// values do not depend on the number of threads.
 template <class Sources, class Visit>
 void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources, CsvWriter& csv,
                   const RowExtras* extras, Progress* progress, Visit&& visit) {
-  const std::size_t points = grid.size(), block = std::min<std::size_t>(4096, points);
+  constexpr std::size_t chunk = 4 * detail::continuation_run;  // points per chunk
+  static_assert(chunk % detail::continuation_run == 0);
+  const std::size_t points = grid.size(), chunks = (points + chunk - 1) / chunk;
   const bool with_values = extras && extras->compute;
   const bool with_labels = extras && extras->label;
-  const int threads = worker_threads(threads_option);
+  const int threads = static_cast<int>(std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(worker_threads(threads_option)), chunks)));
   const GridPoints<double> gyricities = grid.points();  // written as solved
-  std::size_t label_width = 0;  // labels per point, known once the first block is solved
-  std::vector<double> extra_values;
-  std::vector<const char*> labels;
-  std::vector<std::string> chunks;
-  sources.resize(block);
-  for (std::size_t first = 0; first < points; first += block) {
-    const std::size_t count = std::min(block, points - first);
-    sources.solve(grid, first, count, threads_option);
-    // compute: a mode per branch and point for the labels, worth the threads
+  // chunks in flight: enough that a thread held up for a few time slices does not stop the
+  // others, few enough that memory stays flat in the number of points
+  const std::size_t window = 8 * static_cast<std::size_t>(std::max(threads, 1));
+  struct Slot {
+    typename Sources::Buffers buffers;
+    std::vector<const char*> labels;
+    std::string rows;
+    bool ready = false;
+  };
+  std::vector<Slot> slots(std::min(window, std::max<std::size_t>(chunks, 1)));
+  std::mutex mutex;
+  std::condition_variable freed;
+  std::size_t next_claim = 0, next_write = 0;
+  bool writing = false, stop = false;
+  std::exception_ptr error;
+
+  auto count_of = [&](std::size_t k) { return std::min(chunk, points - k * chunk); };
+  // solve, label and format chunk k into its slot (any thread, no lock held)
+  auto fill = [&](std::size_t k, Slot& slot) {
+    const std::size_t first = k * chunk, count = count_of(k);
+    sources.resize(slot.buffers, count);
+    sources.solve(grid, first, count, slot.buffers);
+    std::size_t width = 0;
     if (with_labels) {
-      label_width = extras->labels.size() * static_cast<std::size_t>(sources.at(0)[0].branches);
-      labels.resize(count * label_width);
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threads) if (threads > 1 && count > 64)
-#endif
-      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(count); ++i)
-        extras->label(gyricities.at(first + static_cast<std::size_t>(i)),
-                      sources.at(static_cast<std::size_t>(i))[0],
-                      labels.data() + static_cast<std::size_t>(i) * label_width);
+      width = extras->labels.size() *
+              static_cast<std::size_t>(Sources::at(slot.buffers, 0)[0].branches);
+      slot.labels.resize(count * width);
+      for (std::size_t i = 0; i < count; ++i)
+        extras->label(gyricities.at(first + i), Sources::at(slot.buffers, i)[0],
+                      slot.labels.data() + i * width);
     }
-    auto labels_at = [&](std::size_t i) {
-      return with_labels ? labels.data() + i * label_width : nullptr;
-    };
-    // format
-    if (with_values) {  // sensitivity columns: computed and formatted point by point
+    slot.rows.clear();
+    if (with_values) return;  // the sensitivity columns are computed by the writer
+    for (std::size_t i = 0; i < count; ++i)
+      csv.format(slot.rows, gyricities.at(first + i), Sources::at(slot.buffers, i).data(),
+                 nullptr, with_labels ? slot.labels.data() + i * width : nullptr);
+  };
+  // write chunk k and hand on its points (the writer only, in order)
+  std::vector<double> extra_values;
+  auto write = [&](std::size_t k, const Slot& slot) {
+    const std::size_t first = k * chunk, count = count_of(k);
+    if (with_values) {
+      const std::size_t width = slot.labels.size() / count;
       for (std::size_t i = 0; i < count; ++i) {
         const double gyricity = gyricities.at(first + i);
-        const Views views = sources.at(i);
+        const Views views = Sources::at(slot.buffers, i);
         extras->compute(gyricity, views[0], extra_values);
-        csv.add(gyricity, views.data(), extra_values.data(), labels_at(i));
+        csv.add(gyricity, views.data(), extra_values.data(),
+                with_labels ? slot.labels.data() + i * width : nullptr);
       }
       csv.flush();
     } else {
-      // Formatting the numbers costs about half as much as solving: the threads format
-      // consecutive parts of the block into their own strings, written in order.
-      const int parts = std::max(1, std::min<int>(threads, static_cast<int>(count / 256)));
-      chunks.resize(static_cast<std::size_t>(parts));
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static, 1) num_threads(parts) if (parts > 1)
-#endif
-      for (int part = 0; part < parts; ++part) {
-        // a local string, moved in and out (keeping its capacity): appending to neighbouring
-        // elements of `chunks` would share their cache line and halve the speed on 2 threads
-        std::string out = std::move(chunks[static_cast<std::size_t>(part)]);
-        out.clear();
-        for (std::size_t i = count * part / parts; i < count * (part + 1) / parts; ++i)
-          csv.format(out, gyricities.at(first + i), sources.at(i).data(), nullptr, labels_at(i));
-        chunks[static_cast<std::size_t>(part)] = std::move(out);
-      }
-      for (const std::string& c : chunks) csv.write(c);
+      csv.write(slot.rows);
     }
-    for (std::size_t i = 0; i < count; ++i) {
-      const Views views = sources.at(i);
-      visit(first + i, gyricities.at(first + i), views.data());
-    }
+    for (std::size_t i = 0; i < count; ++i)
+      visit(first + i, gyricities.at(first + i), Sources::at(slot.buffers, i).data());
     if (progress) progress->advance(count);
-  }
+  };
+  auto work = [&] {
+    try {
+      std::unique_lock<std::mutex> lock(mutex);
+      for (;;) {
+        if (stop || next_claim >= chunks) return;
+        const std::size_t k = next_claim++;
+        Slot& slot = slots[k % slots.size()];
+        freed.wait(lock, [&] { return stop || k < next_write + slots.size(); });
+        if (stop) return;
+        lock.unlock();
+        fill(k, slot);
+        lock.lock();
+        slot.ready = true;
+        // the thread that completes the next chunk to be written writes every ready chunk
+        while (!writing && !stop && next_write < chunks && slots[next_write % slots.size()].ready) {
+          writing = true;
+          const std::size_t j = next_write;
+          Slot& s = slots[j % slots.size()];
+          lock.unlock();
+          write(j, s);
+          lock.lock();
+          s.ready = false;
+          ++next_write;
+          writing = false;
+          freed.notify_all();
+        }
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> guard(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+      freed.notify_all();
+    }
+  };
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(threads) if (threads > 1)
+#endif
+  work();
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace perpgyro::cli

@@ -86,6 +86,16 @@ case_threads() {  # results do not depend on the thread count
   "$bin" sweep --omax 3000 --threads 3 > b.csv
   "$bin" sweep --omax 3000 --threads 0 --quiet > c.csv
   cmp -s a.csv b.csv && cmp -s a.csv c.csv || fail "output depends on --threads"
+  # many chunks, a last one cut short, every way of writing rows: the same bytes on 1, 2 and 5
+  for run in "sweep --step 0.01 --omax 523.45" "sweep --step 0.1 --omax 777.7 --format long" \
+             "sweep --step 0.5 --omax 1234 --sensitivity L,thickness --base circular-plate" \
+             "sweep --step 0.5 --omax 1600 --whirl" "compare --step 0.25 --omax 1100" \
+             "compare --bases clamped,log-plate --step 0.25 --omax 900" \
+             "map --vary L --from 0.2 --to 0.6 --count 3 --step 0.5 --omax 1300"; do
+    # shellcheck disable=SC2086
+    for t in 1 2 5; do "$bin" $run -q --threads $t > t$t.csv; done
+    cmp -s t1.csv t2.csv && cmp -s t1.csv t5.csv || fail "$run: output depends on --threads"
+  done
 }
 
 svg_check() {  # FILE PATHS TITLE: well-formed XML, PATHS branch <path>s, the title

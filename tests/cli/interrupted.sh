@@ -94,6 +94,9 @@ case $case in
     map=(map -q --vary L --from 0.1 --to 0.2 --count 2 --omax 5)
     plate=(plate --base circular-plate --Omega 1 --branch 1)
     full "$dev" sweep "${small[@]}" -o /dev/full
+    # many chunks on several threads: the write fails while other chunks are being solved
+    full "$dev" sweep -q --omax 200000 --threads 3 -o /dev/full
+    full "$dev" sweep -q --omax 20000 --threads 2 --whirl -o /dev/full
     full "$dev" sweep "${small[@]}" -o out.csv --plot /dev/full
     full "$dev" sweep "${small[@]}" -o /dev/null --crossings /dev/full
     full "$dev" compare "${small[@]}" -o /dev/full

@@ -175,7 +175,8 @@ int run_modes(const Settings& s) {
     char t[160];
     std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, Omega = %g rad/s, %s base",
                   Om, to_string(s.params.base));
-    drawing = modes_svg(s.params, chosen, t, provenance(s, "modes"));
+    drawing = modes_svg(s.params, chosen, s.style.title ? *s.style.title : std::string(t),
+                        provenance(s, "modes"));
   }
   files.commit(drawing);
   return bad ? exit_incomplete : exit_ok;
@@ -229,8 +230,9 @@ int run_plate(const Settings& s) {
     char t[200];
     std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), Omega = %g rad/s, %s base",
                   branch, m.omega, Om, to_string(s.params.base));
-    drawing = animate ? plate_animation_svg(f, frames, t, provenance(s, "plate"))
-                      : plate_svg(f, frames, t, provenance(s, "plate"));
+    const std::string title = s.style.title ? *s.style.title : std::string(t);
+    drawing = animate ? plate_animation_svg(f, frames, title, provenance(s, "plate"))
+                      : plate_svg(f, frames, title, provenance(s, "plate"));
   }
   files.commit(drawing);
   return exit_ok;

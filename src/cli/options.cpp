@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string_view>
 
 #include "csv.hpp"
 
@@ -85,6 +86,82 @@ const std::string& parse_name(const std::string& option, const std::string& text
                    suggestion(text, valid));
 }
 
+// "1-3,6": ascending and without repeats once parsed; each branch >= 1 (the command checks the
+// upper end, which depends on the model).
+std::vector<int> parse_branch_list(const std::string& text) {
+  auto bad = [&](const std::string& why) -> UsageError {
+    return UsageError("--show-branches must be a list of branches and ranges such as 1-3,6 "
+                      "(branches >= 1, ranges ascending): " + why + " in " + quoted(text));
+  };
+  auto branch = [&](std::string_view item) {
+    int n = 0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), n);
+    if (ec != std::errc() || ptr != item.data() + item.size() || n < 1 || n > 10000)
+      throw bad("bad branch " + quoted(std::string(item)));
+    return n;
+  };
+  std::vector<int> out;
+  std::string_view rest = text;
+  for (;;) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    const std::size_t dash = item.find('-');
+    const int lo = branch(item.substr(0, dash));
+    const int hi = dash == std::string_view::npos ? lo : branch(item.substr(dash + 1));
+    if (hi < lo) throw bad("range " + quoted(std::string(item)) + " runs backwards");
+    for (int b = lo; b <= hi; ++b) out.push_back(b);
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+  std::sort(out.begin(), out.end());
+  if (std::adjacent_find(out.begin(), out.end()) != out.end()) throw bad("a branch repeats");
+  return out;
+}
+
+PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting) {
+  PlotStyle style;
+  for (const char* o : {"omega-range", "show-branches", "title", "legend"})
+    if (vm.count(o) && !plotting) throw UsageError(std::string("--") + o + " needs --plot FILE");
+  if (vm.count("omega-range")) {
+    const std::string t = vm["omega-range"].as<std::string>();
+    const std::size_t colon = t.find(':');
+    auto bad = [&] {
+      return UsageError("--omega-range must be LO:HI in rad/s with 0 <= LO < HI, got " +
+                        quoted(t));
+    };
+    if (colon == std::string::npos) throw bad();
+    double lo = 0, hi = 0;
+    try {
+      lo = parse_number("omega-range", t.substr(0, colon), "LO");
+      hi = parse_number("omega-range", t.substr(colon + 1), "HI");
+    } catch (const UsageError&) {
+      throw bad();
+    }
+    if (!(lo >= 0 && lo < hi)) throw bad();
+    style.omega_range = std::make_pair(lo, hi);
+  }
+  if (vm.count("show-branches"))
+    style.branches = parse_branch_list(vm["show-branches"].as<std::string>());
+  if (vm.count("title")) style.title = vm["title"].as<std::string>();
+  if (vm.count("legend")) {
+    const std::string t = vm["legend"].as<std::string>();
+    if (t == "none") {
+      style.legend = false;
+    } else if (t != "auto") {
+      for (std::size_t at = 0; at <= t.size();) {
+        const std::size_t comma = std::min(t.find(',', at), t.size());
+        style.labels.push_back(t.substr(at, comma - at));
+        at = comma + 1;
+      }
+      for (const std::string& l : style.labels)
+        if (l.empty())
+          throw UsageError("--legend must be none, auto or a list of labels A,B,...: an "
+                           "empty label in " + quoted(t));
+    }
+  }
+  return style;
+}
+
 // The Ω grid, in help and INI order.
 struct GridOption {
   const char* option;
@@ -154,6 +231,7 @@ po::options_description io_options(Command command) {
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "plot", text("FILE"), "also draw the map as SVG to FILE (see --branch, --contours)")(
+        "title", text("TEXT"), "the plot's title (default: the model, base and branch)")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no notes on stderr");
   else if (command == Command::modes || command == Command::plate)
@@ -163,7 +241,8 @@ po::options_description io_options(Command command) {
                          : "write the plate field on a polar grid as CSV to FILE ('-': stdout)")(
         "plot", text("FILE"),
         command == Command::modes ? "also draw each mode (L-frame and tip orbit) as SVG to FILE"
-                                  : "draw the plate field over --frames phases as SVG to FILE");
+                                  : "draw the plate field over --frames phases as SVG to FILE")(
+        "title", text("TEXT"), "the plot's title (default: the model, Omega and base)");
   else if (writes && !sweeps)  // critical, asymptotes: one small table
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
@@ -181,6 +260,15 @@ po::options_description io_options(Command command) {
         command == Command::compare
             ? "also draw both models' branches as one SVG to FILE (perpendicular dashed)"
             : "also draw the Campbell diagram omega(Omega) as SVG to FILE")(
+        "omega-range", text("LO:HI"),
+        "the plot's omega axis [rad/s], 0 <= LO < HI (default: fitted to the branches drawn, "
+        "from 0 unless their lowest value is over half their highest)")(
+        "show-branches", text("LIST"),
+        "the branches to draw, as 1-3,6 (default: all; compare: of every model)")(
+        "title", text("TEXT"), "the plot's title (default: the model, base and L)")(
+        "legend", text("none|auto|LABELS"),
+        "the plot's legend: none, auto (default), or its entries as A,B,... (one per branch "
+        "drawn; compare: one per model or base)")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
   io.add_options()("help,h", "show this help");
@@ -275,6 +363,7 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
+    s.style = parse_plot_style(vm, !s.plot.empty());
     if (vm.count("format"))  // map, critical, asymptotes, modes and plate have one layout
       s.format =
           parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace perpgyro::cli {
@@ -54,6 +55,16 @@ using ParamOption = ParameterSpec<double>;
 inline const auto& param_options() { return parameter_table<double>; }
 
 /// Everything a command needs, after parsing and validation.
+/// How a Campbell plot is drawn (--omega-range, --show-branches, --legend; sweep and compare)
+/// and the title of every plot (--title).
+struct PlotStyle {
+  std::optional<std::pair<double, double>> omega_range;  ///< the ω axis; empty: fitted
+  std::vector<int> branches;  ///< 1-based, ascending, no repeats; empty: every branch
+  std::optional<std::string> title;  ///< replaces the command's title
+  bool legend = true;                ///< --legend none: false
+  std::vector<std::string> labels;   ///< --legend A,B,...: the legend's entries, in order
+};
+
 struct Settings {
   std::optional<Model> model = Model::perpendicular;  ///< empty for compare: two models
   Parameters<double> params;
@@ -62,6 +73,7 @@ struct Settings {
   std::string output;  ///< empty or "-": stdout
   Format format = Format::wide;
   std::string plot;  ///< empty: no plot
+  PlotStyle style;
   int threads = 0;   ///< 0: all cores
   bool quiet = false;
   /// Everything parsed, for the command's own options (the `extra` of `parse`).

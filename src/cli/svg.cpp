@@ -22,9 +22,11 @@ constexpr std::array<const char*, 7> colours = {"#0072B2", "#D55E00", "#009E73",
                                                 "#E69F00", "#000000", "#56B4E9"};
 const char* colour(std::size_t i) { return colours[i % colours.size()]; }
 
-// Canvas and plot area in SVG user units.
-constexpr double width = 760, height = 500;
+// Canvas and plot area in SVG user units. The canvas widens for long legend labels.
+constexpr double min_width = 760, height = 500;
 constexpr double left = 80, right = 610, top = 50, bottom = 440;
+// a conservative width of one character of the 13-unit sans-serif text
+constexpr double char_width = 8;
 constexpr svg::Frame frame{left, right, top, bottom};
 
 // The plot area as a <rect>, with extra attributes.
@@ -74,7 +76,30 @@ void CampbellPlot::add(double gyricity, const RootsView* views) {
                                                         : std::numeric_limits<double>::quiet_NaN());
 }
 
-std::string CampbellPlot::svg(const std::string& title, const std::string& desc) const {
+void check_style(const PlotStyle& style, const std::vector<Family>& families) {
+  int most = 0;
+  for (const Family& f : families) most = std::max(most, f.branches);
+  for (int b : style.branches)
+    if (b > most)
+      throw UsageError("--show-branches: there is no branch " + std::to_string(b) +
+                       " (the plot has branches 1-" + std::to_string(most) + ")");
+  if (style.labels.empty()) return;
+  const std::size_t entries =
+      families.size() > 1 ? families.size()
+                          : (style.branches.empty() ? static_cast<std::size_t>(most)
+                                                    : style.branches.size());
+  if (style.labels.size() != entries)
+    throw UsageError("--legend gives " + std::to_string(style.labels.size()) +
+                     " labels, but the legend has " + std::to_string(entries) + " entries (" +
+                     (families.size() > 1 ? "one per family" : "one per branch drawn") + ")");
+}
+
+std::string CampbellPlot::svg(const std::string& title_in, const std::string& desc) const {
+  const std::string& title = style_.title ? *style_.title : title_in;
+  auto shown = [&](int k) {  // branch k + 1
+    return style_.branches.empty() ||
+           std::binary_search(style_.branches.begin(), style_.branches.end(), k + 1);
+  };
   svg::Scale x{0, 1, false, left, right}, y{0, 1, false, bottom, top};
   if (!gyricity_.empty()) x.lo = gyricity_.front(), x.hi = gyricity_.back();
   if (!(x.hi > x.lo)) {  // a single Omega point
@@ -82,12 +107,51 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
     x.lo = g - 1, x.hi = g + 1;
   }
   const double x_step = svg::tick_step(x.hi - x.lo);
-  double top_omega = 0;
-  for (double w : omega_)
-    if (std::isfinite(w)) top_omega = std::max(top_omega, w);
-  if (!(top_omega > 0)) top_omega = 1;
-  const double y_step = svg::tick_step(top_omega);
-  y.hi = std::ceil(top_omega / y_step) * y_step;  // end the axis on a tick
+  double y_step = 1;
+  if (style_.omega_range) {
+    y.lo = style_.omega_range->first, y.hi = style_.omega_range->second;
+    y_step = svg::tick_step(y.hi - y.lo);
+  } else {
+    // fitted to the branches drawn, on ticks; from 0 unless they all lie well above it
+    double lo = std::numeric_limits<double>::infinity(), hi = 0;
+    for (std::size_t i = 0; i < gyricity_.size(); ++i) {
+      std::size_t column = 0;
+      for (const Family& fam : families_)
+        for (int k = 0; k < fam.branches; ++k, ++column) {
+          const double w = omega_[i * columns_ + column];
+          if (!shown(k) || !std::isfinite(w)) continue;
+          lo = std::min(lo, w), hi = std::max(hi, w);
+        }
+    }
+    if (!(hi > 0)) lo = 0, hi = 1;
+    if (lo < 0.5 * hi) lo = 0;
+    if (!(hi > lo)) lo = std::max(0.0, lo - 1), hi = hi + 1;  // one flat value
+    y_step = svg::tick_step(hi - lo);
+    y.lo = std::floor(lo / y_step) * y_step, y.hi = std::ceil(hi / y_step) * y_step;
+  }
+
+  // the legend's entries, to size the canvas
+  const bool by_family = families_.size() > 1;
+  std::vector<std::string> entries;
+  if (style_.legend) {
+    for (std::size_t f = 0; f < families_.size(); ++f) {
+      if (by_family) {
+        entries.push_back(families_[f].name);
+        continue;
+      }
+      for (int k = 0; k < families_[f].branches; ++k)
+        if (shown(k)) entries.push_back("branch " + std::to_string(k + 1));
+    }
+    if (!style_.labels.empty()) entries = style_.labels;
+  }
+  std::size_t longest = 0;
+  for (const std::string& e : entries) longest = std::max(longest, svg::text_length(e));
+  for (const Overlay::Curve& c : overlay_.curves)
+    if (style_.legend) longest = std::max(longest, svg::text_length(c.label));
+  // the title is 16 units high: about 1.25 times as wide a character
+  const double width =
+      std::max({min_width, right + 58 + char_width * double(longest) + 12,
+                1.25 * char_width * double(svg::text_length(title)) + 40});
 
   std::string out =
       svg::open_document({width, height, "Helvetica, Arial, sans-serif", 13}, title, desc);
@@ -105,12 +169,12 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
   out += text(22, mid, Anchor::middle, "eigenfrequency \u03c9 [rad/s]",
               " transform=\"rotate(-90 22 " + num(mid) + ")\"");
 
-  // One <path> per branch; a point without a usable value starts a new subpath. The legend
-  // names the branches of a single family, or the families.
-  const bool by_family = families_.size() > 1;
-  std::size_t column = 0;
+  // One <path> per branch drawn; a point without a usable value starts a new subpath. The
+  // legend names the branches of a single family, or the families.
+  std::size_t column = 0, entry = 0;
   int legend_row = 0;
   auto legend = [&](const std::string& stroke, const std::string& dash, const std::string& label) {
+    if (!style_.legend) return;
     const double ly = top + 10 + 22 * legend_row++;
     out += line(right + 20, ly, right + 50, ly,
                 "stroke=\"" + stroke + "\" stroke-width=\"2.5\"" + dash);
@@ -120,6 +184,7 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
     const Family& fam = families_[f];
     const std::string dash = fam.dashed ? " stroke-dasharray=\"6,4\"" : "";
     for (int k = 0; k < fam.branches; ++k, ++column) {
+      if (!shown(k)) continue;
       const std::string stroke = colour(by_family ? f : static_cast<std::size_t>(k));
       out += "<path class=\"branch\" stroke=\"";
       out += stroke;
@@ -131,9 +196,9 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
           [&](std::size_t i) { return omega_[i * columns_ + column]; },
           [](double w) { return !std::isfinite(w); });
       out += "\"/>\n";
-      if (!by_family) legend(stroke, dash, "branch " + std::to_string(k + 1));
+      if (!by_family && entry < entries.size()) legend(stroke, dash, entries[entry++]);
     }
-    if (by_family) legend(colour(f), dash, fam.name);
+    if (by_family && entry < entries.size()) legend(colour(f), dash, entries[entry++]);
   }
   // Overlay curves end where they leave the plot far above (an asymptote ∝ 1/Ω near Ω = 0).
   for (const Overlay::Curve& c : overlay_.curves) {
@@ -143,7 +208,10 @@ std::string CampbellPlot::svg(const std::string& title, const std::string& desc)
     out += broken_path(
         x, y, std::min(c.gyricity.size(), c.omega.size()),
         [&](std::size_t i) { return c.gyricity[i]; }, [&](std::size_t i) { return c.omega[i]; },
-        [&](double w) { return !std::isfinite(w) || w > 4 * y.hi || w < -y.hi; });
+        [&](double w) {
+          const double span = y.hi - y.lo;
+          return !std::isfinite(w) || w > y.hi + 3 * span || w < y.lo - span;
+        });
     out += "\"/>\n";
     if (!c.label.empty()) legend(c.stroke, dash, c.label);
   }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "options.hpp"
 #include "table.hpp"
 
 namespace perpgyro::cli {
@@ -41,6 +42,9 @@ class CampbellPlot {
   /// Lines and markers to draw over the branches (they do not change the axes).
   void set_overlay(Overlay overlay) { overlay_ = std::move(overlay); }
 
+  /// The ω axis, the branches drawn, the title and the legend (check_style() first).
+  void set_style(PlotStyle style) { style_ = std::move(style); }
+
   /// The SVG document. `desc` goes into its <desc> element (the parameters, for provenance).
   std::string svg(const std::string& title, const std::string& desc) const;
 
@@ -51,6 +55,11 @@ class CampbellPlot {
   std::vector<double> gyricity_;
   std::vector<double> omega_;  // columns_ per sample; NaN where not usable
   Overlay overlay_;
+  PlotStyle style_;
 };
+
+/// Throws UsageError when `style` names a branch no family has, or gives --legend labels that
+/// do not match the legend's entries (one per branch drawn; several families: one per family).
+void check_style(const PlotStyle& style, const std::vector<Family>& families);
 
 }  // namespace perpgyro::cli

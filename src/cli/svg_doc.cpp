@@ -12,6 +12,12 @@ std::string num(const char* format, double x) {
 
 std::string num(double x) { return num("%.1f", x); }
 
+std::size_t text_length(std::string_view s) {
+  std::size_t n = 0;
+  for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return n;
+}
+
 std::string escape(std::string_view s) {
   std::string out;
   for (const char c : s) {

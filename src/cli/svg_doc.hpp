@@ -20,6 +20,9 @@ std::string num(double x);
 /// The text with &, < and > escaped, for element content and attribute values in quotes.
 std::string escape(std::string_view s);
 
+/// The number of characters (UTF-8 code points) in `s`, to estimate its drawn width.
+std::size_t text_length(std::string_view s);
+
 /// The page: its size, written with `size_format`, and the default font.
 struct Page {
   double width, height;

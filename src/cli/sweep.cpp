@@ -45,6 +45,7 @@ template <class Observe, class Sources, class BeforeCommit = void (*)()>
 int run_observed(const Settings& s, const char* command, const std::vector<Family>& families,
                  const std::string& title, const SweepExtras* extras, Observe&& observe,
                  Sources&& sources, BeforeCommit&& before_commit = [] {}) {
+  check_style(s.style, families);       // before any output is opened
   CommandOutputs out(s.output, s.plot);  // an unwritable path is bad input, reported at once
   const std::size_t points = s.grid.size();
   CsvWriter csv(*out.table, s.format, families,
@@ -53,6 +54,7 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
   std::optional<CampbellPlot> plot;
   if (out.plot) plot.emplace(points, families);
   if (plot && extras) plot->set_overlay(extras->overlay);
+  if (plot) plot->set_style(s.style);
   Progress progress(!s.quiet, points);
   Report report(families);
   sweep_blocks(s.grid, s.threads, sources, csv, extras ? &extras->row : nullptr, &progress,

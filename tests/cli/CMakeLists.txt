@@ -14,7 +14,7 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
              params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
-             asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg)
+             asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -94,6 +94,29 @@ cli_bad(unwritable_plot "--plot: cannot write 'no-such-dir/x.svg'"
         sweep -o out.csv --plot no-such-dir/x.svg)
 cli_bad(output_is_directory "Is a directory" sweep -o .)
 cli_bad(plot_is_output "--plot and --output name the same file" sweep -o out.csv --plot out.csv)
+cli_bad(omega_range_backwards "--omega-range must be LO:HI in rad/s with 0 <= LO < HI, got '3:1'"
+        sweep -o out.csv --plot p.svg --omega-range 3:1)
+cli_bad(omega_range_negative "--omega-range must be LO:HI in rad/s with 0 <= LO < HI, got '-1:5'"
+        sweep -o out.csv --plot p.svg --omega-range -1:5)
+cli_bad(omega_range_text "--omega-range must be LO:HI" sweep -o out.csv --plot p.svg --omega-range x)
+cli_bad(omega_range_without_plot "--omega-range needs --plot FILE" sweep -o out.csv --omega-range 1:2)
+cli_bad(title_without_plot "--title needs --plot FILE" map --vary L --title x)
+cli_bad(show_branches_zero "--show-branches must be a list of branches and ranges such as 1-3,6"
+        sweep -o out.csv --plot p.svg --show-branches 0)
+cli_bad(show_branches_backwards "range '3-1' runs backwards"
+        sweep -o out.csv --plot p.svg --show-branches 3-1)
+cli_bad(show_branches_repeat "a branch repeats" sweep -o out.csv --plot p.svg --show-branches 1-3,2)
+cli_bad(show_branches_beyond "--show-branches: there is no branch 7 (the plot has branches 1-6)"
+        sweep -o out.csv --plot p.svg --show-branches 7)
+cli_bad(show_branches_parallel "there is no branch 6 (the plot has branches 1-5)"
+        sweep --model parallel -o out.csv --plot p.svg --show-branches 6)
+cli_bad(legend_count "--legend gives 2 labels, but the legend has 3 entries (one per branch drawn)"
+        sweep -o out.csv --plot p.svg --show-branches 1-3 --legend a,b)
+cli_bad(legend_count_compare "--legend gives 1 labels, but the legend has 2 entries (one per family)"
+        compare -o out.csv --plot p.svg --legend a)
+cli_bad(legend_empty_label "an empty label in 'a,,b'" sweep -o out.csv --plot p.svg --legend a,,b)
+cli_bad(omega_range_on_map "unknown option '--omega-range'"
+        map --vary L --plot p.svg --omega-range 1:2)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
 cli_bad(ax_too_big_square "--ax (X-beam radius [m]) must be < half the plate's shorter side (0.5)"
         sweep --base square-plate --side 1 --ax 0.5)

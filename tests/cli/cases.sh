@@ -125,15 +125,118 @@ case_svg() {  # the Campbell diagram: well-formed, one <path> per branch, labell
   expect_eq "$(ls -A | tr '\n' ' ')" "p.svg q.svg " "directory contents"
 }
 
+plot_axes() {  # SVG CSV COLUMNS... : the y ticks contain the columns' values over the grid
+  python3 - "$@" <<'PY'
+import csv, sys, xml.dom.minidom
+svg, table, cols = sys.argv[1], sys.argv[2], sys.argv[3:]
+doc = xml.dom.minidom.parse(svg)
+ticks = sorted(float(t.firstChild.data) for t in doc.getElementsByTagName("text")
+               if t.getAttribute("text-anchor") == "end" and t.firstChild)
+rows = list(csv.DictReader(open(table)))
+vals = [float(r[c]) for r in rows for c in cols]
+lo, hi = min(vals), max(vals)
+assert ticks[0] <= lo and ticks[-1] >= hi, (ticks, lo, hi)
+step = ticks[1] - ticks[0]
+print(ticks[0], ticks[-1], step, lo, hi)
+PY
+}
+
+svg_texts() {  # SVG: every text element's content, one per line
+  python3 -c 'import sys, xml.dom.minidom
+for t in xml.dom.minidom.parse(sys.argv[1]).getElementsByTagName("text"):
+    print(t.firstChild.data if t.firstChild else "")' "$1"
+}
+
+svg_paths() {  # SVG: how many branch paths
+  python3 -c 'import sys, xml.dom.minidom
+print(sum(p.getAttribute("class") == "branch"
+          for p in xml.dom.minidom.parse(sys.argv[1]).getElementsByTagName("path")))' "$1"
+}
+
+render() {  # SVG: renders, when rsvg-convert is there
+  if command -v rsvg-convert > /dev/null; then
+    rsvg-convert "$1" -o "$1.png" || fail "$1 does not render"
+  fi
+}
+
+case_plot_style() {  # --omega-range, --show-branches, --title, --legend
+  local r
+  # fitted to the branches drawn: from 0, ending on the first tick above the data
+  "$bin" sweep --omax 150 --show-branches 1-3 -o a.csv --plot a.svg
+  r=$(plot_axes a.svg a.csv omega_1 omega_2 omega_3) || fail "a.svg: axis misses the data"
+  read -r lo top step _ hi <<< "$r"
+  expect_eq "$lo" 0.0 "a.svg: lowest tick"
+  python3 -c "import sys; sys.exit(not ($top - $step < $hi <= $top))" ||
+    fail "a.svg: axis not fitted ($r)"
+  expect_eq "$(svg_paths a.svg)" 3 "a.svg: branches drawn"
+  svg_texts a.svg > a.txt  # (files, not pipes into grep -q: its early exit fails the pipeline)
+  grep -qx 'branch 3' a.txt || fail "a.svg: no legend entry for branch 3"
+  ! grep -qx 'branch 4' a.txt || fail "a.svg: branch 4 in the legend"
+  render a.svg
+  # the paper's figure 3 inset: branches 2 and 3 near Omega = 53 rad/s, where their gap is
+  # 1.8 rad/s; the axis is fitted away from 0
+  "$bin" sweep --omin 40 --omax 60 --step 0.01 --show-branches 2,3 -o z.csv --plot z.svg -q
+  r=$(plot_axes z.svg z.csv omega_2 omega_3) || fail "z.svg: axis misses the data"
+  read -r lo top step _ hi <<< "$r"
+  python3 -c "import sys; sys.exit(not ($lo > 0 and $top - $lo <= 12))" ||
+    fail "z.svg: the zoom is not fitted ($r)"
+  python3 -c "import csv, sys
+g = min(float(r['omega_3']) - float(r['omega_2']) for r in csv.DictReader(open('z.csv')))
+sys.exit(not 1.75 < g < 1.85)" || fail "z.csv: the 2-3 gap is not 1.8 rad/s"
+  render z.svg
+  # a given range, a title, labels
+  "$bin" sweep --show-branches 2,3 --omega-range 100:300 --title "Two branches" \
+    --legend second,third -o /dev/null --plot b.svg
+  svg_texts b.svg > b.txt
+  grep -qx 100 b.txt && grep -qx 300 b.txt || fail "b.svg: range"
+  ! grep -qx 50 b.txt || fail "b.svg: a tick below the range"
+  expect_eq "$(python3 -c 'import sys, xml.dom.minidom
+print(xml.dom.minidom.parse(sys.argv[1]).getElementsByTagName("title")[0].firstChild.data)' \
+    b.svg)" "Two branches" "b.svg: title"
+  grep -qx second b.txt && grep -qx third b.txt ||
+    fail "b.svg: labels"
+  ! grep -q '^branch' b.txt || fail "b.svg: default labels remain"
+  render b.svg
+  "$bin" sweep --legend none -o /dev/null --plot c.svg
+  svg_texts c.svg > c.txt
+  ! grep -q '^branch' c.txt || fail "c.svg: --legend none draws a legend"
+  expect_eq "$(svg_paths c.svg)" 6 "c.svg: branches drawn"
+  # compare: the parallel model's axial branch (about 9400 rad/s) left out
+  "$bin" compare --show-branches 1-4 -o d.csv --plot d.svg -q
+  expect_eq "$(svg_paths d.svg)" 8 "d.svg: branches drawn"
+  r=$(plot_axes d.svg d.csv perpendicular_omega_1 perpendicular_omega_4 parallel_omega_4) ||
+    fail "d.svg: axis misses the data"
+  read -r lo top step _ hi <<< "$r"
+  python3 -c "import sys; sys.exit(not $top <= 1000)" || fail "d.svg: axis not fitted ($r)"
+  render d.svg
+  # a long title widens the canvas: at 16 units, 0.6 of that per character at least
+  local long
+  long=$(printf 'Long title %.0s' $(seq 12))
+  "$bin" sweep --omax 10 --title "$long" -o /dev/null --plot e.svg
+  python3 -c "import sys, xml.dom.minidom
+w = float(xml.dom.minidom.parse('e.svg').documentElement.getAttribute('width'))
+sys.exit(not w >= 0.6 * 16 * len(sys.argv[1]))" "$long" || fail "e.svg: title wider than the canvas"
+  # --title on the other plots
+  "$bin" map --vary L --from 0.2 --to 0.4 --count 2 --omax 20 --title "A map" -o /dev/null \
+    --plot f.svg
+  grep -q '<title>A map</title>' f.svg || fail "map --title"
+  "$bin" modes --Omega 10 --title "Some modes" -o /dev/null --plot g.svg
+  grep -q '<title>Some modes</title>' g.svg || fail "modes --title"
+}
+
 case_help_version() {  # --help and --version exit 0; sweep --help lists every option and unit
-  "$bin" --help | grep -q '^Usage: perpgyro' || fail "--help"
+  # into files: a `| grep -q` that exits early would end the writer by SIGPIPE (pipefail)
+  "$bin" --help > top.txt
+  grep -q '^Usage: perpgyro' top.txt || fail "--help"
   "$bin" --version | grep -Eq '^perpgyro [0-9]+\.[0-9]+\.[0-9]+$' || fail "--version"
-  "$bin" params --help | grep -q -- '--config' || fail "params --help"
-  "$bin" compare --help | grep -q -- '--plot' || fail "compare --help"
-  "$bin" --help | grep -q -- 'compare' || fail "--help lacks compare"
+  "$bin" params --help > params.txt
+  grep -q -- '--config' params.txt || fail "params --help"
+  "$bin" compare --help > compare.txt
+  grep -q -- '--plot' compare.txt || fail "compare --help"
+  grep -q -- 'compare' top.txt || fail "--help lacks compare"
   "$bin" sweep --help > help.txt
   for o in model base omin omax step H ax Ex Gx L az Ez Gz m I0 I1 Iz R thickness Ep nu \
-           config output format plot threads quiet help; do
+           config output format plot omega-range show-branches title legend threads quiet help; do
     grep -q -- "--$o " help.txt || fail "sweep --help lacks --$o"
   done
   for u in "[m]" "[Pa]" "[kg]" "[kg m^2]" "[rad/s]" "(=1600)" "(=7e+10)" "(=0.3)"; do
@@ -672,7 +775,8 @@ case_config_errors() {  # issue 17, item 2: a config that cannot be read names t
     chmod 000 locked.ini
     bad "error: --config: cannot read 'locked.ini': Permission denied" locked.ini
   fi
-  "$bin" params --config ok.ini | grep -q '^H = 2 ' || fail "a readable config not read"
+  "$bin" params --config ok.ini > ok.txt
+  grep -q '^H = 2 ' ok.txt || fail "a readable config not read"
 }
 
 case_junction_angle() {  # --junction-angle reaches every command through the parameter table

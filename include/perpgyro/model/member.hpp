@@ -16,6 +16,21 @@ namespace perpgyro {
 namespace detail {
 template <class T>
 using Matrix12 = Eigen::Matrix<T, 12, 12>;
+
+/// Scatters a bending block b, scaled by EI/ℓ, into both bending planes of a 12×12 element
+/// matrix. b is written for x'-y' in the order (deflection, rotation) at node 1, then node 2,
+/// where the rotation θz' = +v'; in x'-z' the rotation θy' = −w' turns the rotations' sign.
+template <class T>
+void scatter_bending(Matrix12<T>& k, const T (&b)[4][4], T EI_l) {
+  const auto plane = [&](int d1, int r1, int d2, int r2, T sign) {
+    const int idx[4] = {d1, r1, d2, r2};
+    const T sg[4] = {1, sign, 1, sign};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) k(idx[i], idx[j]) = EI_l * b[i][j] * sg[i] * sg[j];
+  };
+  plane(1, 5, 7, 11, T(1));   // v', θz'
+  plane(2, 4, 8, 10, T(-1));  // w', θy' = −w'
+}
 }  // namespace detail
 
 /// A uniform member: stiffnesses, mass per length ρA (axial and bending) and torsional inertia
@@ -130,14 +145,7 @@ detail::Matrix12<T> member_dynamic_stiffness(const Member<T>& m, T omega) {
                      {c.b / l, c.e, -c.d / l, c.q},
                      {-c.c / (l * l), -c.d / l, c.a / (l * l), -c.b / l},
                      {c.d / l, c.q, -c.b / l, c.e}};
-  const auto plane = [&](int d1, int r1, int d2, int r2, T sign) {
-    const int idx[4] = {d1, r1, d2, r2};
-    const T sg[4] = {1, sign, 1, sign};
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) k(idx[i], idx[j]) = EI_l * b[i][j] * sg[i] * sg[j];
-  };
-  plane(1, 5, 7, 11, T(1));   // v', θz'
-  plane(2, 4, 8, 10, T(-1));  // w', θy' = −w'
+  detail::scatter_bending(k, b, EI_l);
   return k;
 }
 

@@ -44,21 +44,13 @@ Matrix12<T> frame_element_stiffness(const Section<T>& s, T length) {
   k(0, 6) = k(6, 0) = -ka;
   k(3, 3) = k(9, 9) = kt;
   k(3, 9) = k(9, 3) = -kt;
-  // One bending plane in the order (deflection, rotation) at node 1 then node 2, written for
-  // x'-y' where the rotation θz' = +v'. In x'-z' the rotation is θy' = -w', hence sign -1.
+  // One bending plane, scattered into both (scatter_bending)
   const T b[4][4] = {{12 / (l * l), 6 / l, -12 / (l * l), 6 / l},
                      {6 / l, 4, -6 / l, 2},
                      {-12 / (l * l), -6 / l, 12 / (l * l), -6 / l},
                      {6 / l, 2, -6 / l, 4}};
   const T EI_l = s.EI / l;
-  const auto plane = [&](int d1, int r1, int d2, int r2, T sign) {
-    const int idx[4] = {d1, r1, d2, r2};
-    const T sg[4] = {1, sign, 1, sign};
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) k(idx[i], idx[j]) = EI_l * b[i][j] * sg[i] * sg[j];
-  };
-  plane(1, 5, 7, 11, T(1));   // v', θz'
-  plane(2, 4, 8, 10, T(-1));  // w', θy'
+  scatter_bending(k, b, EI_l);
   return k;
 }
 

@@ -505,6 +505,8 @@ std::string help_text(Command command, const po::options_description* extra) {
   std::string options = table.str();
   // Nested option groups each open with a blank line; keep one.
   for (std::size_t at; (at = options.find("\n\n\n")) != std::string::npos;) options.erase(at, 1);
+  // Boost pads wrapped descriptions with a trailing space: drop it.
+  for (std::size_t at; (at = options.find(" \n")) != std::string::npos;) options.erase(at, 1);
   s << "Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.\n" << options;
   if (command == Command::critical || command == Command::asymptotes)
     s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"

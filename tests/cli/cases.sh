@@ -235,6 +235,13 @@ case_help_version() {  # --help and --version exit 0; sweep --help lists every o
   grep -q -- '--plot' compare.txt || fail "compare --help"
   grep -q -- 'compare' top.txt || fail "--help lacks compare"
   "$bin" sweep --help > help.txt
+  # every help text: no trailing space, no line over 100 columns
+  for c in sweep compare map critical asymptotes modes plate params; do
+    "$bin" $c --help > "h_$c.txt"
+  done
+  ! grep -n ' $' top.txt h_*.txt || fail "trailing spaces in --help"
+  awk 'length > 100 { print FILENAME ": " $0; bad = 1 } END { exit bad }' top.txt h_*.txt ||
+    fail "--help lines over 100 columns"
   for o in model base omin omax step H ax Ex Gx L az Ez Gz m I0 I1 Iz R thickness Ep nu \
            config output format plot omega-range show-branches title legend threads quiet help; do
     grep -q -- "--$o " help.txt || fail "sweep --help lacks --$o"

@@ -149,6 +149,7 @@ int run_model(const Settings& s, const std::string& model_title) {
   const std::vector<Family> families = {{"", branches}};
   CsvWriter csv(*out.table, Format::long_, families, {}, {}, name);
   Report report(families, {"map", "points", "its rows"});
+  Progress progress(!s.quiet, points * axis.values.size());  // over every value
   for (std::size_t j = 0; j < axis.values.size(); ++j) {
     const double v = axis.values[j];
     Parameters<double> p = s.params;
@@ -157,12 +158,13 @@ int run_model(const Settings& s, const std::string& model_title) {
     csv.set_lead(shortest(v));
     report.set_place(name + " = " + shortest(v) + ", ");
     SolverTuple<SolverT> sources(solver);
-    sweep_blocks(s.grid, s.threads, sources, csv, nullptr, nullptr,
+    sweep_blocks(s.grid, s.threads, sources, csv, nullptr, &progress,
                  [&](std::size_t i, double gyricity, const RootsView* views) {
-                   report.add(gyricity, views, nullptr);
+                   report.add(gyricity, views, &progress);
                    if (plot) plot->add(j, i, v, gyricity, views[0].roots);
                  });
   }
+  progress.clear();
   std::string drawing;
   if (plot) {
     const std::string what = axis.branch > 0 ? "branch " + std::to_string(axis.branch)

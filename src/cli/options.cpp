@@ -233,7 +233,7 @@ po::options_description io_options(Command command) {
         "plot", text("FILE"), "also draw the map as SVG to FILE (see --branch, --contours)")(
         "title", text("TEXT"), "the plot's title (default: the model, base and branch)")(
         "threads", text("N"), "worker threads (default: all cores)")(
-        "quiet,q", po::bool_switch(), "no notes on stderr");
+        "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
   else if (command == Command::modes || command == Command::plate)
     io.add_options()("output,o", text("FILE"),
                      command == Command::modes

@@ -2,10 +2,30 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 namespace perpgyro::cli {
+
+namespace {
+
+// "42 s", "3 min 05 s", "2 h 07 min"
+std::string duration_text(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char out[32];
+  if (s < 60)
+    std::snprintf(out, sizeof out, "%ld s", s);
+  else if (s < 3600)
+    std::snprintf(out, sizeof out, "%ld min %02ld s", s / 60, s % 60);
+  else
+    std::snprintf(out, sizeof out, "%ld h %02ld min", s / 3600, s / 60 % 60);
+  return out;
+}
+
+}  // namespace
 
 Progress::Progress(bool enabled, std::size_t total)
     : enabled_(enabled && ::isatty(STDERR_FILENO)), total_(total), start_(Clock::now()) {}
@@ -18,9 +38,13 @@ void Progress::advance(std::size_t n) {
     return;
   last_ = now;
   const int width = 40, filled = static_cast<int>(width * done_ / total_);
-  std::fprintf(stderr, "\r[%s%s] %3d%% of %zu points", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), static_cast<int>(100 * done_ / total_),
-               total_);
+  const double seconds = std::chrono::duration<double>(now - start_).count();
+  const double rate = static_cast<double>(done_) / seconds;  // points per second
+  const double left = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
+  // \033[K: clear what a longer line before left
+  std::fprintf(stderr, "\r[%s%s] %3d%% of %zu points, %.3g points/s, ETA %s\033[K",
+               std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+               static_cast<int>(100 * done_ / total_), total_, rate, duration_text(left).c_str());
   shown_ = true;
 }
 

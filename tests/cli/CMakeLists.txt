@@ -14,7 +14,7 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
              params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
-             asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style)
+             asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})

@@ -224,6 +224,24 @@ sys.exit(not w >= 0.6 * 16 * len(sys.argv[1]))" "$long" || fail "e.svg: title wi
   grep -q '<title>Some modes</title>' g.svg || fail "modes --title"
 }
 
+case_progress() {  # a bar with rate and ETA on a terminal only (script(1) gives one), not with -q
+  # 1.5e6 points on one thread: a few seconds, past the bar's first second
+  local long=(--step 0.001 --omax 1500 --threads 1 -o /dev/null)
+  script -qec "$(printf '%q ' "$bin" sweep "${long[@]}")" tty.txt > /dev/null
+  tr '\r' '\n' < tty.txt > bar.txt
+  grep -Eq '^\[[#.]{40}\] +[0-9]+% of 1500001 points, [0-9.e+]+ points/s, ETA [0-9]+ (s|min)' \
+    bar.txt || fail "sweep: no progress bar with rate and ETA: $(tail -c 300 bar.txt)"
+  script -qec "$(printf '%q ' "$bin" map --vary L --from 0.2 --to 0.6 --count 2 --step 0.002 \
+    --omax 1500 --threads 1 -o /dev/null)" tty.txt > /dev/null
+  tr '\r' '\n' < tty.txt > bar.txt
+  grep -Eq 'of 1500002 points, .* points/s, ETA' bar.txt ||
+    fail "map: no progress bar over every value: $(tail -c 300 bar.txt)"
+  script -qec "$(printf '%q ' "$bin" sweep "${long[@]}" -q)" tty.txt > /dev/null
+  ! grep -q 'points/s' tty.txt || fail "sweep -q drew a progress bar"
+  "$bin" sweep "${long[@]}" 2> err.txt
+  [ ! -s err.txt ] || fail "a progress bar on a stderr that is not a terminal"
+}
+
 case_help_version() {  # --help and --version exit 0; sweep --help lists every option and unit
   # into files: a `| grep -q` that exits early would end the writer by SIGPIPE (pipefail)
   "$bin" --help > top.txt

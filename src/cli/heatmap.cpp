@@ -93,10 +93,21 @@ void MapPlot::add(std::size_t row, std::size_t column, double param, double gyri
 }
 
 std::string MapPlot::svg(const std::string& title, const std::string& desc) const {
+  // a single value gets an axis of ±10% around it (±1 around 0), so that a positive
+  // parameter keeps a positive axis
+  auto widen = [](Scale& a) {
+    if (a.hi > a.lo) return;
+    if (a.log) {
+      a.lo /= 1.1, a.hi *= 1.1;
+      return;
+    }
+    const double d = a.lo != 0 ? 0.1 * std::abs(a.lo) : 1;
+    a.lo -= d, a.hi += d;
+  };
   Scale x{gyricity_.front(), gyricity_.back(), false, left, right};
-  if (!(x.hi > x.lo)) x.lo -= 1, x.hi += 1;
+  widen(x);
   Scale y{param_.front(), param_.back(), axes_.log_param, bottom, top};
-  if (!(y.hi > y.lo)) y.log ? (y.lo /= 1.1, y.hi *= 1.1) : (y.lo -= 1, y.hi += 1);
+  widen(y);
   const std::vector<double> xe = edges(gyricity_, x), ye = edges(param_, y);
 
   std::string out =

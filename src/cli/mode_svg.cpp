@@ -40,14 +40,26 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
                       const std::string& title, const std::string& desc) {
   const int cols = std::min<int>(3, static_cast<int>(modes.size()));
   const int rows = (static_cast<int>(modes.size()) + cols - 1) / cols;
-  const double pw = 300, ph = 300, w = cols * pw, h = rows * ph + 70;
+  // the key's lines (11 units high) and the title (15) must fit: a conservative 0.62 em per
+  // character; the panels are centred on a canvas widened for them
+  static const char* const key[2] = {
+      "grey dashed: at rest; blue: X-beam; red: Z-beam; green: tip orbit (dot at phase 0, bar: "
+      "sense); orange: spinner. x up, z (spin axis) right and back.",
+      "Deflections scaled so that the largest is 20% of the frame; shown at the phase where the "
+      "motion is largest."};
+  const double key_width =
+      24 + 0.62 * 11 * double(std::max(svg::text_length(key[0]), svg::text_length(key[1])));
+  const double pw = 300, ph = 300, h = rows * ph + 70;
+  const double w = std::max({cols * pw, key_width, 24 + 0.62 * 15 * double(svg::text_length(title))});
+  const double x0 = (w - cols * pw) / 2;
   std::string s = header(w, h, title, desc);
   const double size = std::max(p.H, p.L);
   const int n = 24;
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const Mode<double>& m = modes[k];
     const std::size_t row = k / cols, column = k % cols;
-    const double ox = static_cast<double>(column) * pw, oy = 40 + static_cast<double>(row) * ph;
+    const double ox = x0 + static_cast<double>(column) * pw;
+    const double oy = 40 + static_cast<double>(row) * ph;
     // page position: the frame spans about 70% of the panel
     const double scale = 0.55 * pw / size;
     const auto c0 = project(-p.H / 2, 0, p.L / 2);
@@ -118,11 +130,8 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
   }
   // legend and axes
   const double ly = h - 22;
-  s += text(12, ly, "grey dashed: at rest; blue: X-beam; red: Z-beam; green: tip orbit (dot at "
-                    "phase 0, bar: sense); orange: spinner. x up, z (spin axis) right and back.",
-            " font-size=\"11\"");
-  s += text(12, ly + 14, "Deflections scaled so that the largest is 20% of the frame; "
-                         "shown at the phase where the motion is largest.", " font-size=\"11\"");
+  s += text(12, ly, key[0], " font-size=\"11\"");
+  s += text(12, ly + 14, key[1], " font-size=\"11\"");
   return s + svg::close_document();
 }
 

@@ -222,6 +222,25 @@ sys.exit(not w >= 0.6 * 16 * len(sys.argv[1]))" "$long" || fail "e.svg: title wi
   grep -q '<title>A map</title>' f.svg || fail "map --title"
   "$bin" modes --Omega 10 --title "Some modes" -o /dev/null --plot g.svg
   grep -q '<title>Some modes</title>' g.svg || fail "modes --title"
+  # one map value: the axis stays around it (a positive length keeps a positive axis)
+  "$bin" map --vary L --from 0.3 --to 0.3 --count 1 --omax 100 -q -o /dev/null --plot h.svg
+  python3 -c "import sys, xml.dom.minidom
+t = [float(e.firstChild.data) for e in xml.dom.minidom.parse('h.svg').getElementsByTagName('text')
+     if e.getAttribute('text-anchor') == 'end' and e.firstChild]
+sys.exit(not (t and min(t) > 0 and min(t) <= 0.3 <= max(t)))" || fail "h.svg: map axis for one value"
+  # one mode's panel: the title and the key fit the canvas (0.6 em per character at least)
+  "$bin" modes --Omega 100 --branch 3 -o /dev/null --plot k.svg
+  python3 -c "import sys, xml.dom.minidom
+d = xml.dom.minidom.parse('k.svg')
+w = float(d.documentElement.getAttribute('width'))
+title = d.getElementsByTagName('title')[0].firstChild.data
+key = [e.firstChild.data for e in d.getElementsByTagName('text')
+       if e.getAttribute('font-size') == '11' and e.firstChild]
+assert key, 'no key'
+sys.exit(not (w >= 0.6 * 15 * len(title) and all(w >= 12 + 0.6 * 11 * len(k) for k in key)))" ||
+    fail "k.svg: the title or the key is wider than the canvas"
+  render h.svg
+  render k.svg
 }
 
 case_progress() {  # a bar with rate and ETA on a terminal only (script(1) gives one), not with -q

@@ -20,6 +20,9 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
                    ${case})
 endforeach()
 
+# cli.progress needs a pseudo-terminal; without one it exits 77, reported as skipped.
+set_tests_properties(cli.progress PROPERTIES SKIP_RETURN_CODE 77)
+
 # Bad input: exit code 2, one line on stderr containing the expected text, nothing on stdout,
 # existing output files untouched (bad_input.sh). @SRC@ stands for the source directory. The
 # expected text must not contain ';' (CMake's list separator).

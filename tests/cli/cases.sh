@@ -244,6 +244,8 @@ sys.exit(not (w >= 0.6 * 15 * len(title) and all(w >= 12 + 0.6 * 11 * len(k) for
 }
 
 case_progress() {  # a bar with rate and ETA on a terminal only (script(1) gives one), not with -q
+  # no pseudo-terminal to be had (a container without /dev/pts): skipped, CTest says so
+  script -qec true /dev/null > /dev/null 2>&1 || { echo "no pseudo-terminal: skipped" >&2; exit 77; }
   # 1.5e6 points on one thread: a few seconds, past the bar's first second
   local long=(--step 0.001 --omax 1500 --threads 1 -o /dev/null)
   script -qec "$(printf '%q ' "$bin" sweep "${long[@]}")" tty.txt > /dev/null

@@ -4,25 +4,9 @@
 
 namespace perpgyro::cli {
 
-namespace {
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t at = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', at);
-    out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
-  return out;
-}
-
-}  // namespace
-
 std::vector<double> parse_orders(const std::string& text) {
   std::vector<double> out;
-  for (const std::string& item : split(text)) {
+  for (const std::string& item : split_list(text)) {
     double k = 0;
     const char* end = item.data() + item.size();
     const auto [ptr, ec] = std::from_chars(item.data(), end, k);
@@ -49,7 +33,7 @@ std::string sensitivity_names() {
 
 std::vector<Sensitivity> parse_sensitivities(const std::string& text) {
   std::vector<Sensitivity> out;
-  for (const std::string& item : split(text)) {
+  for (const std::string& item : split_list(text)) {
     std::optional<Sensitivity> s;  // by the option's name, as everywhere on the command line
     for (int i = 0; i < sensitivity_count; ++i)
       if (has_sensitivity(static_cast<Sensitivity>(i)) &&

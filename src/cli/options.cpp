@@ -101,17 +101,12 @@ std::vector<int> parse_branch_list(const std::string& text) {
     return n;
   };
   std::vector<int> out;
-  std::string_view rest = text;
-  for (;;) {
-    const std::size_t comma = rest.find(',');
-    const std::string_view item = rest.substr(0, comma);
+  for (const std::string& item : split_list(text)) {
     const std::size_t dash = item.find('-');
     const int lo = branch(item.substr(0, dash));
-    const int hi = dash == std::string_view::npos ? lo : branch(item.substr(dash + 1));
-    if (hi < lo) throw bad("range " + quoted(std::string(item)) + " runs backwards");
+    const int hi = dash == std::string::npos ? lo : branch(item.substr(dash + 1));
+    if (hi < lo) throw bad("range " + quoted(item) + " runs backwards");
     for (int b = lo; b <= hi; ++b) out.push_back(b);
-    if (comma == std::string_view::npos) break;
-    rest = rest.substr(comma + 1);
   }
   std::sort(out.begin(), out.end());
   if (std::adjacent_find(out.begin(), out.end()) != out.end()) throw bad("a branch repeats");
@@ -148,11 +143,7 @@ PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting) {
     if (t == "none") {
       style.legend = false;
     } else if (t != "auto") {
-      for (std::size_t at = 0; at <= t.size();) {
-        const std::size_t comma = std::min(t.find(',', at), t.size());
-        style.labels.push_back(t.substr(at, comma - at));
-        at = comma + 1;
-      }
+      style.labels = split_list(t);
       for (const std::string& l : style.labels)
         if (l.empty())
           throw UsageError("--legend must be none, auto or a list of labels A,B,...: an "
@@ -403,6 +394,16 @@ void read_config(const std::string& path, const po::options_description& keys,
 }
 
 }  // namespace
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = text.find(',', at);
+    out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) return out;
+    at = comma + 1;
+  }
+}
 
 std::string closest(std::string_view word, const std::vector<std::string>& candidates) {
   std::string best;

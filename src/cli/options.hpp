@@ -99,6 +99,10 @@ std::string to_ini(const Settings& s);
 std::string help_text(Command command,
                       const boost::program_options::options_description* extra = nullptr);
 
+/// "a,b,,c" as {"a", "b", "", "c"}: split at every comma, empty items kept (the caller rejects
+/// them with its own message).
+std::vector<std::string> split_list(const std::string& text);
+
 /// The candidate nearest to `word` by edit distance, or "" when none is plausibly meant.
 std::string closest(std::string_view word, const std::vector<std::string>& candidates);
 

@@ -85,9 +85,7 @@ int run_compare_bases(const Settings& s, const std::string& list) {
   std::vector<Family> families;
   std::vector<Solver<double>> solvers;
   std::string names;
-  for (std::size_t at = 0; at <= list.size();) {
-    const std::size_t comma = std::min(list.find(',', at), list.size());
-    const std::string name = list.substr(at, comma - at);
+  for (const std::string& name : split_list(list)) {
     const std::optional<BaseKind> base = parse_base(name);
     if (!base)
       throw UsageError("--bases must be a comma-separated list of clamped, log-plate, "
@@ -103,7 +101,6 @@ int run_compare_bases(const Settings& s, const std::string& list) {
     }
     families.push_back({name, Solver<double>::branches, families.size() % 2 == 1});
     names += (names.empty() ? "" : ", ") + name;
-    at = comma + 1;
   }
   return run_observed(s, "compare", families,
                       "Perpendicular gyroscope on " + names + ", " + length_text(s), nullptr,

@@ -169,9 +169,8 @@ int run_model(const Settings& s, const std::string& model_title) {
   if (plot) {
     const std::string what = axis.branch > 0 ? "branch " + std::to_string(axis.branch)
                                              : std::string("contours of every branch");
-    drawing = plot->svg(s.style.title ? *s.style.title
-                                      : model_title + " (" + to_string(s.params.base) +
-                                            " base): " + what,
+    drawing = plot->svg(s.style.title.value_or(model_title + " (" + to_string(s.params.base) +
+                                               " base): " + what),
                         provenance(s, "map --vary " + name));
   }
   out.commit(drawing);

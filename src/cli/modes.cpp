@@ -175,8 +175,7 @@ int run_modes(const Settings& s) {
     char t[160];
     std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, Omega = %g rad/s, %s base",
                   Om, to_string(s.params.base));
-    drawing = modes_svg(s.params, chosen, s.style.title ? *s.style.title : std::string(t),
-                        provenance(s, "modes"));
+    drawing = modes_svg(s.params, chosen, s.style.title.value_or(t), provenance(s, "modes"));
   }
   files.commit(drawing);
   return bad ? exit_incomplete : exit_ok;
@@ -230,7 +229,7 @@ int run_plate(const Settings& s) {
     char t[200];
     std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), Omega = %g rad/s, %s base",
                   branch, m.omega, Om, to_string(s.params.base));
-    const std::string title = s.style.title ? *s.style.title : std::string(t);
+    const std::string title = s.style.title.value_or(t);
     drawing = animate ? plate_animation_svg(f, frames, title, provenance(s, "plate"))
                       : plate_svg(f, frames, title, provenance(s, "plate"));
   }

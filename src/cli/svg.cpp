@@ -94,8 +94,8 @@ void check_style(const PlotStyle& style, const std::vector<Family>& families) {
                      (families.size() > 1 ? "one per family" : "one per branch drawn") + ")");
 }
 
-std::string CampbellPlot::svg(const std::string& title_in, const std::string& desc) const {
-  const std::string& title = style_.title ? *style_.title : title_in;
+std::string CampbellPlot::svg(const std::string& default_title, const std::string& desc) const {
+  const std::string title = style_.title.value_or(default_title);
   auto shown = [&](int k) {  // branch k + 1
     return style_.branches.empty() ||
            std::binary_search(style_.branches.begin(), style_.branches.end(), k + 1);

@@ -181,12 +181,16 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
   const GridPoints<double> gyricities = grid.points();  // written as solved
   // chunks in flight: enough that a thread held up for a few time slices does not stop the
   // others, few enough that memory stays flat in the number of points
-  const std::size_t window = 8 * static_cast<std::size_t>(std::max(threads, 1));
+  const std::size_t window = 8 * static_cast<std::size_t>(threads);
   struct Slot {
     typename Sources::Buffers buffers;
-    std::vector<const char*> labels;
+    std::vector<const char*> labels;  // label_width per point
+    std::size_t label_width = 0;
     std::string rows;
     bool ready = false;
+    const char* const* labels_at(std::size_t i) const {
+      return label_width > 0 ? labels.data() + i * label_width : nullptr;
+    }
   };
   std::vector<Slot> slots(std::min(window, std::max<std::size_t>(chunks, 1)));
   std::mutex mutex;
@@ -201,33 +205,30 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
     const std::size_t first = k * chunk, count = count_of(k);
     sources.resize(slot.buffers, count);
     sources.solve(grid, first, count, slot.buffers);
-    std::size_t width = 0;
     if (with_labels) {
-      width = extras->labels.size() *
-              static_cast<std::size_t>(Sources::at(slot.buffers, 0)[0].branches);
-      slot.labels.resize(count * width);
+      slot.label_width = extras->labels.size() *
+                         static_cast<std::size_t>(Sources::at(slot.buffers, 0)[0].branches);
+      slot.labels.resize(count * slot.label_width);
       for (std::size_t i = 0; i < count; ++i)
         extras->label(gyricities.at(first + i), Sources::at(slot.buffers, i)[0],
-                      slot.labels.data() + i * width);
+                      slot.labels.data() + i * slot.label_width);
     }
     slot.rows.clear();
     if (with_values) return;  // the sensitivity columns are computed by the writer
     for (std::size_t i = 0; i < count; ++i)
       csv.format(slot.rows, gyricities.at(first + i), Sources::at(slot.buffers, i).data(),
-                 nullptr, with_labels ? slot.labels.data() + i * width : nullptr);
+                 nullptr, slot.labels_at(i));
   };
   // write chunk k and hand on its points (the writer only, in order)
   std::vector<double> extra_values;
   auto write = [&](std::size_t k, const Slot& slot) {
     const std::size_t first = k * chunk, count = count_of(k);
     if (with_values) {
-      const std::size_t width = slot.labels.size() / count;
       for (std::size_t i = 0; i < count; ++i) {
         const double gyricity = gyricities.at(first + i);
         const Views views = Sources::at(slot.buffers, i);
         extras->compute(gyricity, views[0], extra_values);
-        csv.add(gyricity, views.data(), extra_values.data(),
-                with_labels ? slot.labels.data() + i * width : nullptr);
+        csv.add(gyricity, views.data(), extra_values.data(), slot.labels_at(i));
       }
       csv.flush();
     } else {

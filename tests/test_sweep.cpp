@@ -2,6 +2,7 @@
 // block streaming.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <random>
@@ -180,4 +181,33 @@ TEST_CASE("a point's sweep value depends on its grid index only", "[sweep]") {
   solve_range(solver, grid, 1000, part.size(), part.data(), 1);
   for (std::size_t i = 0; i < part.size(); ++i)
     for (int k = 0; k < 6; ++k) REQUIRE(part[i].roots[k].omega == whole[1000 + i].roots[k].omega);
+}
+
+TEST_CASE("solve_points: a grid's points give its sweep, any order its branches", "[sweep]") {
+  const Solver<double> solver(Parameters<double>{});
+  const Grid<double> grid{0, 3000, 0.5};
+  const auto whole = sweep(solver, grid, 2);
+  std::vector<double> points(grid.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = grid.at(i);
+  std::vector<Spectrum<double>> out(points.size());
+  solve_points(solver, points.data(), points.size(), out.data(), 3);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (int k = 0; k < 6; ++k) REQUIRE(out[i].roots[k].omega == whole[i].roots[k].omega);
+  // shuffled: each point continues from an unrelated one, and must still find its own roots
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(7));
+  std::vector<double> shuffled(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) shuffled[i] = points[order[i]];
+  solve_points(solver, shuffled.data(), shuffled.size(), out.data(), 2);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (int k = 0; k < 6; ++k)
+      REQUIRE(out[i].roots[k].omega ==
+              Approx(whole[order[i]].roots[k].omega).epsilon(1e-11).margin(0));
+  // a non-finite gyricity is one failed point, not a stopped sweep
+  const double odd[] = {10, std::nan(""), 20};
+  solve_points(solver, odd, 3, out.data());
+  CHECK(out[0].status == Status::ok);
+  CHECK(out[1].status == Status::failed);
+  CHECK(out[2].status == Status::ok);
 }

@@ -28,16 +28,18 @@ std::string shortest(double x) {
   return s;
 }
 
-CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
-                     std::vector<std::string> sensitivities, std::vector<std::string> labels,
-                     const std::string& lead)
-    : out_(out),
-      format_(format),
+CsvTable::CsvTable(Format format, std::vector<Family> families,
+                   std::vector<std::string> sensitivities, std::vector<std::string> labels,
+                   std::string lead)
+    : format_(format),
       families_(std::move(families)),
       sensitivities_(std::move(sensitivities)),
       labels_(std::move(labels)),
-      named_(families_.size() > 1) {
-  std::string header = (lead.empty() ? "" : lead + ",") + "Omega";
+      lead_(std::move(lead)),
+      named_(families_.size() > 1) {}
+
+std::string CsvTable::header() const {
+  std::string header = (lead_.empty() ? "" : lead_ + ",") + "Omega";
   if (format_ == Format::long_) {
     header += named_ ? ",model,branch,omega" : ",branch,omega";
     header += ",status";
@@ -54,17 +56,24 @@ CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> familie
     for (const std::string& l : labels_)
       for (int k = 1; k <= families_.front().branches; ++k) header += "," + l + "_" + std::to_string(k);
   }
-  out_.write(header + "\n");
+  return header + "\n";
 }
 
-void CsvWriter::format(std::string& out, double gyricity, const RootsView* views,
+CsvWriter::CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
+                     std::vector<std::string> sensitivities, std::vector<std::string> labels,
+                     const std::string& lead)
+    : out_(out), table_(format, std::move(families), std::move(sensitivities), std::move(labels), lead) {
+  out_.write(table_.header());
+}
+
+void CsvTable::format(std::string& out, double gyricity, const RootsView* views,
                        const double* extra, const char* const* text) const {
   const std::size_t n = families_.size(), np = extra ? sensitivities_.size() : 0;
   const std::size_t nl = text ? labels_.size() : 0;
   if (format_ == Format::long_) {
     for (std::size_t f = 0; f < n; ++f)
       for (int k = 0; k < views[f].branches; ++k) {
-        out += lead_;
+        out += lead_value_;
         append_number(out, gyricity);
         if (named_) (out += ',') += families_[f].name;
         out += ',';
@@ -81,7 +90,7 @@ void CsvWriter::format(std::string& out, double gyricity, const RootsView* views
       }
     return;
   }
-  out += lead_;
+  out += lead_value_;
   append_number(out, gyricity);
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < views[f].branches; ++k) {

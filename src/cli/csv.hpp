@@ -19,11 +19,12 @@ void append_number(std::string& out, double x);
 void append_root(std::string& out, const Root<double>& r);
 std::string shortest(double x);
 
-/// Writes the header on construction, then the rows of each Ω point added. Wide layout: one
-/// row per Ω, the ω columns of every family, then one status column per family (the worst of
-/// its roots). Long layout: one row per Ω, family and branch. Columns of a named family carry
-/// its name as prefix (wide) or in a `model` column (long).
-class CsvWriter {
+/// The CSV layout of a sweep, without any output: the header and the rows of each Ω point.
+/// Wide layout: one row per Ω, the ω columns of every family, then one status column per
+/// family (the worst of its roots). Long layout: one row per Ω, family and branch. Columns of a
+/// named family carry its name as prefix (wide) or in a `model` column (long). The Python
+/// package's Sweep.to_csv formats with it too, so that both write the same bytes.
+class CsvTable {
  public:
   /// `sensitivities`: names of extra columns per branch, dω_k/d<name> (single family only):
   /// wide `domega_<k>_d<name>` after the status column, name-major; long `domega_d<name>`.
@@ -31,34 +32,52 @@ class CsvWriter {
   /// sensitivities: wide `<name>_<k>`, name-major; long `<name>`.
   /// `lead`: the name of a first column, before Omega (map: the varied parameter), whose value
   /// set_lead() gives for the rows that follow.
+  CsvTable(Format format, std::vector<Family> families, std::vector<std::string> sensitivities = {},
+           std::vector<std::string> labels = {}, std::string lead = "");
+  /// The header line, with its newline.
+  std::string header() const;
+  /// The lead column's text in the rows formatted from now on.
+  void set_lead(const std::string& value) { lead_value_ = value + ','; }
+  /// Appends the rows of one Ω point to `out`; views[f] holds family f's roots;
+  /// `extra[k * names + p]` the sensitivity p of branch k (when sensitivities were named),
+  /// `text[k * labels + l]` the label l of branch k (when labels were named). Const, so
+  /// threads can format parts of a block into their own strings.
+  void format(std::string& out, double gyricity, const RootsView* views,
+              const double* extra = nullptr, const char* const* text = nullptr) const;
+
+ private:
+  Format format_;
+  std::vector<Family> families_;
+  std::vector<std::string> sensitivities_;
+  std::vector<std::string> labels_;
+  std::string lead_;
+  bool named_;              // more than one family: prefixed columns
+  std::string lead_value_;  // the lead column's value and its comma, or nothing
+};
+
+/// A CsvTable streamed to an output: the header on construction, then the rows of each Ω
+/// point added.
+class CsvWriter {
+ public:
   CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
             std::vector<std::string> sensitivities = {}, std::vector<std::string> labels = {},
             const std::string& lead = "");
-  /// The lead column's text in the rows formatted from now on.
-  void set_lead(const std::string& value) { lead_ = value + ','; }
-  /// The rows of one Ω point; views[f] holds family f's roots; `extra[k * names + p]` the
-  /// sensitivity p of branch k (when sensitivities were named), `text[k * labels + l]` the
-  /// label l of branch k (when labels were named).
+  void set_lead(const std::string& value) { table_.set_lead(value); }
   void add(double gyricity, const RootsView* views, const double* extra = nullptr,
            const char* const* text = nullptr) {
-    format(buf_, gyricity, views, extra, text);
+    table_.format(buf_, gyricity, views, extra, text);
   }
-  /// The same rows appended to `out` instead: const, so threads can format parts of a block
-  /// into their own strings, handed over in order with write().
   void format(std::string& out, double gyricity, const RootsView* views,
-              const double* extra = nullptr, const char* const* text = nullptr) const;
+              const double* extra = nullptr, const char* const* text = nullptr) const {
+    table_.format(out, gyricity, views, extra, text);
+  }
   void write(const std::string& rows) { out_.write(rows); }
   /// Hands the rows added so far to the output.
   void flush();
 
  private:
   OutputFile& out_;
-  Format format_;
-  std::vector<Family> families_;
-  std::vector<std::string> sensitivities_;
-  std::vector<std::string> labels_;
-  bool named_;       // more than one family: prefixed columns
-  std::string lead_;  // the lead column's value and its comma, or nothing
+  CsvTable table_;
   std::string buf_;  // reused between blocks
 };
 

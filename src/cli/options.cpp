@@ -314,18 +314,7 @@ std::vector<std::string> option_names(const po::options_description& d) {
 
 void validate(const Settings& s) {
   try {
-    s.params.validate();
-    // Plate values are checked on a clamped base too, so that a typo never passes silently;
-    // a_x >= R only matters where there is a plate.
-    if (!is_plate(s.params.base)) {
-      P plate = s.params;
-      plate.base = BaseKind::circular_plate;
-      try {
-        plate.validate();
-      } catch (const ParameterError& e) {
-        if (e.parameter() != "a_x") throw;
-      }
-    }
+    check_parameters(s.params);
     s.grid.validate();
   } catch (const ParameterError& e) {
     rethrow_as_usage(e, s);
@@ -520,6 +509,20 @@ std::string help_text(Command command, const po::options_description* extra) {
          "3 sweep incomplete (some rows have a status other than ok, multiple or\n"
          "ill_conditioned; see the status column and stderr).\n";
   return s.str();
+}
+
+void check_parameters(const Parameters<double>& p) {
+  p.validate();
+  // Plate values are checked on a clamped base too, so that a typo never passes silently;
+  // a_x >= R only matters where there is a plate.
+  if (is_plate(p.base)) return;
+  P plate = p;
+  plate.base = BaseKind::circular_plate;
+  try {
+    plate.validate();
+  } catch (const ParameterError& e) {
+    if (e.parameter() != "a_x") throw;
+  }
 }
 
 void validate_settings(const Settings& s) { validate(s); }

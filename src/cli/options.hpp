@@ -88,6 +88,11 @@ struct Settings {
 std::optional<Settings> parse(Command command, const std::vector<std::string>& args,
                               const boost::program_options::options_description* extra = nullptr);
 
+/// The tool's check of a parameter set: Parameters::validate, and the plate's values on every
+/// base (a typo never passes silently). Throws the library's ParameterError; the Python
+/// package checks with it too.
+void check_parameters(const Parameters<double>& p);
+
 /// Validates the parameters and the grid of `s` as parse() does (throws UsageError naming the
 /// option), for commands that change parameters after parsing (`map`).
 void validate_settings(const Settings& s);

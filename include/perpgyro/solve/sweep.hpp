@@ -162,21 +162,22 @@ struct continuable<SolverT, T,
 
 }  // namespace detail
 
-/// Solves the grid points [first, first + count) into out[0 .. count), in parallel. Works with
-/// any solver of this library (`Solver`, `GyroscopicSolver<T, N>`, ...); solvers that can
-/// continue from the previous point (all of this library's) do so within aligned runs.
-template <class SolverT, class T = typename SolverT::real_type>
-void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
-                 std::size_t count, typename SolverT::spectrum_type* out, int threads = 0) {
+namespace detail {
+
+/// Points first .. first + count − 1 of a sequence Ω_i = at(i) into out[0 .. count), in
+/// parallel, in the aligned continuation runs (solve_range, solve_points).
+template <class SolverT, class At>
+void solve_runs(const SolverT& solver, const At& at, std::size_t first, std::size_t count,
+                typename SolverT::spectrum_type* out, int threads) {
+  using T = typename SolverT::real_type;
 #if defined(_OPENMP)
   const int nt = threads > 0 ? threads : omp_get_max_threads();
 #else
   (void)threads;
 #endif
-  const GridPoints<T> points = grid.points();
-  if constexpr (detail::continuable<SolverT, T>::value) {
+  if constexpr (continuable<SolverT, T>::value) {
     if (count == 0) return;
-    constexpr std::size_t run = detail::continuation_run;
+    constexpr std::size_t run = continuation_run;
     const std::size_t r0 = first / run, r1 = (first + count - 1) / run + 1;
     const long long runs = static_cast<long long>(r1 - r0);
     // dynamic: runs differ in cost (avoided crossings) and cores in speed (a shared machine);
@@ -190,7 +191,7 @@ void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
       Continuation<T, SolverT::branches> c;
       // points before `first` in the first run are solved only to continue from them
       for (std::size_t i = begin; i < end; ++i) {
-        auto result = solver.solve(points.at(i), c);  // noexcept
+        auto result = solver.solve(static_cast<T>(at(i)), c);  // noexcept
         if (i >= first) out[i - first] = result;
       }
     }
@@ -199,8 +200,32 @@ void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static) num_threads(nt) if (n > 64)
 #endif
-    for (long long i = 0; i < n; ++i) out[i] = solver.solve(points.at(first + i));  // noexcept
+    for (long long i = 0; i < n; ++i)
+      out[i] = solver.solve(static_cast<T>(at(first + static_cast<std::size_t>(i))));  // noexcept
   }
+}
+
+}  // namespace detail
+
+/// Solves the grid points [first, first + count) into out[0 .. count), in parallel. Works with
+/// any solver of this library (`Solver`, `GyroscopicSolver<T, N>`, ...); solvers that can
+/// continue from the previous point (all of this library's) do so within aligned runs.
+template <class SolverT, class T = typename SolverT::real_type>
+void solve_range(const SolverT& solver, const Grid<T>& grid, std::size_t first,
+                 std::size_t count, typename SolverT::spectrum_type* out, int threads = 0) {
+  const GridPoints<T> points = grid.points();
+  detail::solve_runs(solver, [&](std::size_t i) { return points.at(i); }, first, count, out,
+                     threads);
+}
+
+/// Solves the gyricities gyricity[0 .. n) (any values, any order) into out[0 .. n), in
+/// parallel, in the runs solve_range uses: where the values are a grid's points, the results
+/// are that grid's sweep, bit for bit. Non-finite values give points with status `failed`.
+template <class SolverT, class T = typename SolverT::real_type>
+void solve_points(const SolverT& solver, const T* gyricity, std::size_t n,
+                  typename SolverT::spectrum_type* out, int threads = 0) {
+  detail::solve_runs(solver, [gyricity](std::size_t i) { return gyricity[i]; }, 0, n, out,
+                     threads);
 }
 
 /// Sweeps the whole grid in blocks of `block` points, handing each finished block, in order,

@@ -13,6 +13,20 @@ option(PERPGYRO_BUILD_TESTS "Build the test suite" ${PERPGYRO_TOP_LEVEL})
 option(PERPGYRO_BUILD_CLI "Build the perpgyro command-line tool" ${PERPGYRO_TOP_LEVEL})
 option(PERPGYRO_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ${PERPGYRO_TOP_LEVEL})
 option(PERPGYRO_WERROR "Make warnings errors in the project's own targets (CI sets it)" OFF)
+# The Python package (src/python): on by default where pybind11, the Python headers and NumPy
+# are found.
+find_package(Python3 3.8 COMPONENTS Interpreter Development.Module QUIET)
+set(PERPGYRO_PYTHON_AVAILABLE OFF)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE numpy_missing
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(pybind11_FOUND AND NOT numpy_missing)
+    set(PERPGYRO_PYTHON_AVAILABLE ON)
+  endif()
+endif()
+option(PERPGYRO_BUILD_PYTHON "Build the Python package (needs pybind11, Python headers, NumPy)"
+       ${PERPGYRO_PYTHON_AVAILABLE})
 option(PERPGYRO_FUZZ "Build the libFuzzer targets (clang only; see tests/fuzz)" OFF)
 
 if(PERPGYRO_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -74,6 +88,16 @@ perpgyro_warnings(perpgyro_compiled)
 
 if(PERPGYRO_BUILD_CLI)
   add_subdirectory(src/cli)
+endif()
+if(PERPGYRO_BUILD_PYTHON)
+  if(NOT PERPGYRO_PYTHON_AVAILABLE)
+    message(FATAL_ERROR "PERPGYRO_BUILD_PYTHON needs pybind11 (pybind11-dev), the Python headers "
+                        "(python3-dev) and NumPy (python3-numpy) for ${Python3_EXECUTABLE}")
+  endif()
+  if(NOT PERPGYRO_BUILD_CLI)
+    add_subdirectory(src/cli)  # the CSV layout and the parameter checks come from there
+  endif()
+  add_subdirectory(src/python)
 endif()
 if(PERPGYRO_BUILD_TESTS)
   enable_testing()

@@ -41,6 +41,10 @@ if(PERPGYRO_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 
+if(PERPGYRO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # Every document a comment cites exists, with the cited section.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)

@@ -8,7 +8,12 @@ add_library(perpgyro_cli_core STATIC
   csv.cpp)
 target_include_directories(perpgyro_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(perpgyro_cli_core PUBLIC perpgyro::compiled Boost::program_options)
+# PIC: the Python extension links it too (Sweep.to_csv, the parameter checks).
+set_target_properties(perpgyro_cli_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 perpgyro_warnings(perpgyro_cli_core)
+if(NOT PERPGYRO_BUILD_CLI)
+  return()  # only the core, for the Python package
+endif()
 
 add_executable(perpgyro_cli
   main.cpp

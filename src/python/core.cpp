@@ -1,0 +1,540 @@
+// perpgyro._core, the Python extension: the library's solvers over NumPy arrays. It converts
+// and checks the arguments, releases the GIL and calls the library; the documented API is the
+// pure-Python layer over it (perpgyro/__init__.py). Keywords are the parameter table's options
+// with '-' as '_', so that a row added to the table is a keyword here too.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <optional>
+#include <perpgyro/analysis/asymptotes.hpp>
+#include <perpgyro/analysis/critical.hpp>
+#include <perpgyro/analysis/sensitivity.hpp>
+#include <perpgyro/sweep.hpp>
+#include <perpgyro/version.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "csv.hpp"
+#include "options.hpp"
+
+namespace py = pybind11;
+
+namespace perpgyro::python {
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Grid points per block of a sweep: whole continuation runs, so that a block's first point
+// starts a run exactly as in solve_range, and the buffer of spectra stays small.
+constexpr std::size_t block = 64 * detail::continuation_run;
+
+std::string keyword(const char* option) {
+  std::string k(option);
+  std::replace(k.begin(), k.end(), '-', '_');
+  return k;
+}
+
+std::vector<std::string> keywords() {
+  std::vector<std::string> k = {"model", "base", "side"};
+  for (const ParameterSpec<double>& s : parameter_table<double>) k.push_back(keyword(s.option));
+  return k;
+}
+
+// The library's message with every parameter named by its keyword.
+std::string keyword_message(const ParameterError& e) {
+  return e.message([](const std::string& member) {
+    const ParameterSpec<double>* s = find_parameter(member);
+    return s ? keyword(s->option) : member;
+  });
+}
+
+std::string type_name(py::handle v) { return py::str(py::type::handle_of(v).attr("__name__")); }
+
+// A number, finite: as the tool's parsing of an option, "<key> (<what>) must be a finite
+// number, got inf".
+double real(const std::string& key, const std::string& what, py::handle v) {
+  // bool is an int to Python, never a length or a modulus to a user
+  const bool boolean = py::isinstance<py::bool_>(v) ||
+                       (py::hasattr(v, "dtype") && py::str(v.attr("dtype").attr("kind")).cast<std::string>() == "b");
+  const double x = boolean ? -1 : PyFloat_AsDouble(v.ptr());
+  if (boolean || (x == -1 && PyErr_Occurred())) {
+    PyErr_Clear();
+    throw py::type_error(key + " must be a real number, got " + type_name(v));
+  }
+  if (!std::isfinite(x))
+    throw py::value_error(key + " (" + what + ") must be a finite number, got " + cli::shortest(x));
+  return x;
+}
+
+std::string text(const std::string& key, py::handle v) {
+  if (!py::isinstance<py::str>(v)) throw py::type_error(key + " must be a str, got " + type_name(v));
+  return v.cast<std::string>();
+}
+
+std::string choices(const std::vector<std::string>& names, const char* separator = "|") {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : separator) + n;
+  return s;
+}
+
+// One parameter set: the model and its Parameters.
+struct Setup {
+  Model model = Model::perpendicular;
+  Parameters<double> params;
+};
+
+// The set given by keywords. Unknown keywords and wrong types raise TypeError; values out of
+// range raise ValueError (ParameterError) with the tool's check (check_parameters).
+Setup setup_from(const py::dict& kw) {
+  Setup s;
+  std::optional<double> side;
+  bool sides = false;
+  for (const auto& item : kw) {
+    if (!py::isinstance<py::str>(item.first)) throw py::type_error("parameter names must be str");
+    const std::string key = item.first.cast<std::string>();
+    if (item.second.is_none()) continue;  // the default
+    if (key == "model") {
+      const std::string name = text(key, item.second);
+      const std::optional<Model> m = parse_model(name);
+      std::vector<std::string> names;
+      for (Model x : all_models) names.emplace_back(to_string(x));
+      if (!m)
+        throw py::value_error("model must be " + choices(names) + ", got '" + name + "'" +
+                              cli::suggestion(name, names));
+      s.model = *m;
+    } else if (key == "base") {
+      const std::string name = text(key, item.second);
+      const std::optional<BaseKind> b = parse_base(name);
+      const std::vector<std::string> names = {"clamped", "log-plate", "circular-plate",
+                                              "square-plate", "rectangular-plate"};
+      if (!b)
+        throw py::value_error("base must be " + choices(names) + ", got '" + name + "'" +
+                              cli::suggestion(name, names));
+      s.params.base = *b;
+    } else if (key == "side") {
+      side = real(key, "plate side [m]", item.second);
+    } else {
+      const ParameterSpec<double>* spec = nullptr;
+      for (const ParameterSpec<double>& row : parameter_table<double>)
+        if (key == keyword(row.option)) spec = &row;
+      if (!spec)
+        throw py::type_error("unexpected keyword argument '" + key + "'" +
+                             cli::suggestion(key, keywords()));
+      spec->set(s.params, real(key, spec->described(), item.second));
+      sides = sides || key == "side_y" || key == "side_z";
+    }
+  }
+  if (side) {
+    if (sides) throw py::value_error("side sets both side_y and side_z; give either side or those");
+    s.params.side_y = s.params.side_z = *side;
+  }
+  return s;
+}
+
+void check(const Setup& s) {
+  try {
+    cli::check_parameters(s.params);
+  } catch (const ParameterError& e) {
+    throw py::value_error(keyword_message(e));
+  }
+}
+
+// A 1-D array of finite gyricities.
+Array gyricities(const Array& omega, const char* name = "Omega") {
+  if (omega.ndim() != 1)
+    throw py::value_error(std::string(name) + " must be 1-D, got " + std::to_string(omega.ndim()) +
+                          " dimensions");
+  const double* p = omega.data();
+  for (py::ssize_t i = 0; i < omega.size(); ++i)
+    if (!std::isfinite(p[i]))
+      throw py::value_error(std::string(name) + " must be finite, got " + cli::shortest(p[i]) +
+                            " at index " + std::to_string(i));
+  return omega;
+}
+
+template <class F>
+decltype(auto) with_model(Model m, F&& f) {
+  return visit_model(m, [&](auto model) -> decltype(auto) {
+    return f(std::integral_constant<Model, decltype(model)::value>{});
+  });
+}
+
+int branches(Model m) {
+  return with_model(m, [](auto model) { return ModelTraits<decltype(model)::value>::dofs; });
+}
+
+// The spectra of gyricity[0 .. n) copied out: ω (NaN where unusable, as in the CSV), the roots'
+// and the points' status codes. Blocks of whole runs: solve_points' results, bit for bit.
+template <class SolverT>
+void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, double* omega,
+                std::int8_t* root_status, std::int8_t* status, int threads,
+                std::vector<typename SolverT::spectrum_type>& buf) {
+  constexpr int N = SolverT::branches;
+  buf.resize(std::min(block, n));
+  for (std::size_t first = 0; first < n; first += block) {
+    const std::size_t count = std::min(block, n - first);
+    solve_points(solver, gyricity + first, count, buf.data(), threads);
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto& sp = buf[i];
+      const std::size_t row = first + i;
+      status[row] = static_cast<std::int8_t>(sp.status);
+      for (int k = 0; k < N; ++k) {
+        omega[row * N + k] = usable(sp.roots[k].status) ? sp.roots[k].omega : nan;
+        root_status[row * N + k] = static_cast<std::int8_t>(sp.roots[k].status);
+      }
+    }
+  }
+}
+
+using Status8 = py::array_t<std::int8_t>;
+
+py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads) {
+  const Setup s = setup_from(kw);
+  check(s);
+  const Array omega = gyricities(omega_in);
+  const auto n = static_cast<std::size_t>(omega.size());
+  const int N = branches(s.model);
+  py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
+  Status8 roots({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
+  Status8 status(static_cast<py::ssize_t>(n));
+  double* o = out.mutable_data();
+  std::int8_t* r = roots.mutable_data();
+  std::int8_t* st = status.mutable_data();
+  const double* g = omega.data();
+  {
+    py::gil_scoped_release free;  // the plate solve and the sweep touch no Python object
+    with_model(s.model, [&](auto model) {
+      const ModelSolver<double, decltype(model)::value> solver(s.params);
+      std::vector<typename decltype(solver)::spectrum_type> buf;
+      sweep_into(solver, g, n, o, r, st, threads, buf);
+    });
+  }
+  return py::make_tuple(out, roots, status);
+}
+
+// Many parameter sets on one gyricity grid: every set's sweep on one thread (the sets are the
+// parallel work), results as sweep() gives them set by set. A set out of range gets NaN rows,
+// status failed, and its message; unknown keywords and wrong types raise at once.
+py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& common, int threads) {
+  const Array omega = gyricities(omega_in);
+  const auto n = static_cast<std::size_t>(omega.size());
+  const auto count = static_cast<std::size_t>(sets.size());
+  const Setup base = setup_from(common);
+  std::vector<std::optional<Setup>> setups(count);
+  std::vector<std::string> errors(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!py::isinstance<py::dict>(sets[i]))
+      throw py::type_error("study: set " + std::to_string(i) + " must be a dict, got " +
+                           type_name(sets[i]));
+    py::dict kw;
+    for (const auto& item : common) kw[item.first] = item.second;
+    for (const auto& item : sets[i].cast<py::dict>()) kw[item.first] = item.second;
+    Setup s = setup_from(kw);
+    if (s.model != base.model)
+      throw py::value_error("study: set " + std::to_string(i) + " has model " +
+                            to_string(s.model) + ", the others " + to_string(base.model) +
+                            "; one model per study (its branch count shapes the arrays)");
+    try {
+      cli::check_parameters(s.params);
+      setups[i] = s;
+    } catch (const ParameterError& e) {
+      errors[i] = keyword_message(e);
+    }
+  }
+  const int N = branches(base.model);
+  const auto sn = static_cast<py::ssize_t>(count), pn = static_cast<py::ssize_t>(n);
+  py::array_t<double> out({sn, pn, static_cast<py::ssize_t>(N)});
+  Status8 roots({sn, pn, static_cast<py::ssize_t>(N)});
+  Status8 status({sn, pn});
+  double* o = out.mutable_data();
+  std::int8_t* r = roots.mutable_data();
+  std::int8_t* st = status.mutable_data();
+  const double* g = omega.data();
+  {
+    py::gil_scoped_release free;
+    with_model(base.model, [&](auto model) {
+      using SolverT = ModelSolver<double, decltype(model)::value>;
+      const long long sets_n = static_cast<long long>(count);
+#if defined(_OPENMP)
+      const int nt = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel num_threads(nt)
+#endif
+      {
+        std::vector<typename SolverT::spectrum_type> buf;
+#if defined(_OPENMP)
+#pragma omp for schedule(dynamic)
+#endif
+        for (long long i = 0; i < sets_n; ++i) {
+          const auto k = static_cast<std::size_t>(i);
+          double* oi = o + k * n * N;
+          std::int8_t* ri = r + k * n * N;
+          std::int8_t* si = st + k * n;
+          if (setups[k] && n > 0) {  // no points: the sets are only checked
+            try {
+              const SolverT solver(setups[k]->params);
+              sweep_into(solver, g, n, oi, ri, si, 1, buf);
+              continue;
+            } catch (const std::exception& e) {  // validated: only an internal failure lands here
+              errors[k] = e.what();
+            }
+          }
+          std::fill(oi, oi + n * N, nan);
+          std::fill(ri, ri + n * N, static_cast<std::int8_t>(Status::failed));
+          std::fill(si, si + n, static_cast<std::int8_t>(Status::failed));
+        }
+      }
+    });
+  }
+  py::list messages;
+  for (const std::string& e : errors) messages.append(e.empty() ? py::object(py::none()) : py::str(e));
+  return py::make_tuple(out, roots, status, messages);
+}
+
+// dω_k/dp at every point of a sweep, (n, N, names): NaN where the root is multiple or unusable.
+py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::string>& names,
+                                const py::dict& kw, int threads) {
+  const Setup s = setup_from(kw);
+  check(s);
+  if (is_polygon_plate(s.params.base))
+    throw py::value_error(std::string("sensitivity is available on the clamped, log-plate and "
+                                      "circular-plate bases, not on ") + to_string(s.params.base));
+  // each differentiable parameter by its keyword, and the gyricity as Omega
+  std::vector<std::string> known;
+  std::vector<Sensitivity> all;
+  for (int i = 0; i < sensitivity_count; ++i) {
+    const auto x = static_cast<Sensitivity>(i);
+    const ParameterSpec<double>* p = sensitivity_parameter(x);
+    if (!has_sensitivity(x)) continue;
+    known.push_back(p ? keyword(p->option) : "Omega");
+    all.push_back(x);
+  }
+  std::vector<Sensitivity> list;
+  for (const std::string& name : names) {
+    const auto at = std::find(known.begin(), known.end(), name);
+    if (at == known.end())
+      throw py::value_error("sensitivity: unknown parameter '" + name + "'; one of " +
+                            choices(known, ", ") + cli::suggestion(name, known));
+    list.push_back(all[static_cast<std::size_t>(at - known.begin())]);
+  }
+  const Array omega = gyricities(omega_in);
+  const auto n = static_cast<std::size_t>(omega.size());
+  const int N = branches(s.model);
+  py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N),
+                           static_cast<py::ssize_t>(list.size())});
+  double* o = out.mutable_data();
+  const double* g = omega.data();
+  {
+    py::gil_scoped_release free;
+    with_model(s.model, [&](auto model) {
+      using SolverT = ModelSolver<double, decltype(model)::value>;
+      constexpr int NB = SolverT::branches;
+      const SolverT solver(s.params);
+      const SensitivitySolver<SolverT> sens(solver);
+      std::vector<typename SolverT::spectrum_type> sp(n);
+      solve_points(solver, g, n, sp.data(), threads);
+      const long long nn = static_cast<long long>(n);
+#if defined(_OPENMP)
+      const int nt = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(nt)
+#endif
+      for (long long i = 0; i < nn; ++i) {
+        const auto d = sens.at(sp[static_cast<std::size_t>(i)]);
+        for (int k = 0; k < NB; ++k)
+          for (std::size_t p = 0; p < list.size(); ++p)
+            o[(static_cast<std::size_t>(i) * NB + k) * list.size() + p] =
+                usable(d[k].status) ? d[k][list[p]] : nan;
+      }
+    });
+  }
+  return out;
+}
+
+// Every crossing of each order: rows (order, branch, Omega, omega, status).
+py::dict critical(const std::vector<double>& orders, const py::dict& kw) {
+  const Setup s = setup_from(kw);
+  check(s);
+  for (double k : orders)
+    if (!(k > 0) || !std::isfinite(k))
+      throw py::value_error("orders must be finite and > 0, got " + cli::shortest(k));
+  std::vector<double> order, gyricity, omega;
+  std::vector<int> branch, status;
+  std::vector<std::string> missing;
+  {
+    py::gil_scoped_release free;
+    with_model(s.model, [&](auto model) {
+      const ModelSolver<double, decltype(model)::value> solver(s.params);
+      for (double k : orders) {
+        const auto cs = critical_speeds(solver, k);
+        for (int i = 0; i < cs.count; ++i) {
+          const auto& c = cs.crossings[i];
+          order.push_back(k);
+          branch.push_back(c.branch);
+          gyricity.push_back(usable(c.status) ? c.gyricity : nan);
+          omega.push_back(usable(c.status) ? c.omega : nan);
+          status.push_back(static_cast<int>(c.status));
+        }
+        missing.emplace_back(to_string(cs.missing));
+      }
+    });
+  }
+  py::dict d;
+  d["order"] = py::array_t<double>(static_cast<py::ssize_t>(order.size()), order.data());
+  d["branch"] = py::array_t<int>(static_cast<py::ssize_t>(branch.size()), branch.data());
+  d["Omega"] = py::array_t<double>(static_cast<py::ssize_t>(gyricity.size()), gyricity.data());
+  d["omega"] = py::array_t<double>(static_cast<py::ssize_t>(omega.size()), omega.data());
+  d["status"] = py::array_t<int>(static_cast<py::ssize_t>(status.size()), status.data());
+  d["missing"] = missing;
+  return d;
+}
+
+// The high-spin asymptotes as the `asymptotes` command gives them, per branch.
+py::dict asymptotes_of(const py::dict& kw) {
+  const Setup s = setup_from(kw);
+  check(s);
+  py::dict d;
+  with_model(s.model, [&](auto model) {
+    using SolverT = ModelSolver<double, decltype(model)::value>;
+    constexpr int N = SolverT::branches;
+    std::optional<SolverT> solver;
+    {
+      py::gil_scoped_release free;
+      solver.emplace(s.params);
+    }
+    const auto a = asymptotes(*solver);
+    std::vector<std::string> kind;
+    std::vector<double> coefficient, correction;
+    for (int k = 0; k < N; ++k) {
+      kind.emplace_back(k == 0 ? "precession" : k == N - 1 ? "nutation" : "locked");
+      coefficient.push_back(k == 0 ? a.precession : k == N - 1 ? a.nutation_slope : a.locked[k - 1]);
+      correction.push_back(a.correction[k]);
+    }
+    d["kind"] = kind;
+    d["coefficient"] = py::array_t<double>(N, coefficient.data());
+    d["correction"] = py::array_t<double>(N, correction.data());
+    d["nutation_offset"] = a.nutation_offset;
+  });
+  return d;
+}
+
+py::dict springs(const py::dict& kw) {
+  const Setup s = setup_from(kw);
+  check(s);
+  BaseSprings<long double> b;
+  {
+    py::gil_scoped_release free;
+    b = base_springs(detail::cast_parameters<long double>(s.params));
+  }
+  py::dict d;
+  d["clamped"] = b.clamped;
+  d["k_axial"] = static_cast<double>(b.k_axial);
+  d["k_tilt_y"] = static_cast<double>(b.k_tilt_y);
+  d["k_tilt_z"] = static_cast<double>(b.k_tilt_z);
+  d["error_axial"] = static_cast<double>(b.error_axial);
+  d["error_tilt_y"] = static_cast<double>(b.error_tilt_y);
+  d["error_tilt_z"] = static_cast<double>(b.error_tilt_z);
+  d["status"] = static_cast<int>(b.status);
+  return d;
+}
+
+// The CLI's CSV of a sweep: the bytes `perpgyro sweep` writes for the same points.
+py::bytes csv(const Array& omega_in, const Array& values, const Status8& roots,
+              const Status8& status, bool long_layout) {
+  const Array omega = gyricities(omega_in);
+  const auto n = static_cast<std::size_t>(omega.size());
+  if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(0)) != n ||
+      roots.ndim() != 2 || roots.shape(0) != values.shape(0) || roots.shape(1) != values.shape(1) ||
+      status.ndim() != 1 || static_cast<std::size_t>(status.shape(0)) != n)
+    throw py::value_error("csv: inconsistent shapes");
+  const int N = static_cast<int>(values.shape(1));
+  const cli::CsvTable table(long_layout ? cli::Format::long_ : cli::Format::wide, {{"", N}});
+  std::string out = table.header();
+  std::vector<Root<double>> row(static_cast<std::size_t>(N));
+  const auto code = [](std::int8_t c) {
+    if (c < 0 || c > static_cast<int>(Status::failed)) throw py::value_error("csv: bad status code");
+    return static_cast<Status>(c);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < N; ++k) {
+      row[static_cast<std::size_t>(k)].omega = values.data()[i * N + k];
+      row[static_cast<std::size_t>(k)].status = code(roots.data()[i * N + k]);
+    }
+    const cli::RootsView v{row.data(), N, code(status.data()[i])};
+    table.format(out, omega.data()[i], &v);
+  }
+  return py::bytes(out);
+}
+
+// The CLI's grid of points omin, omin + step, ..., omax (decimal steps exact).
+py::array_t<double> grid(double omin, double omax, double step) {
+  const Grid<double> g{omin, omax, step};
+  try {
+    g.validate();
+  } catch (const ParameterError& e) {
+    throw py::value_error(e.what());
+  }
+  const GridPoints<double> p = g.points();
+  py::array_t<double> out(static_cast<py::ssize_t>(g.size()));
+  double* o = out.mutable_data();
+  for (std::size_t i = 0; i < g.size(); ++i) o[i] = p.at(i);
+  return out;
+}
+
+py::list table() {
+  py::list rows;
+  const Parameters<double> defaults;
+  for (const ParameterSpec<double>& s : parameter_table<double>) {
+    py::dict r;
+    r["keyword"] = keyword(s.option);
+    r["option"] = s.option;
+    r["member"] = s.member;
+    r["what"] = s.what;
+    r["unit"] = s.unit;
+    r["range"] = s.range();
+    r["plate"] = s.plate;
+    r["default"] = s.field ? py::object(py::float_(defaults.*s.field)) : py::object(py::none());
+    r["unset"] = s.unset ? py::object(py::str(s.unset)) : py::object(py::none());
+    rows.append(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+}  // namespace perpgyro::python
+
+PYBIND11_MODULE(_core, m) {
+  using namespace perpgyro;
+  using namespace perpgyro::python;
+  m.doc() = "perpgyro's compiled core; use the perpgyro package";
+  m.attr("__version__") = PERPGYRO_VERSION_STRING;
+  py::list statuses, models;
+  for (int i = 0; i <= static_cast<int>(Status::failed); ++i)
+    statuses.append(to_string(static_cast<Status>(i)));
+  m.attr("status_names") = statuses;
+  for (Model x : all_models)
+    models.append(py::make_tuple(to_string(x), branches(x), with_model(x, [](auto model) {
+                                   return ModelTraits<decltype(model)::value>::title;
+                                 })));
+  m.attr("models") = models;
+  m.def("table", &python::table);
+  m.def("keywords", &python::keywords);
+  m.def("check", [](const py::dict& kw) { check(setup_from(kw)); });
+  m.def("grid", &python::grid);
+  m.def("sweep", &python::sweep);
+  m.def("study", &python::study);
+  m.def("sensitivity", &python::sensitivity);
+  m.def("critical", &python::critical);
+  m.def("asymptotes", &python::asymptotes_of);
+  m.def("base_springs", &python::springs);
+  m.def("csv", &python::csv);
+}
+

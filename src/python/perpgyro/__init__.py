@@ -1,0 +1,129 @@
+"""Eigenfrequency branches of the perpendicular gyroscope (Madine & Colquitt 2024).
+
+The functions take the model's parameters as keywords: the command-line tool's option names
+with ``-`` as ``_`` (``H``, ``L``, ``ax``, ``junction_angle``, ``thickness``, ``side_y``, ...),
+plus ``model`` and ``base``. Unset parameters take the paper's Table 1 values; ``None`` means
+unset. Every value is checked as the tool checks it: a value out of range raises ValueError
+with the tool's message, an unknown keyword or a value of the wrong type raises TypeError.
+
+    >>> import perpgyro
+    >>> s = perpgyro.sweep(perpgyro.grid(0, 1600, 1), L=0.5)
+    >>> s.omega.shape
+    (1601, 6)
+"""
+
+import enum as _enum
+
+import numpy as _np
+
+from . import _core
+from ._study import Study, study
+from ._sweep import Sweep
+
+__version__ = _core.__version__
+__all__ = [
+    "Status", "Sweep", "Study", "grid", "sweep", "study", "map", "sensitivity", "critical",
+    "asymptotes", "base_springs", "parameters", "models", "check",
+]
+
+Status = _enum.IntEnum("Status", [(n, i) for i, n in enumerate(_core.status_names)])
+Status.__doc__ = """Outcome of a root or a point; ok, multiple and ill_conditioned are usable
+(multiple: a repeated root; ill_conditioned: accurate to 1e-6 only), not_converged and failed
+are not (their omega is NaN)."""
+
+
+def parameters():
+    """The parameter table: one dict per parameter (keyword, option, member, what, unit, range,
+    plate, default, unset), in the tool's help order."""
+    return _core.table()
+
+
+def models():
+    """{name: (branches, title)} of every model."""
+    return {name: (n, title) for name, n, title in _core.models}
+
+
+def check(**params):
+    """Raises as the solvers would (ValueError, TypeError) unless the parameters are valid."""
+    _core.check(params)
+
+
+def grid(omin=0.0, omax=1600.0, step=1.0):
+    """The tool's Omega grid: omin, omin + step, ..., up to omax (included when on the grid).
+    Decimal steps give the decimals meant (0.1 + 2*0.1 is 0.3), exactly as ``perpgyro sweep``."""
+    return _core.grid(float(omin), float(omax), float(step))
+
+
+def _gyricities(Omega):
+    if Omega is None:
+        return grid()
+    if _np.iscomplexobj(Omega):
+        raise TypeError("Omega must be real, got complex values")
+    a = _np.asarray(Omega, dtype=_np.float64)
+    if a.ndim == 0:
+        a = a.reshape(1)
+    return _np.ascontiguousarray(a)
+
+
+def _threads(threads):
+    if isinstance(threads, bool) or not isinstance(threads, (int, _np.integer)) or threads < 0:
+        raise ValueError(f"threads must be an int >= 0 (0: all cores), got {threads!r}")
+    return int(threads)
+
+
+def sweep(Omega=None, *, threads=0, **params):
+    """The eigenfrequencies at every gyricity of ``Omega`` [rad/s] (1-D; default: ``grid()``).
+
+    Returns a Sweep. Where ``Omega`` is ``grid(omin, omax, step)``, the values are those of
+    ``perpgyro sweep --omin .. --omax .. --step ..`` bit for bit, whatever ``threads``.
+    """
+    Omega = _gyricities(Omega)
+    omega, root_status, status = _core.sweep(Omega, params, _threads(threads))
+    return Sweep(Omega, omega, root_status, status, params)
+
+
+def map(name, values, Omega=None, *, threads=0, client=None, chunk=1000, **params):
+    """The branches over ``Omega`` for each value of the parameter ``name`` (a keyword): a
+    Study of one set per value, as ``perpgyro map --vary``, with ``.values`` and ``.name``."""
+    keywords = [r["keyword"] for r in _core.table()] + ["side"]
+    if name not in keywords:
+        raise ValueError(f"map: unknown parameter {name!r}; one of {', '.join(keywords)}")
+    if name in params:
+        raise TypeError(f"map: {name} is varied; do not also give it as a keyword")
+    values = _np.asarray(values, dtype=_np.float64).reshape(-1)
+    result = study({name: values}, Omega, threads=threads, client=client, chunk=chunk, **params)
+    result.name, result.values = name, values
+    return result
+
+
+def sensitivity(Omega, names, *, threads=0, **params):
+    """d omega_k / d p at every gyricity of ``Omega`` for each p of ``names`` (keywords, or
+    "Omega" for the branch slope), in rad/s per unit of p (per degree for junction_angle):
+    {name: array (n, N)}, NaN where a root is multiple or unusable."""
+    if isinstance(names, str):
+        names = [names]
+    names = list(names)
+    Omega = _gyricities(Omega)
+    d = _core.sensitivity(Omega, names, params, _threads(threads))
+    return {n: d[:, :, i] for i, n in enumerate(names)}
+
+
+def critical(orders, **params):
+    """The exact crossings of every branch with the lines omega = k Omega, k in ``orders``:
+    a dict of arrays order, branch, Omega, omega, status (one entry per crossing) and
+    ``missing``, per order the reason a branch has no crossing ("none" when every one has)."""
+    orders = [float(k) for k in _np.atleast_1d(_np.asarray(orders, dtype=_np.float64))]
+    return _core.critical(orders, params)
+
+
+def asymptotes(**params):
+    """The high-spin asymptotes per branch: kind (precession, locked, nutation), coefficient
+    (omega_1 ~ c/|Omega|, the middle branches ~ c, omega_N ~ c*|Omega|), correction
+    (omega = asymptote*(1 + correction/Omega^2 + ...)), and nutation_offset."""
+    return _core.asymptotes(params)
+
+
+def base_springs(**params):
+    """The base's springs on the X-beam (k_axial [N/m], k_tilt_y, k_tilt_z [N m/rad]; infinite
+    on the clamped base), their estimated errors and the plate solve's status."""
+    return _core.base_springs(params)

@@ -1,0 +1,195 @@
+"""perpgyro.sweep against the command-line tool (the same C++ routes, so bit for bit), and
+facts of the model through the Python keywords."""
+
+import numpy as np
+import pytest
+
+import perpgyro
+from conftest import read_csv, same
+
+
+def cli_omega(table, N):
+    return np.column_stack([table[f"omega_{k}"] for k in range(1, N + 1)])
+
+
+CASES = [
+    ([], {}),
+    (["--omin", "-40", "--omax", "40", "--step", "0.1"], {}),
+    (["--base", "circular-plate", "--omax", "300"], {"base": "circular-plate"}),
+    (["--base", "log-plate", "--omax", "300", "--L", "0.3"], {"base": "log-plate", "L": 0.3}),
+    (["--base", "square-plate", "--omax", "50", "--side", "2.5"],
+     {"base": "square-plate", "side": 2.5}),
+    (["--model", "parallel", "--omax", "500"], {"model": "parallel"}),
+    (["--model", "ex-ctbc", "--omax", "500"], {"model": "ex-ctbc"}),
+    (["--junction-angle", "75", "--omax", "400"], {"junction_angle": 75}),
+]
+
+
+@pytest.mark.parametrize("args,params", CASES)
+def test_sweep_equals_the_tool_bit_for_bit(cli, args, params):
+    table = read_csv(cli("sweep", *args).stdout)
+    g = dict(zip(args[::2], args[1::2]))
+    grid = perpgyro.grid(float(g.get("--omin", 0)), float(g.get("--omax", 1600)),
+                         float(g.get("--step", 1)))
+    s = perpgyro.sweep(grid, **params)
+    assert same(s.Omega, table["Omega"])
+    assert same(s.omega, cli_omega(table, s.branches))
+    names = np.asarray(perpgyro._core.status_names, dtype=object)[s.point_status]
+    assert list(names) == list(table["status"])
+
+
+@pytest.mark.parametrize("layout", ["wide", "long"])
+def test_to_csv_is_the_tools_csv_byte_for_byte(cli, tmp_path, layout):
+    args = ["--omax", "200", "--step", "0.5", "--base", "circular-plate", "--format", layout]
+    expected = cli("sweep", *args).stdout
+    s = perpgyro.sweep(perpgyro.grid(0, 200, 0.5), base="circular-plate")
+    path = tmp_path / "s.csv"
+    s.to_csv(path, layout=layout)
+    assert path.read_bytes() == expected
+    assert s.csv(layout).encode() == expected
+
+
+def test_an_unusable_root_is_written_as_nan():
+    # the tool's rule, in the same writer: a root whose status is not usable has no value
+    s = perpgyro.sweep([0.0, 1.0])
+    s.status[1, 2] = perpgyro.Status.not_converged
+    s.point_status[1] = perpgyro.Status.not_converged
+    line = s.csv().splitlines()[2].split(",")
+    assert line[3] == "nan" and line[-1] == "not_converged" and line[2] != "nan"
+
+
+def test_every_keyword_reaches_the_model_as_the_tools_option(cli):
+    # each row of the parameter table, moved off its default, gives the tool's result for the
+    # same option: no keyword is dropped or sent to another parameter
+    moved = {"junction_angle": 80.0, "nu": 0.25}
+    for row in perpgyro.parameters():
+        key, option = row["keyword"], row["option"]
+        value = moved.get(key, 1.1 * (row["default"] if row["default"] is not None else 2.0))
+        base = "rectangular-plate" if key in ("side_y", "side_z") else "circular-plate"
+        if key == "R":
+            value = 1.3
+        args = ["--base", base, "--omax", "30", "--step", "15", f"--{option}", repr(value)]
+        table = read_csv(cli("sweep", *args).stdout)
+        s = perpgyro.sweep(perpgyro.grid(0, 30, 15), base=base, **{key: value})
+        assert same(s.omega, cli_omega(table, 6)), key
+        default = perpgyro.sweep(perpgyro.grid(0, 30, 15), base=base)
+        assert not same(s.omega, default.omega), f"{key} changes nothing"
+
+
+def test_threads_do_not_change_a_bit():
+    grid = perpgyro.grid(0, 3000, 0.5)
+    one = perpgyro.sweep(grid, threads=1)
+    assert same(one.omega, perpgyro.sweep(grid, threads=2).omega)
+    assert same(one.omega, perpgyro.sweep(grid, threads=5).omega)
+    assert same(one.status, perpgyro.sweep(grid).status)
+
+
+def test_any_order_of_points_gives_the_same_branches():
+    # continuation from point to point is only a start: reversed and shuffled grids agree with
+    # the sweep to the solver's accuracy (1e-12 relative), not by replaying it
+    grid = perpgyro.grid(0, 1000, 1)
+    ref = perpgyro.sweep(grid).omega
+    order = np.random.default_rng(3).permutation(len(grid))
+    shuffled = perpgyro.sweep(grid[order]).omega
+    assert np.allclose(shuffled, ref[order], rtol=1e-11, atol=0)
+    assert np.allclose(perpgyro.sweep(grid[::-1]).omega, ref[::-1], rtol=1e-11, atol=0)
+
+
+def test_nutation_slope_is_I1_over_I0():
+    # the paper's high-spin limit: omega_6 / Omega -> I1 / I0, whatever the beams
+    for I0, I1 in [(4.0, 2.0), (4.0, 3.0), (2.0, 0.5)]:
+        s = perpgyro.sweep([1e6], I0=I0, I1=I1)
+        assert s.omega[0, 5] / 1e6 == pytest.approx(I1 / I0, rel=1e-6)
+
+
+def test_clamped_base_ignores_the_plate():
+    # the plate's values only matter on a plate base (they are still checked)
+    a = perpgyro.sweep([0.0, 50.0])
+    b = perpgyro.sweep([0.0, 50.0], R=3.0, thickness=0.05, Ep=1e9, nu=0.1)
+    assert same(a.omega, b.omega)
+
+
+def test_side_sets_both_sides():
+    a = perpgyro.sweep([0.0], base="rectangular-plate", side=2.5)
+    b = perpgyro.sweep([0.0], base="rectangular-plate", side_y=2.5, side_z=2.5)
+    assert same(a.omega, b.omega)
+
+
+def test_params_round_trip():
+    s = perpgyro.sweep([0.0, 10.0], L=0.3, base="log-plate")
+    assert s.params["L"] == 0.3 and s.params["base"] == "log-plate" and s.params["Iz"] is None
+    assert same(perpgyro.sweep([0.0, 10.0], **s.params).omega, s.omega)
+
+
+def test_scalar_and_empty_gyricities():
+    assert perpgyro.sweep(25.0).omega.shape == (1, 6)
+    e = perpgyro.sweep([])
+    assert e.omega.shape == (0, 6) and e.csv() == perpgyro.sweep([0.0]).csv().splitlines()[0] + "\n"
+
+
+def test_to_pandas_has_the_csvs_columns():
+    pd = pytest.importorskip("pandas")
+    s = perpgyro.sweep(perpgyro.grid(0, 20, 1))
+    df = s.to_pandas()
+    assert list(df.columns) == s.csv().splitlines()[0].split(",")
+    assert same(df["omega_3"].to_numpy(), s.omega[:, 2])
+    long = s.to_pandas("long")
+    assert len(long) == 21 * 6 and list(long.columns) == ["Omega", "branch", "omega", "status"]
+    assert isinstance(df, pd.DataFrame)
+
+
+def test_sensitivity_equals_the_tools_columns(cli):
+    args = ["--omax", "100", "--step", "5", "--sensitivity", "L,Omega,junction-angle,ax"]
+    table = read_csv(cli("sweep", *args).stdout)
+    d = perpgyro.sensitivity(perpgyro.grid(0, 100, 5), ["L", "Omega", "junction_angle", "ax"])
+    for name, column in [("L", "L"), ("Omega", "Omega"), ("junction_angle", "junction-angle"),
+                         ("ax", "ax")]:
+        expected = np.column_stack([table[f"domega_{k}_d{column}"] for k in range(1, 7)])
+        assert same(d[name], expected), name
+
+
+def test_sensitivity_of_L_is_the_slope_of_a_sweep_in_L():
+    # an independent route: central differences of two sweeps
+    h = 1e-5
+    grid = [0.0, 40.0, 200.0]
+    up = perpgyro.sweep(grid, L=0.5 + h).omega
+    down = perpgyro.sweep(grid, L=0.5 - h).omega
+    d = perpgyro.sensitivity(grid, "L")["L"]
+    assert np.allclose(d, (up - down) / (2 * h), rtol=1e-6, atol=1e-6)
+
+
+def test_critical_equals_the_tool(cli):
+    table = read_csv(cli("critical", "--orders", "1,3", "--base", "circular-plate").stdout)
+    c = perpgyro.critical([1, 3], base="circular-plate")
+    assert same(c["order"], table["order"]) and same(c["branch"], table["branch"])
+    assert same(c["Omega"], table["Omega"]) and same(c["omega"], table["omega"])
+
+
+def test_critical_lies_on_its_line_and_on_a_branch():
+    c = perpgyro.critical([2])
+    assert np.allclose(c["omega"], 2 * c["Omega"], rtol=1e-14)
+    for W, w, k in zip(c["Omega"], c["omega"], c["branch"]):
+        assert perpgyro.sweep([W]).omega[0, k - 1] == pytest.approx(w, rel=1e-10)
+
+
+def test_asymptotes_equal_the_tool(cli):
+    table = read_csv(cli("asymptotes", "--L", "0.3").stdout)
+    a = perpgyro.asymptotes(L=0.3)
+    assert list(a["kind"]) == list(table["asymptote"])
+    assert same(a["coefficient"], table["coefficient"])
+    assert same(a["correction"], table["correction"])
+
+
+def test_base_springs():
+    assert perpgyro.base_springs()["clamped"]
+    s = perpgyro.base_springs(base="circular-plate")
+    # a plate of radius R about a rigid inclusion: stiffer as the plate gets thicker, as D = E h^3
+    t = perpgyro.base_springs(base="circular-plate", thickness=0.02)
+    assert t["k_axial"] == pytest.approx(8 * s["k_axial"], rel=1e-12)
+    assert t["k_tilt_y"] == pytest.approx(8 * s["k_tilt_y"], rel=1e-12)
+
+
+def test_grid_is_the_tools_grid(cli):
+    table = read_csv(cli("sweep", "--omin", "0.1", "--omax", "2.3", "--step", "0.1").stdout)
+    assert same(perpgyro.grid(0.1, 2.3, 0.1), table["Omega"])
+    assert perpgyro.grid(0, 0.3, 0.1)[3] == 0.3

@@ -16,3 +16,11 @@ endif()
 add_executable(tip_stiffness tip_stiffness.cpp)
 target_link_libraries(tip_stiffness PRIVATE perpgyro::compiled)
 perpgyro_warnings(tip_stiffness)
+
+# the C++ sweep a Python call makes, for bench/python.py
+add_executable(sweep_baseline sweep_baseline.cpp)
+target_link_libraries(sweep_baseline PRIVATE perpgyro::compiled)
+perpgyro_warnings(sweep_baseline)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(sweep_baseline PRIVATE OpenMP::OpenMP_CXX)
+endif()

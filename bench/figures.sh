@@ -49,3 +49,7 @@ printf 'N = 1000000, T = 2, CSV to a file: '
   "$tool" sweep -q --omax 1000000 --threads 2 -o "$tmp/big.csv" 2>&1
 echo "  ($(wc -c < "$tmp/big.csv") bytes, $(wc -l < "$tmp/big.csv") lines)"
 uptime
+if [ -e "$build/python/perpgyro/__init__.py" ]; then
+  echo "== Python package (bench/python.py)"
+  PYTHONPATH="$build/python" /usr/bin/env python3 "$here/python.py" "$build" 7 2>/dev/null
+fi

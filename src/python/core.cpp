@@ -4,10 +4,12 @@
 // with '-' as '_', so that a row added to the table is a keyword here too.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/complex.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <exception>
 #include <limits>
@@ -15,6 +17,7 @@
 #include <perpgyro/analysis/asymptotes.hpp>
 #include <perpgyro/analysis/critical.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
+#include <perpgyro/analysis/tip_modes.hpp>
 #include <perpgyro/sweep.hpp>
 #include <perpgyro/version.hpp>
 #include <string>
@@ -445,6 +448,98 @@ py::dict springs(const py::dict& kw) {
   return d;
 }
 
+// The columns of `perpgyro modes` that every model has, by the tool's rules: a mode without a
+// vector (a root not usable, or multiple) has NaN and undetermined where the tool writes them.
+struct ModeColumns {
+  std::vector<int> branch, status, sense;
+  std::vector<double> omega, ellipticity, residual, axis_ellipticity;
+  std::vector<std::string> whirl, axis_whirl;
+  std::vector<std::complex<double>> tip;  // branch-major, dofs per branch
+
+  template <class M>
+  void add(const M& m, bool has, int dofs) {
+    branch.push_back(m.branch);
+    omega.push_back(usable(m.status) ? m.omega : nan);
+    whirl.emplace_back(to_string(has ? m.whirl : Whirl::undetermined));
+    ellipticity.push_back(has ? m.tip_orbit.ellipticity : nan);
+    residual.push_back(m.residual);
+    status.push_back(static_cast<int>(m.status));
+    sense.push_back(m.tip_orbit.sense);
+    axis_whirl.emplace_back(to_string(has ? m.axis_whirl : Whirl::undetermined));
+    axis_ellipticity.push_back(has ? m.axis_orbit.ellipticity : nan);
+    for (int i = 0; i < dofs; ++i) tip.push_back(m.tip(i));
+  }
+  void into(py::dict& d, int dofs) const {
+    const auto n = static_cast<py::ssize_t>(branch.size());
+    d["branch"] = py::array_t<int>(n, branch.data());
+    d["omega"] = py::array_t<double>(n, omega.data());
+    d["whirl"] = whirl;
+    d["ellipticity"] = py::array_t<double>(n, ellipticity.data());
+    d["residual"] = py::array_t<double>(n, residual.data());
+    d["status"] = py::array_t<int>(n, status.data());
+    d["sense"] = py::array_t<int>(n, sense.data());
+    d["axis_whirl"] = axis_whirl;
+    d["axis_ellipticity"] = py::array_t<double>(n, axis_ellipticity.data());
+    d["tip"] = py::array_t<std::complex<double>>({n, static_cast<py::ssize_t>(dofs)}, tip.data());
+  }
+};
+
+// The modes at one gyricity, as `perpgyro modes` computes them: on the perpendicular model at
+// the right angle the null vectors of Q with the junction and the base, else the tip pencil's.
+py::dict modes(double gyricity, const py::dict& kw) {
+  const Setup s = setup_from(kw);
+  check(s);
+  if (!std::isfinite(gyricity))
+    throw py::value_error("Omega (gyricity [rad/s]) must be a finite number, got " +
+                          cli::shortest(gyricity));
+  py::dict d;
+  ModeColumns c;
+  std::vector<std::complex<double>> junction, base;
+  std::vector<double> junction_ellipticity;
+  std::vector<std::string> junction_whirl;
+  const bool frame = s.model == Model::perpendicular && s.params.junction_angle == 90;
+  int dofs = 0;
+  {
+    py::gil_scoped_release free;
+    if (frame) {
+      const Solver<double> solver(s.params);
+      const ModeShapes<double> shapes(solver);
+      dofs = 6;
+      for (const Mode<double>& m : shapes.modes(solver.solve(gyricity))) {
+        const bool has = std::isfinite(std::abs(m.junction(0)));
+        c.add(m, has, 6);
+        junction_whirl.emplace_back(to_string(has ? m.junction_whirl : Whirl::undetermined));
+        junction_ellipticity.push_back(has ? m.junction_orbit.ellipticity : nan);
+        for (int i = 0; i < 6; ++i) junction.push_back(m.junction(i));
+        base.insert(base.end(), {m.U_p, m.phi_y, m.phi_z});
+      }
+    } else {
+      with_model(s.model, [&](auto model) {
+        using SolverT = ModelSolver<double, decltype(model)::value>;
+        constexpr int N = SolverT::branches;
+        const SolverT solver(s.params);
+        dofs = N;
+        for (const TipMode<double, N>& m : tip_modes(solver).modes(solver.solve(gyricity)))
+          c.add(m, std::isfinite(std::abs(m.tip(0))), N);
+      });
+    }
+  }
+  c.into(d, dofs);
+  py::list names;
+  with_model(s.model, [&](auto model) {
+    for (const char* n : ModelTraits<decltype(model)::value>::dof_names) names.append(n);
+  });
+  d["dofs"] = names;
+  if (frame) {
+    const auto n = static_cast<py::ssize_t>(c.branch.size());
+    d["junction_whirl"] = junction_whirl;
+    d["junction_ellipticity"] = py::array_t<double>(n, junction_ellipticity.data());
+    d["junction"] = py::array_t<std::complex<double>>({n, py::ssize_t(6)}, junction.data());
+    d["base"] = py::array_t<std::complex<double>>({n, py::ssize_t(3)}, base.data());
+  }
+  return d;
+}
+
 // The CLI's CSV of a sweep: the bytes `perpgyro sweep` writes for the same points.
 py::bytes csv(const Array& omega_in, const Array& values, const Status8& roots,
               const Status8& status, bool long_layout) {
@@ -532,6 +627,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("sweep", &python::sweep);
   m.def("study", &python::study);
   m.def("sensitivity", &python::sensitivity);
+  m.def("modes", &python::modes);
   m.def("critical", &python::critical);
   m.def("asymptotes", &python::asymptotes_of);
   m.def("base_springs", &python::springs);

@@ -47,3 +47,17 @@ def test_campbell_options():
     ax = perpgyro.plot.campbell(s)
     assert ax.get_title() == "Parallel gyroscope, clamped base"
     plt.close(ax.figure)
+
+
+def test_modes_draws_each_tip_orbit(tmp_path):
+    m = perpgyro.modes(1000.0)
+    axes = perpgyro.plot.modes(m)
+    assert len(axes) == 6
+    # the drawn orbit is the tip's (u, v) amplitude turned over one period
+    x, y = axes[5].get_lines()[0].get_data()
+    assert np.isclose(x[0], m["tip"][5, 0].real) and np.isclose(y[0], m["tip"][5, 1].real)
+    assert "forward whirl" in axes[5].get_title()
+    axes[0].figure.savefig(tmp_path / "modes.png", dpi=60)
+    plt.close(axes[0].figure)
+    with pytest.raises(ValueError, match="not a branch"):
+        perpgyro.plot.modes(perpgyro.modes(10.0, model="parallel"), branches=[6])

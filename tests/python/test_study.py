@@ -82,7 +82,10 @@ def test_a_dask_cluster_gives_the_local_results():
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
         remote = perpgyro.study(s, GRID, base="circular-plate", client=client, chunk=5)
+        # again on the same client, as a notebook does: the first grid is still being released
+        again = perpgyro.study(s, GRID, base="circular-plate", client=client, chunk=7)
         pids = client.run(lambda: __import__("os").getpid())
     assert len(set(pids.values())) == 2
     assert same(remote.omega, local.omega) and same(remote.status, local.status)
     assert same(remote.point_status, local.point_status) and remote.errors == local.errors
+    assert same(again.omega, local.omega) and again.errors == local.errors

@@ -193,3 +193,46 @@ def test_grid_is_the_tools_grid(cli):
     table = read_csv(cli("sweep", "--omin", "0.1", "--omax", "2.3", "--step", "0.1").stdout)
     assert same(perpgyro.grid(0.1, 2.3, 0.1), table["Omega"])
     assert perpgyro.grid(0, 0.3, 0.1)[3] == 0.3
+
+
+@pytest.mark.parametrize("args,params", [
+    (["--Omega", "100"], {}),
+    (["--Omega", "-35.5", "--base", "circular-plate"], {"base": "circular-plate"}),
+    (["--Omega", "0"], {}),  # the near-double roots at rest
+    (["--Omega", "80", "--junction-angle", "70"], {"junction_angle": 70}),
+    (["--Omega", "120", "--model", "parallel"], {"model": "parallel"}),
+    (["--Omega", "120", "--model", "ex-ctbc"], {"model": "ex-ctbc"}),
+])
+def test_modes_equal_the_tools_columns(cli, args, params):
+    table = read_csv(cli("modes", *args, check=False).stdout)
+    m = perpgyro.modes(float(args[1]), **params)
+    for key in ("branch", "omega", "ellipticity", "residual", "sense", "axis_ellipticity"):
+        assert same(m[key], table[key]), key
+    assert list(m["whirl"]) == list(table["whirl"]) and list(m["axis_whirl"]) == list(table["axis_whirl"])
+    short = {"theta_x": "thx", "theta_y": "thy", "theta_z": "thz"}
+    for j, dof in enumerate(m["dofs"]):
+        d = short.get(dof, dof)
+        assert same(m["tip"][:, j].real, table[f"tip_{d}_re"]), dof
+        assert same(m["tip"][:, j].imag, table[f"tip_{d}_im"]), dof
+    if "junction" in m:
+        assert list(m["junction_whirl"]) == list(table["junction_whirl"])
+        assert same(m["base"][:, 0].real, table["base_Up_re"])
+        assert same(m["junction"][:, 3].imag, table["junction_thx_im"])
+
+
+def test_modes_whirl_as_rotordynamics_says():
+    # the falling branch (omega_1 ~ P/Omega) whirls backward, the rising nutation branch
+    # (omega_N ~ I1/I0 Omega) forward, on every model; the frequencies are the sweep's
+    for model in ("perpendicular", "ex-ctbc", "parallel"):
+        m = perpgyro.modes(1000.0, model=model)
+        # (the parallel model's axial mode, linear, may lie above the nutation)
+        whirling = [w for w in m["whirl"] if w != "linear"]
+        assert whirling[0] == "backward" and whirling[-1] == "forward", model
+        assert np.allclose(m["omega"], perpgyro.sweep([1000.0], model=model).omega[0], rtol=1e-12)
+        # scaled so that the largest amplitude is 1: the junction's where there is a frame
+        scaled = m["junction"] if "junction" in m else m["tip"]
+        assert np.allclose(np.abs(scaled).max(axis=1), 1, rtol=1e-14), model
+    with pytest.raises(TypeError, match="one real number"):
+        perpgyro.modes([1.0, 2.0])
+    with pytest.raises(ValueError, match="must be a finite number, got inf"):
+        perpgyro.modes(float("inf"))

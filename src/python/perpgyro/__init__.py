@@ -22,7 +22,7 @@ from ._sweep import Sweep
 
 __version__ = _core.__version__
 __all__ = [
-    "Status", "Sweep", "Study", "grid", "sweep", "study", "map", "sensitivity", "critical",
+    "Status", "Sweep", "Study", "grid", "sweep", "study", "map", "modes", "sensitivity", "critical",
     "asymptotes", "base_springs", "parameters", "models", "check",
 ]
 
@@ -106,6 +106,26 @@ def sensitivity(Omega, names, *, threads=0, **params):
     Omega = _gyricities(Omega)
     d = _core.sensitivity(Omega, names, params, _threads(threads))
     return {n: d[:, :, i] for i, n in enumerate(names)}
+
+
+def modes(Omega, **params):
+    """The modes of every branch at the gyricity ``Omega`` [rad/s], as ``perpgyro modes``:
+    a dict of per-branch arrays: branch, omega, whirl (forward, backward, linear, undetermined:
+    the tip orbit's sense relative to the spin), ellipticity, residual, status, sense,
+    axis_whirl, axis_ellipticity, and tip (branches, dofs) complex amplitudes of the tip DOFs
+    named by ``dofs`` (the largest real and 1). On the perpendicular model at the right angle
+    also junction_whirl, junction_ellipticity, junction (branches, 6) and base (branches, 3:
+    U_p, phi_y, phi_z). A branch without a single mode (a multiple or unusable root) has NaN
+    amplitudes and whirl undetermined."""
+    if isinstance(Omega, bool) or _np.ndim(Omega) != 0:
+        raise TypeError(f"Omega must be one real number, got {type(Omega).__name__}")
+    d = _core.modes(float(Omega), params)
+    for key in ("whirl", "axis_whirl", "junction_whirl"):
+        if key in d:
+            d[key] = _np.asarray(d[key], dtype=object)
+    d["Omega"] = float(Omega)
+    d["model"] = params.get("model") or "perpendicular"
+    return d
 
 
 def critical(orders, **params):

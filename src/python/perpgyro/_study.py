@@ -90,7 +90,9 @@ def study(param_sets, Omega=None, *, client=None, chunk=1000, threads=None, **co
     # every set's keywords checked here (a TypeError at once, not on a worker), on no points
     empty = _core.study(Omega[:0], sets or [{}], common, 1)
     N = empty[0].shape[2]
-    grid = client.scatter(Omega, broadcast=True)  # sent once, not with every chunk
+    # sent once, not with every chunk; a key of its own (hash=False): a grid scattered by an
+    # earlier study, still being released, must not be taken for this one
+    grid = client.scatter(Omega, broadcast=True, hash=False)
     parts = [sets[i:i + chunk] for i in range(0, len(sets), chunk)]
     futures = client.map(_run, [grid] * len(parts), parts, [common] * len(parts),
                          [t] * len(parts), pure=False)

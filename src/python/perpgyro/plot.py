@@ -66,3 +66,44 @@ def campbell(sweep, ax=None, *, branches=None, omega_range=None, title=None, leg
         ax.legend(loc="best", fontsize="small")
     ax.grid(True, lw=0.3, alpha=0.5)
     return ax
+
+
+# The DOFs whose orbit turns about the spin axis, per model (the tool's orbit planes).
+_ORBIT = {"perpendicular": ("u", "v"), "ex-ctbc": ("u", "v"), "parallel": ("v", "w")}
+
+
+def modes(modes, axes=None, *, branches=None):
+    """Draws the tip orbit of each branch of ``perpgyro.modes(...)`` over one period, in the
+    plane normal to the spin axis, with its whirl; returns the axes (one per branch drawn)."""
+    import matplotlib.pyplot as plt
+
+    a, b = (modes["dofs"].index(n) for n in _ORBIT[modes["model"]])
+    shown = list(modes["branch"]) if branches is None else [int(k) for k in branches]
+    rows = {int(k): i for i, k in enumerate(modes["branch"])}
+    for k in shown:
+        if k not in rows:
+            raise ValueError(f"branches: {k} is not a branch of these modes")
+    if axes is None:
+        _, axes = plt.subplots(1, len(shown), figsize=(2.6 * len(shown), 3.0),
+                               constrained_layout=True, squeeze=False)
+        axes = axes[0]
+    if len(axes) != len(shown):
+        raise ValueError(f"{len(axes)} axes for {len(shown)} branches")
+    phase = np.linspace(0, 2 * np.pi, 181)
+    turn = np.exp(1j * phase)
+    for ax, k in zip(axes, shown):
+        i = rows[k]
+        x, y = (turn * modes["tip"][i, a]).real, (turn * modes["tip"][i, b]).real
+        ax.plot(x, y, color=f"C{k - 1}", lw=1.5)
+        if np.isfinite(x).all():
+            ax.annotate("", (x[8], y[8]), (x[0], y[0]),
+                        arrowprops={"arrowstyle": "->", "color": f"C{k - 1}"})
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_title(f"branch {k}: {modes['omega'][i]:.5g} rad/s\n{modes['whirl'][i]} whirl, "
+                     f"ellipticity {modes['ellipticity'][i]:.2g}", fontsize="small")
+        names = _ORBIT[modes["model"]]
+        ax.set_xlabel(f"tip {names[0]}", fontsize="small")
+        ax.set_ylabel(f"tip {names[1]}", fontsize="small")
+        ax.tick_params(labelsize="x-small")
+        ax.grid(True, lw=0.3, alpha=0.5)
+    return axes

@@ -16,6 +16,7 @@
 #include <optional>
 #include <perpgyro/analysis/asymptotes.hpp>
 #include <perpgyro/analysis/critical.hpp>
+#include <perpgyro/analysis/crossings.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 #include <perpgyro/sweep.hpp>
@@ -540,6 +541,54 @@ py::dict modes(double gyricity, const py::dict& kw) {
   return d;
 }
 
+// Every local minimum of each gap between neighbouring branches over the grid, located to
+// 1e-9 rad/s, as `perpgyro sweep --crossings`: avoided crossings and true ones told apart.
+py::dict crossings(double omin, double omax, double step, const py::dict& kw, int threads) {
+  const Setup s = setup_from(kw);
+  check(s);
+  const Grid<double> g{omin, omax, step};
+  try {
+    g.validate();
+  } catch (const ParameterError& e) {
+    throw py::value_error(e.what());
+  }
+  std::vector<GapMinimum<double>> found;
+  {
+    py::gil_scoped_release free;
+    with_model(s.model, [&](auto model) {
+      found = gap_minima(ModelSolver<double, decltype(model)::value>(s.params), g, {}, threads);
+    });
+  }
+  const auto n = static_cast<py::ssize_t>(found.size());
+  py::array_t<int> lower(n), upper(n), status(n);
+  py::array_t<double> gyricity(n), error(n), gap(n), low(n), high(n);
+  std::vector<std::string> kind;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const GapMinimum<double>& m = found[static_cast<std::size_t>(i)];
+    const bool ok = usable(m.status);  // the tool's rule: no values from unusable roots
+    lower.mutable_at(i) = m.lower;
+    upper.mutable_at(i) = m.lower + 1;
+    gyricity.mutable_at(i) = m.gyricity;
+    error.mutable_at(i) = m.gyricity_error;
+    gap.mutable_at(i) = ok ? m.gap : nan;
+    low.mutable_at(i) = ok ? m.omega_lower : nan;
+    high.mutable_at(i) = ok ? m.omega_upper : nan;
+    kind.emplace_back(to_string(m.kind));
+    status.mutable_at(i) = static_cast<int>(m.status);
+  }
+  py::dict d;
+  d["lower_branch"] = lower;
+  d["upper_branch"] = upper;
+  d["Omega"] = gyricity;
+  d["Omega_error"] = error;
+  d["gap"] = gap;
+  d["omega_lower"] = low;
+  d["omega_upper"] = high;
+  d["kind"] = kind;
+  d["status"] = status;
+  return d;
+}
+
 // The CLI's CSV of a sweep: the bytes `perpgyro sweep` writes for the same points.
 py::bytes csv(const Array& omega_in, const Array& values, const Status8& roots,
               const Status8& status, bool long_layout) {
@@ -628,6 +677,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("study", &python::study);
   m.def("sensitivity", &python::sensitivity);
   m.def("modes", &python::modes);
+  m.def("crossings", &python::crossings);
   m.def("critical", &python::critical);
   m.def("asymptotes", &python::asymptotes_of);
   m.def("base_springs", &python::springs);

@@ -236,3 +236,37 @@ def test_modes_whirl_as_rotordynamics_says():
         perpgyro.modes([1.0, 2.0])
     with pytest.raises(ValueError, match="must be a finite number, got inf"):
         perpgyro.modes(float("inf"))
+
+
+@pytest.mark.parametrize("args,params", [
+    (["--omax", "400"], {}),
+    (["--omin", "-100", "--omax", "100", "--step", "0.5", "--base", "circular-plate"],
+     {"base": "circular-plate"}),
+    (["--omax", "900", "--step", "3", "--model", "parallel"], {"model": "parallel"}),
+])
+def test_crossings_equal_the_tools_report(cli, tmp_path, args, params):
+    report = tmp_path / "crossings.csv"
+    cli("sweep", *args, "-o", "/dev/null", "--crossings", report)
+    table = read_csv(report.read_bytes())
+    g = dict(zip(args[::2], args[1::2]))
+    grid = perpgyro.grid(float(g.get("--omin", 0)), float(g.get("--omax", 1600)),
+                         float(g.get("--step", 1)))
+    c = perpgyro.crossings(grid, **params)
+    for key in ("lower_branch", "upper_branch", "Omega", "Omega_error", "gap", "omega_lower",
+                "omega_upper"):
+        assert same(c[key], table[key]), key
+    assert list(c["kind"]) == list(table["kind"])
+
+
+def test_crossing_gap_is_the_smallest_on_a_fine_grid():
+    # an independent route: a 1e-3 grid around the located minimum of branches 2 and 3
+    c = perpgyro.crossings(perpgyro.grid(0, 200, 1))
+    i = [k for k in range(len(c["Omega"])) if c["lower_branch"][k] == 2][0]
+    W = c["Omega"][i]
+    fine = perpgyro.sweep(np.linspace(W - 0.5, W + 0.5, 1001)).omega
+    gaps = fine[:, 2] - fine[:, 1]
+    assert c["kind"][i] == "avoided"
+    assert c["gap"][i] <= gaps.min() * (1 + 1e-9)
+    assert abs(np.linspace(W - 0.5, W + 0.5, 1001)[gaps.argmin()] - W) <= 1e-3
+    with pytest.raises(ValueError, match="must be the points of a grid"):
+        perpgyro.crossings([0.0, 1.0, 3.0])

@@ -22,7 +22,7 @@ from ._sweep import Sweep
 
 __version__ = _core.__version__
 __all__ = [
-    "Status", "Sweep", "Study", "grid", "sweep", "study", "map", "modes", "sensitivity", "critical",
+    "Status", "Sweep", "Study", "grid", "sweep", "study", "map", "modes", "crossings", "sensitivity", "critical",
     "asymptotes", "base_springs", "parameters", "models", "check",
 ]
 
@@ -125,6 +125,23 @@ def modes(Omega, **params):
             d[key] = _np.asarray(d[key], dtype=object)
     d["Omega"] = float(Omega)
     d["model"] = params.get("model") or "perpendicular"
+    return d
+
+
+def crossings(Omega=None, *, threads=0, **params):
+    """Every local minimum of each gap omega_{k+1} - omega_k over the grid ``Omega`` (the
+    points of ``grid(omin, omax, step)``; default ``grid()``), located to 1e-9 rad/s in Omega,
+    as ``perpgyro sweep --crossings``: a dict of arrays lower_branch, upper_branch, Omega,
+    Omega_error, gap, omega_lower, omega_upper, kind (avoided, crossing, at_end, not_located)
+    and status, one entry per minimum, in order of Omega."""
+    Omega = _gyricities(Omega)
+    n = len(Omega)
+    step = float(f"{(Omega[-1] - Omega[0]) / (n - 1):.12g}") if n > 1 else 1.0
+    if n == 0 or not _np.array_equal(grid(Omega[0], Omega[-1], step), Omega):
+        raise ValueError("crossings: Omega must be the points of a grid: "
+                         "perpgyro.grid(omin, omax, step)")
+    d = _core.crossings(float(Omega[0]), float(Omega[-1]), step, params, _threads(threads))
+    d["kind"] = _np.asarray(d["kind"], dtype=object)
     return d
 
 

@@ -110,6 +110,7 @@ Setup setup_from(const py::dict& kw) {
       const std::string name = text(key, item.second);
       const std::optional<Model> m = parse_model(name);
       std::vector<std::string> names;
+      names.reserve(all_models.size());
       for (Model x : all_models) names.emplace_back(to_string(x));
       if (!m)
         throw py::value_error("model must be " + choices(names) + ", got '" + name + "'" +

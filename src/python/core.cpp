@@ -53,6 +53,19 @@ std::vector<std::string> keywords() {
   return k;
 }
 
+// The table's row of a keyword, or nullptr. The keywords are formed once: a study parses
+// every set's keywords, and their strings would otherwise be rebuilt for every one.
+const ParameterSpec<double>* keyword_row(const std::string& key) {
+  static const std::vector<std::string> table = [] {
+    std::vector<std::string> k;
+    for (const ParameterSpec<double>& s : parameter_table<double>) k.push_back(keyword(s.option));
+    return k;
+  }();
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (key == table[i]) return &parameter_row<double>(static_cast<int>(i));
+  return nullptr;
+}
+
 // The library's message with every parameter named by its keyword.
 std::string keyword_message(const ParameterError& e) {
   return e.message([](const std::string& member) {
@@ -64,18 +77,26 @@ std::string keyword_message(const ParameterError& e) {
 std::string type_name(py::handle v) { return py::str(py::type::handle_of(v).attr("__name__")); }
 
 // A number, finite: as the tool's parsing of an option, "<key> (<what>) must be a finite
-// number, got inf".
-double real(const std::string& key, const std::string& what, py::handle v) {
-  // bool is an int to Python, never a length or a modulus to a user
-  const bool boolean = py::isinstance<py::bool_>(v) ||
-                       (py::hasattr(v, "dtype") && py::str(v.attr("dtype").attr("kind")).cast<std::string>() == "b");
-  const double x = boolean ? -1 : PyFloat_AsDouble(v.ptr());
-  if (boolean || (x == -1 && PyErr_Occurred())) {
-    PyErr_Clear();
-    throw py::type_error(key + " must be a real number, got " + type_name(v));
+// number, got inf". A float (NumPy's float64 is one) is taken at once; anything else is
+// converted as Python does, except booleans: bool is an int to Python, never a length or a
+// modulus to a user.
+template <class What>
+double real(const std::string& key, What&& what, py::handle v) {
+  double x = 0;
+  if (PyFloat_Check(v.ptr())) {
+    x = PyFloat_AS_DOUBLE(v.ptr());
+  } else {
+    const bool boolean =
+        py::isinstance<py::bool_>(v) ||
+        (py::hasattr(v, "dtype") && py::str(v.attr("dtype").attr("kind")).cast<std::string>() == "b");
+    x = boolean ? -1 : PyFloat_AsDouble(v.ptr());
+    if (boolean || (x == -1 && PyErr_Occurred())) {
+      PyErr_Clear();
+      throw py::type_error(key + " must be a real number, got " + type_name(v));
+    }
   }
   if (!std::isfinite(x))
-    throw py::value_error(key + " (" + what + ") must be a finite number, got " + cli::shortest(x));
+    throw py::value_error(key + " (" + what() + ") must be a finite number, got " + cli::shortest(x));
   return x;
 }
 
@@ -126,15 +147,13 @@ Setup setup_from(const py::dict& kw) {
                               cli::suggestion(name, names));
       s.params.base = *b;
     } else if (key == "side") {
-      side = real(key, "plate side [m]", item.second);
+      side = real(key, [] { return std::string("plate side [m]"); }, item.second);
     } else {
-      const ParameterSpec<double>* spec = nullptr;
-      for (const ParameterSpec<double>& row : parameter_table<double>)
-        if (key == keyword(row.option)) spec = &row;
+      const ParameterSpec<double>* spec = keyword_row(key);
       if (!spec)
         throw py::type_error("unexpected keyword argument '" + key + "'" +
                              cli::suggestion(key, keywords()));
-      spec->set(s.params, real(key, spec->described(), item.second));
+      spec->set(s.params, real(key, [spec] { return spec->described(); }, item.second));
       sides = sides || key == "side_y" || key == "side_z";
     }
   }

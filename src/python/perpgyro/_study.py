@@ -14,7 +14,9 @@ def _sets_list(param_sets):
         if len(set(lengths.values())) > 1:
             raise ValueError(f"study: the sequences of the sets differ in length: {lengths}")
         n = next(iter(lengths.values()), 1)
-        columns = {k: (list(v) if k in lengths else [v] * n) for k, v in param_sets.items()}
+        # tolist: Python floats, made faster than NumPy scalars
+        columns = {k: ((v.tolist() if isinstance(v, np.ndarray) else list(v)) if k in lengths
+                       else [v] * n) for k, v in param_sets.items()}
         return [dict(zip(columns, row)) for row in zip(*columns.values())] if columns else [{}] * n
     if isinstance(param_sets, (str, bytes)) or not hasattr(param_sets, "__iter__"):
         raise TypeError("study: param_sets must be a list of dicts or a dict of sequences, got "

@@ -5,9 +5,23 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_library(perpgyro_cli_core STATIC
   options.cpp
   output.cpp
+  render.cpp
   csv.cpp)
 target_include_directories(perpgyro_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(perpgyro_cli_core PUBLIC perpgyro::compiled Boost::program_options)
+
+# --plot FILE.png / FILE.pdf: the SVG rendered by librsvg and cairo (librsvg2-dev,
+# libcairo2-dev); without them the tool writes SVG only and says so when asked for more.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(PERPGYRO_RSVG QUIET IMPORTED_TARGET librsvg-2.0 cairo-png cairo-pdf)
+endif()
+if(PERPGYRO_RSVG_FOUND)
+  target_link_libraries(perpgyro_cli_core PRIVATE PkgConfig::PERPGYRO_RSVG)
+  set_source_files_properties(render.cpp PROPERTIES COMPILE_DEFINITIONS PERPGYRO_HAVE_RSVG)
+else()
+  message(STATUS "librsvg and cairo not found (librsvg2-dev, libcairo2-dev): --plot writes SVG only")
+endif()
 # PIC: the Python extension links it too (Sweep.to_csv, the parameter checks).
 set_target_properties(perpgyro_cli_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 perpgyro_warnings(perpgyro_cli_core)

@@ -184,9 +184,9 @@ std::string disc_marks(double cx, double cy, double sc, double a, double R) {
 
 std::string travel_text(const PlateField<double>& f) {
   const int sense = f.travel_sense();
-  return sense > 0   ? "the crest (ring) travels counterclockwise as seen from above (+x)"
-         : sense < 0 ? "the crest (ring) travels clockwise as seen from above (+x)"
-                     : "standing pattern (the tilt orbit is flat)";
+  return sense > 0   ? "The crest (ring) travels counterclockwise as seen from above (+x)"
+         : sense < 0 ? "The crest (ring) travels clockwise as seen from above (+x)"
+                     : "A standing pattern (the tilt orbit is flat)";
 }
 
 }  // namespace

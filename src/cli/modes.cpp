@@ -192,6 +192,8 @@ int run_plate(const Settings& s) {
                      " has no circular plate to draw; use circular-plate or log-plate");
   const bool animate = s.values["animate"].as<bool>();
   if (animate && s.plot.empty()) throw UsageError("--animate draws an SVG and needs --plot FILE");
+  if (animate && plot_format(s.plot) != PlotFormat::svg)
+    throw UsageError("--animate draws an SVG animation: give --plot FILE.svg, got '" + s.plot + "'");
   if (s.params.junction_angle != 90)
     throw UsageError("--junction-angle must be 90 for the plate field (the mode's beam fields "
                      "are the right angle's), got " + shortest(s.params.junction_angle));

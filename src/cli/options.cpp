@@ -221,7 +221,7 @@ po::options_description io_options(Command command) {
   if (command == Command::map)
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
-        "plot", text("FILE"), "also draw the map as SVG to FILE (see --branch, --contours)")(
+        "plot", text("FILE"), "also draw the map to FILE: .svg, .png or .pdf (see --branch, --contours)")(
         "title", text("TEXT"), "the plot's title (default: the model, base and branch)")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
@@ -231,8 +231,8 @@ po::options_description io_options(Command command) {
                          ? "write the CSV to FILE (atomically) instead of stdout"
                          : "write the plate field on a polar grid as CSV to FILE ('-': stdout)")(
         "plot", text("FILE"),
-        command == Command::modes ? "also draw each mode (L-frame and tip orbit) as SVG to FILE"
-                                  : "draw the plate field over --frames phases as SVG to FILE")(
+        command == Command::modes ? "also draw each mode (L-frame and tip orbit) to FILE: .svg, .png or .pdf"
+                                  : "draw the plate field over --frames phases to FILE: .svg, .png or .pdf")(
         "title", text("TEXT"), "the plot's title (default: the model, Omega and base)");
   else if (writes && !sweeps)  // critical, asymptotes: one small table
     io.add_options()("output,o", text("FILE"),
@@ -249,8 +249,8 @@ po::options_description io_options(Command command) {
               "long (Omega,branch,omega,status)")(
         "plot", text("FILE"),
         command == Command::compare
-            ? "also draw both models' branches as one SVG to FILE (perpendicular dashed)"
-            : "also draw the Campbell diagram omega(Omega) as SVG to FILE")(
+            ? "also draw both models' branches to FILE (.svg, .png or .pdf; perpendicular dashed)"
+            : "also draw the Campbell diagram omega(Omega) to FILE: .svg, .png or .pdf")(
         "omega-range", text("LO:HI"),
         "the plot's omega axis [rad/s], 0 <= LO < HI (default: fitted to the branches drawn, "
         "from 0 unless their lowest value is over half their highest)")(
@@ -442,7 +442,7 @@ std::string help_text(Command command, const po::options_description* extra) {
     s << "Usage: perpgyro sweep [options]\n"
          "Computes the eigenfrequency branches omega(Omega) of a model (the perpendicular\n"
          "gyroscope's six by default) over a grid of gyricities Omega and writes them as CSV;\n"
-         "optionally draws them as SVG.\n";
+         "optionally draws them as SVG, PNG or PDF.\n";
   else if (command == Command::compare)
     s << "Usage: perpgyro compare [options]\n"
          "Sweeps the perpendicular gyroscope (six branches) and the parallel gyroscope (five;\n"

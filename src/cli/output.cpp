@@ -139,6 +139,7 @@ CommandOutputs::CommandOutputs(const std::string& output_path, const std::string
   check_distinct(plot_path, "--plot",
                  output_path.empty() && !table_optional ? std::string("-") : output_path,
                  "--output");
+  if (!plot_path.empty()) plot_format = cli::plot_format(plot_path);  // before any file is made
   if (!table_optional || !output_path.empty()) table.emplace(output_path, "--output");
   if (!plot_path.empty()) plot.emplace(plot_path, "--plot");
 }
@@ -147,7 +148,10 @@ void CommandOutputs::commit(std::string_view drawing) {
   // Every byte written out before either file is renamed into place: a full disk or a closed
   // stdout then leaves neither.
   if (plot) {
-    plot->write(drawing);
+    if (plot_format == PlotFormat::svg)
+      plot->write(drawing);
+    else
+      plot->write(render(drawing, plot_format));
     plot->flush();
   }
   if (table) table->flush();

@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "render.hpp"
+
 namespace perpgyro::cli {
 
 /// A write to a pipe whose reader has gone, with SIGPIPE ignored: the run ends quietly, exit 1
@@ -64,10 +66,12 @@ void check_distinct(const std::string& a, const char* a_option, const std::strin
 struct CommandOutputs {
   CommandOutputs(const std::string& output_path, const std::string& plot_path,
                  bool table_optional = false);
-  /// Writes `drawing` to the plot and commits it, then commits the table.
+  /// Writes `drawing` (SVG) to the plot, rendered to the plot's format, and commits it, then
+  /// commits the table.
   void commit(std::string_view drawing);
 
   std::optional<OutputFile> table, plot;
+  PlotFormat plot_format = PlotFormat::svg;  ///< from the plot's extension (render.hpp)
 };
 
 /// Removes any uncommitted temporary file when the process gets SIGINT, SIGTERM, SIGHUP or

@@ -229,11 +229,16 @@ endforeach()
 # modes and plate; the command table; the same-file check
 foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate help_command
              unknown_command same_file config_errors decimal_grid failed_roots_nan
-             modes_match_sweep)
+             modes_match_sweep plot_formats)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
 endforeach()
+cli_bad(plot_extension "--plot writes .svg, .png or .pdf, chosen by the extension" sweep --plot out.jpg)
+cli_bad(plot_extension_map "--plot writes .svg, .png or .pdf, chosen by the extension"
+        map --vary L --from 0.1 --to 0.2 --count 2 --plot out.eps)
+cli_bad(plate_animate_png "--animate draws an SVG animation: give --plot FILE.svg"
+        plate --base circular-plate --Omega 1 --branch 1 --animate --plot out.png)
 cli_bad(modes_no_omega "--Omega (gyricity [rad/s]) is required" modes)
 cli_bad(modes_bad_omega "--Omega (gyricity [rad/s]) must be a finite number" modes --Omega x)
 cli_bad(modes_bad_branch "--branch (branch) must be an integer in [1, 6]" modes --Omega 1 --branch 7)

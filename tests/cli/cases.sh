@@ -966,4 +966,80 @@ case_modes_match_sweep() {
   done
 }
 
+case_plot_formats() {  # --plot FILE.png / .pdf: the SVG drawing, rendered; valid files, drawn on
+  # check_png SVG PNG INK: chunks with valid CRCs, IHDR twice the SVG's size, the pixel data
+  # exactly its size; with INK 1, the rows unfiltered and ink on over 1 % of the pixels
+  check_png() {
+    python3 - "$1" "$2" "$3" <<'PY' || fail "PNG $2"
+import re, struct, sys, zlib
+svg, png = open(sys.argv[1]).read(), open(sys.argv[2], "rb").read()
+w_svg, h_svg = (float(x) for x in re.search(r'<svg[^>]* width="([0-9.]+)" height="([0-9.]+)"', svg).groups())
+assert png[:8] == b"\x89PNG\r\n\x1a\n", "signature"
+at, chunks = 8, []
+while at < len(png):
+    n, kind = struct.unpack(">I4s", png[at:at + 8])
+    data, crc = png[at + 8:at + 8 + n], struct.unpack(">I", png[at + 8 + n:at + 12 + n])[0]
+    assert zlib.crc32(kind + data) == crc, f"CRC of {kind}"
+    chunks.append((kind, data))
+    at += 12 + n
+assert chunks[0][0] == b"IHDR" and chunks[-1][0] == b"IEND", "chunk order"
+w, h, depth, colour = struct.unpack(">IIBB", chunks[0][1][:10])
+assert (w, h) == (-(-2 * w_svg // 1), -(-2 * h_svg // 1)), f"size {w}x{h} for an SVG of {w_svg}x{h_svg}"
+assert depth == 8 and colour in (2, 6), f"depth {depth}, colour type {colour}"
+bpp = 3 if colour == 2 else 4
+raw = zlib.decompress(b"".join(d for k, d in chunks if k == b"IDAT"))
+stride = w * bpp
+assert len(raw) == h * (stride + 1), "pixel data size"
+prev, ink = bytearray(stride), 0
+for y in range(h if sys.argv[3] == "1" else 0):
+    f, row = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = row[i - bpp] if i >= bpp else 0
+        b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
+        if f == 1: row[i] = (row[i] + a) & 255
+        elif f == 2: row[i] = (row[i] + b) & 255
+        elif f == 3: row[i] = (row[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            row[i] = (row[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        else: assert f == 0, f"filter {f}"
+    ink += sum(1 for x in range(0, stride, bpp) if min(row[x:x + 3]) < 200)
+    prev = row
+assert sys.argv[3] != "1" or ink > 0.01 * w * h, f"only {ink} of {w * h} pixels drawn"
+PY
+  }
+  # check_pdf SVG PDF: a PDF of one page whose MediaBox is the drawing's size in points
+  check_pdf() {
+    python3 - "$1" "$2" <<'PY' || fail "PDF $2"
+import re, sys
+svg, pdf = open(sys.argv[1]).read(), open(sys.argv[2], "rb").read()
+w, h = (float(x) for x in re.search(r'<svg[^>]* width="([0-9.]+)" height="([0-9.]+)"', svg).groups())
+assert pdf.startswith(b"%PDF-1.") and pdf.rstrip().endswith(b"%%EOF"), "header or trailer"
+assert b"startxref" in pdf and pdf.count(b"/Type /Page\n") + pdf.count(b"/Type /Page ") >= 1, "structure"
+box = [float(x) for x in re.search(rb"/MediaBox \[ *([0-9. ]+)\]", pdf).group(1).split()]
+assert abs(box[2] - 0.75 * w) < 1 and abs(box[3] - 0.75 * h) < 1, f"MediaBox {box} for {w}x{h}"
+PY
+  }
+  local runs=("sweep --omax 400" "compare --omax 300"
+              "map --vary L --from 0.2 --to 1 --count 5 --omax 200 --step 5"
+              "modes --Omega 100" "plate --base circular-plate --Omega 100 --branch 2")
+  local ink=1  # counting ink unfilters every pixel in Python: on the first drawing only
+  for args in "${runs[@]}"; do
+    for format in svg png pdf; do
+      # shellcheck disable=SC2086
+      "$bin" $args --plot "d.$format" -o /dev/null || fail "$args --plot d.$format"
+    done
+    check_png d.svg d.png "$ink"
+    check_pdf d.svg d.pdf
+    rm -f d.svg d.png d.pdf
+    ink=0
+  done
+  "$bin" sweep --omax 50 --plot UPPER.PNG -o /dev/null  # the extension in any case
+  head -c 8 UPPER.PNG | od -An -c | grep -q "P   N   G" || fail "UPPER.PNG is no PNG"
+  # no extension (a device): SVG, as before
+  "$bin" sweep --omax 50 --plot /dev/stdout -o /dev/null > dev.out
+  head -c 5 dev.out | grep -q '<?xml\|<svg' || fail "/dev/stdout did not get the SVG"
+}
+
 "case_$name"

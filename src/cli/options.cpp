@@ -113,9 +113,9 @@ std::vector<int> parse_branch_list(const std::string& text) {
   return out;
 }
 
-PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting) {
+PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting, const Grid<double>& grid) {
   PlotStyle style;
-  for (const char* o : {"omega-range", "show-branches", "title", "legend"})
+  for (const char* o : {"omega-range", "show-branches", "title", "legend", "inset"})
     if (vm.count(o) && !plotting) throw UsageError(std::string("--") + o + " needs --plot FILE");
   if (vm.count("omega-range")) {
     const std::string t = vm["omega-range"].as<std::string>();
@@ -134,6 +134,32 @@ PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting) {
     }
     if (!(lo >= 0 && lo < hi)) throw bad();
     style.omega_range = std::make_pair(lo, hi);
+  }
+  if (vm.count("inset")) {
+    const std::string t = vm["inset"].as<std::string>();
+    auto bad = [&](const std::string& why) {
+      return UsageError("--inset must be OMIN:OMAX:WMIN:WMAX in rad/s with OMIN < OMAX and "
+                        "0 <= WMIN < WMAX" + why + ", got " + quoted(t));
+    };
+    std::vector<std::string> parts;
+    for (std::size_t at = 0;;) {
+      const std::size_t colon = t.find(':', at);
+      parts.push_back(t.substr(at, colon == std::string::npos ? colon : colon - at));
+      if (colon == std::string::npos) break;
+      at = colon + 1;
+    }
+    if (parts.size() != 4) throw bad("");
+    std::vector<double> v;
+    try {
+      for (const std::string& part : parts) v.push_back(parse_number("inset", part, "a bound"));
+    } catch (const UsageError&) {
+      throw bad("");
+    }
+    if (!(v[0] < v[1] && v[2] >= 0 && v[2] < v[3])) throw bad("");
+    if (!(v[1] > grid.omin && v[0] < grid.omax))
+      throw bad(" and the window's Omega within the sweep's (" + shortest(grid.omin) + " to " +
+                shortest(grid.omax) + ")");
+    style.inset = PlotStyle::Inset{v[0], v[1], v[2], v[3]};
   }
   if (vm.count("show-branches"))
     style.branches = parse_branch_list(vm["show-branches"].as<std::string>());
@@ -256,6 +282,9 @@ po::options_description io_options(Command command) {
         "from 0 unless their lowest value is over half their highest)")(
         "show-branches", text("LIST"),
         "the branches to draw, as 1-3,6 (default: all; compare: of every model)")(
+        "inset", text("OMIN:OMAX:WMIN:WMAX"),
+        "draw the window Omega = OMIN..OMAX, omega = WMIN..WMAX [rad/s] zoomed inside the plot, "
+        "its frame marked on the axes (placed in the emptiest corner)")(
         "title", text("TEXT"), "the plot's title (default: the model, base and L)")(
         "legend", text("none|auto|LABELS"),
         "the plot's legend: none, auto (default), or its entries as A,B,... (one per branch "
@@ -343,7 +372,7 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
-    s.style = parse_plot_style(vm, !s.plot.empty());
+    s.style = parse_plot_style(vm, !s.plot.empty(), s.grid);
     if (vm.count("format"))  // map, critical, asymptotes, modes and plate have one layout
       s.format =
           parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;

@@ -63,6 +63,11 @@ struct PlotStyle {
   std::optional<std::string> title;  ///< replaces the command's title
   bool legend = true;                ///< --legend none: false
   std::vector<std::string> labels;   ///< --legend A,B,...: the legend's entries, in order
+  /// --inset OMIN:OMAX:WMIN:WMAX: a zoomed window of the plot [rad/s], drawn inside it
+  struct Inset {
+    double omin, omax, wmin, wmax;
+  };
+  std::optional<Inset> inset;
 };
 
 struct Settings {

@@ -60,20 +60,45 @@ CampbellPlot::CampbellPlot(std::size_t points, std::vector<Family> families,
                            std::size_t max_samples)
     : families_(std::move(families)),
       points_(points),
-      stride_(std::max<std::size_t>(1, (points + max_samples - 1) / max_samples)) {
+      stride_(std::max<std::size_t>(1, (points + max_samples - 1) / max_samples)),
+      max_samples_(max_samples) {
   for (const Family& f : families_) columns_ += static_cast<std::size_t>(f.branches);
   gyricity_.reserve(points_ / stride_ + 2);
   omega_.reserve((points_ / stride_ + 2) * columns_);
 }
 
+namespace {
+
+// Appends one point's roots, NaN where not usable.
+void append_roots(std::vector<double>& omega, std::size_t families, const RootsView* views) {
+  for (std::size_t f = 0; f < families; ++f)
+    for (int k = 0; k < views[f].branches; ++k)
+      omega.push_back(usable(views[f].roots[k].status) ? views[f].roots[k].omega
+                                                       : std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
 void CampbellPlot::add(double gyricity, const RootsView* views) {
   const std::size_t seen = seen_++;
+  if (style_.inset && gyricity >= style_.inset->omin && gyricity <= style_.inset->omax &&
+      inset_seen_++ % inset_stride_ == 0) {
+    inset_gyricity_.push_back(gyricity);
+    append_roots(inset_omega_, families_.size(), views);
+    if (inset_gyricity_.size() >= 2 * max_samples_) {  // keep every other one from now on
+      for (std::size_t i = 0; 2 * i < inset_gyricity_.size(); ++i) {
+        inset_gyricity_[i] = inset_gyricity_[2 * i];
+        std::copy_n(inset_omega_.begin() + static_cast<std::ptrdiff_t>(2 * i * columns_), columns_,
+                    inset_omega_.begin() + static_cast<std::ptrdiff_t>(i * columns_));
+      }
+      inset_gyricity_.resize((inset_gyricity_.size() + 1) / 2);
+      inset_omega_.resize(inset_gyricity_.size() * columns_);
+      inset_stride_ *= 2;
+    }
+  }
   if (seen % stride_ != 0 && seen + 1 != points_) return;
   gyricity_.push_back(gyricity);
-  for (std::size_t f = 0; f < families_.size(); ++f)
-    for (int k = 0; k < views[f].branches; ++k)
-      omega_.push_back(usable(views[f].roots[k].status) ? views[f].roots[k].omega
-                                                        : std::numeric_limits<double>::quiet_NaN());
+  append_roots(omega_, families_.size(), views);
 }
 
 void check_style(const PlotStyle& style, const std::vector<Family>& families) {
@@ -96,7 +121,7 @@ void check_style(const PlotStyle& style, const std::vector<Family>& families) {
 
 std::string CampbellPlot::svg(const std::string& default_title, const std::string& desc) const {
   const std::string title = style_.title.value_or(default_title);
-  auto shown = [&](int k) {  // branch k + 1
+  const std::function<bool(int)> shown = [&](int k) {  // branch k + 1
     return style_.branches.empty() ||
            std::binary_search(style_.branches.begin(), style_.branches.end(), k + 1);
   };
@@ -220,8 +245,87 @@ std::string CampbellPlot::svg(const std::string& default_title, const std::strin
     out += "<circle class=\"crossing\" cx=\"" + num(x(m.gyricity)) + "\" cy=\"" +
            num(y(m.omega)) + "\" r=\"4\" fill=\"none\" stroke=\"#000\" stroke-width=\"1.5\"/>\n";
   }
+  if (style_.inset) out += inset(x, y, shown);
   out += svg::close_document();
   return out;
+}
+
+std::string CampbellPlot::inset(const svg::Scale& x, const svg::Scale& y,
+                                const std::function<bool(int)>& shown) const {
+  const PlotStyle::Inset& in = *style_.inset;
+  // the window on the main axes, clipped to them
+  const double wx0 = x(std::max(in.omin, x.lo)), wx1 = x(std::min(in.omax, x.hi));
+  const double wy0 = y(std::min(in.wmax, y.hi)), wy1 = y(std::max(in.wmin, y.lo));
+  // the box: in the corner of the plot whose area holds the fewest drawn points and not the
+  // window
+  const double bw = 0.42 * (right - left), bh = 0.40 * (bottom - top), pad = 10;
+  const std::array<std::array<double, 2>, 4> corners = {{{right - pad - bw, top + pad},
+                                                         {left + pad, top + pad},
+                                                         {right - pad - bw, bottom - pad - bh},
+                                                         {left + pad, bottom - pad - bh}}};
+  std::size_t best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    const double bx = corners[c][0], by = corners[c][1];
+    const bool covers = wx1 > bx && wx0 < bx + bw && wy1 > by && wy0 < by + bh;
+    double cost = covers ? 1e9 : 0;
+    for (std::size_t i = 0; i < gyricity_.size(); ++i) {
+      const double px = x(gyricity_[i]);
+      if (px < bx || px > bx + bw) continue;
+      for (std::size_t k = 0; k < columns_; ++k) {
+        const double w = omega_[i * columns_ + k];
+        if (std::isfinite(w) && y(w) >= by && y(w) <= by + bh) cost += 1;
+      }
+    }
+    if (cost < best_cost) best_cost = cost, best = c;
+  }
+  const double bx = corners[best][0], by = corners[best][1];
+  // the inner axes leave room for the tick labels inside the box
+  const double il = bx + 38, ir = bx + bw - 8, it = by + 8, ib = by + bh - 20;
+  const svg::Scale xs{in.omin, in.omax, false, il, ir}, ys{in.wmin, in.wmax, false, ib, it};
+  std::string out = "<g class=\"inset\">\n";
+  out += svg::rect("%g", wx0, wy0, wx1 - wx0, wy1 - wy0,
+                   " class=\"inset-window\" fill=\"none\" stroke=\"#333\" stroke-width=\"1\"");
+  // two lines from the window to the box, between the sides that face each other
+  struct Segment {
+    double x0, y0, x1, y1;
+  };
+  const auto [w, c] = bx >= wx1           ? std::pair{Segment{wx1, wy0, wx1, wy1}, Segment{bx, by, bx, by + bh}}
+                      : bx + bw <= wx0    ? std::pair{Segment{wx0, wy0, wx0, wy1},
+                                                   Segment{bx + bw, by, bx + bw, by + bh}}
+                      : by + bh <= wy0    ? std::pair{Segment{wx0, wy0, wx1, wy0},
+                                                   Segment{bx, by + bh, bx + bw, by + bh}}
+                                          : std::pair{Segment{wx0, wy1, wx1, wy1}, Segment{bx, by, bx + bw, by}};
+  const std::string connector = "stroke=\"#888\" stroke-width=\"0.8\"";
+  out += line(w.x0, w.y0, c.x0, c.y0, connector) + line(w.x1, w.y1, c.x1, c.y1, connector);
+  out += svg::rect("%g", bx, by, bw, bh, " class=\"inset-box\" fill=\"#fff\" stroke=\"#333\"");
+  out += "<clipPath id=\"inset-area\">" + svg::rect("%g", il, it, ir - il, ib - it, "") +
+         "</clipPath>\n";
+  const std::string small = " font-size=\"10\"";
+  for (double v : svg::linear_ticks(in.omin, in.omax, svg::tick_step(in.omax - in.omin)))
+    out += line(xs(v), ib, xs(v), ib - 4, "class=\"axis\"") +
+           text(xs(v), ib + 12, Anchor::middle, num("%g", v), small);
+  for (double v : svg::linear_ticks(in.wmin, in.wmax, svg::tick_step(in.wmax - in.wmin)))
+    out += line(il, ys(v), il + 4, ys(v), "class=\"axis\"") +
+           text(il - 3, ys(v) + 3, Anchor::end, num("%g", v), small);
+  out += svg::rect("%g", il, it, ir - il, ib - it, " fill=\"none\" class=\"axis\"");
+  const bool by_family = families_.size() > 1;
+  std::size_t column = 0;
+  for (std::size_t f = 0; f < families_.size(); ++f) {
+    const std::string dash = families_[f].dashed ? " stroke-dasharray=\"6,4\"" : "";
+    for (int k = 0; k < families_[f].branches; ++k, ++column) {
+      if (!shown(k)) continue;
+      out += "<path class=\"branch inset-branch\" stroke=\"" +
+             std::string(colour(by_family ? f : static_cast<std::size_t>(k))) + "\"" + dash +
+             " clip-path=\"url(#inset-area)\" d=\"" +
+             broken_path(
+                 xs, ys, inset_gyricity_.size(), [&](std::size_t i) { return inset_gyricity_[i]; },
+                 [&](std::size_t i) { return inset_omega_[i * columns_ + column]; },
+                 [](double w) { return !std::isfinite(w); }) +
+             "\"/>\n";
+    }
+  }
+  return out + "</g>\n";
 }
 
 }  // namespace perpgyro::cli

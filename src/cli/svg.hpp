@@ -2,12 +2,14 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <perpgyro/solve/sweep.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "options.hpp"
+#include "svg_doc.hpp"
 #include "table.hpp"
 
 namespace perpgyro::cli {
@@ -49,11 +51,17 @@ class CampbellPlot {
   std::string svg(const std::string& title, const std::string& desc) const;
 
  private:
+  // --inset's box, its window on the axes x, y and the lines between them
+  std::string inset(const svg::Scale& x, const svg::Scale& y,
+                    const std::function<bool(int)>& shown) const;
   std::vector<Family> families_;
   std::size_t columns_ = 0;  // branches of all families together
   std::size_t points_, stride_, seen_ = 0;
   std::vector<double> gyricity_;
   std::vector<double> omega_;  // columns_ per sample; NaN where not usable
+  // --inset: the samples within its Ω window, at most 2 max_samples_ (halved as they come)
+  std::size_t max_samples_, inset_stride_ = 1, inset_seen_ = 0;
+  std::vector<double> inset_gyricity_, inset_omega_;
   Overlay overlay_;
   PlotStyle style_;
 };

@@ -229,7 +229,7 @@ endforeach()
 # modes and plate; the command table; the same-file check
 foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate help_command
              unknown_command same_file config_errors decimal_grid failed_roots_nan
-             modes_match_sweep plot_formats)
+             modes_match_sweep plot_formats inset)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -237,6 +237,15 @@ endforeach()
 cli_bad(plot_extension "--plot writes .svg, .png or .pdf, chosen by the extension" sweep --plot out.jpg)
 cli_bad(plot_extension_map "--plot writes .svg, .png or .pdf, chosen by the extension"
         map --vary L --from 0.1 --to 0.2 --count 2 --plot out.eps)
+cli_bad(inset_three "--inset must be OMIN:OMAX:WMIN:WMAX in rad/s with OMIN < OMAX"
+        sweep --plot x.svg --inset 1:2:3)
+cli_bad(inset_five "--inset must be OMIN:OMAX:WMIN:WMAX" sweep --plot x.svg --inset 1:2:3:4:5)
+cli_bad(inset_order "--inset must be OMIN:OMAX:WMIN:WMAX" sweep --plot x.svg --inset 5:1:0:1)
+cli_bad(inset_negative "0 <= WMIN < WMAX, got '0:1:-1:2'" sweep --plot x.svg --inset 0:1:-1:2)
+cli_bad(inset_text "--inset must be OMIN:OMAX:WMIN:WMAX" compare --plot x.svg --inset a:1:0:1)
+cli_bad(inset_outside "the window's Omega within the sweep's (0 to 1600)"
+        sweep --plot x.svg --inset 2000:3000:0:1)
+cli_bad(inset_no_plot "--inset needs --plot FILE" sweep -o out.csv --inset 1:2:3:4)
 cli_bad(plate_animate_png "--animate draws an SVG animation: give --plot FILE.svg"
         plate --base circular-plate --Omega 1 --branch 1 --animate --plot out.png)
 cli_bad(modes_no_omega "--Omega (gyricity [rad/s]) is required" modes)

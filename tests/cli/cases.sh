@@ -1042,4 +1042,45 @@ PY
   head -c 5 dev.out | grep -q '<?xml\|<svg' || fail "/dev/stdout did not get the SVG"
 }
 
+case_inset() {  # --inset: the window zoomed in a box, drawn from the data at the box's scale
+  "$bin" sweep --inset 40:70:45:56 --plot i.svg -o i.csv
+  python3 - i.svg i.csv <<'PY' || fail "inset"
+import sys
+from xml.dom import minidom
+doc = minidom.parse(sys.argv[1])
+rows = [l.split(",") for l in open(sys.argv[2]).read().splitlines()[1:]]
+def rect(el):
+    return [float(el.getAttribute(a)) for a in ("x", "y", "width", "height")]
+clips = {c.getAttribute("id"): rect(c.getElementsByTagName("rect")[0])
+         for c in doc.getElementsByTagName("clipPath")}
+(l, t, w, h), (il, it, iw, ih) = clips["plot-area"], clips["inset-area"]
+byclass = {}
+for r in doc.getElementsByTagName("rect"):
+    if r.hasAttribute("x"):  # not the background
+        byclass.setdefault(r.getAttribute("class"), []).append(rect(r))
+bx, by, bw, bh = byclass["inset-box"][0]
+assert l <= bx and bx + bw <= l + w and t <= by and by + bh <= t + h, "box inside the plot"
+assert bx <= il and il + iw <= bx + bw and by <= it and it + ih <= by + bh, "inner axes in the box"
+# the window on the main axes: Omega 0..1600 over the width, omega 0..1000 (the fitted axis)
+wx, wy, ww, wh = byclass["inset-window"][0]
+near = lambda a, b, what: abs(a - b) < 0.05 or sys.exit(f"{what}: {a} != {b}")
+near(wx, l + 40 / 1600 * w, "window x"); near(ww, 30 / 1600 * w, "window width")
+near(wy, t + (1 - 56 / 1000) * h, "window y"); near(wh, 11 / 1000 * h, "window height")
+assert not (wx < bx + bw and wx + ww > bx and wy < by + bh and wy + wh > by), "box covers window"
+paths = [p for p in doc.getElementsByTagName("path") if "inset-branch" in p.getAttribute("class")]
+assert len(paths) == 6, f"{len(paths)} inset branches"
+# branch 2 at every grid point of 40..70: the CSV's value at the inner axes' scale
+d = paths[1].getAttribute("d").replace("M", " ").replace("L", " ").split()
+points = [tuple(map(float, p.split(","))) for p in d]
+window = [r for r in rows if 40 <= float(r[0]) <= 70]
+assert len(points) == len(window) == 31, f"{len(points)} points for {len(window)} rows"
+for (px, py), r in zip(points, window):
+    near(px, il + (float(r[0]) - 40) / 30 * iw, f"x at Omega {r[0]}")
+    near(py, it + (1 - (float(r[2]) - 45) / 11) * ih, f"y at Omega {r[0]}")
+PY
+  # the compare plot takes it too, and the PNG renders it
+  "$bin" compare --inset 0:200:20:80 --show-branches 1-4 --plot c.png -o /dev/null
+  head -c 8 c.png | od -An -c | grep -q "P   N   G" || fail "compare --inset PNG"
+}
+
 "case_$name"

@@ -793,8 +793,9 @@ case_same_file() {  # --plot, --output and --crossings: one file under two names
   # devices are not files to lose: /dev/null twice is fine
   "$bin" sweep --omax 1 -o /dev/null --plot /dev/null || fail "/dev/null twice refused"
   # two files of the same name in different directories are two files
-  "$bin" sweep --omax 1 -o x.csv --plot sub/x.csv || fail "sub/x.csv taken for x.csv"
-  [ -s sub/x.csv ] && head -n 1 x.csv | grep -q '^Omega,omega_1' || fail "outputs not written"
+  "$bin" sweep --omax 1 -o x.svg --plot sub/x.svg || fail "sub/x.svg taken for x.svg"
+  [ -s sub/x.svg ] && head -n 1 x.svg | grep -q '^Omega,omega_1' || fail "outputs not written"
+  rm x.svg
   # a dangling symbolic link is written through, to the file it names
   ln -s made.svg sub/link.svg
   "$bin" sweep --omax 1 -o /dev/null --plot sub/link.svg || fail "dangling link refused"

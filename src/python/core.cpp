@@ -47,20 +47,27 @@ std::string keyword(const char* option) {
   return k;
 }
 
-std::vector<std::string> keywords() {
-  std::vector<std::string> k = {"model", "base", "side"};
-  for (const ParameterSpec<double>& s : parameter_table<double>) k.push_back(keyword(s.option));
-  return k;
-}
-
-// The table's row of a keyword, or nullptr. The keywords are formed once: a study parses
-// every set's keywords, and their strings would otherwise be rebuilt for every one.
-const ParameterSpec<double>* keyword_row(const std::string& key) {
+// The table's keywords, in its order, formed once: a study parses every set's keywords, and
+// their strings would otherwise be rebuilt for every one.
+const std::vector<std::string>& table_keywords() {
   static const std::vector<std::string> table = [] {
     std::vector<std::string> k;
+    k.reserve(parameter_table<double>.size());
     for (const ParameterSpec<double>& s : parameter_table<double>) k.push_back(keyword(s.option));
     return k;
   }();
+  return table;
+}
+
+std::vector<std::string> keywords() {
+  std::vector<std::string> k = {"model", "base", "side"};
+  k.insert(k.end(), table_keywords().begin(), table_keywords().end());
+  return k;
+}
+
+// The table's row of a keyword, or nullptr.
+const ParameterSpec<double>* keyword_row(const std::string& key) {
+  const std::vector<std::string>& table = table_keywords();
   for (std::size_t i = 0; i < table.size(); ++i)
     if (key == table[i]) return &parameter_row<double>(static_cast<int>(i));
   return nullptr;

@@ -1,6 +1,8 @@
 """perpgyro.sweep against the command-line tool (the same C++ routes, so bit for bit), and
 facts of the model through the Python keywords."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -46,6 +48,10 @@ def test_to_csv_is_the_tools_csv_byte_for_byte(cli, tmp_path, layout):
     path = tmp_path / "s.csv"
     s.to_csv(path, layout=layout)
     assert path.read_bytes() == expected
+    # a new file's mode, as the tool's (the umask's, not the temporary file's 0600)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert path.stat().st_mode & 0o777 == 0o666 & ~umask
     assert s.csv(layout).encode() == expected
 
 

@@ -68,6 +68,10 @@ class Sweep:
         path = os.fspath(path)
         fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)), suffix=".tmp")
         try:
+            # the mode a new file gets (mkstemp's is 0600), as the tool's files have
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
             with os.fdopen(fd, "w", newline="") as f:
                 f.write(text)
             os.replace(tmp, path)

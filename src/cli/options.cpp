@@ -25,16 +25,26 @@ using P = Parameters<double>;
 
 constexpr unsigned help_width = 100;
 
+const std::vector<std::string>& model_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    n.reserve(all_models.size());
+    for (Model m : all_models) n.emplace_back(to_string(m));
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& base_names() {
+  static const std::vector<std::string> names = {"clamped", "log-plate", "circular-plate",
+                                                 "square-plate", "rectangular-plate"};
+  return names;
+}
+
 namespace {
 
-const std::vector<std::string> models = [] {
-  std::vector<std::string> names;
-  names.reserve(all_models.size());
-  for (Model m : all_models) names.emplace_back(to_string(m));
-  return names;
-}();
-const std::vector<std::string> bases = {"clamped", "log-plate", "circular-plate", "square-plate",
-                                        "rectangular-plate"};
+const std::vector<std::string>& models = model_names();
+const std::vector<std::string>& bases = base_names();
 const std::vector<std::string> formats = {"wide", "long"};
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
@@ -141,13 +151,7 @@ PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting, const Gri
       return UsageError("--inset must be OMIN:OMAX:WMIN:WMAX in rad/s with OMIN < OMAX and "
                         "0 <= WMIN < WMAX" + why + ", got " + quoted(t));
     };
-    std::vector<std::string> parts;
-    for (std::size_t at = 0;;) {
-      const std::size_t colon = t.find(':', at);
-      parts.push_back(t.substr(at, colon == std::string::npos ? colon : colon - at));
-      if (colon == std::string::npos) break;
-      at = colon + 1;
-    }
+    const std::vector<std::string> parts = split_list(t, ':');
     if (parts.size() != 4) throw bad("");
     std::vector<double> v;
     try {
@@ -413,13 +417,13 @@ void read_config(const std::string& path, const po::options_description& keys,
 
 }  // namespace
 
-std::vector<std::string> split_list(const std::string& text) {
+std::vector<std::string> split_list(const std::string& text, char separator) {
   std::vector<std::string> out;
   for (std::size_t at = 0;;) {
-    const std::size_t comma = text.find(',', at);
-    out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (comma == std::string::npos) return out;
-    at = comma + 1;
+    const std::size_t end = text.find(separator, at);
+    out.push_back(text.substr(at, end == std::string::npos ? std::string::npos : end - at));
+    if (end == std::string::npos) return out;
+    at = end + 1;
   }
 }
 

@@ -109,9 +109,13 @@ std::string to_ini(const Settings& s);
 std::string help_text(Command command,
                       const boost::program_options::options_description* extra = nullptr);
 
-/// "a,b,,c" as {"a", "b", "", "c"}: split at every comma, empty items kept (the caller rejects
-/// them with its own message).
-std::vector<std::string> split_list(const std::string& text);
+/// "a,b,,c" as {"a", "b", "", "c"}: split at every separator (a comma, or ':' for --inset),
+/// empty items kept (the caller rejects them with its own message).
+std::vector<std::string> split_list(const std::string& text, char separator = ',');
+
+/// The names --model and --base take (the Python package's model and base too).
+const std::vector<std::string>& model_names();
+const std::vector<std::string>& base_names();
 
 /// The candidate nearest to `word` by edit distance, or "" when none is plausibly meant.
 std::string closest(std::string_view word, const std::vector<std::string>& candidates);

@@ -137,9 +137,7 @@ Setup setup_from(const py::dict& kw) {
     if (key == "model") {
       const std::string name = text(key, item.second);
       const std::optional<Model> m = parse_model(name);
-      std::vector<std::string> names;
-      names.reserve(all_models.size());
-      for (Model x : all_models) names.emplace_back(to_string(x));
+      const std::vector<std::string>& names = cli::model_names();
       if (!m)
         throw py::value_error("model must be " + choices(names) + ", got '" + name + "'" +
                               cli::suggestion(name, names));
@@ -147,8 +145,7 @@ Setup setup_from(const py::dict& kw) {
     } else if (key == "base") {
       const std::string name = text(key, item.second);
       const std::optional<BaseKind> b = parse_base(name);
-      const std::vector<std::string> names = {"clamped", "log-plate", "circular-plate",
-                                              "square-plate", "rectangular-plate"};
+      const std::vector<std::string>& names = cli::base_names();
       if (!b)
         throw py::value_error("base must be " + choices(names) + ", got '" + name + "'" +
                               cli::suggestion(name, names));
@@ -192,15 +189,13 @@ Array gyricities(const Array& omega, const char* name = "Omega") {
   return omega;
 }
 
-template <class F>
-decltype(auto) with_model(Model m, F&& f) {
-  return visit_model(m, [&](auto model) -> decltype(auto) {
-    return f(std::integral_constant<Model, decltype(model)::value>{});
-  });
-}
+#if defined(_OPENMP)
+// The threads of a parallel region: `threads`, or all cores for 0 (as solve_points counts).
+int thread_count(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
+#endif
 
 int branches(Model m) {
-  return with_model(m, [](auto model) { return ModelTraits<decltype(model)::value>::dofs; });
+  return visit_model(m, [](auto model) { return ModelTraits<decltype(model)::value>::dofs; });
 }
 
 // The spectra of gyricity[0 .. n) copied out: ω (NaN where unusable, as in the CSV), the roots'
@@ -243,7 +238,7 @@ py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads) {
   const double* g = omega.data();
   {
     py::gil_scoped_release free;  // the plate solve and the sweep touch no Python object
-    with_model(s.model, [&](auto model) {
+    visit_model(s.model, [&](auto model) {
       const ModelSolver<double, decltype(model)::value> solver(s.params);
       std::vector<typename decltype(solver)::spectrum_type> buf;
       sweep_into(solver, g, n, o, r, st, threads, buf);
@@ -292,12 +287,11 @@ py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& com
   const double* g = omega.data();
   {
     py::gil_scoped_release free;
-    with_model(base.model, [&](auto model) {
+    visit_model(base.model, [&](auto model) {
       using SolverT = ModelSolver<double, decltype(model)::value>;
       const long long sets_n = static_cast<long long>(count);
 #if defined(_OPENMP)
-      const int nt = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel num_threads(nt)
+#pragma omp parallel num_threads(thread_count(threads))
 #endif
       {
         std::vector<typename SolverT::spectrum_type> buf;
@@ -365,7 +359,7 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
   const double* g = omega.data();
   {
     py::gil_scoped_release free;
-    with_model(s.model, [&](auto model) {
+    visit_model(s.model, [&](auto model) {
       using SolverT = ModelSolver<double, decltype(model)::value>;
       constexpr int NB = SolverT::branches;
       const SolverT solver(s.params);
@@ -374,8 +368,7 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
       solve_points(solver, g, n, sp.data(), threads);
       const long long nn = static_cast<long long>(n);
 #if defined(_OPENMP)
-      const int nt = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(thread_count(threads))
 #endif
       for (long long i = 0; i < nn; ++i) {
         const auto d = sens.at(sp[static_cast<std::size_t>(i)]);
@@ -401,7 +394,7 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw) {
   std::vector<std::string> missing;
   {
     py::gil_scoped_release free;
-    with_model(s.model, [&](auto model) {
+    visit_model(s.model, [&](auto model) {
       const ModelSolver<double, decltype(model)::value> solver(s.params);
       for (double k : orders) {
         const auto cs = critical_speeds(solver, k);
@@ -432,7 +425,7 @@ py::dict asymptotes_of(const py::dict& kw) {
   const Setup s = setup_from(kw);
   check(s);
   py::dict d;
-  with_model(s.model, [&](auto model) {
+  visit_model(s.model, [&](auto model) {
     using SolverT = ModelSolver<double, decltype(model)::value>;
     constexpr int N = SolverT::branches;
     std::optional<SolverT> solver;
@@ -542,7 +535,7 @@ py::dict modes(double gyricity, const py::dict& kw) {
         base.insert(base.end(), {m.U_p, m.phi_y, m.phi_z});
       }
     } else {
-      with_model(s.model, [&](auto model) {
+      visit_model(s.model, [&](auto model) {
         using SolverT = ModelSolver<double, decltype(model)::value>;
         constexpr int N = SolverT::branches;
         const SolverT solver(s.params);
@@ -554,7 +547,7 @@ py::dict modes(double gyricity, const py::dict& kw) {
   }
   c.into(d, dofs);
   py::list names;
-  with_model(s.model, [&](auto model) {
+  visit_model(s.model, [&](auto model) {
     for (const char* n : ModelTraits<decltype(model)::value>::dof_names) names.append(n);
   });
   d["dofs"] = names;
@@ -582,7 +575,7 @@ py::dict crossings(double omin, double omax, double step, const py::dict& kw, in
   std::vector<GapMinimum<double>> found;
   {
     py::gil_scoped_release free;
-    with_model(s.model, [&](auto model) {
+    visit_model(s.model, [&](auto model) {
       found = gap_minima(ModelSolver<double, decltype(model)::value>(s.params), g, {}, threads);
     });
   }
@@ -692,7 +685,7 @@ PYBIND11_MODULE(_core, m) {
     statuses.append(to_string(static_cast<Status>(i)));
   m.attr("status_names") = statuses;
   for (Model x : all_models)
-    models.append(py::make_tuple(to_string(x), branches(x), with_model(x, [](auto model) {
+    models.append(py::make_tuple(to_string(x), branches(x), visit_model(x, [](auto model) {
                                    return ModelTraits<decltype(model)::value>::title;
                                  })));
   m.attr("models") = models;

@@ -85,7 +85,7 @@ def sweep(Omega=None, *, threads=0, **params):
 def map(name, values, Omega=None, *, threads=0, client=None, chunk=1000, **params):
     """The branches over ``Omega`` for each value of the parameter ``name`` (a keyword): a
     Study of one set per value, as ``perpgyro map --vary``, with ``.values`` and ``.name``."""
-    keywords = [r["keyword"] for r in _core.table()] + ["side"]
+    keywords = [k for k in _core.keywords() if k not in ("model", "base")]  # the numbers
     if name not in keywords:
         raise ValueError(f"map: unknown parameter {name!r}; one of {', '.join(keywords)}")
     if name in params:

@@ -20,16 +20,20 @@ int main(int argc, char** argv) {
   std::vector<double> points(grid.size());
   for (std::size_t i = 0; i < points.size(); ++i) points[i] = grid.at(i);
   std::vector<double> times;
-  double sink = 0;
+  double last = 0;  // a result read back, so that no part of the solve is left out
   for (int r = 0; r < runs; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     const perpgyro::Solver<double> solver(perpgyro::Parameters<double>{});
     std::vector<perpgyro::Spectrum<double>> out(points.size());
     perpgyro::solve_points(solver, points.data(), points.size(), out.data(), threads);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    sink += out.back().roots[0].omega;
+    last = out.back().roots[0].omega;
+  }
+  if (!(last > 0)) {
+    std::fprintf(stderr, "sweep_baseline: no usable root at the last point\n");
+    return 1;
   }
   std::sort(times.begin(), times.end());
-  std::printf("%.6g\n", times[times.size() / 2] + 0 * sink);
+  std::printf("%.6g\n", times[times.size() / 2]);
   return 0;
 }

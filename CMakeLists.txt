@@ -72,13 +72,16 @@ endfunction()
 # that they link them instead of instantiating them in every file: the project's own targets,
 # and consumers that want a fast compile. perpgyro::perpgyro stays header-only.
 add_library(perpgyro_compiled STATIC
-  src/instances/solvers.cpp
-  src/instances/setup.cpp
-  src/instances/assembly.cpp
+  src/instances/linalg_real.cpp
+  src/instances/linalg_complex.cpp
   src/instances/reference.cpp
   src/instances/critical.cpp
+  src/instances/sensitivity.cpp
+  src/instances/setup.cpp
+  src/instances/assembly.cpp
   src/instances/modes.cpp
-  src/instances/sensitivity.cpp)
+  src/instances/linalg_other.cpp
+  src/instances/solvers.cpp)
 add_library(perpgyro::compiled ALIAS perpgyro_compiled)
 set_target_properties(perpgyro_compiled PROPERTIES EXPORT_NAME compiled
                       OUTPUT_NAME perpgyro_compiled POSITION_INDEPENDENT_CODE ON)

@@ -10,6 +10,12 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(perpgyro_python PRIVATE OpenMP::OpenMP_CXX)
 endif()
 perpgyro_warnings(perpgyro_python)
+# The extension converts arguments and results around calls into perpgyro::compiled (built
+# -O3); -O1 compiles it in about half the time. No optimisation level changes a result here
+# (no fast-math, no contraction), which the bit-for-bit tests against the tool confirm.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(perpgyro_python PRIVATE -O1)
+endif()
 
 set(PERPGYRO_PYTHON_SOURCES __init__.py _sweep.py _study.py plot.py)
 foreach(f IN LISTS PERPGYRO_PYTHON_SOURCES)

@@ -20,6 +20,7 @@
 #include <limits>
 
 #include <perpgyro/analysis/critical.hpp>
+#include <perpgyro/solve/linalg.hpp>
 
 namespace perpgyro {
 
@@ -54,7 +55,7 @@ auto asymptotes(const SolverT& solver) {
   using W = decltype(sys.I1);
   Asymptotes<T, N> a;
   a.nutation_slope = static_cast<T>(sys.I1 / sys.mass(sys.a));
-  const Eigen::Matrix<W, N, N> K = sys.F.llt().solve(Eigen::Matrix<W, N, N>::Identity());
+  const Eigen::Matrix<W, N, N> K = linalg::cholesky_inverse(sys.F);
   a.nutation_offset = static_cast<T>(K(sys.a, sys.a) / sys.mass(sys.a) +
                                      K(sys.b, sys.b) / sys.mass(sys.b));
   const W det_ab = sys.F(sys.a, sys.a) * sys.F(sys.b, sys.b) - sys.F(sys.a, sys.b) * sys.F(sys.b, sys.a);

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include <perpgyro/solve/linalg.hpp>
 #include <perpgyro/solve/model_solver.hpp>
 
 namespace perpgyro {
@@ -96,10 +97,10 @@ std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& cou
   Bt(sys.b, sys.a) = C(0, g);
   count = g < 1 ? N : N - 1;  // B̃'s gyroscopic block has eigenvalues 1 ± g
 
-  const Eigen::LLT<MatW> llt(Ft);
+  const Eigen::LLT<MatW> llt = linalg::cholesky(Ft);
   const MatC R = MatW(llt.matrixL()).template cast<C>();
   const MatC Cm = R.adjoint() * Bt * R;
-  const Eigen::SelfAdjointEigenSolver<MatC> ec(Cm, Eigen::EigenvaluesOnly);
+  const auto ec = linalg::self_adjoint(Cm, Eigen::EigenvaluesOnly);
   std::array<W, N> omega;
   omega.fill(std::numeric_limits<W>::quiet_NaN());
   W sigma_max = 0;
@@ -108,7 +109,7 @@ std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& cou
   for (int i = 0; i < count; ++i) omega[i] = 1 / sqrt(ec.eigenvalues()(N - 1 - i));
   if (g == 1) return omega;  // B̃ singular: the second form does not exist
 
-  const Eigen::SelfAdjointEigenSolver<MatW> ef(Ft);
+  const auto ef = linalg::self_adjoint(Ft);
   Eigen::Matrix<W, N, 1> inv_root;
   for (int i = 0; i < N; ++i) inv_root(i) = 1 / sqrt(ef.eigenvalues()(i));
   const MatC S = (ef.eigenvectors() * inv_root.asDiagonal() * ef.eigenvectors().transpose())
@@ -118,7 +119,7 @@ std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& cou
   Binv(sys.a, sys.a) = Binv(sys.b, sys.b) = d;
   Binv(sys.a, sys.b) = C(0, g * d);
   Binv(sys.b, sys.a) = C(0, -g * d);
-  const Eigen::SelfAdjointEigenSolver<MatC> ee(S * Binv * S, Eigen::EigenvaluesOnly);
+  const auto ee = linalg::self_adjoint<MatC>(S * Binv * S, Eigen::EigenvaluesOnly);
   W s_max = 0;
   for (int i = 0; i < N; ++i) s_max = std::max(s_max, std::abs(ee.eigenvalues()(i)));
   // positive s ascending are the last `count` eigenvalues

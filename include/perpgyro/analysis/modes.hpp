@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include <perpgyro/solve/linalg.hpp>
 #include <perpgyro/solve/model_solver.hpp>
 
 namespace perpgyro {
@@ -319,7 +320,7 @@ T ModeShapes<T>::separation(T omega, T gyricity) const {
   const Matrix6<Cx> P = mass_scale_.template cast<Cx>().asDiagonal() *
                         dynamic_stiffness(K_tip_, p_, omega, gyricity) *
                         mass_scale_.template cast<Cx>().asDiagonal();
-  Vector6<T> ev = Eigen::SelfAdjointEigenSolver<Matrix6<Cx>>(P, Eigen::EigenvaluesOnly)
+  Vector6<T> ev = linalg::self_adjoint(P, Eigen::EigenvaluesOnly)
                       .eigenvalues()
                       .cwiseAbs();
   std::sort(ev.data(), ev.data() + 6);

@@ -24,6 +24,7 @@
 
 #include <perpgyro/analysis/critical.hpp>
 #include <perpgyro/analysis/dual.hpp>
+#include <perpgyro/solve/linalg.hpp>
 
 namespace perpgyro {
 
@@ -130,7 +131,7 @@ SensitivitySolver<SolverT>::SensitivitySolver(const SolverT& solver)
   // θz carries I1 as torsional inertia while I_z is unset (perpendicular and Ex-CTBC only)
   torsion_follows_I1_ = N == 6 && !p.I_z;
   const MatW Fs = (sys_.F + sys_.F.transpose()) / 2;
-  R_ = Eigen::LLT<MatW>(Fs).matrixL();
+  R_ = linalg::cholesky(Fs).matrixL();
   using D = detail::Dual<W>;
   for (int i = 0; i < sensitivity_count; ++i) dF_[i].setZero();
   for (int i = 1; i < sensitivity_count; ++i) {
@@ -169,7 +170,7 @@ RootSensitivity<typename SolverT::real_type> SensitivitySolver<SolverT>::at(
   Dm(sys_.a, sys_.b) = C(0, -w * g * sys_.I1);
   Dm(sys_.b, sys_.a) = C(0, w * g * sys_.I1);
   const MatC Rc = R_.template cast<C>();
-  const Eigen::SelfAdjointEigenSolver<MatC> es(Rc.adjoint() * Dm * Rc);
+  const auto es = linalg::self_adjoint<MatC>(Rc.adjoint() * Dm * Rc);
   int near = 0;
   for (int i = 1; i < N; ++i)
     if (std::abs(es.eigenvalues()(i) - 1) < std::abs(es.eigenvalues()(near) - 1)) near = i;

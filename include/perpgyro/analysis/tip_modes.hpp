@@ -18,6 +18,7 @@
 
 #include <perpgyro/analysis/modes.hpp>
 #include <perpgyro/model/system.hpp>
+#include <perpgyro/solve/linalg.hpp>
 #include <perpgyro/solve/model_solver.hpp>
 
 namespace perpgyro {
@@ -122,7 +123,7 @@ TipMode<T, N> TipModes<T, N>::mode(T omega, T gyricity, int branch, Status root_
   const CMatrix P = pencil(omega, gyricity);
   const CMatrix S = scale_.template cast<Cx>().asDiagonal() * P *
                     scale_.template cast<Cx>().asDiagonal();
-  const Eigen::SelfAdjointEigenSolver<CMatrix> es(S);
+  const auto es = linalg::self_adjoint(S);
   const Vector ev = es.eigenvalues().cwiseAbs();
   int i0 = 0;
   ev.minCoeff(&i0);
@@ -135,7 +136,7 @@ TipMode<T, N> TipModes<T, N>::mode(T omega, T gyricity, int branch, Status root_
   x /= x(k);
   x(k) = Cx(1);
   m.tip = x;
-  const T norm_P = Eigen::SelfAdjointEigenSolver<CMatrix>(P, Eigen::EigenvaluesOnly)
+  const T norm_P = linalg::self_adjoint(P, Eigen::EigenvaluesOnly)
                        .eigenvalues()
                        .cwiseAbs()
                        .maxCoeff();

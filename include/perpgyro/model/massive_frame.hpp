@@ -13,6 +13,7 @@
 #include <perpgyro/model/member.hpp>
 #include <perpgyro/model/spinner.hpp>
 #include <perpgyro/reference/frame.hpp>
+#include <perpgyro/solve/linalg.hpp>
 
 namespace perpgyro {
 
@@ -72,7 +73,7 @@ class MassiveFrame {
     st.members = member_clamped_count(x_, omega) + member_clamped_count(z_, omega);
     // The interior block's eigenvalues give its inertia (Haynsworth: the full count is its
     // count plus the tip's) and the inverse for the condensation.
-    const Eigen::SelfAdjointEigenSolver<Matrix12> es(K.template topLeftCorner<12, 12>());
+    const auto es = linalg::self_adjoint<Matrix12>(K.template topLeftCorner<12, 12>());
     const auto& lam = es.eigenvalues();
     Eigen::Matrix<W, 12, 6> Y = es.eigenvectors().transpose() * K.template block<12, 6>(0, 12);
     for (int i = 0; i < 12; ++i) {
@@ -109,7 +110,7 @@ FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
   const MassiveFrameState<W> st = frame.state(omega);
   const Matrix6<std::complex<W>> P =
       dynamic_stiffness(st.D_tip, frame.parameters(), omega, gyricity);
-  const Eigen::SelfAdjointEigenSolver<Matrix6<std::complex<W>>> es(P, Eigen::EigenvaluesOnly);
+  const auto es = linalg::self_adjoint(P, Eigen::EigenvaluesOnly);
   FrameCount<W> r;
   r.count = st.members + st.interior;
   r.det = st.interior_det;

@@ -17,6 +17,7 @@
 
 #include <perpgyro/model/junction.hpp>
 #include <perpgyro/model/spinner.hpp>
+#include <perpgyro/solve/linalg.hpp>
 
 namespace perpgyro {
 
@@ -153,7 +154,7 @@ std::complex<T> scaled_det_q(const QMatrix<T>& q, const Equilibration<T>& e, T o
   const Matrix6<std::complex<T>> Q = e.row.template cast<std::complex<T>>().asDiagonal() *
                                      q(omega, gyricity) *
                                      e.col.template cast<std::complex<T>>().asDiagonal();
-  return Q.partialPivLu().determinant();
+  return linalg::lu_determinant(Q);
 }
 
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp

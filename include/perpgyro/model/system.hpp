@@ -18,6 +18,7 @@
 #include <perpgyro/model/parallel.hpp>
 #include <perpgyro/model/q_matrix.hpp>
 #include <perpgyro/model/spinner.hpp>
+#include <perpgyro/solve/linalg.hpp>
 
 namespace perpgyro {
 
@@ -73,7 +74,7 @@ struct ModelTraits<Model::perpendicular> {
   template <class W>
   static Eigen::Matrix<W, 6, 6> tip_stiffness(const Parameters<W>& p, const BaseSprings<W>& s) {
     if (right_angle(p)) return assemble_q(p, s).tip_stiffness();
-    return tip_flexibility(p, s).inverse();
+    return linalg::inverse(tip_flexibility(p, s));
   }
   template <class W>
   static Eigen::Matrix<W, 6, 1> mass(const Parameters<W>& p) {
@@ -125,7 +126,7 @@ struct ModelTraits<Model::parallel> {
   }
   template <class W>
   static Eigen::Matrix<W, 5, 5> tip_stiffness(const Parameters<W>& p, const BaseSprings<W>& s) {
-    return parallel_flexibility(p, s).inverse();
+    return linalg::inverse(parallel_flexibility(p, s));
   }
   template <class W>
   static Eigen::Matrix<W, 5, 1> mass(const Parameters<W>& p) {

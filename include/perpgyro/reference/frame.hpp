@@ -19,6 +19,7 @@
 #include <perpgyro/model/member.hpp>
 #include <perpgyro/model/parameters.hpp>
 #include <perpgyro/model/spinner.hpp>
+#include <perpgyro/solve/linalg.hpp>
 
 namespace perpgyro {
 namespace detail {
@@ -211,7 +212,7 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
   lay.apply_base(K);
 
   Matrix6<W> F;
-  const Eigen::LLT<Matrix18> llt(K);
+  const Eigen::LLT<Matrix18> llt = linalg::cholesky(K);
   if (llt.info() != Eigen::Success) {
     F.setConstant(std::numeric_limits<W>::quiet_NaN());
     return F;
@@ -281,7 +282,7 @@ template <class T>
 Matrix6<T> frame_tip_stiffness(const Parameters<T>& p) {
   using W = detail::frame_work_t<T>;
   const Matrix6<W> F = detail::frame_tip_flexibility_work(detail::cast_parameters<W>(p));
-  const Eigen::LLT<Matrix6<W>> llt(F);
+  const Eigen::LLT<Matrix6<W>> llt = linalg::cholesky(F);
   if (llt.info() != Eigen::Success)
     return Matrix6<T>::Constant(std::numeric_limits<T>::quiet_NaN());
   const Matrix6<W> K = llt.solve(Matrix6<W>::Identity());

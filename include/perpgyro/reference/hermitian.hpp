@@ -14,6 +14,7 @@
 #include <perpgyro/model/junction.hpp>
 #include <perpgyro/model/parameters.hpp>
 #include <perpgyro/model/spinner.hpp>
+#include <perpgyro/solve/linalg.hpp>
 
 namespace perpgyro {
 namespace detail {
@@ -44,13 +45,13 @@ std::array<T, 6> hermitian_eigenfrequencies(const Matrix6<T>& K_tip, const Param
   const Matrix6<W> Kt = scale.asDiagonal() * K_sym * scale.asDiagonal();
   const Matrix6<W> Gt =
       scale.asDiagonal() * gyroscopic_matrix(p).template cast<W>() * scale.asDiagonal();
-  const Matrix6<W> S = Eigen::SelfAdjointEigenSolver<Matrix6<W>>(Kt).operatorSqrt();
+  const Matrix6<W> S = linalg::self_adjoint(Kt).operatorSqrt();
 
   Eigen::Matrix<C, 12, 12> Hm = Eigen::Matrix<C, 12, 12>::Zero();
   Hm.template topRightCorner<6, 6>() = S.template cast<C>();
   Hm.template bottomLeftCorner<6, 6>() = S.template cast<C>();
   Hm.template bottomRightCorner<6, 6>() = C(0, W(gyricity)) * Gt.template cast<C>();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<C, 12, 12>> es(Hm, Eigen::EigenvaluesOnly);
+  const auto es = linalg::self_adjoint(Hm, Eigen::EigenvaluesOnly);
 
   std::array<T, 6> omega;
   for (int i = 0; i < 6; ++i) omega[i] = T(es.eigenvalues()(6 + i));  // ascending: ±ω pairs
@@ -61,7 +62,7 @@ std::array<T, 6> hermitian_eigenfrequencies(const Matrix6<T>& K_tip, const Param
 /// is the number of eigenfrequencies in (0, ω) (docs/equations.md §12.3): a root-free oracle.
 template <class T>
 int inertia_count(const Matrix6<std::complex<T>>& P) {
-  const Eigen::SelfAdjointEigenSolver<Matrix6<std::complex<T>>> es(P, Eigen::EigenvaluesOnly);
+  const auto es = linalg::self_adjoint(P, Eigen::EigenvaluesOnly);
   int n = 0;
   for (int i = 0; i < 6; ++i) n += es.eigenvalues()(i) < 0 ? 1 : 0;
   return n;

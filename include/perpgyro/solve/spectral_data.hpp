@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include <perpgyro/solve/linalg.hpp>
 #include <perpgyro/solve/result.hpp>
 
 namespace perpgyro {
@@ -31,13 +32,13 @@ std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
     for (int j = 0; j < N; ++j)
       Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
   Kt = (Kt + Kt.transpose()).eval() / 2;
-  MatX Ft = Kt.llt().solve(MatX::Identity(N, N));
+  MatX Ft = linalg::cholesky_inverse(Kt);
   Ft = (Ft + Ft.transpose()).eval() / 2;
-  Eigen::SelfAdjointEigenSolver<MatX> ek(Kt, Eigen::EigenvaluesOnly);
+  Eigen::SelfAdjointEigenSolver<MatX> ek = linalg::self_adjoint(Kt, Eigen::EigenvaluesOnly);
   const W lo = ek.eigenvalues()(0), hi = ek.eigenvalues()(N - 1);
   std::array<W, N> out;
   for (int i = 0; i < N; ++i) out[i] = ek.eigenvalues()(i);
-  ek.compute(Ft, Eigen::EigenvaluesOnly);
+  ek = linalg::self_adjoint(Ft, Eigen::EigenvaluesOnly);
   for (int i = 0; i < N; ++i) {
     const W from_f = 1 / ek.eigenvalues()(N - 1 - i);
     if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
@@ -126,7 +127,7 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
                                             const Eigen::Matrix<double, N, N>* F_double = nullptr) {
   using MatN = Eigen::Matrix<W, N, N>;
   F = (F + F.transpose()).eval() / 2;
-  MatN K = F.llt().solve(MatN::Identity());
+  MatN K = linalg::cholesky_inverse(F);
   K = (K + K.transpose()).eval() / 2;
   std::array<int, N> all{};
   std::array<int, N - 2> locked{};
@@ -152,7 +153,7 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
     using MatD = Eigen::Matrix<double, N, N>;
     const MatD Fd = F_double ? MatD((*F_double + F_double->transpose()) / 2)
                              : MatD(F.template cast<double>());
-    MatD Kd = Fd.llt().solve(MatD::Identity());
+    MatD Kd = linalg::cholesky_inverse(Fd);
     Kd = (Kd + Kd.transpose()).eval() / 2;
     const Eigen::Matrix<double, N, 1> md = mass.template cast<double>();
     const auto ld = detail::pencil_eigenvalues<N>(Kd, md, all);

@@ -2,8 +2,10 @@ find_package(Catch2 2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 include(Catch)
 
-# main.cpp: the Catch2 main; support/small_systems.cpp: the solver at 3 and 4 DOFs, once.
-add_library(perpgyro_test_main STATIC main.cpp support/small_systems.cpp)
+# main.cpp: the Catch2 main; support/small_systems.cpp: the solver at 3 and 4 DOFs, once;
+# support/eigen_reference.cpp: the reference eigenproblems of the tests, once.
+add_library(perpgyro_test_main STATIC main.cpp support/small_systems.cpp
+            support/eigen_reference.cpp)
 target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::compiled)
 perpgyro_warnings(perpgyro_test_main)
 # Catch2's main computes nothing: unoptimised, it compiles in a third of the time.

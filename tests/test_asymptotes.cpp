@@ -14,6 +14,7 @@
 #include <perpgyro/reference/frame.hpp>
 
 #include "random_parameters.hpp"
+#include "support/eigen_reference.hpp"
 
 using namespace perpgyro;
 using P = Parameters<double>;
@@ -95,9 +96,9 @@ TEST_CASE("asymptote constants from the frame model's tip stiffness", "[asymptot
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) Kr(i, j) = K(keep[i], keep[j]);
     Mr.diagonal() << q.m, q.m, q.m, q.Iz();
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<LD, 4, 4>> es(Kr, Mr);
+    const auto locked = perpgyro_test::pencil_eigenvalues(Kr, Mr);
     for (int j = 0; j < 4; ++j)
-      REQUIRE(a.locked[j] == Approx(double(std::sqrt(es.eigenvalues()(j)))).epsilon(1e-9));
+      REQUIRE(a.locked[j] == Approx(double(std::sqrt(locked(j)))).epsilon(1e-9));
   }
 }
 

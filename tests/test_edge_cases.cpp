@@ -18,6 +18,7 @@
 #include <perpgyro/solve/model_solver.hpp>
 #include <perpgyro/solve/sweep.hpp>
 
+#include "support/eigen_reference.hpp"
 #include "support/small_systems.hpp"
 
 using namespace perpgyro;
@@ -228,9 +229,9 @@ TEST_CASE("avoided crossings with gaps far below 1e-6: resolved or flagged", "[e
           Eigen::Matrix<std::complex<LD>, 3, 3> P = (K - mid * mid * Eigen::Matrix<LD, 3, 3>::Identity()).cast<std::complex<LD>>();
           P(0, 1) += std::complex<LD>(0, mid * Omega);
           P(1, 0) -= std::complex<LD>(0, mid * Omega);
-          const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<std::complex<LD>, 3, 3>> es(P);
+          const auto ev = perpgyro_test::hermitian_eigenvalues(P);
           int below = 0;
-          for (int i = 0; i < 3; ++i) below += es.eigenvalues()(i) < 0;
+          for (int i = 0; i < 3; ++i) below += ev(i) < 0;
           CHECK(below == 1);
           CHECK(r0.omega < r1.omega);
         }
@@ -277,8 +278,8 @@ TEST_CASE("a weakly coupled mode crossed by a gyroscopic branch: swept and singl
       C(1, 2) = -(24 + O2 - e2);
       C(2, 2) = 9 + O2;
       std::array<LD, 3> s;
-      const Eigen::EigenSolver<Eigen::Matrix<LD, 3, 3>> es(C);
-      for (int k = 0; k < 3; ++k) s[k] = es.eigenvalues()(k).real();
+      const auto ev = perpgyro_test::general_eigenvalues(C);
+      for (int k = 0; k < 3; ++k) s[k] = ev(k).real();
       std::sort(s.begin(), s.end());
       for (LD& x : s)  // Newton in long double: the companion's rounding off the close pair
         for (int it = 0; it < 4; ++it) {

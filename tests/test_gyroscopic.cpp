@@ -9,6 +9,7 @@
 
 #include <perpgyro/solve/gyroscopic.hpp>
 
+#include "support/eigen_reference.hpp"
 #include "support/small_systems.hpp"
 
 using namespace perpgyro;
@@ -24,15 +25,15 @@ std::vector<double> direct(const Eigen::MatrixXd& K, const Eigen::VectorXd& m, i
   const Eigen::Index N = K.rows();
   const Eigen::VectorXd d = m.cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd Kt = d.asDiagonal() * K * d.asDiagonal();
-  const Eigen::MatrixXd S = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Kt).operatorSqrt();
+  const Eigen::MatrixXd S = perpgyro::linalg::self_adjoint(Kt).operatorSqrt();
   Eigen::MatrixXcd H = Eigen::MatrixXcd::Zero(2 * N, 2 * N);
   H.topRightCorner(N, N) = S.cast<C>();
   H.bottomLeftCorner(N, N) = S.cast<C>();
   H(N + a, N + b) = C(0, Omega * I1 * d(a) * d(b));
   H(N + b, N + a) = C(0, -Omega * I1 * d(a) * d(b));
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(H, Eigen::EigenvaluesOnly);
+  const auto ev = perpgyro_test::hermitian_eigenvalues(H.cast<std::complex<long double>>());
   std::vector<double> w(static_cast<std::size_t>(N));
-  for (Eigen::Index i = 0; i < N; ++i) w[static_cast<std::size_t>(i)] = es.eigenvalues()(N + i);
+  for (Eigen::Index i = 0; i < N; ++i) w[static_cast<std::size_t>(i)] = double(ev(N + i));
   return w;
 }
 

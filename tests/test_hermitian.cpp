@@ -15,6 +15,8 @@
 #include <perpgyro/model/parameters.hpp>
 #include <perpgyro/model/spinner.hpp>
 
+#include "support/eigen_reference.hpp"
+
 using namespace perpgyro;
 using LD = long double;
 
@@ -73,10 +75,9 @@ TEST_CASE("hermitian: at zero gyricity the roots are those of the pencil (K, M)"
       // Separate route: K x = λ M x by Cholesky of M (long double, so the comparison is limited
       // by the linearisation under test).
       const Matrix6<LD> M = spinner_mass(p).cast<LD>().asDiagonal();
-      const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix6<LD>> ges(K.cast<LD>(), M,
-                                                                      Eigen::EigenvaluesOnly);
+      const auto ev = perpgyro_test::pencil_eigenvalues(K.cast<LD>(), M);
       std::array<double, 6> ref;
-      for (int i = 0; i < 6; ++i) ref[i] = double(std::sqrt(ges.eigenvalues()(i)));
+      for (int i = 0; i < 6; ++i) ref[i] = double(std::sqrt(ev(i)));
       const double d = max_relative(w, ref);
       INFO("base " << to_string(base) << " set " << n << ": max relative difference " << d);
       REQUIRE(d < 1e-12);
@@ -143,8 +144,7 @@ TEST_CASE("hermitian: P(ω) is singular at every root and the count steps there"
       const std::array<double, 6> w = hermitian_eigenfrequencies(K, p, Omega);
       for (int i = 0; i < 6; ++i) {
         const auto P = dynamic_stiffness(K, p, w[i], Omega);
-        const Eigen::SelfAdjointEigenSolver<Matrix6<std::complex<double>>> es(
-            P, Eigen::EigenvaluesOnly);
+        const auto es = linalg::self_adjoint(P, Eigen::EigenvaluesOnly);
         const double smallest = es.eigenvalues().cwiseAbs().minCoeff();
         const double norm = es.eigenvalues().cwiseAbs().maxCoeff();
         INFO("base " << to_string(base) << " set " << n << " root " << i << " ω " << w[i]
@@ -184,10 +184,9 @@ TEST_CASE("hermitian: limits at very large gyricity", "[hermitian]") {
         Kr(i, i) = c;
         Mr(i, i) = 1;
       }
-      const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix6<LD>> ges(Kr, Mr,
-                                                                      Eigen::EigenvaluesOnly);
+      const auto ev = perpgyro_test::pencil_eigenvalues(Kr, Mr);
       for (int i = 0; i < 4; ++i) {
-        const double mu = double(std::sqrt(ges.eigenvalues()(i)));
+        const double mu = double(std::sqrt(ev(i)));
         INFO("middle root " << i + 1 << ": " << w[i + 1] << " vs locked " << mu);
         REQUIRE(std::abs(w[i + 1] / mu - 1) < 1e-3);
       }

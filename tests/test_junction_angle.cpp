@@ -21,6 +21,7 @@
 
 #include "inertia_check.hpp"
 #include "random_parameters.hpp"
+#include "support/eigen_reference.hpp"
 
 using namespace perpgyro;
 using P = Parameters<double>;
@@ -251,11 +252,12 @@ TEST_CASE("junction angle: inertia count, Omega -> -Omega, and the locked-tilt a
         Mr(i, i) = mass(keep[i]);
         for (int j = 0; j < 4; ++j) Kr(i, j) = Kf(keep[i], keep[j]);
       }
-      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix4d> locked(Kr, Mr);
+      const auto locked = perpgyro_test::pencil_eigenvalues(Kr.cast<long double>(),
+                                                            Mr.cast<long double>());
       const auto a = asymptotes(solver);
       const auto high = solver.solve(1e7);
       for (int j = 0; j < 4; ++j) {
-        const double mu = std::sqrt(locked.eigenvalues()(j));
+        const double mu = double(std::sqrt(locked(j)));
         REQUIRE(a.locked[j] == Approx(mu).epsilon(1e-9));
         // ω = √μ (1 + correction/Ω² + O(Ω⁻⁴)) at Ω = 1e7, where that is already asymptotic
         // (where two μ nearly coincide, as near 180°, the expansion needs a larger Ω)

@@ -240,10 +240,10 @@ TEST_CASE("member clamped frequencies against clamped consistent-mass finite ele
     MatrixL Kr(r, r), Mr(r, r);
     for (int i = 0; i < r; ++i)
       for (int j = 0; j < r; ++j) Kr(i, j) = K(idx[i], idx[j]), Mr(i, j) = M(idx[i], idx[j]);
-    const Eigen::LLT<MatrixL> llt(Mr);
+    const Eigen::LLT<MatrixL> llt = linalg::cholesky(Mr);
     const MatrixL Li = llt.matrixL().solve(MatrixL::Identity(r, r));
     const MatrixL A = Li * Kr * Li.transpose();
-    const Eigen::SelfAdjointEigenSolver<MatrixL> es(A, Eigen::EigenvaluesOnly);
+    const auto es = linalg::self_adjoint(A, Eigen::EigenvaluesOnly);
     est.push_back(std::sqrt(es.eigenvalues()(0)));
   }
   const LD l1 = clamped_bending_root<LD>(1);

@@ -63,7 +63,7 @@ TEST_CASE("modes: the tip motion is the null vector of the frame model's Hermiti
       for (const Mode<double>& m : shapes.modes(solver.solve(Om))) {
         const Matrix6<cd> P = d.cast<cd>().asDiagonal() * dynamic_stiffness(K, p, m.omega, Om) *
                               d.cast<cd>().asDiagonal();
-        const Eigen::SelfAdjointEigenSolver<Matrix6<cd>> es(P);
+        const auto es = linalg::self_adjoint(P);
         int k = 0;
         es.eigenvalues().cwiseAbs().minCoeff(&k);
         const CVector6<double> y_P = es.eigenvectors().col(k);
@@ -278,7 +278,7 @@ TEST_CASE("modes: nutation whirls forward, precession backward (docs/model.md)",
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) Kc(i, j) = K(rot[i], rot[j]);
     Kc -= Krc.transpose() * Krr.ldlt().solve(Krc);
-    const Eigen::Vector2d k = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Kc).eigenvalues();
+    const Eigen::Vector2d k = linalg::self_adjoint(Eigen::MatrixXd(Kc)).eigenvalues();
     REQUIRE(precession.axis_orbit.ellipticity == Approx(std::sqrt(k(0) / k(1))).epsilon(1e-3));
     REQUIRE(precession.omega * Om == Approx(std::sqrt(k(0) * k(1)) / p.I1).epsilon(1e-3));
   }

@@ -18,6 +18,7 @@
 #include <perpgyro/solve/model_solver.hpp>
 
 #include "random_parameters.hpp"
+#include "support/eigen_reference.hpp"
 
 using namespace perpgyro;
 using perpgyro_test::all_bases;
@@ -73,9 +74,9 @@ std::array<double, 5> closed_form(const P& p, double gyricity) {
                         -(a * I0 + c * m) / (m * I0), -sign * g / I0};
     for (int i = 1; i < 4; ++i) companion(i, i - 1) = 1;
     for (int i = 0; i < 4; ++i) companion(i, 3) = -coef[i];
-    const Eigen::EigenSolver<Eigen::Matrix<LD, 4, 4>> es(companion, false);
+    const auto ev = perpgyro_test::general_eigenvalues(companion);
     for (int i = 0; i < 4; ++i) {
-      LD w = es.eigenvalues()(i).real();
+      LD w = ev(i).real();
       if (!(w > 0)) continue;
       // Newton on the factored form, which has no large cancelling terms
       for (int it = 0; it < 50; ++it) {
@@ -107,14 +108,14 @@ std::array<double, 5> hermitian(const P& p, double gyricity) {
     for (int j = 0; j < 5; ++j) Kt(i, j) = K(i, j) / std::sqrt(mass[i] * mass[j]);
   Gt(3, 4) = LD(p.I1) / p.I0;  // row P4: + iωΩ I1 θz
   Gt(4, 3) = -Gt(3, 4);
-  const Matrix5<LD> S = Eigen::SelfAdjointEigenSolver<Matrix5<LD>>(Kt).operatorSqrt();
+  const Matrix5<LD> S = linalg::self_adjoint(Kt).operatorSqrt();
   Eigen::Matrix<C, 10, 10> H = Eigen::Matrix<C, 10, 10>::Zero();
   H.topRightCorner<5, 5>() = S.cast<C>();
   H.bottomLeftCorner<5, 5>() = S.cast<C>();
   H.bottomRightCorner<5, 5>() = C(0, gyricity) * Gt.cast<C>();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<C, 10, 10>> es(H, Eigen::EigenvaluesOnly);
+  const auto ev = perpgyro_test::hermitian_eigenvalues(H);
   std::array<double, 5> out;
-  for (int i = 0; i < 5; ++i) out[i] = static_cast<double>(es.eigenvalues()(5 + i));
+  for (int i = 0; i < 5; ++i) out[i] = static_cast<double>(ev(5 + i));
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include "random_parameters.hpp"
 #include "inertia_check.hpp"
 #include "reference_roots.hpp"
+#include "support/eigen_reference.hpp"
 
 using namespace perpgyro;
 using perpgyro_test::all_bases;
@@ -161,8 +162,8 @@ TEST_CASE("high-gyricity asymptotes", "[roots]") {
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 2; ++j) Ktt(i, j) = K(t[i], t[j]);
       const Eigen::Matrix2d Kc = Ktt - Krt.transpose() * Kr.ldlt().solve(Krt);
-      // dynamic sizes: one instantiation of the eigensolver for both checks (compile time)
-      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> locked(Kr, Mr);
+      const auto locked = perpgyro_test::pencil_eigenvalues(Kr.cast<long double>(),
+                                                            Mr.cast<long double>());
       const Solver<double> solver(p);
       const double top0 = std::sqrt(solver.spectral().lambda[5]);
       const double Om = 1e5 * top0;
@@ -172,7 +173,7 @@ TEST_CASE("high-gyricity asymptotes", "[roots]") {
       CHECK(s.roots[5].omega / Om == Approx(p.I1 / p.I0).epsilon(1e-6));
       CHECK(s.roots[0].omega * Om == Approx(std::sqrt(Kc.determinant()) / p.I1).epsilon(1e-6));
       for (int j = 0; j < 4; ++j)
-        CHECK(s.roots[j + 1].omega == Approx(std::sqrt(locked.eigenvalues()(j))).epsilon(1e-6));
+        CHECK(s.roots[j + 1].omega == Approx(double(std::sqrt(locked(j)))).epsilon(1e-6));
     }
   }
 }
@@ -245,14 +246,14 @@ TEST_CASE("coincident roots are reported with their multiplicity", "[roots]") {
   const double EI = p.x_section().EI, H = p.H;
   Eigen::Matrix2d K, M = Eigen::Vector2d(p.m, p.I0).asDiagonal();
   K << 12 * EI / (H * H * H), 6 * EI / (H * H), 6 * EI / (H * H), 4 * EI / H;
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> pencil(K, M);
+  const auto pencil = perpgyro_test::pencil_eigenvalues(K.cast<long double>(), M.cast<long double>());
   int pairs = 0;
   for (int k = 0; k + 1 < 6; ++k) {
     if (s.roots[k].multiplicity != 2) continue;
     ++pairs;
     CHECK(s.roots[k].omega == s.roots[k + 1].omega);
     CHECK(s.roots[k].status == Status::multiple);
-    const double expect = std::sqrt(pencil.eigenvalues()(pairs - 1));
+    const double expect = double(std::sqrt(pencil(pairs - 1)));
     CHECK(s.roots[k].omega == Approx(expect).epsilon(1e-12));
     ++k;
   }

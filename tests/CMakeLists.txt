@@ -38,6 +38,8 @@ add_test(NAME cmake_import
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_import_work
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_import
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_import/run.cmake)
+# The longest test (it compiles two consumers): started first, so that it is not the tail.
+set_tests_properties(cmake_import PROPERTIES COST 1000)
 
 if(PERPGYRO_BUILD_CLI)
   add_subdirectory(fuzz)

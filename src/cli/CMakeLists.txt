@@ -46,6 +46,13 @@ add_executable(perpgyro_cli
   modes.cpp
   mode_svg.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
+# Its files are light and share their headers: compiled as two unity files (8 sources each)
+# they take 45 s of compile time instead of 95 s. Off for the static checks (.ci/clang-tidy),
+# which need each file's own compile command.
+option(PERPGYRO_UNITY_CLI "Compile the tool's sources as unity files" ON)
+if(PERPGYRO_UNITY_CLI)
+  set_target_properties(perpgyro_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 target_link_libraries(perpgyro_cli PRIVATE perpgyro_cli_core)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(perpgyro_cli PRIVATE OpenMP::OpenMP_CXX)

@@ -125,7 +125,7 @@ TEST_CASE("frame tip stiffness is symmetric positive definite, its flexibility i
       INFO("base " << to_string(base) << " set " << n);
       REQUIRE(K.allFinite());
       REQUIRE((K - K.transpose()).cwiseAbs().maxCoeff() == 0.0);
-      const auto es = linalg::self_adjoint(K, Eigen::EigenvaluesOnly);
+      const auto es = linalg::self_adjoint(Eigen::MatrixXd(K), Eigen::EigenvaluesOnly);
       INFO("smallest eigenvalue " << es.eigenvalues()(0));
       REQUIRE(es.eigenvalues()(0) > 0);
       // F K = I, measured on each row/column's scale: F_ij K_jk is bounded by sqrt(F_ii K_kk).

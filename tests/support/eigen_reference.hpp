@@ -1,6 +1,7 @@
 // The tests' own reference eigenproblems, compiled once (eigen_reference.cpp) in long double at
-// dynamic size: each fixed-size Eigen eigensolver costs about ten seconds of compile time in
-// every file that instantiates it. Fixed-size arguments convert on the call.
+// dynamic size, on the library's compiled decompositions where it has them: each fixed-size
+// Eigen eigensolver costs about ten seconds of compile time in every file that instantiates it.
+// Fixed-size arguments convert on the call.
 #pragma once
 
 #include <complex>

@@ -31,14 +31,16 @@ bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Om
   const Parameters<mp> q = detail::cast_parameters<mp>(p);
   const M6 F = detail::frame_tip_flexibility_work(q);
   if (!F.allFinite()) return false;
-  const Eigen::LLT<M6> llt(F);
+  // dynamic sizes: one Cholesky and one eigensolver for the frame route and this (compile time)
+  using MX = Eigen::Matrix<mp, Eigen::Dynamic, Eigen::Dynamic>;
+  const Eigen::LLT<MX> llt{MX(F)};
   if (llt.info() != Eigen::Success) return false;
-  const M6 K = llt.solve(M6::Identity());
+  const M6 K = llt.solve(MX::Identity(6, 6));
   const Vector6<mp> mass = spinner_mass(q);
   Vector6<mp> scale;
   for (int i = 0; i < 6; ++i) scale(i) = 1 / boost::multiprecision::sqrt(mass(i));
   const M6 Kt = scale.asDiagonal() * ((K + K.transpose()) / 2) * scale.asDiagonal();
-  const M6 S = Eigen::SelfAdjointEigenSolver<M6>(Kt).operatorSqrt();
+  const M6 S = Eigen::SelfAdjointEigenSolver<MX>(MX(Kt)).operatorSqrt();
   const M6 Gt = scale.asDiagonal() * gyroscopic_matrix(q) * scale.asDiagonal();
   // H = A + iB with A = [[0, S], [S, 0]], B = [[0, 0], [0, Ω G̃]] (skew); the real symmetric
   // [[A, −B], [B, A]] has the eigenvalues of H, each twice.
@@ -51,7 +53,7 @@ bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Om
   const M6 B = mp(Omega) * Gt;
   R.block<6, 6>(6, 12 + 6) = -B;
   R.block<6, 6>(12 + 6, 6) = B;
-  const Eigen::SelfAdjointEigenSolver<M24> es(R, Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<MX> es(MX(R), Eigen::EigenvaluesOnly);
   if (es.info() != Eigen::Success) return false;
   for (int i = 0; i < 6; ++i) omega[i] = static_cast<double>(es.eigenvalues()(12 + 2 * i));
   return true;

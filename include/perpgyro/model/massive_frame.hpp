@@ -62,7 +62,6 @@ class MassiveFrame {
   /// Assembly at ω and condensation onto the tip, docs/equations.md §26.4.
   MassiveFrameState<W> state(W omega) const {
     using Matrix18 = Eigen::Matrix<W, 18, 18>;
-    using Matrix12 = detail::Matrix12<W>;
     Matrix18 K = Matrix18::Zero();
     K.template block<12, 12>(0, 0) +=
         detail::element_to_global(member_dynamic_stiffness(x_, omega), layout_.R_x);
@@ -73,7 +72,8 @@ class MassiveFrame {
     st.members = member_clamped_count(x_, omega) + member_clamped_count(z_, omega);
     // The interior block's eigenvalues give its inertia (Haynsworth: the full count is its
     // count plus the tip's) and the inverse for the condensation.
-    const auto es = linalg::self_adjoint<Matrix12>(K.template topLeftCorner<12, 12>());
+    using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;  // one eigensolver (linalg)
+    const auto es = linalg::self_adjoint<MatX>(K.template topLeftCorner<12, 12>());
     const auto& lam = es.eigenvalues();
     Eigen::Matrix<W, 12, 6> Y = es.eigenvectors().transpose() * K.template block<12, 6>(0, 12);
     for (int i = 0; i < 12; ++i) {

@@ -212,7 +212,8 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
   lay.apply_base(K);
 
   Matrix6<W> F;
-  const Eigen::LLT<Matrix18> llt = linalg::cholesky(K);
+  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;  // one Cholesky (linalg)
+  const Eigen::LLT<MatX> llt = linalg::cholesky(MatX(K));
   if (llt.info() != Eigen::Success) {
     F.setConstant(std::numeric_limits<W>::quiet_NaN());
     return F;

@@ -47,7 +47,8 @@ std::array<T, 6> hermitian_eigenfrequencies(const Matrix6<T>& K_tip, const Param
       scale.asDiagonal() * gyroscopic_matrix(p).template cast<W>() * scale.asDiagonal();
   const Matrix6<W> S = linalg::self_adjoint(Kt).operatorSqrt();
 
-  Eigen::Matrix<C, 12, 12> Hm = Eigen::Matrix<C, 12, 12>::Zero();
+  using MatC = Eigen::Matrix<C, Eigen::Dynamic, Eigen::Dynamic>;  // one eigensolver (linalg)
+  MatC Hm = MatC::Zero(12, 12);
   Hm.template topRightCorner<6, 6>() = S.template cast<C>();
   Hm.template bottomLeftCorner<6, 6>() = S.template cast<C>();
   Hm.template bottomRightCorner<6, 6>() = C(0, W(gyricity)) * Gt.template cast<C>();

@@ -1,6 +1,7 @@
 // The dense decompositions the library uses (Eigen's), behind one function each. An Eigen
 // eigensolver costs about ten seconds of compile time per scalar type and size, and most files
-// need the same few: with PERPGYRO_EXTERN_TEMPLATES the common ones below are declared
+// need the same few (the reference routes and the beams with mass, off the tool's paths, use
+// dynamic sizes so that they share them): with PERPGYRO_EXTERN_TEMPLATES the common ones below are declared
 // `extern` and compiled once, in perpgyro::compiled (src/instances/linalg_*.cpp). Each function
 // does exactly what the Eigen call it names does, so results are those of the call itself.
 #pragma once
@@ -96,10 +97,11 @@ using cld = std::complex<long double>;
 // declarations below and the definitions in src/instances/linalg_*.cpp, which expand the same
 // lists, inside namespace perpgyro::linalg, with PERPGYRO_LINALG_EXTERN empty.
 #define PERPGYRO_LINALG_SELF_ADJOINT_REAL(F) \
-  F(d, Eigen::Dynamic) F(ld, Eigen::Dynamic) F(d, 6) F(ld, 5) F(ld, 6) F(ld, 12)
-#define PERPGYRO_LINALG_SELF_ADJOINT_COMPLEX(F) F(cd, 5) F(cd, 6) F(cld, 5) F(cld, 6) F(cld, 12)
+  F(d, Eigen::Dynamic) F(ld, Eigen::Dynamic) F(ld, 5) F(ld, 6)
+#define PERPGYRO_LINALG_SELF_ADJOINT_COMPLEX(F) \
+  F(cd, 5) F(cd, 6) F(cld, 5) F(cld, 6) F(cld, Eigen::Dynamic)
 #define PERPGYRO_LINALG_CHOLESKY(F) \
-  F(d, Eigen::Dynamic) F(ld, Eigen::Dynamic) F(d, 5) F(d, 6) F(ld, 5) F(ld, 6) F(ld, 18)
+  F(d, Eigen::Dynamic) F(ld, Eigen::Dynamic) F(d, 5) F(d, 6) F(ld, 5) F(ld, 6)
 #define PERPGYRO_LINALG_INVERSE(F) F(d, 5) F(d, 6) F(ld, 5) F(ld, 6)
 #define PERPGYRO_LINALG_DETERMINANT(F) F(cd, 6) F(cld, 6)
 

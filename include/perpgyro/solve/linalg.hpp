@@ -106,19 +106,19 @@ using cld = std::complex<long double>;
 #define PERPGYRO_LINALG_DETERMINANT(F) F(cd, 6) F(cld, 6)
 
 #define PERPGYRO_LINALG_DECLARE_SELF_ADJOINT(S, N)                                     \
-  PERPGYRO_LINALG_EXTERN template Eigen::SelfAdjointEigenSolver<types::Square<types::S, N>> \
-  self_adjoint<types::Square<types::S, N>>(const types::Square<types::S, N>&, int);
+  PERPGYRO_LINALG_EXTERN template Eigen::SelfAdjointEigenSolver<types::Square<types::S, (N)>> \
+  self_adjoint<types::Square<types::S, (N)>>(const types::Square<types::S, (N)>&, int);
 #define PERPGYRO_LINALG_DECLARE_CHOLESKY(S, N)                                         \
-  PERPGYRO_LINALG_EXTERN template Eigen::LLT<types::Square<types::S, N>>              \
-  cholesky<types::Square<types::S, N>>(const types::Square<types::S, N>&);            \
-  PERPGYRO_LINALG_EXTERN template types::Square<types::S, N>                          \
-  cholesky_inverse<types::Square<types::S, N>>(const types::Square<types::S, N>&);
+  PERPGYRO_LINALG_EXTERN template Eigen::LLT<types::Square<types::S, (N)>>              \
+  cholesky<types::Square<types::S, (N)>>(const types::Square<types::S, (N)>&);            \
+  PERPGYRO_LINALG_EXTERN template types::Square<types::S, (N)>                          \
+  cholesky_inverse<types::Square<types::S, (N)>>(const types::Square<types::S, (N)>&);
 #define PERPGYRO_LINALG_DECLARE_INVERSE(S, N)                \
-  PERPGYRO_LINALG_EXTERN template types::Square<types::S, N> \
-  inverse<types::Square<types::S, N>>(const types::Square<types::S, N>&);
+  PERPGYRO_LINALG_EXTERN template types::Square<types::S, (N)> \
+  inverse<types::Square<types::S, (N)>>(const types::Square<types::S, (N)>&);
 #define PERPGYRO_LINALG_DECLARE_DETERMINANT(S, N) \
   PERPGYRO_LINALG_EXTERN template types::S        \
-  lu_determinant<types::Square<types::S, N>>(const types::Square<types::S, N>&);
+  lu_determinant<types::Square<types::S, (N)>>(const types::Square<types::S, (N)>&);
 
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 #define PERPGYRO_LINALG_EXTERN extern

@@ -1,9 +1,10 @@
 // The dense decompositions the library uses (Eigen's), behind one function each. An Eigen
 // eigensolver costs about ten seconds of compile time per scalar type and size, and most files
 // need the same few (the reference routes and the beams with mass, off the tool's paths, use
-// dynamic sizes so that they share them): with PERPGYRO_EXTERN_TEMPLATES the common ones below are declared
-// `extern` and compiled once, in perpgyro::compiled (src/instances/linalg_*.cpp). Each function
-// does exactly what the Eigen call it names does, so results are those of the call itself.
+// dynamic sizes so that they share them): with PERPGYRO_EXTERN_TEMPLATES the common ones below
+// are declared `extern` and compiled once, in perpgyro::compiled (src/instances/linalg_*.cpp).
+// Each function does exactly what the Eigen call it names does, so results are those of the
+// call itself.
 #pragma once
 
 #include <complex>
@@ -12,7 +13,6 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 
 namespace perpgyro::linalg {
 
@@ -38,14 +38,6 @@ M inverse(const M& a);
 template <class M>
 typename M::Scalar lu_determinant(const M& a);
 
-/// a.fullPivLu().solve(b).
-template <class M, class B>
-B full_lu_solve(const M& a, const B& b);
-
-/// Eigen::JacobiSVD<M>(a, options).
-template <class M>
-Eigen::JacobiSVD<M> jacobi_svd(const M& a, unsigned int options);
-
 template <class M>
 Eigen::SelfAdjointEigenSolver<M> self_adjoint(const M& a, int options) {
   return Eigen::SelfAdjointEigenSolver<M>(a, options);
@@ -69,16 +61,6 @@ M inverse(const M& a) {
 template <class M>
 typename M::Scalar lu_determinant(const M& a) {
   return a.partialPivLu().determinant();
-}
-
-template <class M, class B>
-B full_lu_solve(const M& a, const B& b) {
-  return a.fullPivLu().solve(b);
-}
-
-template <class M>
-Eigen::JacobiSVD<M> jacobi_svd(const M& a, unsigned int options) {
-  return Eigen::JacobiSVD<M>(a, options);
 }
 
 /// The matrix types the library decomposes in double and long double, named for the lists.

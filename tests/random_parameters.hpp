@@ -41,16 +41,16 @@ inline perpgyro::Parameters<double> random_parameters(std::mt19937_64& g,
   return p;
 }
 
-inline constexpr perpgyro::BaseKind all_bases[] = {perpgyro::BaseKind::clamped,
-                                                    perpgyro::BaseKind::log_plate,
-                                                    perpgyro::BaseKind::circular_plate};
+// The bases whose springs are in closed form (no plate solve): cheap enough for every set.
+inline constexpr perpgyro::BaseKind closed_form_bases[] = {
+    perpgyro::BaseKind::clamped, perpgyro::BaseKind::log_plate, perpgyro::BaseKind::circular_plate};
 
-// Parameter sets: Table 1 on every base, then `random_per_base` random ones on each.
+// Parameter sets: Table 1 on each closed-form base, then `random_per_base` random ones on each.
 inline std::vector<perpgyro::Parameters<double>> parameter_sets(std::uint64_t seed,
                                                                 int random_per_base) {
   std::mt19937_64 g(seed);
   std::vector<perpgyro::Parameters<double>> out;
-  for (perpgyro::BaseKind base : all_bases) {
+  for (perpgyro::BaseKind base : closed_form_bases) {
     perpgyro::Parameters<double> p;
     p.base = base;
     out.push_back(p);

@@ -57,7 +57,7 @@ void check_expansion(const SolverT& solver) {
 }  // namespace
 
 TEST_CASE("branches at high spin follow the asymptotes to the predicted order", "[asymptotes]") {
-  for (BaseKind base : perpgyro_test::all_bases) {
+  for (BaseKind base : perpgyro_test::closed_form_bases) {
     P p;
     p.base = base;
     INFO(to_string(base));
@@ -66,7 +66,7 @@ TEST_CASE("branches at high spin follow the asymptotes to the predicted order", 
   }
   std::mt19937_64 g(7031);
   for (int n = 0; n < 12; ++n) {
-    const P p = perpgyro_test::random_parameters(g, perpgyro_test::all_bases[n % 3]);
+    const P p = perpgyro_test::random_parameters(g, perpgyro_test::closed_form_bases[n % 3]);
     INFO("random set " << n);
     check_expansion(Solver<double>(p));
     check_expansion(ParallelSolver<double>(p));
@@ -76,9 +76,10 @@ TEST_CASE("branches at high spin follow the asymptotes to the predicted order", 
 TEST_CASE("asymptote constants from the frame model's tip stiffness", "[asymptotes]") {
   std::mt19937_64 g(99);
   for (int n = 0; n < 9; ++n) {
-    const P p = n < 3 ? P{} : perpgyro_test::random_parameters(g, perpgyro_test::all_bases[n % 3]);
+    const BaseKind base = perpgyro_test::closed_form_bases[n % 3];
+    const P p = n < 3 ? P{} : perpgyro_test::random_parameters(g, base);
     P q = p;
-    q.base = perpgyro_test::all_bases[n % 3];
+    q.base = base;
     INFO("set " << n << " " << to_string(q.base));
     const Solver<double> solver(q);
     const auto a = asymptotes(solver);

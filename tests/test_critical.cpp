@@ -84,7 +84,7 @@ void check_scan(const SolverT& solver, double k, int points) {
 }  // namespace
 
 TEST_CASE("critical speeds at Table 1 lie on their branches", "[critical]") {
-  for (BaseKind base : perpgyro_test::all_bases) {
+  for (BaseKind base : perpgyro_test::closed_form_bases) {
     P p;
     p.base = base;
     INFO(to_string(base));
@@ -140,7 +140,7 @@ TEST_CASE("disc-like spinner: the nutation branch never meets omega = Omega", "[
 TEST_CASE("critical speeds on random parameter sets", "[critical]") {
   std::mt19937_64 g(20260913);
   for (int n = 0; n < 40; ++n) {
-    const BaseKind base = perpgyro_test::all_bases[n % 3];
+    const BaseKind base = perpgyro_test::closed_form_bases[n % 3];
     const P p = perpgyro_test::random_parameters(g, base);
     const double k = std::array<double, 4>{0.5, 1, 2, 3}[n % 4];
     INFO("set " << n << " I1/I0 = " << p.I1 / p.I0 << " k = " << k);

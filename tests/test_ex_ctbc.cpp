@@ -14,7 +14,7 @@
 #include "reference_roots.hpp"
 
 using namespace perpgyro;
-using perpgyro_test::all_bases;
+using perpgyro_test::closed_form_bases;
 using P = Parameters<double>;
 
 namespace {
@@ -40,7 +40,7 @@ TEST_CASE("Q_ex equals the two-beam Q entry by entry", "[ex_ctbc]") {
   std::mt19937_64 g(51);
   double worst = 0;
   for (int n = 0; n < 40; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = n == 0 ? [&] {
         P q;
         q.base = base;
@@ -77,7 +77,7 @@ TEST_CASE("Q_ex equals Q on a rectangular plate, where the two tilt springs diff
 TEST_CASE("Q_ex at (omega, Omega) is Hermitian up to the constant factor A", "[ex_ctbc]") {
   // Q_ex = (K_tip − ω²M + iωΩG) A with K_tip = B A⁻¹ symmetric: the flexibility A B⁻¹ is.
   std::mt19937_64 g(52);
-  for (BaseKind base : all_bases) {
+  for (BaseKind base : closed_form_bases) {
     const P p = perpgyro_test::random_parameters(g, base);
     const QMatrix<long double> ex = assemble_ex_ctbc(detail::cast_parameters<long double>(p));
     const Matrix6<long double> F = ex.tip_flexibility();
@@ -94,7 +94,7 @@ TEST_CASE("Ex-CTBC roots equal the two-beam roots: every branch, every base", "[
   double worst = 0;
   int samples = 0;
   for (int n = 0; n < 60; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = perpgyro_test::random_parameters(g, base);
       const Solver<double> two_beam(p);
       const ExCtbcSolver<double> ex(p);
@@ -123,7 +123,7 @@ TEST_CASE("Ex-CTBC roots equal the two-beam roots: every branch, every base", "[
 TEST_CASE("det Q_ex vanishes at every Ex-CTBC root", "[ex_ctbc]") {
   std::mt19937_64 g(54);
   for (int n = 0; n < 15; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = perpgyro_test::random_parameters(g, base);
       const QMatrix<long double> q = assemble_ex_ctbc(detail::cast_parameters<long double>(p));
       const Equilibration<long double> e = equilibrate(q);

@@ -9,12 +9,12 @@
 #include "random_parameters.hpp"
 
 using namespace perpgyro;
-using perpgyro_test::all_bases;
+using perpgyro_test::closed_form_bases;
 
 TEST_CASE("K_X times its flexibility is the identity, every base", "[junction]") {
   std::mt19937_64 g(11);
   for (int n = 0; n < 60; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const auto p = perpgyro_test::random_parameters(g, base);
       const Matrix6<double> K = junction_stiffness(p), C = junction_flexibility(p);
       INFO("sample " << n << " base " << to_string(base));

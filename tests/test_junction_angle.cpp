@@ -109,7 +109,7 @@ std::vector<double> straight_beam_roots(const P& p, double Om) {
 }  // namespace
 
 TEST_CASE("junction angle 90: the model keeps the paper's Q route bit for bit", "[angle]") {
-  for (BaseKind base : perpgyro_test::all_bases) {
+  for (BaseKind base : perpgyro_test::closed_form_bases) {
     P p;
     p.base = base;
     const auto s = base_springs(p);
@@ -125,7 +125,7 @@ TEST_CASE("junction angle 90: the angled route agrees with the Q route", "[angle
   std::mt19937_64 g(9001);
   double worst_F = 0, worst_root = 0;
   for (int n = 0; n < 12; ++n) {
-    for (BaseKind base : perpgyro_test::all_bases) {
+    for (BaseKind base : perpgyro_test::closed_form_bases) {
       const P p = n == 0 ? [&] { P q; q.base = base; return q; }()
                          : perpgyro_test::random_parameters(g, base);
       const Parameters<LD> q = detail::cast_parameters<LD>(p);
@@ -153,7 +153,7 @@ TEST_CASE("junction angle 180: the straight two-section beam in closed form", "[
   std::mt19937_64 g(1800);
   double worst = 0;
   for (int n = 0; n < 6; ++n) {
-    for (BaseKind base : perpgyro_test::all_bases) {
+    for (BaseKind base : perpgyro_test::closed_form_bases) {
       P p = n == 0 ? [&] { P q; q.base = base; return q; }()
                    : perpgyro_test::random_parameters(g, base);
       p.junction_angle = 180;
@@ -229,7 +229,7 @@ TEST_CASE("junction angle: inertia count, Omega -> -Omega, and the locked-tilt a
           "[angle]") {
   std::mt19937_64 g(77);
   for (int n = 0; n < 12; ++n) {
-    for (BaseKind base : perpgyro_test::all_bases) {
+    for (BaseKind base : perpgyro_test::closed_form_bases) {
       P p = n == 0 ? [&] { P q; q.base = base; return q; }()
                    : perpgyro_test::random_parameters(g, base);
       p.junction_angle = n == 0 ? 45 + 30 * static_cast<int>(base) : random_angle(g, p);
@@ -277,7 +277,7 @@ TEST_CASE("junction angle: inertia count, Omega -> -Omega, and the locked-tilt a
 
 TEST_CASE("junction angle: sensitivity per degree against central differences", "[angle]") {
   std::mt19937_64 g(31);
-  for (BaseKind base : perpgyro_test::all_bases) {
+  for (BaseKind base : perpgyro_test::closed_form_bases) {
     P p = perpgyro_test::random_parameters(g, base);
     p.junction_angle = random_angle(g, p);
     if (p.junction_angle > 179) p.junction_angle = 150;

@@ -485,7 +485,7 @@ TEST_CASE("massive solver: random densities, the count at random ω, heavier bea
   std::mt19937_64 g(2614);
   for (int trial = 0; trial < 12; ++trial) {
     const Parameters<double> p = perpgyro_test::random_parameters(
-        g, perpgyro_test::all_bases[trial % 3]);
+        g, perpgyro_test::closed_form_bases[trial % 3]);
     const BeamDensities<double> rho{log_uniform(g, 1, 2e4), log_uniform(g, 1, 2e4)};
     const double Om = trial % 2 ? 0.0 : log_uniform(g, 1, 3000);
     const MassiveSolver<double> s(p, rho);

@@ -14,7 +14,7 @@
 #include "random_parameters.hpp"
 
 using namespace perpgyro;
-using perpgyro_test::all_bases;
+using perpgyro_test::closed_form_bases;
 using perpgyro_test::parameter_sets;
 using cd = std::complex<double>;
 
@@ -283,7 +283,7 @@ TEST_CASE("modes: nutation whirls forward, precession backward (docs/model.md)",
     REQUIRE(precession.omega * Om == Approx(std::sqrt(k(0) * k(1)) / p.I1).epsilon(1e-3));
   }
   // and already at the paper's largest gyricity
-  for (BaseKind base : all_bases) {
+  for (BaseKind base : closed_form_bases) {
     Parameters<double> p;
     p.base = base;
     const auto ms = modes(p, 1600.0);

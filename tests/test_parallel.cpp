@@ -21,7 +21,7 @@
 #include "support/eigen_reference.hpp"
 
 using namespace perpgyro;
-using perpgyro_test::all_bases;
+using perpgyro_test::closed_form_bases;
 using P = Parameters<double>;
 using LD = long double;
 
@@ -131,7 +131,7 @@ P with_base(BaseKind base, double L = 0.5) {
 TEST_CASE("the frame element's top stiffness is the restricted junction stiffness", "[parallel]") {
   std::mt19937_64 g(61);
   for (int n = 0; n < 10; ++n)
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = n ? perpgyro_test::random_parameters(g, base) : with_base(base);
       const Matrix5<LD> own = own_top_stiffness(p);
       const Matrix5<double> K = parallel_stiffness(p);
@@ -171,7 +171,7 @@ TEST_CASE("parallel solver against the closed form and the Hermitian route", "[p
   double worst_closed = 0, worst_hermitian = 0;
   int samples = 0;
   for (int n = 0; n < 60; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = n ? perpgyro_test::random_parameters(g, base) : with_base(base);
       const ParallelSolver<double> solver(p);
       const double top = std::sqrt(solver.spectral().lambda[4]);
@@ -233,7 +233,7 @@ TEST_CASE("parallel: double roots at Omega = 0, split for Omega != 0", "[paralle
   std::mt19937_64 g(63);
   int exact = 0, pairs = 0;
   for (int n = 0; n < 30; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = n ? perpgyro_test::random_parameters(g, base) : with_base(base);
       const ParallelSolver<double> solver(p);
       const Spectrum<double, 5> s = solver.solve(0.0);
@@ -280,7 +280,7 @@ TEST_CASE("parallel: the axial branch is constant, the nutation branch tends to 
           "[parallel]") {
   std::mt19937_64 g(64);
   for (int n = 0; n < 10; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = n ? perpgyro_test::random_parameters(g, base) : with_base(base);
       const ParallelSolver<double> solver(p);
       const Matrix5<LD> K = own_top_stiffness(p);

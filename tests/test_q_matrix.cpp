@@ -13,7 +13,7 @@
 #include "random_parameters.hpp"
 
 using namespace perpgyro;
-using perpgyro_test::all_bases;
+using perpgyro_test::closed_form_bases;
 using cd = std::complex<double>;
 using CVector6 = Eigen::Matrix<cd, 6, 1>;
 
@@ -89,7 +89,7 @@ TEST_CASE("Q equals the expanded clamped rows", "[q_matrix]") {
 TEST_CASE("the Z-beam field meets the junction conditions", "[q_matrix]") {
   std::mt19937_64 g(8);
   std::normal_distribution<double> n01;
-  for (BaseKind base : all_bases) {
+  for (BaseKind base : closed_form_bases) {
     const auto p = perpgyro_test::random_parameters(g, base);
     const Matrix6<double> K_X = junction_stiffness(p);
     Vector6<double> r;
@@ -106,7 +106,7 @@ TEST_CASE("the Z-beam field meets the junction conditions", "[q_matrix]") {
 TEST_CASE("with L = 0 the spinner sits on the junction: Q = K_X - w^2 M + i w Omega G",
           "[q_matrix]") {
   std::mt19937_64 g(9);
-  for (BaseKind base : all_bases) {
+  for (BaseKind base : closed_form_bases) {
     auto p = perpgyro_test::random_parameters(g, base);
     p.L = 0;
     const QMatrix<double> q = assemble_q(p);
@@ -120,7 +120,7 @@ TEST_CASE("tip stiffness from Q is symmetric and equals the frame model's", "[q_
   std::mt19937_64 g(10);
   double worst = 0;
   for (int n = 0; n < 40; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const auto p = perpgyro_test::random_parameters(g, base);
       const Matrix6<double> K = assemble_q(p).tip_stiffness();
       INFO("sample " << n << " base " << to_string(base));
@@ -145,7 +145,7 @@ TEST_CASE("det A is the constant factor between det Q and det P", "[q_matrix]") 
 TEST_CASE("det Q is real for real omega and even in Omega", "[q_matrix]") {
   std::mt19937_64 g(12);
   for (int n = 0; n < 30; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const auto p = perpgyro_test::random_parameters(g, base);
       const QMatrix<double> q = assemble_q(p);
       const Equilibration<double> e = equilibrate(q);

@@ -18,7 +18,7 @@
 #include "support/eigen_reference.hpp"
 
 using namespace perpgyro;
-using perpgyro_test::all_bases;
+using perpgyro_test::closed_form_bases;
 using P = Parameters<double>;
 
 namespace {
@@ -55,7 +55,7 @@ TEST_CASE("det solver and the frame + Hermitian route agree, random parameter se
   double worst = 0;
   int samples = 0;
   for (int n = 0; n < 80; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = perpgyro_test::random_parameters(g, base);
       const Solver<double> solver(p);
       const Matrix6<double> K = frame_tip_stiffness(p);
@@ -84,7 +84,7 @@ TEST_CASE("det solver and the frame + Hermitian route agree, random parameter se
 TEST_CASE("inertia count brackets every root", "[roots]") {
   std::mt19937_64 g(99);
   for (int n = 0; n < 40; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = perpgyro_test::random_parameters(g, base);
       const Solver<double> solver(p);
       const Matrix6<double> K = assemble_q(p).tip_stiffness();
@@ -104,7 +104,7 @@ TEST_CASE("inertia count brackets every root", "[roots]") {
 TEST_CASE("det Q vanishes at every root", "[roots]") {
   std::mt19937_64 g(5);
   for (int n = 0; n < 20; ++n) {
-    for (BaseKind base : all_bases) {
+    for (BaseKind base : closed_form_bases) {
       const P p = perpgyro_test::random_parameters(g, base);
       const QMatrix<long double> q = assemble_q(detail::cast_parameters<long double>(p));
       const Equilibration<long double> e = equilibrate(q);
@@ -127,7 +127,7 @@ TEST_CASE("det Q vanishes at every root", "[roots]") {
 
 TEST_CASE("branches are even in Omega", "[roots]") {
   std::mt19937_64 g(3);
-  for (BaseKind base : all_bases) {
+  for (BaseKind base : closed_form_bases) {
     const Solver<double> solver(perpgyro_test::random_parameters(g, base));
     for (double Om : {1e-3, 17.0, 650.0, 1e5}) {
       const Spectrum<double> a = solver.solve(Om), b = solver.solve(-Om);
@@ -141,7 +141,7 @@ TEST_CASE("high-gyricity asymptotes", "[roots]") {
   // the tip's θx, θy locked; ω_min Ω → √det K_c / I1 with K_c the tip stiffness condensed onto
   // (θx, θy); ω_max / Ω → I1 / I0.
   std::mt19937_64 g(4);
-  for (BaseKind base : all_bases) {
+  for (BaseKind base : closed_form_bases) {
     for (int n = 0; n < 3; ++n) {
       const P p = n ? perpgyro_test::random_parameters(g, base) : [&] {
         P q;
@@ -218,7 +218,7 @@ TEST_CASE("circular-plate and log-plate bases converge as a_x/R -> 0", "[roots]"
 
 TEST_CASE("long double solver agrees with double", "[roots]") {
   std::mt19937_64 g(77);
-  for (BaseKind base : all_bases) {
+  for (BaseKind base : closed_form_bases) {
     const P p = perpgyro_test::random_parameters(g, base);
     const Solver<double> sd(p);
     const Solver<long double> sl(detail::cast_parameters<long double>(p));

@@ -86,7 +86,7 @@ TEST_CASE("sensitivities agree with central finite differences", "[sensitivity]"
   std::mt19937_64 g(4242);
   std::uniform_real_distribution<double> omega(0, 2000);
   for (int n = 0; n < 15; ++n) {
-    const BaseKind base = perpgyro_test::all_bases[n % 3];
+    const BaseKind base = perpgyro_test::closed_form_bases[n % 3];
     const P p = n < 3 ? [&] { P q; q.base = base; return q; }()
                       : perpgyro_test::random_parameters(g, base);
     const double gyricity = n < 3 ? 300.0 : omega(g);

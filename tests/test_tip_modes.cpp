@@ -11,7 +11,7 @@
 #include "random_parameters.hpp"
 
 using namespace perpgyro;
-using perpgyro_test::all_bases;
+using perpgyro_test::closed_form_bases;
 using perpgyro_test::parameter_sets;
 using cd = std::complex<double>;
 

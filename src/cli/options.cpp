@@ -25,19 +25,25 @@ using P = Parameters<double>;
 
 constexpr unsigned help_width = 100;
 
+namespace {
+
+template <class E, std::size_t N>
+std::vector<std::string> names_of(const std::array<E, N>& all) {
+  std::vector<std::string> names;
+  names.reserve(N);
+  for (E e : all) names.emplace_back(to_string(e));
+  return names;
+}
+
+}  // namespace
+
 const std::vector<std::string>& model_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    n.reserve(all_models.size());
-    for (Model m : all_models) n.emplace_back(to_string(m));
-    return n;
-  }();
+  static const std::vector<std::string> names = names_of(all_models);
   return names;
 }
 
 const std::vector<std::string>& base_names() {
-  static const std::vector<std::string> names = {"clamped", "log-plate", "circular-plate",
-                                                 "square-plate", "rectangular-plate"};
+  static const std::vector<std::string> names = names_of(all_bases);
   return names;
 }
 

@@ -36,14 +36,14 @@ constexpr const char* to_string(BaseKind b) noexcept {
   return "clamped";
 }
 
-/// Parses "clamped", "log-plate", "circular-plate", "square-plate" or "rectangular-plate";
-/// empty on anything else.
+inline constexpr std::array<BaseKind, 5> all_bases = {
+    BaseKind::clamped, BaseKind::log_plate, BaseKind::circular_plate, BaseKind::square_plate,
+    BaseKind::rectangular_plate};
+
+/// Parses a base's name (to_string's: "clamped", "log-plate", ...); empty on anything else.
 inline std::optional<BaseKind> parse_base(std::string_view s) noexcept {
-  if (s == "clamped") return BaseKind::clamped;
-  if (s == "log-plate") return BaseKind::log_plate;
-  if (s == "circular-plate") return BaseKind::circular_plate;
-  if (s == "square-plate") return BaseKind::square_plate;
-  if (s == "rectangular-plate") return BaseKind::rectangular_plate;
+  for (BaseKind b : all_bases)
+    if (s == to_string(b)) return b;
   return std::nullopt;
 }
 

@@ -88,6 +88,17 @@ set_target_properties(perpgyro_compiled PROPERTIES EXPORT_NAME compiled
 target_link_libraries(perpgyro_compiled PUBLIC perpgyro)
 target_compile_definitions(perpgyro_compiled PUBLIC PERPGYRO_EXTERN_TEMPLATES)
 perpgyro_warnings(perpgyro_compiled)
+# Extra options for the three files that only instantiate Eigen's decompositions through
+# solve/linalg.hpp. The sanitized build (.ci/sanitize) compiles them without instrumentation,
+# which halves their cost: the code in them is Eigen's, and what it is given comes from
+# instrumented code.
+set(PERPGYRO_LINALG_OPTIONS "" CACHE STRING
+    "Extra compile options for src/instances/linalg_*.cpp (a ;-list)")
+if(PERPGYRO_LINALG_OPTIONS)
+  set_source_files_properties(src/instances/linalg_real.cpp src/instances/linalg_complex.cpp
+                              src/instances/linalg_other.cpp
+                              PROPERTIES COMPILE_OPTIONS "${PERPGYRO_LINALG_OPTIONS}")
+endif()
 
 if(PERPGYRO_BUILD_CLI)
   add_subdirectory(src/cli)

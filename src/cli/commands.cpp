@@ -49,26 +49,22 @@ std::string provenance(const Settings& s, const std::string& command) {
 
 namespace {
 
+// Filled to the terminal's width (help_width()); a summary's line breaks are spaces.
 std::string usage() {
-  std::string out =
-      "Usage: perpgyro <command> [options]\n"
-      "Eigenfrequency branches omega(Omega) of the perpendicular gyroscope\n"
-      "(Madine & Colquitt, Phil. Trans. R. Soc. A 382 (2024) 20230358).\n"
-      "\n"
-      "Commands:\n";
-  for (const CommandSpec& c : commands()) {
-    const std::string name = c.name;
-    const std::size_t width = std::max(static_cast<std::size_t>(c.name_width), name.size() + 1);
-    out += "  " + name + std::string(width - name.size(), ' ');
-    for (const char* p = c.summary; *p; ++p)
-      out += *p == '\n' ? "\n" + std::string(2 + width, ' ') : std::string(1, *p);
-    out += '\n';
-  }
-  return out +
-         "\n"
-         "Options:\n"
-         "  -h [ --help ]   show this help; 'perpgyro <command> --help' lists a command's options\n"
-         "  --version       print the version\n";
+  const unsigned width = help_width();
+  std::string out = "Usage: perpgyro <command> [options]\n" +
+                    fill("Eigenfrequency branches omega(Omega) of the perpendicular gyroscope "
+                         "(Madine & Colquitt, Phil. Trans. R. Soc. A 382 (2024) 20230358).",
+                         width) +
+                    "\nCommands:\n";
+  for (const CommandSpec& c : commands())
+    out += two_columns("  " + std::string(c.name), 2 + static_cast<std::size_t>(c.name_width),
+                       c.summary, width);
+  return out + "\nOptions:\n" +
+         two_columns("  -h [ --help ]", 18,
+                     "show this help; 'perpgyro <command> --help' lists a command's options",
+                     width) +
+         two_columns("  --version", 18, "print the version", width);
 }
 
 // The command names, separated by ", " and the last one by `last`.

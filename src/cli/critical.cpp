@@ -51,7 +51,7 @@ int write_critical(const Settings& s, const std::vector<double>& orders, const S
 
 boost::program_options::options_description critical_options() {
   namespace po = boost::program_options;
-  po::options_description extra("Critical speeds", 100);
+  po::options_description extra = option_group("Critical speeds");
   extra.add_options()("orders", po::value<std::string>()->value_name("K1,K2,..."),
                       "required: the excitation orders k of the lines omega = k Omega, each > 0 "
                       "(1: unbalance, 3: three-bladed rotor)");

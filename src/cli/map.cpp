@@ -30,7 +30,7 @@ constexpr std::size_t max_count = 100000;
 
 const po::options_description& axis_options() {
   static const po::options_description d = [] {
-    po::options_description o("Parameter axis (command line only)", 100);
+    po::options_description o = option_group("Parameter axis (command line only)");
     o.add_options()("vary", po::value<std::string>()->value_name("NAME"),
                     "the parameter to vary: any physical parameter option's name (H, ax, "
                     "..., L, m, I0, I1, Iz, R, thickness, Ep, nu); overrides its option")(

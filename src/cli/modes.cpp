@@ -21,7 +21,7 @@ namespace po = boost::program_options;
 namespace {
 
 po::options_description mode_options(bool plate) {
-  po::options_description o("Mode", 100);
+  po::options_description o = option_group("Mode");
   o.add_options()("Omega", po::value<std::string>()->value_name("N"),
                   "gyricity Omega [rad/s], any finite value (required)")(
       "branch", po::value<std::string>()->value_name("K"),

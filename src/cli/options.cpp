@@ -1,6 +1,8 @@
 #include "options.hpp"
 
+#include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -10,6 +12,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -23,7 +26,64 @@ namespace perpgyro::cli {
 namespace po = boost::program_options;
 using P = Parameters<double>;
 
-constexpr unsigned help_width = 100;
+unsigned help_width() {
+  constexpr unsigned widest = 100, narrowest = 60;  // narrower, Boost splits words
+  unsigned columns = 0;
+  if (const char* env = std::getenv("COLUMNS")) {
+    unsigned n = 0;
+    const char* end = env + std::strlen(env);
+    const auto [ptr, ec] = std::from_chars(env, end, n);
+    if (ec == std::errc() && ptr == end && n > 0) columns = n;
+  }
+  for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+    winsize w{};
+    if (columns == 0 && isatty(fd) && ioctl(fd, TIOCGWINSZ, &w) == 0 && w.ws_col > 0)
+      columns = w.ws_col;
+  }
+  if (columns == 0) return widest;
+  return std::clamp(columns, narrowest, widest);
+}
+
+po::options_description option_group(const std::string& caption) {
+  const unsigned width = help_width();
+  return po::options_description(caption, width, width * 2 / 5);
+}
+
+std::string fill(const std::string& text, unsigned width, unsigned hang) {
+  std::string out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    std::size_t end = text.find("\n\n", at);
+    if (end == std::string::npos) end = text.size();
+    std::istringstream words(text.substr(at, end - at));
+    std::string line, word;
+    while (words >> word) {
+      if (!line.empty() && line.size() + 1 + word.size() > width) {
+        out += line + '\n';
+        line = std::string(hang, ' ');
+      } else if (!line.empty() && line.find_first_not_of(' ') != std::string::npos) {
+        line += ' ';
+      }
+      line += word;
+    }
+    out += line + '\n';
+    if (end == text.size()) break;
+    out += '\n';
+    at = end + 2;
+  }
+  return out;
+}
+
+std::string two_columns(const std::string& left, std::size_t column, const std::string& right,
+                        unsigned width) {
+  if (width < column + 30) column = 6;  // narrow: the entry under its name, indented
+  const std::string pad(column, ' ');
+  std::string body = fill(right, width - static_cast<unsigned>(column));
+  for (std::size_t at = body.find('\n'); at + 1 < body.size(); at = body.find('\n', at + 1))
+    body.insert(at + 1, pad);
+  if (left.size() + 1 > column) return left + '\n' + pad + body;
+  return left + std::string(column - left.size(), ' ') + body;
+}
 
 namespace {
 
@@ -213,8 +273,8 @@ po::typed_value<std::string>* number(double default_value) {
 // Options that describe the computation: accepted on the command line and in --config files.
 // `compare` runs fixed models and has no --model (a config file's model key is read, unused).
 po::options_description model_options(bool with_model = true, bool with_grid = true) {
-  po::options_description all(help_width);
-  po::options_description model("Model", help_width);
+  po::options_description all = option_group();
+  po::options_description model = option_group("Model");
   if (with_model)
     model.add_options()("model", text("NAME")->default_value(models.front()),
                         "perpendicular (two beams) | ex-ctbc (the X-beam with the paper's "
@@ -226,7 +286,7 @@ po::options_description model_options(bool with_model = true, bool with_grid = t
       "side", text("N"), "square or rectangular plate: both sides [m] (--side-y and --side-z)");
   all.add(model);
   const Grid<double> g;
-  po::options_description grid(grid_heading, help_width);
+  po::options_description grid = option_group(grid_heading);
   for (const GridOption& o : grid_options) {
     const std::string help = std::string(o.what) + ", " + o.range;
     grid.add_options()(o.option, number(g.*o.field), help.c_str());
@@ -238,7 +298,7 @@ po::options_description model_options(bool with_model = true, bool with_grid = t
   for (const ParamOption& o : param_options()) {
     if (*o.group) {
       if (group) all.add(*group);
-      group.emplace(o.group, help_width);
+      group.emplace(option_group(o.group));
     }
     const std::string help = o.described() + ", " + o.range() +
                              (o.field ? "" : std::string(" (default: ") + o.unset + ")");
@@ -251,7 +311,7 @@ po::options_description model_options(bool with_model = true, bool with_grid = t
 po::options_description io_options(Command command) {
   const bool writes = command != Command::params;
   const bool sweeps = command == Command::sweep || command == Command::compare;
-  po::options_description io(writes ? "Input and output" : "Input", help_width);
+  po::options_description io = option_group(writes ? "Input and output" : "Input");
   io.add_options()("config", text("FILE"),
                    "INI file with any of the options above (key = value); the command line wins");
   if (command == Command::map)
@@ -317,7 +377,7 @@ std::string command_name(Command command) {
 }
 
 po::options_description all_options(Command command, const po::options_description* extra) {
-  po::options_description all(help_width);
+  po::options_description all = option_group();
   all.add(model_options(command != Command::compare,
                         command != Command::modes && command != Command::plate));
   if (extra) all.add(*extra);
@@ -476,7 +536,8 @@ std::string to_ini(const Settings& s) {
 }
 
 std::string help_text(Command command, const po::options_description* extra) {
-  std::ostringstream s;
+  const unsigned width = help_width();
+  std::ostringstream s;  // the usage line, then the description (filled below)
   if (command == Command::sweep)
     s << "Usage: perpgyro sweep [options]\n"
          "Computes the eigenfrequency branches omega(Omega) of a model (the perpendicular\n"
@@ -529,6 +590,10 @@ std::string help_text(Command command, const po::options_description* extra) {
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
          "INI file that 'perpgyro sweep --config FILE' reads back.\n";
+  const std::string intro = s.str();
+  const std::size_t usage_end = intro.find('\n');
+  std::ostringstream out;
+  out << fill(intro.substr(0, usage_end), width, 4) << fill(intro.substr(usage_end + 1), width);
   std::ostringstream table;
   table << all_options(command, extra);
   std::string options = table.str();
@@ -536,18 +601,25 @@ std::string help_text(Command command, const po::options_description* extra) {
   for (std::size_t at; (at = options.find("\n\n\n")) != std::string::npos;) options.erase(at, 1);
   // Boost pads wrapped descriptions with a trailing space: drop it.
   for (std::size_t at; (at = options.find(" \n")) != std::string::npos;) options.erase(at, 1);
-  s << "Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.\n" << options;
+  // Boost fills the descriptions to the width, not the groups' captions.
+  std::istringstream lines(options);
+  options.clear();
+  for (std::string line; std::getline(lines, line);)
+    options += line.size() > width && line[0] != ' ' ? fill(line, width, 2) : line + '\n';
+  out << fill("Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.", width)
+      << options;
+  const std::string exits = "Exit status: 0 done, 1 output write failed, 2 bad input (nothing "
+                            "written), 3 ";
   if (command == Command::critical || command == Command::asymptotes)
-    s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
-         "3 some values are not usable (see the status column and stderr).\n";
+    out << '\n' << fill(exits + "some values are not usable (see the status column and stderr).",
+                        width);
   if (command == Command::modes || command == Command::plate)
-    s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
-         "3 some branch has no usable mode (see its status).\n";
+    out << '\n' << fill(exits + "some branch has no usable mode (see its status).", width);
   else if (command != Command::params)
-    s << "\nExit status: 0 done, 1 output write failed, 2 bad input (nothing written),\n"
-         "3 sweep incomplete (some rows have a status other than ok, multiple or\n"
-         "ill_conditioned; see the status column and stderr).\n";
-  return s.str();
+    out << '\n' << fill(exits + "sweep incomplete (some rows have a status other than ok, "
+                                "multiple or ill_conditioned; see the status column and stderr).",
+                        width);
+  return out.str();
 }
 
 void check_parameters(const Parameters<double>& p) {

@@ -105,6 +105,24 @@ void validate_settings(const Settings& s);
 /// The model, grid and physical parameters as an INI file that --config reads back.
 std::string to_ini(const Settings& s);
 
+/// The width of the help texts: $COLUMNS, else the width of the terminal on stdout (or on
+/// stderr, when stdout is a pipe), at most 100 and at least 60; 100 without a terminal.
+unsigned help_width();
+
+/// An empty group of options, its help set to help_width() (a description column at least two
+/// fifths of it wide).
+boost::program_options::options_description option_group(const std::string& caption = "");
+
+/// `text` filled with whole words to `width` columns: each paragraph (paragraphs are separated
+/// by a blank line; a single line break is a space) starts a line, and its later lines are
+/// indented by `hang` spaces. Every line ends with '\n'.
+std::string fill(const std::string& text, unsigned width, unsigned hang = 0);
+
+/// `left` in a column of `column` characters (the text on a line of its own when it is wider)
+/// and `right` filled beside it to `width`: one entry of a two-column help list.
+std::string two_columns(const std::string& left, std::size_t column, const std::string& right,
+                        unsigned width);
+
 /// The option reference printed by `perpgyro <command> --help`.
 std::string help_text(Command command,
                       const boost::program_options::options_description* extra = nullptr);

@@ -11,7 +11,7 @@ namespace po = boost::program_options;
 
 const po::options_description& refine_options() {
   static const po::options_description d = [] {
-    po::options_description o("Avoided crossings (command line only)", 100);
+    po::options_description o = option_group("Avoided crossings (command line only)");
     o.add_options()(
         "refine", po::bool_switch(),
         "after the sweep, locate every local minimum of each gap omega_{k+1} - omega_k "

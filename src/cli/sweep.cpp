@@ -110,7 +110,7 @@ int run_compare_bases(const Settings& s, const std::string& list) {
 namespace po = boost::program_options;
 
 po::options_description campbell_options() {
-  po::options_description o("Campbell analysis", 100);
+  po::options_description o = option_group("Campbell analysis");
   o.add_options()("orders", po::value<std::string>()->value_name("K1,K2,..."),
                   "with --plot: draw the excitation lines omega = k Omega (each k > 0) and mark "
                   "their exact crossings with the branches")(
@@ -219,7 +219,7 @@ po::options_description sweep_options() {
 }
 
 po::options_description compare_options() {
-  po::options_description extra("Several bases", 100);
+  po::options_description extra = option_group("Several bases");
   extra.add_options()("bases", po::value<std::string>()->value_name("LIST"),
                       "instead of the two models on --base: the perpendicular gyroscope on each "
                       "base of the comma-separated LIST (e.g. circular-plate,square-plate), "

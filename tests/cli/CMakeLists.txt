@@ -12,7 +12,8 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 
 # Good input, one test per case in cases.sh.
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
-             params_roundtrip threads svg help_version incomplete model_parallel model_ex_ctbc
+             params_roundtrip threads svg help_version help_width incomplete model_parallel
+             model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
              asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress)
   add_test(NAME cli.${case}

@@ -263,6 +263,44 @@ case_progress() {  # a bar with rate and ETA on a terminal only (script(1) gives
   [ ! -s err.txt ] || fail "a progress bar on a stderr that is not a terminal"
 }
 
+case_help_width() {  # --help fills $COLUMNS or the terminal's width (60 to 100), losing nothing
+  local cmds=("" sweep compare map critical asymptotes modes plate params) c w
+  # the options each help names, at the default width (no terminal here: 100)
+  for c in "${cmds[@]}"; do env -u COLUMNS "$bin" $c --help > "d_$c.txt"; done
+  for w in 60 67 80; do
+    for c in "${cmds[@]}"; do
+      COLUMNS=$w "$bin" $c --help > "w_$c.txt"
+      awk -v w=$w 'length > w { print w ": " $0; bad = 1 } END { exit bad }' "w_$c.txt" ||
+        fail "'$c --help' at COLUMNS=$w has lines over $w columns"
+      ! grep -n ' $' "w_$c.txt" || fail "'$c --help' at COLUMNS=$w: trailing spaces"
+      cmp -s <(grep -o -- '--[a-z][a-z-]*' "d_$c.txt" | sort -u) \
+             <(grep -o -- '--[a-z][a-z-]*' "w_$c.txt" | sort -u) ||
+        fail "'$c --help' at COLUMNS=$w names other options than at 100"
+      # every word of the description survives the filling (Boost may split a long one)
+      [ "$(tr -s ' \n' '\n\n' < "w_$c.txt" | grep -c .)" -ge \
+        "$(tr -s ' \n' '\n\n' < "d_$c.txt" | grep -c .)" ] || fail "'$c --help' at $w lost words"
+    done
+  done
+  # wider than 100, unreadable or too narrow: clamped to 100 and 60
+  for w in 200 abc ""; do
+    COLUMNS=$w "$bin" sweep --help | cmp -s - d_sweep.txt || fail "COLUMNS='$w' is not width 100"
+  done
+  COLUMNS=20 "$bin" sweep --help > n.txt
+  awk 'length > 60 { bad = 1 } END { exit bad }' n.txt &&
+    cmp -s n.txt <(COLUMNS=60 "$bin" sweep --help) || fail "COLUMNS=20 is not width 60"
+  # the terminal's own width, without $COLUMNS (script(1) gives a terminal; none: not checked)
+  if script -qec true /dev/null > /dev/null 2>&1; then
+    env -u COLUMNS script -qec "stty cols 72; $(printf '%q ' "$bin") sweep --help" tty.txt \
+      > /dev/null
+    tr -d '\r' < tty.txt | grep -Ev '^Script (started|done) ' > t.txt  # script's own lines
+    grep -q -- '--omega-range' t.txt || fail "no help on the terminal: $(head -c 200 t.txt)"
+    awk 'length > 72 { bad = 1 } END { exit bad }' t.txt ||
+      fail "help wider than a 72-column terminal"
+    cmp -s t.txt d_sweep.txt && fail "help on a 72-column terminal is the 100-column one"
+  fi
+  return 0
+}
+
 case_help_version() {  # --help and --version exit 0; sweep --help lists every option and unit
   # into files: a `| grep -q` that exits early would end the writer by SIGPIPE (pipefail)
   "$bin" --help > top.txt

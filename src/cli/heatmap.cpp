@@ -158,7 +158,7 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
       out += text(bx + bw + 8, bar(v) + 4, Anchor::start, num("%g", v));
     }
     const double mid = (top + bottom) / 2, lx = bx + bw + 75;
-    out += text(lx, mid, Anchor::middle, "\u03c9" + std::string("_") + std::to_string(branch_) + " [rad/s]",
+    out += text(lx, mid, Anchor::middle, "\u03c9" + svg::subscript(branch_) + " [rad/s]",
                 " transform=\"rotate(-90 " + num(lx) + " " + num(mid) + ")\"");
   } else {
     // Contour lines of every branch, by marching squares on the kept cells' centres.

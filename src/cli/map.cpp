@@ -170,7 +170,7 @@ int run_model(const Settings& s, const std::string& model_title) {
     const std::string what = axis.branch > 0 ? "branch " + std::to_string(axis.branch)
                                              : std::string("contours of every branch");
     drawing = plot->svg(s.style.title.value_or(model_title + " (" + to_string(s.params.base) +
-                                               " base): " + what),
+                                               " base" + plate_outline(s.params) + "): " + what),
                         provenance(s, "map --vary " + name));
   }
   out.commit(drawing);

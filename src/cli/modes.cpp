@@ -173,8 +173,8 @@ int run_modes(const Settings& s) {
   std::string drawing;
   if (files.plot) {
     char t[160];
-    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, Omega = %g rad/s, %s base",
-                  Om, to_string(s.params.base));
+    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, \u03a9 = %g rad/s, %s base%s",
+                  Om, to_string(s.params.base), plate_outline(s.params).c_str());
     drawing = modes_svg(s.params, chosen, s.style.title.value_or(t), provenance(s, "modes"));
   }
   files.commit(drawing);
@@ -229,7 +229,7 @@ int run_plate(const Settings& s) {
   std::string drawing;
   if (files.plot) {
     char t[200];
-    std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), Omega = %g rad/s, %s base",
+    std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), \u03a9 = %g rad/s, %s base",
                   branch, m.omega, Om, to_string(s.params.base));
     const std::string title = s.style.title.value_or(t);
     drawing = animate ? plate_animation_svg(f, frames, title, provenance(s, "plate"))

@@ -26,6 +26,13 @@ namespace perpgyro::cli {
 namespace po = boost::program_options;
 using P = Parameters<double>;
 
+std::string plate_outline(const Parameters<double>& p) {
+  if (p.base == BaseKind::square_plate) return " (side " + shortest(p.plate_side_y()) + " m)";
+  if (p.base == BaseKind::rectangular_plate)
+    return " (" + shortest(p.plate_side_y()) + " m \u00d7 " + shortest(p.plate_side_z()) + " m)";
+  return "";
+}
+
 unsigned help_width() {
   constexpr unsigned widest = 100, narrowest = 60;  // narrower, Boost splits words
   unsigned columns = 0;

@@ -105,6 +105,11 @@ void validate_settings(const Settings& s);
 /// The model, grid and physical parameters as an INI file that --config reads back.
 std::string to_ini(const Settings& s);
 
+/// The plate's outline where the base name does not give it: " (side A m)" for a square plate,
+/// " (A m x B m)" for a rectangular one, else "". Plot titles and legends append it to the
+/// base's name, so that runs with different sides are told apart.
+std::string plate_outline(const Parameters<double>& p);
+
 /// The width of the help texts: $COLUMNS, else the width of the terminal on stdout (or on
 /// stderr, when stdout is a pipe), at most 100 and at least 60; 100 without a terminal.
 unsigned help_width();

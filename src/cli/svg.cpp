@@ -161,7 +161,7 @@ std::string CampbellPlot::svg(const std::string& default_title, const std::strin
   if (style_.legend) {
     for (std::size_t f = 0; f < families_.size(); ++f) {
       if (by_family) {
-        entries.push_back(families_[f].name);
+        entries.push_back(families_[f].label.empty() ? families_[f].name : families_[f].label);
         continue;
       }
       for (int k = 0; k < families_[f].branches; ++k)

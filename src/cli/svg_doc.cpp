@@ -18,6 +18,13 @@ std::size_t text_length(std::string_view s) {
   return n;
 }
 
+std::string subscript(int n) {
+  std::string out;
+  for (const char d : std::to_string(n))  // U+2080 + d: E2 82 (80 + d) in UTF-8
+    out += {'\xe2', '\x82', static_cast<char>(0x80 + (d - '0'))};
+  return out;
+}
+
 std::string escape(std::string_view s) {
   std::string out;
   for (const char c : s) {

@@ -23,6 +23,9 @@ std::string escape(std::string_view s);
 /// The number of characters (UTF-8 code points) in `s`, to estimate its drawn width.
 std::size_t text_length(std::string_view s);
 
+/// `n` (>= 0) in Unicode subscript digits, for labels such as ω₁.
+std::string subscript(int n);
+
 /// The page: its size, written with `size_format`, and the default font.
 struct Page {
   double width, height;

@@ -33,7 +33,9 @@ struct SweepExtras {
   RowExtras row;
 };
 
-std::string base_text(const Settings& s) { return std::string(to_string(s.params.base)) + " base"; }
+std::string base_text(const Settings& s) {
+  return std::string(to_string(s.params.base)) + " base" + plate_outline(s.params);
+}
 std::string length_text(const Settings& s) { return "L = " + shortest(s.params.L) + " m"; }
 
 // Sweeps the grid with every family's solver and writes one table (and plot) whose families
@@ -99,8 +101,9 @@ int run_compare_bases(const Settings& s, const std::string& list) {
     } catch (const ParameterError& e) {
       throw UsageError("--bases: on the " + name + " base: " + e.what());
     }
-    families.push_back({name, Solver<double>::branches, families.size() % 2 == 1});
-    names += (names.empty() ? "" : ", ") + name;
+    families.push_back({name, Solver<double>::branches, families.size() % 2 == 1,
+                        name + plate_outline(p)});
+    names += (names.empty() ? "" : ", ") + families.back().label;
   }
   return run_observed(s, "compare", families,
                       "Perpendicular gyroscope on " + names + ", " + length_text(s), nullptr,

@@ -11,9 +11,10 @@ namespace perpgyro::cli {
 /// One model's columns: its name (the CSV column prefix and the plot legend; empty for a
 /// single-model table, whose columns then carry no prefix), branch count and line style.
 struct Family {
-  std::string name;
+  std::string name;  ///< the CSV columns' prefix
   int branches = 0;
   bool dashed = false;
+  std::string label = {};  ///< the plot's legend entry; empty: the name
 };
 
 /// One model's roots at one Ω point, whatever its branch count.

@@ -457,9 +457,25 @@ paths = doc.getElementsByTagName("path")
 assert len(paths) == 12, f"{len(paths)} paths"
 assert len({p.getAttribute("stroke") for p in paths}) == 2, "one colour per base"
 texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
-for label in ["circular-plate", "square-plate"]:
+for label in ["circular-plate", "square-plate (side 2 m)"]:
     assert label in texts, label
 PY
+  # the plate's outline in the legend and the title: runs with other sides are told apart
+  "$bin" compare --bases clamped,rectangular-plate --side-y 2.5 --side-z 3 "${opts[@]}" \
+    --plot d.svg > /dev/null
+  python3 - d.svg <<'PY' || fail "compare --bases: the sides are not in the legend and title"
+import sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+for label in ["clamped", "rectangular-plate (2.5 m \u00d7 3 m)"]:
+    assert label in texts, (label, texts)
+title = doc.getElementsByTagName("title")[0].firstChild.data
+assert title == ("Perpendicular gyroscope on clamped, rectangular-plate (2.5 m \u00d7 3 m), "
+                 "L = 0.5 m"), title
+PY
+  "$bin" sweep --base square-plate --side 2.5 --omax 10 --plot s.svg > /dev/null
+  grep -q "<title>Perpendicular gyroscope, square-plate base (side 2.5 m), L = 0.5 m</title>" \
+    s.svg || fail "sweep's title: $(grep -o '<title>[^<]*' s.svg)"
 }
 
 case_critical() {  # every crossing lies on its branch: the sweep at that Omega agrees to 1e-12
@@ -591,7 +607,7 @@ case_map_svg() {  # map --plot: a colour map with colour bar and labels; contour
 import sys, xml.dom.minidom
 m = xml.dom.minidom.parse(sys.argv[1])
 texts = [t.firstChild.data for t in m.getElementsByTagName("text") if t.firstChild]
-for label in ["gyricity \u03a9 [rad/s]", "Z-beam length [m]", "\u03c9_1 [rad/s]"]:
+for label in ["gyricity \u03a9 [rad/s]", "Z-beam length [m]", "\u03c9\u2081 [rad/s]"]:
     assert label in texts, label
 fills = {r.getAttribute("fill") for r in m.getElementsByTagName("rect")}
 assert len(fills) > 40, f"{len(fills)} colours"  # the 48 colours of the colour bar and cells
@@ -616,6 +632,8 @@ case_modes_csv() {  # one row per branch; the whirl of precession and nutation (
   expect_eq "$(sed -n 2p n.csv | cut -d, -f7)" -1 "reversed spin, reversed sense"
   "$bin" modes --Omega 400 --plot m.svg > /dev/null
   grep -q "<svg" m.svg || fail "no SVG"
+  grep -q "<title>Modes of the perpendicular gyroscope, Ω = 400 rad/s, clamped base</title>" m.svg ||
+    fail "the modes plot's title: $(grep -o '<title>[^<]*' m.svg)"
 }
 
 case_plate_outputs() {  # the polar-grid CSV and the SVG, written atomically
@@ -625,6 +643,8 @@ case_plate_outputs() {  # the polar-grid CSV and the SVG, written atomically
   # clamped edge: zero deflection on the last ring
   awk -F, 'NR > 1 && $1 == 1 && ($5 > 1e-12 || $5 < -1e-12) { exit 1 }' f.csv || fail "edge"
   grep -q "<svg" c.svg || fail "no SVG"
+  grep -q "<title>Plate under branch 3 ([0-9.]* rad/s), Ω = 400 rad/s, circular-plate base" c.svg ||
+    fail "the plate plot's title: $(grep -o '<title>[^<]*' c.svg)"
 }
 
 case_sweep_whirl() {  # whirl columns: the modes command's labels; Omega = 0 flat; -Omega alike

@@ -398,6 +398,17 @@ std::vector<std::string> option_names(const po::options_description& d) {
   return names;
 }
 
+}  // namespace
+
+std::string option_message(const ParameterError& e) {
+  return e.message([](const std::string& member) {
+    const ParamOption* o = find_parameter(member);
+    return "--" + (o ? std::string(o->option) : member);
+  });
+}
+
+namespace {
+
 // Rewrites a library ParameterError in the CLI's terms (option names, valid range).
 [[noreturn]] void rethrow_as_usage(const ParameterError& e, const Settings& s) {
   const std::string& name = e.parameter();
@@ -410,12 +421,7 @@ std::vector<std::string> option_names(const po::options_description& d) {
                                            shortest(s.grid.omin) + " to --omax " +
                                            shortest(s.grid.omax) + "; use a larger step"
                                      : "--step must be > 0, got " + shortest(s.grid.step));
-  // the library's message, every parameter named by its option
-  const auto option = [](const std::string& member) {
-    const ParamOption* o = find_parameter(member);
-    return "--" + (o ? std::string(o->option) : member);
-  };
-  throw UsageError(e.message(option));
+  throw UsageError(option_message(e));
 }
 
 void validate(const Settings& s) {

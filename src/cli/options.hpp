@@ -98,6 +98,9 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
 /// package checks with it too.
 void check_parameters(const Parameters<double>& p);
 
+/// The library's message of `e`, every parameter named by its option ("--side-z", not "side_z").
+std::string option_message(const ParameterError& e);
+
 /// Validates the parameters and the grid of `s` as parse() does (throws UsageError naming the
 /// option), for commands that change parameters after parsing (`map`).
 void validate_settings(const Settings& s);

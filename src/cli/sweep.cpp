@@ -99,7 +99,7 @@ int run_compare_bases(const Settings& s, const std::string& list) {
     try {
       solvers.emplace_back(p);
     } catch (const ParameterError& e) {
-      throw UsageError("--bases: on the " + name + " base: " + e.what());
+      throw UsageError("--bases: on the " + name + " base: " + option_message(e));
     }
     families.push_back({name, Solver<double>::branches, families.size() % 2 == 1,
                         name + plate_outline(p)});

@@ -134,6 +134,10 @@ cli_bad(negative_side "--side-y (square/rectangular plate: side along y [m]) mus
 cli_bad(bases_unknown "--bases must be a comma-separated list" compare --bases circular,square-plate)
 cli_bad(bases_and_base "--bases replaces --base" compare --base clamped --bases clamped,log-plate)
 cli_bad(bases_only_one "--bases needs at least two bases" compare --bases square-plate)
+# a base's own check names the options, not the library's members
+cli_bad(bases_square_sides
+        "--bases: on the square-plate base: --side-z (rectangular plate: side along z [m]) must be equal to --side-y"
+        compare --bases clamped,square-plate --side-y 2 --side-z 3)
 cli_bad(orders_without_plot "--orders draws on the Campbell diagram and needs --plot FILE"
         sweep --orders 1 -o out.csv)
 cli_bad(asymptotes_without_plot "--asymptotes draws on the Campbell diagram and needs --plot"

@@ -626,7 +626,7 @@ std::string help_text(Command command, const po::options_description* extra) {
   if (command == Command::critical || command == Command::asymptotes)
     out << '\n' << fill(exits + "some values are not usable (see the status column and stderr).",
                         width);
-  if (command == Command::modes || command == Command::plate)
+  else if (command == Command::modes || command == Command::plate)
     out << '\n' << fill(exits + "some branch has no usable mode (see its status).", width);
   else if (command != Command::params)
     out << '\n' << fill(exits + "sweep incomplete (some rows have a status other than ok, "

@@ -317,6 +317,11 @@ case_help_version() {  # --help and --version exit 0; sweep --help lists every o
     "$bin" $c --help > "h_$c.txt"
   done
   ! grep -n ' $' top.txt h_*.txt || fail "trailing spaces in --help"
+  # one exit-status paragraph per command, its own (params has none)
+  for c in sweep compare map critical asymptotes modes plate; do
+    expect_eq "$(grep -c '^Exit status:' "h_$c.txt")" 1 "exit-status paragraphs in '$c --help'"
+  done
+  grep -q 'sweep incomplete' h_critical.txt && fail "critical --help: the sweep's exit status"
   awk 'length > 100 { print FILENAME ": " $0; bad = 1 } END { exit bad }' top.txt h_*.txt ||
     fail "--help lines over 100 columns"
   for o in model base omin omax step H ax Ex Gx L az Ez Gz m I0 I1 Iz R thickness Ep nu \

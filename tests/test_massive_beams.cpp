@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include <perpgyro/reference/hermitian.hpp>
 #include <perpgyro/solve/massive.hpp>
 #include <perpgyro/solve/model_solver.hpp>
+#include <perpgyro/solve/sweep.hpp>
 
 #include "random_parameters.hpp"
 
@@ -33,6 +35,16 @@ using perpgyro_test::log_uniform;
 namespace {
 
 const LD kPi = 3.14159265358979323846264338327950288L;
+
+// Beam densities, as a pair the cases below vary.
+struct Densities {
+  double rho_x = 0, rho_z = 0;
+};
+Parameters<double> massive(Parameters<double> p, const Densities& d) {
+  p.rho_x = d.rho_x;
+  p.rho_z = d.rho_z;
+  return p;
+}
 
 // The consistent mass matrix of a frame element in local axes (linear axial and torsional
 // shape functions, cubic Hermite bending), written from the textbook, with the same DOF order
@@ -262,7 +274,7 @@ TEST_CASE("massless frame: tip dynamic stiffness is the frame route's K, the cou
   std::mt19937_64 g(2612);
   for (const Parameters<double>& p : perpgyro_test::parameter_sets(2612, 3)) {
     const Parameters<LD> pl = detail::cast_parameters<LD>(p);
-    const MassiveFrame<LD> frame(pl, BeamDensities<LD>{}, base_springs(pl));
+    const MassiveFrame<LD> frame(pl, base_springs(pl));
     const Matrix6<double> K = frame_tip_stiffness(p);
     const Matrix6<LD> D = frame.state(LD(123)).D_tip;
     const LD err = scaled_difference(D, K);
@@ -295,7 +307,7 @@ struct FeFrame {
   MatrixL K, M, G;
 };
 
-FeFrame fe_frame(const Parameters<double>& p, const BeamDensities<double>& rho, int n) {
+FeFrame fe_frame(const Parameters<double>& p, const Densities& rho, int n) {
   const Parameters<LD> pl = detail::cast_parameters<LD>(p);
   const detail::FrameLayout<LD> lay = detail::frame_layout(pl, base_springs(pl));
   FeFrame f;
@@ -372,7 +384,7 @@ LD fe_root(const FeFrame& f, int k, LD guess, LD Om) {
 }
 
 // The extrapolated finite-element roots 1..count at Ω, started near `guess`.
-std::vector<LD> fe_roots(const Parameters<double>& p, const BeamDensities<double>& rho, double Om,
+std::vector<LD> fe_roots(const Parameters<double>& p, const Densities& rho, double Om,
                          const std::vector<double>& guess) {
   std::vector<std::vector<LD>> per_root(guess.size());
   for (int n : {8, 16, 32, 64}) {
@@ -391,7 +403,7 @@ TEST_CASE("massive solver: densities → 0 give the massless solver's roots", "[
   for (const Parameters<double>& p : perpgyro_test::parameter_sets(2613, 2)) {
     const Solver<double> massless(p);
     for (double rho : {0.0, 2.7e-9}) {
-      const MassiveSolver<double> s(p, BeamDensities<double>{rho, rho * 3});
+      const MassiveSolver<double> s(massive(p, Densities{rho, rho * 3}));
       for (double Om : {0.0, 65.0, 400.0, 1600.0}) {
         const Spectrum<double> ref = massless.solve(Om);
         const MassiveSpectrum<double> r = s.solve(Om, 6);
@@ -405,11 +417,54 @@ TEST_CASE("massive solver: densities → 0 give the massless solver's roots", "[
     }
   }
   const Parameters<double> p;
-  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{}).solve(0, 7), ParameterError);
-  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{1, 1}).solve(0, 201),
+  CHECK_THROWS_AS(MassiveSolver<double>(massive(p, Densities{})).solve(0, 7), ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(massive(p, Densities{1, 1})).solve(0, 201),
                   ParameterError);
-  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{-1, 1}), ParameterError);
-  CHECK_THROWS_AS(MassiveSolver<double>(p, BeamDensities<double>{1, NAN}), ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(massive(p, Densities{-1, 1})), ParameterError);
+  CHECK_THROWS_AS(MassiveSolver<double>(massive(p, Densities{1, NAN})), ParameterError);
+  CHECK_THROWS_AS(MassiveBranches<double>(massive(p, Densities{1, 1}), 0), ParameterError);
+  CHECK_THROWS_AS(MassiveBranches<double>(p, 7), ParameterError);
+}
+
+TEST_CASE("massless routes refuse beams with mass, naming the density", "[massive]") {
+  // a density the massless formulas have no term for must not be dropped silently
+  for (const Densities d : {Densities{2700, 0}, Densities{0, 1e-30}}) {
+    const Parameters<double> p = massive(Parameters<double>{}, d);
+    const char* name = d.rho_x > 0 ? "rho_x" : "rho_z";
+    const auto names = [&](const auto& construct) {
+      try {
+        construct();
+      } catch (const ParameterError& e) {
+        return e.parameter() == name;
+      }
+      return false;
+    };
+    CHECK(names([&] { Solver<double>{p}; }));
+    CHECK(names([&] { ExCtbcSolver<double>{p}; }));
+    CHECK(names([&] { ParallelSolver<double>{p}; }));
+    CHECK(names([&] { model_system<Model::perpendicular>(p); }));
+    CHECK(names([&] { frame_tip_flexibility(p); }));
+    CHECK_NOTHROW(MassiveSolver<double>(p));  // the route that has the term
+  }
+}
+
+TEST_CASE("massive sweep: MassiveBranches through the library's sweep equals solve point by point",
+          "[massive]") {
+  Parameters<double> p = massive(Parameters<double>{}, Densities{2700, 2700});
+  const MassiveBranches<double> b(p, 8);
+  Grid<double> grid;
+  grid.omin = 0, grid.omax = 300, grid.step = 100;
+  const std::vector<MassiveSpectrum<double>> s = sweep(b, grid, 2);
+  REQUIRE(s.size() == 4);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const MassiveSpectrum<double> one = b.solver().solve(grid.at(i), 8);
+    REQUIRE(s[i].roots.size() == 8);
+    CHECK(s[i].status == Status::ok);
+    for (int k = 0; k < 8; ++k) CHECK(s[i].roots[k].omega == one.roots[k].omega);
+  }
+  const MassiveSpectrum<double> bad = b.solve(std::numeric_limits<double>::infinity());
+  CHECK(bad.status == Status::failed);
+  CHECK(bad.roots.size() == 8);
 }
 
 TEST_CASE("massive solver: the lowest 10 branches against extrapolated finite elements",
@@ -429,8 +484,8 @@ TEST_CASE("massive solver: the lowest 10 branches against extrapolated finite el
     p.base = c.base;
     p.junction_angle = c.angle;
     p.m *= c.spinner, p.I0 *= c.spinner, p.I1 *= c.spinner;
-    const BeamDensities<double> rho{c.rho_x, c.rho_z};
-    const MassiveSpectrum<double> r = MassiveSolver<double>(p, rho).solve(c.Om, 10);
+    const Densities rho{c.rho_x, c.rho_z};
+    const MassiveSpectrum<double> r = MassiveSolver<double>(massive(p, rho)).solve(c.Om, 10);
     REQUIRE(r.status == Status::ok);
     std::vector<double> guess;
     for (const auto& x : r.roots) guess.push_back(x.omega);
@@ -454,7 +509,7 @@ TEST_CASE("massive solver: a vanishing spinner on a straight beam gives the cant
   p.m = p.I0 = p.I1 = 1e-20;  // its inertia shifts the roots by about 1e-20 / (ρJ ℓ) ~ 1e-17
   const double rho = 2700;
   const MassiveSpectrum<double> r =
-      MassiveSolver<double>(p, BeamDensities<double>{rho, rho}).solve(0, 10);
+      MassiveSolver<double>(massive(p, Densities{rho, rho})).solve(0, 10);
   const LD l = LD(p.H) + LD(p.L);
   const Member<LD> m = circular_member<LD>(0.02L, 70e9L, 26e9L, rho, l);
   std::vector<LD> exact;
@@ -486,9 +541,9 @@ TEST_CASE("massive solver: random densities, the count at random ω, heavier bea
   for (int trial = 0; trial < 12; ++trial) {
     const Parameters<double> p = perpgyro_test::random_parameters(
         g, perpgyro_test::closed_form_bases[trial % 3]);
-    const BeamDensities<double> rho{log_uniform(g, 1, 2e4), log_uniform(g, 1, 2e4)};
+    const Densities rho{log_uniform(g, 1, 2e4), log_uniform(g, 1, 2e4)};
     const double Om = trial % 2 ? 0.0 : log_uniform(g, 1, 3000);
-    const MassiveSolver<double> s(p, rho);
+    const MassiveSolver<double> s(massive(p, rho));
     const MassiveSpectrum<double> r = s.solve(Om, 8);
     INFO("trial " << trial << ", rho " << rho.rho_x << ", " << rho.rho_z << ", Omega " << Om);
     REQUIRE(r.status == Status::ok);
@@ -511,7 +566,7 @@ TEST_CASE("massive solver: random densities, the count at random ω, heavier bea
     }
     if (Om == 0) {  // more mass, lower frequencies (Rayleigh's quotient)
       const MassiveSpectrum<double> heavy =
-          MassiveSolver<double>(p, BeamDensities<double>{rho.rho_x * 1.5, rho.rho_z * 1.5})
+          MassiveSolver<double>(massive(p, Densities{rho.rho_x * 1.5, rho.rho_z * 1.5}))
               .solve(0, 8);
       for (int k = 0; k < 8; ++k) CHECK(heavy.roots[k].omega < r.roots[k].omega);
     }

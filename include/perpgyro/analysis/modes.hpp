@@ -258,6 +258,7 @@ ModeShapes<T>::ModeShapes(const Parameters<T>& p, const BaseSprings<T>& s, int)
       e_(equilibrate(q_)),
       K_tip_(q_.tip_stiffness()),
       mass_scale_(spinner_mass(p).cwiseSqrt().cwiseInverse()) {
+  detail::require_massless(p);
   // the beam fields are the paper's, for the right angle (docs/equations.md §23.3)
   if (!right_angle(p))
     throw ParameterError("junction_angle",

@@ -59,10 +59,11 @@ inline const ParameterSpec<double>* sensitivity_parameter(Sensitivity s) noexcep
 }
 
 /// Whether dω/dp is available: the gyricity and every parameter with a value of its own
-/// (an optional one such as I_z follows another and is not differentiated).
+/// (an optional one such as I_z follows another and is not differentiated), except the beam
+/// densities, which the massless models have no term for.
 inline bool has_sensitivity(Sensitivity s) noexcept {
   const ParameterSpec<double>* p = sensitivity_parameter(s);
-  return s == Sensitivity::gyricity || (p && p->field);
+  return s == Sensitivity::gyricity || (p && p->field && !p->beam_mass);
 }
 
 /// The library's name: "Omega" for the gyricity, else the Parameters member's name ("h"). A

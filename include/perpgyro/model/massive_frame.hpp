@@ -17,25 +17,6 @@
 
 namespace perpgyro {
 
-/// Densities of the two beams [kg/m³]; 0 is the massless beam of the paper's model.
-template <class T = double>
-struct BeamDensities {
-  T rho_x = 0;
-  T rho_z = 0;
-
-  /// ParameterError naming the density unless both are finite and ≥ 0.
-  void validate() const {
-    const auto check = [](const char* name, T x) {
-      if (!(x >= 0) || !std::isfinite(static_cast<double>(x)))
-        throw ParameterError(name, std::string(name) + " must be finite and >= 0, got " +
-                                       detail::shortest(static_cast<double>(x)));
-    };
-    check("rho_x", rho_x);
-    check("rho_z", rho_z);
-  }
-  bool massless() const { return rho_x == 0 && rho_z == 0; }
-};
-
 /// The frame at one frequency: everything the count and the polish need.
 template <class W>
 struct MassiveFrameState {
@@ -45,14 +26,15 @@ struct MassiveFrameState {
   W interior_det = 1;    ///< its determinant (for a determinant continuous between poles)
 };
 
-/// The two members of `p` with densities `rho`, and the shared assembly layout.
+/// The two members of `p` with their densities (p.rho_x, p.rho_z), and the shared assembly
+/// layout.
 template <class W>
 class MassiveFrame {
  public:
-  MassiveFrame(const Parameters<W>& p, const BeamDensities<W>& rho, const BaseSprings<W>& s)
+  MassiveFrame(const Parameters<W>& p, const BaseSprings<W>& s)
       : p_(p),
-        x_(circular_member(p.a_x, p.E_x, p.G_x, rho.rho_x, p.H)),
-        z_(circular_member(p.a_z, p.E_z, p.G_z, rho.rho_z, p.L)),
+        x_(circular_member(p.a_x, p.E_x, p.G_x, p.rho_x, p.H)),
+        z_(circular_member(p.a_z, p.E_z, p.G_z, p.rho_z, p.L)),
         layout_(detail::frame_layout(p, s)) {}
 
   const Member<W>& x_member() const noexcept { return x_; }

@@ -103,7 +103,14 @@ struct Parameters {
   T nu_p = T(0.3);  ///< plate Poisson ratio [-]
   std::optional<T> side_y;  ///< square/rectangular plate: side along y [m]; unset = 2R
   std::optional<T> side_z;  ///< rectangular plate: side along z [m]; unset = 2R
+  // beam densities: 0 is the paper's massless beam (docs/equations.md §26); only MassiveSolver
+  // (solve/massive.hpp) solves beams with mass, every massless route refuses them
+  T rho_x = 0;  ///< X-beam density [kg/m^3]
+  T rho_z = 0;  ///< Z-beam density [kg/m^3]
   BaseKind base = BaseKind::clamped;
+
+  /// Both beams massless: the paper's model, which every solver but MassiveSolver assumes.
+  bool massless_beams() const { return rho_x == T(0) && rho_z == T(0); }
 
   /// Torsional inertia in the tip's twist condition (docs/equations.md §3.3): I_z if set, else I1.
   T Iz() const { return I_z ? *I_z : I1; }
@@ -143,6 +150,10 @@ struct ParameterSpec {
   T (Parameters<T>::*effective)() const = nullptr;
   const char* unset = nullptr;
   bool hi_included = false;  ///< valid values are (lo, hi] instead
+  bool lo_included = false;  ///< valid values include lo
+  /// a beam density: solved by MassiveSolver only, not differentiated (--sensitivity), not
+  /// varied by the massless analyses
+  bool beam_mass = false;
 
   /// "X-beam radius [m]"
   std::string described() const { return std::string(what) + " [" + unit + "]"; }
@@ -157,9 +168,11 @@ struct ParameterSpec {
     else
       (p.*optional).emplace(x);
   }
-  /// "> 0", "in (lo, hi)" or "in (lo, hi]".
+  /// "> 0", ">= 0", "in (lo, hi)" or "in (lo, hi]".
   std::string range() const;
-  bool in_range(double x) const { return x > lo && (x < hi || (hi_included && x == hi)); }
+  bool in_range(double x) const {
+    return (x > lo || (lo_included && x == lo)) && (x < hi || (hi_included && x == hi));
+  }
 };
 
 namespace detail {
@@ -188,7 +201,7 @@ inline double cos_degrees(double degrees) { return sin_cos_degrees(degrees).cos;
 /// Every physical parameter, in help and config order. The one list: adding a parameter is a
 /// member in Parameters and a row here.
 template <class T>
-inline constexpr std::array<ParameterSpec<T>, 19> parameter_table = {{
+inline constexpr std::array<ParameterSpec<T>, 21> parameter_table = {{
     {"H", "H", "X-beam (vertical, from the base to the junction)", "X-beam length", "m", 0,
      detail::unbounded, false, &Parameters<T>::H},
     {"ax", "a_x", "", "X-beam radius", "m", 0, detail::unbounded, false, &Parameters<T>::a_x},
@@ -219,9 +232,14 @@ inline constexpr std::array<ParameterSpec<T>, 19> parameter_table = {{
      nullptr, &Parameters<T>::side_y, &Parameters<T>::plate_side_y, "2R"},
     {"side-z", "side_z", "", "rectangular plate: side along z", "m", 0, detail::unbounded, true, nullptr,
      &Parameters<T>::side_z, &Parameters<T>::plate_side_z, "2R"},
+    {"rho-x", "rho_x", "Beam mass (0: the paper's massless beams; sweep only)", "X-beam density",
+     "kg/m^3", 0, detail::unbounded, false, &Parameters<T>::rho_x, nullptr, nullptr, nullptr,
+     false, true, true},
+    {"rho-z", "rho_z", "", "Z-beam density", "kg/m^3", 0, detail::unbounded, false,
+     &Parameters<T>::rho_z, nullptr, nullptr, nullptr, false, true, true},
 }};
 
-inline constexpr int parameter_count = 19;
+inline constexpr int parameter_count = 21;
 
 /// Row i of parameter_table.
 template <class T>
@@ -261,8 +279,9 @@ template <class T>
 
 template <class T>
 std::string ParameterSpec<T>::range() const {
-  if (lo == 0 && hi == detail::unbounded) return "> 0";
-  return "in (" + detail::shortest(lo) + ", " + detail::shortest(hi) + (hi_included ? "]" : ")");
+  if (lo == 0 && hi == detail::unbounded) return lo_included ? ">= 0" : "> 0";
+  return std::string(lo_included ? "in [" : "in (") + detail::shortest(lo) + ", " +
+         detail::shortest(hi) + (hi_included ? "]" : ")");
 }
 
 template <class T>
@@ -317,6 +336,18 @@ void Parameters<T>::validate() const {
 }
 
 namespace detail {
+
+/// ParameterError unless both beams are massless: the massless routes (model_system, mode
+/// shapes, the frame reference) have no term for a density, and ignoring one would give a
+/// silently wrong answer. Beams with mass: MassiveSolver (docs/equations.md §26).
+template <class T>
+void require_massless(const Parameters<T>& p) {
+  if (p.massless_beams()) return;
+  const bool x = !(p.rho_x == T(0));
+  const ParameterSpec<T>& s = *find_parameter<T>(x ? "rho_x" : "rho_z");
+  out_of_range(s, "0 on this route (beams with mass are solved by MassiveSolver only)",
+               x ? p.rho_x : p.rho_z);
+}
 
 /// Copy of `p` in another scalar type, so that section and spring constants are formed at the
 /// working precision rather than rounded to T first.

@@ -163,11 +163,13 @@ decltype(auto) visit_model(Model m, F&& f) {
 }
 
 /// Model M's gyroscopic system for `p` with its base springs `s` already computed (a plate
-/// solve is not repeated), in the scalar of `p`.
+/// solve is not repeated), in the scalar of `p`. ParameterError for beams with mass: these
+/// models' beams are massless (MassiveSolver solves the others).
 template <Model M, class W>
 GyroscopicSystem<W, ModelTraits<M>::dofs> model_system(const Parameters<W>& p,
                                                        const BaseSprings<W>& s) {
   using Tr = ModelTraits<M>;
+  detail::require_massless(p);
   return {Tr::tip_flexibility(p, s), Tr::mass(p), Tr::gyro_a, Tr::gyro_b, p.I1};
 }
 

@@ -200,6 +200,7 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
   using Matrix18 = Eigen::Matrix<W, 18, 18>;
   using Vector18 = Eigen::Matrix<W, 18, 1>;
   constexpr int base = 0, junction = 6, tip = 12;  // first DOF of each node
+  require_massless(p);  // the static frame: massless beams (model/massive_frame.hpp has mass)
   const FrameLayout<W> lay = frame_layout(p, base_springs(p));
   const Matrix3<W>&R_x = lay.R_x, &R_z = lay.R_z, &turned = lay.turned;
   const Section<W> X = p.x_section(), Z = p.z_section();

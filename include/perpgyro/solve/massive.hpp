@@ -31,10 +31,10 @@ class MassiveSolver {
  public:
   using work_type = typename detail::work_precision<T>::type;
 
-  /// Validates the parameters, the densities and the options (ParameterError naming the
-  /// culprit) and computes the base springs once.
-  MassiveSolver(const Parameters<T>& p, const BeamDensities<T>& rho, SolverOptions options = {})
-      : frame_(make_frame(p, rho, options)), massless_(rho.massless()), options_(options) {}
+  /// Validates the parameters (the densities p.rho_x and p.rho_z among them) and the options
+  /// (ParameterError naming the culprit) and computes the base springs once.
+  explicit MassiveSolver(const Parameters<T>& p, SolverOptions options = {})
+      : frame_(make_frame(p, options)), massless_(p.massless_beams()), options_(options) {}
 
   /// The count of eigenfrequencies in (0, ω) at gyricity Ω, docs/equations.md §26.5.
   int count(T omega, T gyricity) const {
@@ -43,16 +43,21 @@ class MassiveSolver {
 
   const MassiveFrame<work_type>& frame() const noexcept { return frame_; }
 
-  /// The `branches` lowest eigenfrequencies at gyricity Ω. ParameterError unless
-  /// 1 ≤ branches ≤ 200, and ≤ 6 on massless beams (only six exist there).
-  MassiveSpectrum<T> solve(T gyricity, int branches) const {
-    using W = work_type;
+  /// ParameterError unless 1 ≤ branches ≤ 200, and ≤ 6 on massless beams (only six exist).
+  void check_branches(int branches) const {
     if (branches < 1 || branches > max_massive_branches)
       throw ParameterError("n_branches", "n_branches must be in 1..200, got " +
                                              std::to_string(branches));
     if (massless_ && branches > 6)
       throw ParameterError("n_branches", "massless beams have 6 branches; asked for " +
                                              std::to_string(branches));
+  }
+
+  /// The `branches` lowest eigenfrequencies at gyricity Ω. ParameterError unless
+  /// 1 ≤ branches ≤ 200, and ≤ 6 on massless beams (only six exist there).
+  MassiveSpectrum<T> solve(T gyricity, int branches) const {
+    using W = work_type;
+    check_branches(branches);
     if (!std::isfinite(static_cast<double>(gyricity)))
       throw ParameterError("gyricity", "gyricity must be finite");
     const W Om = W(gyricity);
@@ -127,14 +132,11 @@ class MassiveSolver {
   }
 
  private:
-  static MassiveFrame<work_type> make_frame(const Parameters<T>& p, const BeamDensities<T>& rho,
-                                            const SolverOptions& o) {
+  static MassiveFrame<work_type> make_frame(const Parameters<T>& p, const SolverOptions& o) {
     p.validate();
-    rho.validate();
     o.validate();
     const Parameters<work_type> pw = detail::cast_parameters<work_type>(p);
-    const BeamDensities<work_type> rw{work_type(rho.rho_x), work_type(rho.rho_z)};
-    return MassiveFrame<work_type>(pw, rw, base_springs(pw));
+    return MassiveFrame<work_type>(pw, base_springs(pw));
   }
 
   // A frequency of the order of the lowest branches: √(k/m) of the static tip.
@@ -196,6 +198,43 @@ class MassiveSolver {
   MassiveFrame<work_type> frame_;
   bool massless_;
   SolverOptions options_;
+};
+
+/// A MassiveSolver fixed to its `branches` lowest roots: what the sweeps take (solve_range,
+/// sweep, sweep_blocks in solve/sweep.hpp). solve() never throws: a point it cannot solve
+/// has status `failed`.
+template <class T = double>
+class MassiveBranches {
+ public:
+  using real_type = T;
+  using spectrum_type = MassiveSpectrum<T>;
+
+  /// ParameterError as MassiveSolver's, and for `branches` out of its range.
+  MassiveBranches(const Parameters<T>& p, int branches, SolverOptions options = {})
+      : solver_(p, options), branches_(branches) {
+    solver_.check_branches(branches);
+  }
+
+  int branches() const noexcept { return branches_; }
+  const MassiveSolver<T>& solver() const noexcept { return solver_; }
+
+  spectrum_type solve(T gyricity) const noexcept {
+    try {
+      return solver_.solve(gyricity, branches_);
+    } catch (...) {  // a non-finite gyricity, or memory
+      spectrum_type s;
+      s.gyricity = gyricity;
+      try {
+        s.roots.resize(static_cast<std::size_t>(branches_));
+      } catch (...) {
+      }
+      return s;
+    }
+  }
+
+ private:
+  MassiveSolver<T> solver_;
+  int branches_;
 };
 
 }  // namespace perpgyro

@@ -68,32 +68,25 @@ double number(const po::variables_map& vm, const char* key) {
   return x;
 }
 
-long integer(const std::string& option, const std::string& text, long lo, long hi) {
-  long n = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
-  if (ec != std::errc() || ptr != text.data() + text.size() || n < lo || n > hi)
-    throw UsageError("--" + option + " must be an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + text + "'");
-  return n;
-}
-
 // The parameter axis, every value checked as a full parameter set before anything is written.
 Axis parse_axis(const Settings& s, int branches) {
   const po::variables_map& vm = s.values;
   std::vector<std::string> names;
-  for (const ParamOption& o : param_options()) names.push_back(o.option);
+  // the beam densities are the sweep's alone (the map's solvers are massless)
+  for (const ParamOption& o : param_options())
+    if (!o.beam_mass) names.push_back(o.option);
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : "|") + n;
   if (!vm.count("vary")) throw UsageError("--vary is required: one of " + list);
   const std::string name = get(vm, "vary");
   Axis a;
   for (const ParamOption& o : param_options())
-    if (name == o.option) a.option = &o;
+    if (name == o.option && !o.beam_mass) a.option = &o;
   if (!a.option)
     throw UsageError("--vary must be one of " + list + ", got '" + name + "'" +
                      suggestion(name, names));
   const double from = number(vm, "from"), to = number(vm, "to");
-  const long count = integer("count", get(vm, "count"), 1, max_count);
+  const long count = parse_integer("count", get(vm, "count"), 1, max_count);
   a.log = vm["log"].as<bool>();
   if (count == 1 && from != to)
     throw UsageError("--count 1 needs --from = --to, got " + shortest(from) + " and " +
@@ -107,7 +100,7 @@ Axis parse_axis(const Settings& s, int branches) {
   const bool contours = vm["contours"].as<bool>();
   if (vm.count("branch")) {
     if (contours) throw UsageError("--branch and --contours exclude each other");
-    a.branch = static_cast<int>(integer("branch", get(vm, "branch"), 1, branches));
+    a.branch = static_cast<int>(parse_integer("branch", get(vm, "branch"), 1, branches));
   }
   if (contours) a.branch = 0;
   if ((vm.count("branch") || contours) && s.plot.empty())

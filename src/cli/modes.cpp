@@ -47,13 +47,7 @@ double gyricity_of(const Settings& s) {
 }
 
 int integer_of(const Settings& s, const char* name, int lo, int hi, const char* what) {
-  const std::string t = s.values[name].as<std::string>();
-  int k = 0;
-  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), k);
-  if (ec != std::errc() || ptr != t.data() + t.size() || k < lo || k > hi)
-    throw UsageError("--" + std::string(name) + " (" + what + ") must be an integer in [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + t + "'");
-  return k;
+  return static_cast<int>(parse_integer(name, s.values[name].as<std::string>(), lo, hi, what));
 }
 
 void check_plate_model(const Settings& s) {

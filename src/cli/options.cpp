@@ -150,6 +150,20 @@ double parse_number(const std::string& option, const std::string& text, const ch
   throw UsageError("--" + option + " (" + what + ") must be a finite number, got " + quoted(text));
 }
 
+}  // namespace
+
+long parse_integer(const std::string& option, const std::string& text, long lo, long hi,
+                   const char* what) {
+  long n = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (ec == std::errc() && ptr == text.data() + text.size() && n >= lo && n <= hi) return n;
+  throw UsageError("--" + option + (what ? std::string(" (") + what + ")" : std::string()) +
+                   " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                   "], got '" + text + "'");
+}
+
+namespace {
+
 int parse_threads(const std::string& text) {
   int n = 0;
   const char* end = text.data() + text.size();
@@ -684,6 +698,15 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
   if (vm.count("config")) read_config(vm["config"].as<std::string>(), model_options(), vm);
   Settings s = settings_from(vm, command);
   validate(s);
+  // beams with mass: the sweep's solver has them; every other command's route would refuse
+  // the density deep inside (model_system), so say so here, before anything is written
+  if (!s.params.massless_beams() && command != Command::sweep && command != Command::params) {
+    const bool x = s.params.rho_x != 0;
+    throw UsageError(std::string(x ? "--rho-x " : "--rho-z ") +
+                     shortest(x ? s.params.rho_x : s.params.rho_z) +
+                     ": beams with mass are solved by 'perpgyro sweep' only so far; '" +
+                     command_name(command) + "' solves massless beams (--rho-x and --rho-z 0)");
+  }
   s.values = std::move(vm);
   return s;
 }

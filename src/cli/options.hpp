@@ -139,6 +139,11 @@ std::string help_text(Command command,
 /// empty items kept (the caller rejects them with its own message).
 std::vector<std::string> split_list(const std::string& text, char separator = ',');
 
+/// An integer option's value: the whole text, in [lo, hi]; else UsageError "--OPTION (WHAT)
+/// must be an integer in [lo, hi], got 'TEXT'" ("(WHAT) " left out when `what` is null).
+long parse_integer(const std::string& option, const std::string& text, long lo, long hi,
+                   const char* what = nullptr);
+
 /// The names --model and --base take (the Python package's model and base too).
 const std::vector<std::string>& model_names();
 const std::vector<std::string>& base_names();

@@ -21,6 +21,15 @@ using svg::line;
 constexpr std::array<const char*, 7> colours = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                                 "#E69F00", "#000000", "#56B4E9"};
 const char* colour(std::size_t i) { return colours[i % colours.size()]; }
+// Beyond seven branches the colours come round again, each round with its own dash, so that
+// the first 21 branches (beams with mass: up to 200) are told apart.
+std::string branch_dash(std::size_t k) {
+  constexpr std::array<const char*, 3> dashes = {"", " stroke-dasharray=\"7,3\"",
+                                                 " stroke-dasharray=\"2,2.5\""};
+  return dashes[(k / colours.size()) % dashes.size()];
+}
+// Legend rows that fit beside the plot; the last says how many more branches there are.
+constexpr int max_legend_rows = 17;
 
 // Canvas and plot area in SVG user units. The canvas widens for long legend labels.
 constexpr double min_width = 760, height = 500;
@@ -199,18 +208,24 @@ std::string CampbellPlot::svg(const std::string& default_title, const std::strin
   std::size_t column = 0, entry = 0;
   int legend_row = 0;
   auto legend = [&](const std::string& stroke, const std::string& dash, const std::string& label) {
-    if (!style_.legend) return;
+    if (!style_.legend || legend_row >= max_legend_rows) return;
     const double ly = top + 10 + 22 * legend_row++;
+    if (legend_row == max_legend_rows && entries.size() > std::size_t(max_legend_rows)) {
+      out += text(right + 20, ly + 4, Anchor::start,
+                  "\u2026 and " + std::to_string(entries.size() - (max_legend_rows - 1)) + " more");
+      return;
+    }
     out += line(right + 20, ly, right + 50, ly,
                 "stroke=\"" + stroke + "\" stroke-width=\"2.5\"" + dash);
     out += text(right + 58, ly + 4, Anchor::start, label);
   };
   for (std::size_t f = 0; f < families_.size(); ++f) {
     const Family& fam = families_[f];
-    const std::string dash = fam.dashed ? " stroke-dasharray=\"6,4\"" : "";
+    const std::string family_dash = fam.dashed ? " stroke-dasharray=\"6,4\"" : "";
     for (int k = 0; k < fam.branches; ++k, ++column) {
       if (!shown(k)) continue;
       const std::string stroke = colour(by_family ? f : static_cast<std::size_t>(k));
+      const std::string dash = by_family ? family_dash : branch_dash(static_cast<std::size_t>(k));
       out += "<path class=\"branch\" stroke=\"";
       out += stroke;
       out += "\"";
@@ -223,7 +238,7 @@ std::string CampbellPlot::svg(const std::string& default_title, const std::strin
       out += "\"/>\n";
       if (!by_family && entry < entries.size()) legend(stroke, dash, entries[entry++]);
     }
-    if (by_family && entry < entries.size()) legend(colour(f), dash, entries[entry++]);
+    if (by_family && entry < entries.size()) legend(colour(f), family_dash, entries[entry++]);
   }
   // Overlay curves end where they leave the plot far above (an asymptote ∝ 1/Ω near Ω = 0).
   for (const Overlay::Curve& c : overlay_.curves) {
@@ -312,9 +327,11 @@ std::string CampbellPlot::inset(const svg::Scale& x, const svg::Scale& y,
   const bool by_family = families_.size() > 1;
   std::size_t column = 0;
   for (std::size_t f = 0; f < families_.size(); ++f) {
-    const std::string dash = families_[f].dashed ? " stroke-dasharray=\"6,4\"" : "";
+    const std::string family_dash = families_[f].dashed ? " stroke-dasharray=\"6,4\"" : "";
     for (int k = 0; k < families_[f].branches; ++k, ++column) {
       if (!shown(k)) continue;
+      const std::string dash =
+          by_family ? family_dash : branch_dash(static_cast<std::size_t>(k));
       out += "<path class=\"branch inset-branch\" stroke=\"" +
              std::string(colour(by_family ? f : static_cast<std::size_t>(k))) + "\"" + dash +
              " clip-path=\"url(#inset-area)\" d=\"" +

@@ -179,13 +179,13 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
     for (Sensitivity p : list) x.row.columns.push_back(sensitivity_name(p));
     const auto sens = std::make_shared<const SensitivitySolver<SolverT>>(solver);
     x.row.compute = [sens, list](double gyricity, const RootsView& v, std::vector<double>& out) {
-      Spectrum<double, N> sp;
+      Spectrum<double, N> sp;  // the view's roots are a whole spectrum's (--n-branches shows fewer)
       sp.gyricity = gyricity;
       sp.status = v.status;
       for (int k = 0; k < N; ++k) sp.roots[k] = v.roots[k];
       const auto d = sens->at(sp);
-      out.resize(N * list.size());
-      for (int k = 0; k < N; ++k)
+      out.resize(static_cast<std::size_t>(v.branches) * list.size());
+      for (int k = 0; k < v.branches; ++k)
         for (std::size_t p = 0; p < list.size(); ++p)
           out[k * list.size() + p] = usable(d[k].status) ? d[k][list[p]]
                                                           : std::numeric_limits<double>::quiet_NaN();
@@ -198,13 +198,19 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
   return x;
 }
 
-// One model's sweep, with --orders/--asymptotes/--sensitivity and --refine's report after it.
+// One model's sweep, with --orders/--asymptotes/--sensitivity and --refine's report after it;
+// its `shown` lowest branches (--n-branches), all when 0.
 template <class SolverT>
-int sweep_model(const Settings& s, const std::string& title, const SolverT& solver) {
+int sweep_model(const Settings& s, const std::string& title, const SolverT& solver, int shown) {
   Refiner<SolverT> refine(s);  // opens --crossings FILE before anything is computed
   const SweepExtras x = sweep_extras(s, solver);
-  const std::vector<Family> families = {{"", SolverT::branches}};
-  if (!refine.active()) return run_families(s, "sweep", families, title, &x, solver);
+  const std::vector<Family> families = {{"", shown > 0 ? shown : SolverT::branches}};
+  if (!refine.active()) {
+    SolverTuple<SolverT> sources(solver);
+    sources.limit_branches(shown);
+    return run_observed(s, "sweep", families, title, &x, [](double, const RootsView*) {},
+                        sources);
+  }
   // the report is written before, and renamed into place after, the table and the plot
   const int code = run_observed(s, "sweep", families, title, &x,
                                 [&](double, const RootsView* v) { refine.add(v); },
@@ -216,7 +222,13 @@ int sweep_model(const Settings& s, const std::string& title, const SolverT& solv
 }  // namespace
 
 po::options_description sweep_options() {
-  po::options_description extra = campbell_options();
+  po::options_description extra = option_group("Branches");
+  extra.add_options()("n-branches", po::value<std::string>()->value_name("N"),
+                      "how many of the lowest branches to compute and write, 1..200 (default: "
+                      "all six, five for --model parallel); more than that needs beams with mass "
+                      "(--rho-x, --rho-z), whose every branch is certified by the "
+                      "Wittrick-Williams count");
+  extra.add(campbell_options());
   extra.add(refine_options());
   return extra;
 }
@@ -228,6 +240,43 @@ po::options_description compare_options() {
                       "base of the comma-separated LIST (e.g. circular-plate,square-plate), "
                       "columns prefixed by the base");
   return extra;
+}
+
+// --n-branches N, or 0 when not given.
+int branch_request(const Settings& s) {
+  if (!s.values.count("n-branches")) return 0;
+  return static_cast<int>(parse_integer("n-branches", s.values["n-branches"].as<std::string>(), 1,
+                                        max_massive_branches, "branches computed and written"));
+}
+
+// Beams with mass (--rho-x, --rho-z): the N lowest branches of the perpendicular gyroscope,
+// each certified by the Wittrick–Williams count (MassiveBranches). The Campbell extras are
+// the massless models' and are refused.
+int sweep_massive(const Settings& s, int branches) {
+  if (s.model != Model::perpendicular)
+    throw UsageError("--rho-x and --rho-z (beams with mass) are solved for --model perpendicular "
+                     "only so far, got '" + std::string(to_string(*s.model)) + "'");
+  const po::variables_map& vm = s.values;
+  for (const char* o : {"orders", "sensitivity", "crossings"})
+    if (vm.count(o))
+      throw UsageError(std::string("--") + o +
+                       " is not available with beams with mass (--rho-x, --rho-z) yet");
+  for (const char* o : {"asymptotes", "whirl", "refine"})
+    if (vm[o].as<bool>())
+      throw UsageError(std::string("--") + o +
+                       " is not available with beams with mass (--rho-x, --rho-z) yet");
+  std::optional<MassiveBranches<double>> solver;
+  try {
+    solver.emplace(s.params, branches);
+  } catch (const ParameterError& e) {
+    throw UsageError(option_message(e));
+  }
+  const std::string title = "Perpendicular gyroscope, beams of " + shortest(s.params.rho_x) +
+                            " and " + shortest(s.params.rho_z) + " kg/m³, " + base_text(s) +
+                            ", " + length_text(s);
+  return run_observed(s, "sweep", {{"", branches}}, title, nullptr,
+                      [](double, const RootsView*) {},
+                      SolverTuple<MassiveBranches<double>>(*solver));
 }
 
 int run_sweep(const Settings& s) {
@@ -242,12 +291,29 @@ int run_sweep(const Settings& s) {
       throw UsageError("--sensitivity is available on the clamped, log-plate and circular-plate "
                        "bases, not on " + std::string(to_string(s.params.base)));
   }
+  const int shown = branch_request(s);
+  if (!s.params.massless_beams()) return sweep_massive(s, shown > 0 ? shown : 6);
   return with_solver(s, [&](const auto& solver) {
-    using Traits = typename std::decay_t<decltype(solver)>::traits;
+    using SolverT = std::decay_t<decltype(solver)>;
+    using Traits = typename SolverT::traits;
+    if (shown > SolverT::branches)
+      throw UsageError("--n-branches " + std::to_string(shown) + ": massless beams have " +
+                       std::to_string(SolverT::branches) + " branches (--model " +
+                       Traits::name + "), so it must be in [1, " +
+                       std::to_string(SolverT::branches) +
+                       "]; more need beams with mass (--rho-x, --rho-z)");
+    if (shown > 0 && shown < SolverT::branches)
+      for (const char* o : {"orders", "crossings"})
+        if (s.values.count(o))
+          throw UsageError(std::string("--") + o + " needs every branch; leave out --n-branches");
+    if (shown > 0 && shown < SolverT::branches)
+      for (const char* o : {"asymptotes", "refine"})
+        if (s.values[o].as<bool>())
+          throw UsageError(std::string("--") + o + " needs every branch; leave out --n-branches");
     // the L of a model without a Z-beam is not part of its title
     const std::string where =
         base_text(s) + (Traits::has_z_beam ? ", " + length_text(s) : std::string());
-    return sweep_model(s, std::string(Traits::title) + ", " + where, solver);
+    return sweep_model(s, std::string(Traits::title) + ", " + where, solver, shown);
   });
 }
 

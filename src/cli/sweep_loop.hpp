@@ -92,6 +92,8 @@ class SolverTuple {
   using Buffers = std::tuple<std::vector<typename Solvers::spectrum_type>...>;
   explicit SolverTuple(const Solvers&... solvers) : solvers_(solvers...) {}
   std::size_t size() const { return sizeof...(Solvers); }
+  /// Only the `n` lowest branches of each family from now on (--n-branches); 0: all.
+  void limit_branches(int n) { limit_ = n; }
   static void resize(Buffers& b, std::size_t n) {
     std::apply([&](auto&... v) { (v.resize(n), ...); }, b);
   }
@@ -99,10 +101,11 @@ class SolverTuple {
   void solve(const Grid<double>& grid, std::size_t first, std::size_t count, Buffers& b) const {
     solve_each(grid, first, count, b, std::index_sequence_for<Solvers...>{});
   }
-  static Views at(const Buffers& b, std::size_t i) {
+  Views at(const Buffers& b, std::size_t i) const {
     Views out;
     std::size_t f = 0;
-    std::apply([&](const auto&... v) { ((out.v[f++] = view(v[i])), ...); }, b);
+    std::apply([&](const auto&... v) { ((out.v[f++] = first_branches(view(v[i]), limit_)), ...); },
+               b);
     return out;
   }
 
@@ -113,6 +116,7 @@ class SolverTuple {
     (solve_range(std::get<I>(solvers_), grid, first, count, std::get<I>(b).data(), 1), ...);
   }
   std::tuple<const Solvers&...> solvers_;
+  int limit_ = 0;
 };
 
 /// ... or solvers of one type, as many as given at run time (a list: compare --bases).
@@ -134,7 +138,7 @@ class SolverList {
     for (std::size_t f = 0; f < solvers_.size(); ++f)
       solve_range(solvers_[f], grid, first, count, b[f].data(), 1);
   }
-  static Views at(const Buffers& b, std::size_t i) {
+  Views at(const Buffers& b, std::size_t i) const {
     Views out;
     for (std::size_t f = 0; f < b.size(); ++f) out.v[f] = view(b[f][i]);
     return out;
@@ -207,16 +211,16 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
     sources.solve(grid, first, count, slot.buffers);
     if (with_labels) {
       slot.label_width = extras->labels.size() *
-                         static_cast<std::size_t>(Sources::at(slot.buffers, 0)[0].branches);
+                         static_cast<std::size_t>(sources.at(slot.buffers, 0)[0].branches);
       slot.labels.resize(count * slot.label_width);
       for (std::size_t i = 0; i < count; ++i)
-        extras->label(gyricities.at(first + i), Sources::at(slot.buffers, i)[0],
+        extras->label(gyricities.at(first + i), sources.at(slot.buffers, i)[0],
                       slot.labels.data() + i * slot.label_width);
     }
     slot.rows.clear();
     if (with_values) return;  // the sensitivity columns are computed by the writer
     for (std::size_t i = 0; i < count; ++i)
-      csv.format(slot.rows, gyricities.at(first + i), Sources::at(slot.buffers, i).data(),
+      csv.format(slot.rows, gyricities.at(first + i), sources.at(slot.buffers, i).data(),
                  nullptr, slot.labels_at(i));
   };
   // write chunk k and hand on its points (the writer only, in order)
@@ -226,7 +230,7 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
     if (with_values) {
       for (std::size_t i = 0; i < count; ++i) {
         const double gyricity = gyricities.at(first + i);
-        const Views views = Sources::at(slot.buffers, i);
+        const Views views = sources.at(slot.buffers, i);
         extras->compute(gyricity, views[0], extra_values);
         csv.add(gyricity, views.data(), extra_values.data(), slot.labels_at(i));
       }
@@ -235,7 +239,7 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
       csv.write(slot.rows);
     }
     for (std::size_t i = 0; i < count; ++i)
-      visit(first + i, gyricities.at(first + i), Sources::at(slot.buffers, i).data());
+      visit(first + i, gyricities.at(first + i), sources.at(slot.buffers, i).data());
     if (progress) progress->advance(count);
   };
   auto work = [&] {

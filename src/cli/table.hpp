@@ -3,6 +3,7 @@
 #pragma once
 
 #include <perpgyro/solve/gyroscopic.hpp>
+#include <perpgyro/solve/massive.hpp>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,19 @@ struct RootsView {
 template <int N>
 RootsView view(const Spectrum<double, N>& s) {
   return {s.roots.data(), N, s.status};
+}
+
+inline RootsView view(const MassiveSpectrum<double>& s) {
+  return {s.roots.data(), static_cast<int>(s.roots.size()), s.status};
+}
+
+/// The `n` lowest branches of `v` (all when n is 0 or not fewer), its status theirs.
+inline RootsView first_branches(RootsView v, int n) {
+  if (n <= 0 || n >= v.branches) return v;
+  v.branches = n;
+  v.status = Status::ok;
+  for (int k = 0; k < n; ++k) v.status = worst(v.status, v.roots[k].status);
+  return v;
 }
 
 }  // namespace perpgyro::cli

@@ -15,7 +15,8 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
              params_roundtrip threads svg help_version help_width incomplete model_parallel
              model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
-             asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress)
+             asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
+             beam_mass)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -206,6 +207,38 @@ cli_bad(option_before_command
 cli_bad(help_unknown_command "unknown command 'swep'" help swep)
 cli_bad(help_extra_argument "unexpected argument 'extra' after 'perpgyro help sweep'"
         help sweep extra)
+
+# Beams with mass (--rho-x, --rho-z, --n-branches): bad input; good input is cases.sh beam_mass.
+cli_bad(rho_negative "--rho-x (X-beam density [kg/m^3]) must be >= 0, got -1" sweep --rho-x -1)
+cli_bad(rho_nan "--rho-z (Z-beam density [kg/m^3]) must be a finite number, got 'nan'"
+        sweep --rho-z nan)
+cli_bad(n_branches_massless
+        "--n-branches 7: massless beams have 6 branches (--model perpendicular), so it must be in [1, 6]"
+        sweep --n-branches 7)
+cli_bad(n_branches_parallel "massless beams have 5 branches (--model parallel)"
+        sweep --model parallel --n-branches 6)
+cli_bad(n_branches_zero
+        "--n-branches (branches computed and written) must be an integer in [1, 200], got '0'"
+        sweep --n-branches 0 --rho-x 1)
+cli_bad(n_branches_201 "must be an integer in [1, 200], got '201'" sweep --n-branches 201)
+cli_bad(n_branches_text "must be an integer in [1, 200], got 'six'" sweep --n-branches six)
+cli_bad(rho_map "--rho-x 2700: beams with mass are solved by 'perpgyro sweep' only so far"
+        map --vary L --from 0.1 --to 0.5 --rho-x 2700)
+cli_bad(rho_compare "'perpgyro compare' solves massless beams" compare --rho-z 1)
+cli_bad(rho_critical "'perpgyro critical' solves massless beams" critical --rho-x 1)
+cli_bad(rho_modes "'perpgyro modes' solves massless beams" modes --rho-x 1)
+cli_bad(rho_asymptotes "'perpgyro asymptotes' solves massless beams" asymptotes --rho-x 1)
+cli_bad(rho_plate "'perpgyro plate' solves massless beams" plate --branch 1 --rho-x 1)
+cli_bad(vary_rho "--vary must be one of" map --vary rho-x --from 0 --to 1)
+cli_bad(sensitivity_rho "--sensitivity" sweep --sensitivity rho-x)
+cli_bad(rho_model "solved for --model perpendicular only so far, got 'parallel'"
+        sweep --rho-x 1 --model parallel)
+cli_bad(rho_whirl "--whirl is not available with beams with mass" sweep --rho-x 1 --whirl)
+cli_bad(rho_orders "--orders is not available with beams with mass"
+        sweep --rho-x 1 --orders 1 --plot x.svg)
+cli_bad(rho_refine "--refine is not available with beams with mass" sweep --rho-z 1 --refine)
+cli_bad(n_branches_orders "--orders needs every branch" sweep --n-branches 3 --orders 1 --plot x.svg)
+cli_bad(n_branches_refine "--refine needs every branch" sweep --n-branches 3 --refine)
 
 # The junction angle: good input (cases.sh junction_angle) and bad.
 add_test(NAME cli.junction_angle

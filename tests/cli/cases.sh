@@ -246,16 +246,16 @@ sys.exit(not (w >= 0.6 * 15 * len(title) and all(w >= 12 + 0.6 * 11 * len(k) for
 case_progress() {  # a bar with rate and ETA on a terminal only (script(1) gives one), not with -q
   # no pseudo-terminal to be had (a container without /dev/pts): skipped, CTest says so
   script -qec true /dev/null > /dev/null 2>&1 || { echo "no pseudo-terminal: skipped" >&2; exit 77; }
-  # 1.5e6 points on one thread: a few seconds, past the bar's first second
-  local long=(--step 0.001 --omax 1500 --threads 1 -o /dev/null)
+  # 5e6 points on one thread: a few seconds even on a fast machine, past the bar's first second
+  local long=(--step 0.0003 --omax 1500 --threads 1 -o /dev/null)
   script -qec "$(printf '%q ' "$bin" sweep "${long[@]}")" tty.txt > /dev/null
   tr '\r' '\n' < tty.txt > bar.txt
-  grep -Eq '^\[[#.]{40}\] +[0-9]+% of 1500001 points, [0-9.e+]+ points/s, ETA [0-9]+ (s|min)' \
+  grep -Eq '^\[[#.]{40}\] +[0-9]+% of 5000001 points, [0-9.e+]+ points/s, ETA [0-9]+ (s|min)' \
     bar.txt || fail "sweep: no progress bar with rate and ETA: $(tail -c 300 bar.txt)"
-  script -qec "$(printf '%q ' "$bin" map --vary L --from 0.2 --to 0.6 --count 2 --step 0.002 \
+  script -qec "$(printf '%q ' "$bin" map --vary L --from 0.2 --to 0.6 --count 2 --step 0.0006 \
     --omax 1500 --threads 1 -o /dev/null)" tty.txt > /dev/null
   tr '\r' '\n' < tty.txt > bar.txt
-  grep -Eq 'of 1500002 points, .* points/s, ETA' bar.txt ||
+  grep -Eq 'of 5000002 points, .* points/s, ETA' bar.txt ||
     fail "map: no progress bar over every value: $(tail -c 300 bar.txt)"
   script -qec "$(printf '%q ' "$bin" sweep "${long[@]}" -q)" tty.txt > /dev/null
   ! grep -q 'points/s' tty.txt || fail "sweep -q drew a progress bar"
@@ -1145,6 +1145,77 @@ PY
   # the compare plot takes it too, and the PNG renders it
   "$bin" compare --inset 0:200:20:80 --show-branches 1-4 --plot c.png -o /dev/null
   head -c 8 c.png | od -An -c | grep -q "P   N   G" || fail "compare --inset PNG"
+}
+
+case_beam_mass() {  # --rho-x/--rho-z/--n-branches: closed forms, limits, and the plot
+  # 180 degrees, a vanishing spinner: one uniform cantilever of length H + L = 1.5 m. Bending
+  # 1 + cos(l) cosh(l) = 0 (both planes), axial and torsional (2n - 1) pi c / (2 l)
+  "$bin" sweep --omin 0 --omax 0 --junction-angle 180 --m 1e-20 --I0 1e-20 --I1 1e-20 \
+    --rho-x 2700 --rho-z 2700 --n-branches 10 > c.csv
+  expect_eq "$(head -n 1 c.csv)" "Omega,omega_1,omega_2,omega_3,omega_4,omega_5,omega_6,omega_7,omega_8,omega_9,omega_10,status" "header"
+  python3 - c.csv <<'PY' || fail "not the cantilever's frequencies"
+import csv, math, sys
+row = list(csv.reader(open(sys.argv[1])))[1]
+got = [float(x) for x in row[1:11]]
+l, a, E, G, rho = 1.5, 0.02, 70e9, 26e9, 2700.0
+A, I = math.pi * a * a, math.pi * a**4 / 4
+exact = []
+for n in range(1, 7):
+    x = (n - 0.5) * math.pi
+    for _ in range(50):  # Newton on cos x + 1 / cosh x
+        x -= (math.cos(x) + 1 / math.cosh(x)) / (-math.sin(x) - math.tanh(x) / math.cosh(x))
+    w = x * x / (l * l) * math.sqrt(E * I / (rho * A))
+    exact += [w, w, (2 * n - 1) * math.pi / (2 * l) * math.sqrt(E / rho),
+              (2 * n - 1) * math.pi / (2 * l) * math.sqrt(G / rho)]
+exact.sort()
+bad = [(k + 1, g, e) for k, (g, e) in enumerate(zip(got, exact)) if abs(g / e - 1) > 1e-9]
+print(bad)
+sys.exit(1 if bad or row[11] != "multiple" else 0)
+PY
+  # Omega = 0, Table 1: mass lowers every frequency (Rayleigh's quotient); a vanishing density
+  # gives the massless branches back
+  "$bin" sweep --omax 400 --step 100 > m0.csv
+  "$bin" sweep --omax 400 --step 100 --rho-x 2700 --rho-z 2700 > m1.csv
+  "$bin" sweep --omax 400 --step 100 --rho-x 1e-9 --rho-z 3e-9 > m2.csv
+  expect_eq "$(head -n 1 m1.csv)" "$wide_header" "default header with mass"
+  python3 - m0.csv m1.csv m2.csv <<'PY' || fail "mass does not lower, or the limit differs"
+import csv, sys
+t = [list(csv.reader(open(f)))[1:] for f in sys.argv[1:]]
+assert all(float(h) < float(l) for h, l in zip(t[1][0][1:7], t[0][0][1:7])), t[1][0]
+for r0, r2 in zip(t[0], t[2]):
+    assert all(abs(float(a) / float(b) - 1) < 1e-9 for a, b in zip(r2[1:7], r0[1:7])), r2
+assert all(r[7] == "ok" for r in t[1] + t[2])
+PY
+  # massless, fewer branches: the first columns of the full sweep, byte for byte
+  "$bin" sweep --omax 50 > all.csv
+  "$bin" sweep --omax 50 --n-branches 3 > three.csv
+  expect_eq "$(head -n 1 three.csv)" "Omega,omega_1,omega_2,omega_3,status" "three-branch header"
+  cut -d, -f1-4,8 all.csv | tail -n +2 | cmp -s - <(tail -n +2 three.csv) || fail "--n-branches 3"
+  "$bin" sweep --omax 50 --model parallel --n-branches 5 | cmp -s - <("$bin" sweep --omax 50 --model parallel) ||
+    fail "--n-branches 5 of the parallel model"
+  # long format: N rows per Omega; the plot: N paths told apart by colour and dash
+  "$bin" sweep --omax 20 --step 10 --rho-x 2700 --rho-z 7800 --n-branches 12 --format long > l.csv
+  expect_eq "$(tail -n +2 l.csv | wc -l)" 36 "long rows"
+  "$bin" sweep --omax 200 --step 20 --rho-x 2700 --rho-z 2700 --n-branches 20 --plot p.svg -o /dev/null
+  python3 - p.svg <<'PY' || fail "the plot of 20 branches"
+import sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+paths = [p for p in doc.getElementsByTagName("path") if p.getAttribute("class") == "branch"]
+assert len(paths) == 20, len(paths)
+styles = {(p.getAttribute("stroke"), p.getAttribute("stroke-dasharray")) for p in paths}
+assert len(styles) == 20, "styles repeat"
+title = doc.getElementsByTagName("title")[0].firstChild.data
+assert title == "Perpendicular gyroscope, beams of 2700 and 2700 kg/m\u00b3, clamped base, L = 0.5 m", title
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+assert "branch 16" in texts and "branch 17" not in texts and "\u2026 and 4 more" in texts, texts
+PY
+  render p.svg
+  # the densities are parameters like any other: params writes them, --config reads them back
+  "$bin" params --rho-x 2700 > pa.ini
+  grep -q '^rho-x = 2700 ' pa.ini || fail "params: $(grep rho pa.ini)"
+  "$bin" sweep --omax 0 --config pa.ini --n-branches 8 | tail -n 1 > r1.csv
+  "$bin" sweep --omax 0 --rho-x 2700 --n-branches 8 | tail -n 1 > r2.csv
+  cmp -s r1.csv r2.csv || fail "params round trip"
 }
 
 "case_$name"

@@ -198,37 +198,66 @@ int branches(Model m) {
   return visit_model(m, [](auto model) { return ModelTraits<decltype(model)::value>::dofs; });
 }
 
-// The spectra of gyricity[0 .. n) copied out: ω (NaN where unusable, as in the CSV), the roots'
-// and the points' status codes. Blocks of whole runs: solve_points' results, bit for bit.
+// The N lowest branches of the spectra of gyricity[0 .. n) copied out: ω (NaN where unusable,
+// as in the CSV), the roots' and the points' status codes (the point's: its N roots' worst, as
+// the tool's --n-branches). Blocks of whole runs: solve_points' results, bit for bit.
 template <class SolverT>
-void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, double* omega,
-                std::int8_t* root_status, std::int8_t* status, int threads,
+void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, int N,
+                double* omega, std::int8_t* root_status, std::int8_t* status, int threads,
                 std::vector<typename SolverT::spectrum_type>& buf) {
-  constexpr int N = SolverT::branches;
+  const auto columns = static_cast<std::size_t>(N);
   buf.resize(std::min(block, n));
   for (std::size_t first = 0; first < n; first += block) {
     const std::size_t count = std::min(block, n - first);
     solve_points(solver, gyricity + first, count, buf.data(), threads);
     for (std::size_t i = 0; i < count; ++i) {
-      const auto& sp = buf[i];
+      const cli::RootsView v = cli::first_branches(cli::view(buf[i]), N);
       const std::size_t row = first + i;
-      status[row] = static_cast<std::int8_t>(sp.status);
-      for (int k = 0; k < N; ++k) {
-        omega[row * N + k] = usable(sp.roots[k].status) ? sp.roots[k].omega : nan;
-        root_status[row * N + k] = static_cast<std::int8_t>(sp.roots[k].status);
+      status[row] = static_cast<std::int8_t>(v.status);
+      for (std::size_t k = 0; k < columns; ++k) {
+        omega[row * columns + k] = usable(v.roots[k].status) ? v.roots[k].omega : nan;
+        root_status[row * columns + k] = static_cast<std::int8_t>(v.roots[k].status);
       }
     }
   }
 }
 
+// Beams with mass: perpgyro.sweep solves them (MassiveBranches); every other function's route
+// is massless and refuses a density rather than drop it.
+std::string mass_message(const Parameters<double>& p, const std::string& function) {
+  const bool x = p.rho_x != 0;
+  return std::string(x ? "rho_x = " : "rho_z = ") + cli::shortest(x ? p.rho_x : p.rho_z) +
+         ": beams with mass are solved by perpgyro.sweep only so far; perpgyro." + function +
+         " solves massless beams (rho_x and rho_z 0)";
+}
+void require_massless(const Setup& s, const char* function) {
+  if (!s.params.massless_beams()) throw py::value_error(mass_message(s.params, function));
+}
+
 using Status8 = py::array_t<std::int8_t>;
 
-py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads) {
+// n_branches: the tool's --n-branches (0: its default, every branch of a massless model, six
+// with mass).
+py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
   const Array omega = gyricities(omega_in);
   const auto n = static_cast<std::size_t>(omega.size());
-  const int N = branches(s.model);
+  const bool massive = !s.params.massless_beams();
+  const int all = branches(s.model);
+  if (n_branches < 0 || n_branches > max_massive_branches)
+    throw py::value_error("n_branches must be an integer in [1, 200], got " +
+                          std::to_string(n_branches));
+  if (massive && s.model != Model::perpendicular)
+    throw py::value_error("rho_x and rho_z (beams with mass) are solved for model "
+                          "'perpendicular' only so far, got '" +
+                          std::string(to_string(s.model)) + "'");
+  if (!massive && n_branches > all)
+    throw py::value_error("n_branches = " + std::to_string(n_branches) + ": massless beams have " +
+                          std::to_string(all) + " branches (model '" + to_string(s.model) +
+                          "'), so it must be in [1, " + std::to_string(all) +
+                          "]; more need beams with mass (rho_x, rho_z)");
+  const int N = n_branches > 0 ? n_branches : massive ? 6 : all;
   py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
   Status8 roots({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
   Status8 status(static_cast<py::ssize_t>(n));
@@ -238,11 +267,17 @@ py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads) {
   const double* g = omega.data();
   {
     py::gil_scoped_release free;  // the plate solve and the sweep touch no Python object
-    visit_model(s.model, [&](auto model) {
-      const ModelSolver<double, decltype(model)::value> solver(s.params);
-      std::vector<typename decltype(solver)::spectrum_type> buf;
-      sweep_into(solver, g, n, o, r, st, threads, buf);
-    });
+    if (massive) {
+      const MassiveBranches<double> solver(s.params, N);
+      std::vector<MassiveSpectrum<double>> buf;
+      sweep_into(solver, g, n, N, o, r, st, threads, buf);
+    } else {
+      visit_model(s.model, [&](auto model) {
+        const ModelSolver<double, decltype(model)::value> solver(s.params);
+        std::vector<typename decltype(solver)::spectrum_type> buf;
+        sweep_into(solver, g, n, N, o, r, st, threads, buf);
+      });
+    }
   }
   return py::make_tuple(out, roots, status);
 }
@@ -271,7 +306,10 @@ py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& com
                             "; one model per study (its branch count shapes the arrays)");
     try {
       cli::check_parameters(s.params);
-      setups[i] = s;
+      if (s.params.massless_beams())
+        setups[i] = s;
+      else
+        errors[i] = mass_message(s.params, "study");
     } catch (const ParameterError& e) {
       errors[i] = keyword_message(e);
     }
@@ -306,7 +344,7 @@ py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& com
           if (setups[k] && n > 0) {  // no points: the sets are only checked
             try {
               const SolverT solver(setups[k]->params);
-              sweep_into(solver, g, n, oi, ri, si, 1, buf);
+              sweep_into(solver, g, n, N, oi, ri, si, 1, buf);
               continue;
             } catch (const std::exception& e) {  // validated: only an internal failure lands here
               errors[k] = e.what();
@@ -329,6 +367,7 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
                                 const py::dict& kw, int threads) {
   const Setup s = setup_from(kw);
   check(s);
+  require_massless(s, "sensitivity");
   if (is_polygon_plate(s.params.base))
     throw py::value_error(std::string("sensitivity is available on the clamped, log-plate and "
                                       "circular-plate bases, not on ") + to_string(s.params.base));
@@ -386,6 +425,7 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
 py::dict critical(const std::vector<double>& orders, const py::dict& kw) {
   const Setup s = setup_from(kw);
   check(s);
+  require_massless(s, "critical");
   for (double k : orders)
     if (!(k > 0) || !std::isfinite(k))
       throw py::value_error("orders must be finite and > 0, got " + cli::shortest(k));
@@ -424,6 +464,7 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw) {
 py::dict asymptotes_of(const py::dict& kw) {
   const Setup s = setup_from(kw);
   check(s);
+  require_massless(s, "asymptotes");
   py::dict d;
   visit_model(s.model, [&](auto model) {
     using SolverT = ModelSolver<double, decltype(model)::value>;
@@ -510,6 +551,7 @@ struct ModeColumns {
 py::dict modes(double gyricity, const py::dict& kw) {
   const Setup s = setup_from(kw);
   check(s);
+  require_massless(s, "modes");
   if (!std::isfinite(gyricity))
     throw py::value_error("Omega (gyricity [rad/s]) must be a finite number, got " +
                           cli::shortest(gyricity));
@@ -566,6 +608,7 @@ py::dict modes(double gyricity, const py::dict& kw) {
 py::dict crossings(double omin, double omax, double step, const py::dict& kw, int threads) {
   const Setup s = setup_from(kw);
   check(s);
+  require_massless(s, "crossings");
   const Grid<double> g{omin, omax, step};
   try {
     g.validate();

@@ -41,6 +41,28 @@ def test_value_error_with_the_tools_message(cli, args, params):
             f(**params)
 
 
+def test_beams_with_mass_outside_sweep_and_branch_counts():
+    # the massless routes refuse a density rather than drop it; sweep checks n_branches
+    for f in (lambda **k: perpgyro.critical([1], **k), perpgyro.asymptotes,
+              lambda **k: perpgyro.modes(10.0, **k),
+              lambda **k: perpgyro.sensitivity([0.0], "L", **k)):
+        with pytest.raises(ValueError, match=r"^rho_x = 2700: beams with mass are solved by "
+                                             r"perpgyro.sweep only so far"):
+            f(rho_x=2700)
+    with pytest.raises(ValueError, match=r"^n_branches = 7: massless beams have 6 branches"):
+        perpgyro.sweep([0.0], n_branches=7)
+    with pytest.raises(ValueError, match=r"model 'perpendicular' only so far, got 'parallel'"):
+        perpgyro.sweep([0.0], model="parallel", rho_z=1)
+    for bad in (0, 201, 2.5, True, "3"):
+        with pytest.raises(ValueError, match=r"^n_branches must be an integer in \[1, 200\]"):
+            perpgyro.sweep([0.0], n_branches=bad, rho_x=1)
+    with pytest.raises(ValueError, match=r"^rho_z \(Z-beam density \[kg/m\^3\]\) must be >= 0"):
+        perpgyro.sweep([0.0], rho_z=-1)
+    st = perpgyro.study([{"L": 0.4}, {"rho_x": 2700}], [0.0, 10.0])
+    assert st.errors[0] is None and "perpgyro.study solves massless beams" in st.errors[1]
+    assert np.isnan(st.omega[1]).all() and not np.isnan(st.omega[0]).any()
+
+
 def test_messages_name_keywords():
     with pytest.raises(ValueError, match=r"^junction_angle \(angle between"):
         perpgyro.sweep([0.0], junction_angle=0)

@@ -24,6 +24,13 @@ CASES = [
     (["--model", "parallel", "--omax", "500"], {"model": "parallel"}),
     (["--model", "ex-ctbc", "--omax", "500"], {"model": "ex-ctbc"}),
     (["--junction-angle", "75", "--omax", "400"], {"junction_angle": 75}),
+    (["--omax", "300", "--step", "10", "--rho-x", "2700", "--rho-z", "7800", "--n-branches", "9"],
+     {"rho_x": 2700, "rho_z": 7800, "n_branches": 9}),
+    (["--base", "log-plate", "--omax", "100", "--step", "25", "--rho-x", "2700"],
+     {"base": "log-plate", "rho_x": 2700}),
+    (["--omax", "100", "--n-branches", "4"], {"n_branches": 4}),
+    (["--model", "parallel", "--omax", "100", "--n-branches", "2"],
+     {"model": "parallel", "n_branches": 2}),
 ]
 
 
@@ -38,6 +45,16 @@ def test_sweep_equals_the_tool_bit_for_bit(cli, args, params):
     assert same(s.omega, cli_omega(table, s.branches))
     names = np.asarray(perpgyro._core.status_names, dtype=object)[s.point_status]
     assert list(names) == list(table["status"])
+
+
+def test_beams_with_mass_to_csv_is_the_tools_csv(cli):
+    args = ["--omax", "60", "--step", "20", "--rho-x", "2700", "--rho-z", "2700",
+            "--n-branches", "12"]
+    for layout in ("wide", "long"):
+        expected = cli("sweep", *args, "--format", layout).stdout
+        s = perpgyro.sweep(perpgyro.grid(0, 60, 20), rho_x=2700, rho_z=2700, n_branches=12)
+        assert s.branches == 12
+        assert s.csv(layout).encode() == expected
 
 
 @pytest.mark.parametrize("layout", ["wide", "long"])
@@ -67,7 +84,7 @@ def test_an_unusable_root_is_written_as_nan():
 def test_every_keyword_reaches_the_model_as_the_tools_option(cli):
     # each row of the parameter table, moved off its default, gives the tool's result for the
     # same option: no keyword is dropped or sent to another parameter
-    moved = {"junction_angle": 80.0, "nu": 0.25}
+    moved = {"junction_angle": 80.0, "nu": 0.25, "rho_x": 2700.0, "rho_z": 2700.0}
     for row in perpgyro.parameters():
         key, option = row["keyword"], row["option"]
         value = moved.get(key, 1.1 * (row["default"] if row["default"] is not None else 2.0))

@@ -71,14 +71,23 @@ def _threads(threads):
     return int(threads)
 
 
-def sweep(Omega=None, *, threads=0, **params):
+def sweep(Omega=None, *, threads=0, n_branches=None, **params):
     """The eigenfrequencies at every gyricity of ``Omega`` [rad/s] (1-D; default: ``grid()``).
 
     Returns a Sweep. Where ``Omega`` is ``grid(omin, omax, step)``, the values are those of
     ``perpgyro sweep --omin .. --omax .. --step ..`` bit for bit, whatever ``threads``.
+    ``n_branches``: the lowest branches to compute, 1..200, as the tool's --n-branches
+    (default: all six, five for the parallel model). Beams with mass (``rho_x``, ``rho_z``
+    [kg/m^3], 0 by default) have as many as asked; every one is certified by the
+    Wittrick-Williams count.
     """
     Omega = _gyricities(Omega)
-    omega, root_status, status = _core.sweep(Omega, params, _threads(threads))
+    if n_branches is None:
+        n_branches = 0
+    elif (isinstance(n_branches, bool) or not isinstance(n_branches, (int, _np.integer))
+          or not 1 <= n_branches <= 200):
+        raise ValueError(f"n_branches must be an integer in [1, 200], got {n_branches!r}")
+    omega, root_status, status = _core.sweep(Omega, params, _threads(threads), int(n_branches))
     return Sweep(Omega, omega, root_status, status, params)
 
 

@@ -74,10 +74,23 @@ void sweep_threads(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(grid.size()));
 }
 
+// Beams with mass (aluminium, 2700 kg/m³): the lowest 10 branches at one Ω point, certified by
+// the Wittrick–Williams count, each point solved afresh as the sweeps do.
+void massive_10_branches(benchmark::State& state) {
+  Parameters<double> p = params();
+  p.rho_x = p.rho_z = 2700;
+  const MassiveBranches<double> solver(p, 10);
+  int i = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.solve(omega_at(i++)));
+  }
+}
+
 BENCHMARK(det_solver);
 BENCHMARK(det_solver_sweep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(hermitian_route);
 BENCHMARK(solver_setup);
+BENCHMARK(massive_10_branches)->Unit(benchmark::kMillisecond);
 // the median of 7: on a shared machine the second core's speed varies from run to run
 BENCHMARK(sweep_threads)
     ->Arg(1)
@@ -142,6 +155,10 @@ int main(int argc, char** argv) {
   std::printf("ratio            %8.1f x (Hermitian / det solver)\n", herm / det);
   std::printf("ratio            %8.1f x (Hermitian / det solver sweep)\n", herm / swept);
   std::printf("solver setup     %8.3f us per parameter set\n", get("solver_setup") / 1e3);
+  const double massive = get("massive_10_branches");
+  std::printf("beams with mass  %8.1f us per Omega point, 10 branches (%.0f x the massless sweep's "
+              "6)\n",
+              massive / 1e3, massive / swept);
   std::printf("sweep of 1000001 points (median of 7): %.1f ms on 1 thread, %.1f ms on 2 "
               "(scaling %.2f x)\n",
               s1 / 1e6, s2 / 1e6, s1 / s2);

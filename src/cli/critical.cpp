@@ -17,7 +17,8 @@ namespace {
 template <class SolverT>
 int write_critical(const Settings& s, const std::vector<double>& orders, const SolverT& solver) {
   OutputFile out(s.output, "--output");
-  std::string csv = "order,branch,Omega,omega,status\n";
+  const std::string unit = units_suffix(s.units);
+  std::string csv = "order,branch,Omega" + unit + ",omega" + unit + ",status\n";
   std::vector<std::string> notes;
   bool unusable = false;
   for (double k : orders) {
@@ -26,9 +27,9 @@ int write_critical(const Settings& s, const std::vector<double>& orders, const S
       const auto& c = cs.crossings[i];
       csv += shortest(k) + "," + std::to_string(c.branch) + ",";
       const double nan = std::numeric_limits<double>::quiet_NaN();  // a failed crossing
-      append_number(csv, usable(c.status) ? c.gyricity : nan);
+      append_number(csv, usable(c.status) ? in_units(c.gyricity, s.units) : nan);
       csv += ',';
-      append_number(csv, usable(c.status) ? c.omega : nan);
+      append_number(csv, usable(c.status) ? in_units(c.omega, s.units) : nan);
       csv += std::string(",") + to_string(c.status) + "\n";
       if (!usable(c.status)) {
         unusable = true;

@@ -34,6 +34,9 @@ class CsvTable {
   /// set_lead() gives for the rows that follow.
   CsvTable(Format format, std::vector<Family> families, std::vector<std::string> sensitivities = {},
            std::vector<std::string> labels = {}, std::string lead = "");
+  /// Writes every Ω and ω (and dω/dp, but not the slope dω/dΩ) in `u`, the column names
+  /// suffixed (units_suffix); rad/s until called.
+  void set_units(Units u) { units_ = u; }
   /// The header line, with its newline.
   std::string header() const;
   /// The lead column's text in the rows formatted from now on.
@@ -53,6 +56,16 @@ class CsvTable {
   std::string lead_;
   bool named_;              // more than one family: prefixed columns
   std::string lead_value_;  // the lead column's value and its comma, or nothing
+  Units units_ = Units::rad_s;
+  double value(double rad_per_s) const { return in_units(rad_per_s, units_); }
+  void append_omega(std::string& out, const Root<double>& r) const;
+  // dω/dp in the unit; the slope dω/dΩ (sensitivity "Omega") has none
+  double sensitivity(std::size_t p, double x) const {
+    return sensitivities_[p] == "Omega" ? x : value(x);
+  }
+  std::string sensitivity_suffix(const std::string& p) const {
+    return p == "Omega" ? "" : units_suffix(units_);
+  }
 };
 
 /// A CsvTable streamed to an output: the header on construction, then the rows of each Ω
@@ -61,7 +74,7 @@ class CsvWriter {
  public:
   CsvWriter(OutputFile& out, Format format, std::vector<Family> families,
             std::vector<std::string> sensitivities = {}, std::vector<std::string> labels = {},
-            const std::string& lead = "");
+            const std::string& lead = "", Units units = Units::rad_s);
   void set_lead(const std::string& value) { table_.set_lead(value); }
   void add(double gyricity, const RootsView* views, const double* extra = nullptr,
            const char* const* text = nullptr) {

@@ -86,10 +86,11 @@ void MapPlot::add(std::size_t row, std::size_t column, double param, double gyri
   if (!kept(row, rows_, row_stride_) || !kept(column, columns_, column_stride_)) return;
   const std::size_t r = index(row, row_stride_), c = index(column, column_stride_);
   param_[r] = param;
-  gyricity_[c] = gyricity;
+  gyricity_[c] = in_units(gyricity, axes_.units);
   double* out = &omega_[(r * kept_columns_ + c) * branches_];
   for (int k = 0; k < branches_; ++k)
-    out[k] = usable(roots[k].status) ? roots[k].omega : std::numeric_limits<double>::quiet_NaN();
+    out[k] = usable(roots[k].status) ? in_units(roots[k].omega, axes_.units)
+                                     : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string MapPlot::svg(const std::string& title, const std::string& desc) const {
@@ -158,7 +159,8 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
       out += text(bx + bw + 8, bar(v) + 4, Anchor::start, num("%g", v));
     }
     const double mid = (top + bottom) / 2, lx = bx + bw + 75;
-    out += text(lx, mid, Anchor::middle, "\u03c9" + svg::subscript(branch_) + " [rad/s]",
+    out += text(lx, mid, Anchor::middle, "\u03c9" + svg::subscript(branch_) + " [" +
+                                                  units_label(axes_.units) + "]",
                 " transform=\"rotate(-90 " + num(lx) + " " + num(mid) + ")\"");
   } else {
     // Contour lines of every branch, by marching squares on the kept cells' centres.
@@ -207,7 +209,8 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
       out += line(right + 20, ly, right + 50, ly,
                   "stroke=\"" + std::string(stroke) + "\" stroke-width=\"2.5\"");
       out += text(right + 58, ly + 4, Anchor::start, "branch " + std::to_string(k + 1));
-      out += text(right + 58, ly + 20, Anchor::start, "every " + num("%g", step) + " rad/s",
+      out += text(right + 58, ly + 20, Anchor::start,
+                  "every " + num("%g", step) + " " + units_label(axes_.units),
                   " font-size=\"11\"");
     }
   }
@@ -216,7 +219,8 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
          "\n";
   out += svg::x_ticks(frame, x, svg::tick_values(x), false);
   out += svg::y_ticks(frame, y, svg::tick_values(y), false);
-  out += text((left + right) / 2, bottom + 45, Anchor::middle, "gyricity \u03a9 [rad/s]");
+  out += text((left + right) / 2, bottom + 45, Anchor::middle,
+               "gyricity \u03a9 [" + std::string(units_label(axes_.units)) + "]");
   const double mid = (top + bottom) / 2;
   out += text(24, mid, Anchor::middle, axes_.param_label,
               " transform=\"rotate(-90 24 " + num(mid) + ")\"");

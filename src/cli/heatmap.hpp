@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "options.hpp"
+
 namespace perpgyro::cli {
 
 class MapPlot {
@@ -14,6 +16,7 @@ class MapPlot {
   struct Axes {
     std::string param_label;  ///< y axis, with unit
     bool log_param = false;   ///< geometric parameter values: logarithmic y axis
+    Units units = Units::rad_s;  ///< Ω and ω drawn in it (added in rad/s)
   };
   /// `rows` parameter values × `columns` Ω points, `branches` roots each. `branch` (1-based)
   /// is drawn as a colour map; 0 draws every branch as contour lines. At most about

@@ -137,10 +137,10 @@ int run_model(const Settings& s, const std::string& model_title) {
   std::optional<MapPlot> plot;
   if (out.plot)
     plot.emplace(axis.values.size(), points, branches, axis.branch,
-                 MapPlot::Axes{axis.option->described(), axis.log});
+                 MapPlot::Axes{axis.option->described(), axis.log, s.units});
   // the sweep's long rows, each after the parameter's value
   const std::vector<Family> families = {{"", branches}};
-  CsvWriter csv(*out.table, Format::long_, families, {}, {}, name);
+  CsvWriter csv(*out.table, Format::long_, families, {}, {}, name, s.units);
   Report report(families, {"map", "points", "its rows"});
   Progress progress(!s.quiet, points * axis.values.size());  // over every value
   for (std::size_t j = 0; j < axis.values.size(); ++j) {

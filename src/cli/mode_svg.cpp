@@ -37,7 +37,7 @@ std::array<double, 2> project(double x, double y, double z) {
 }  // namespace
 
 std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double>>& modes,
-                      const std::string& title, const std::string& desc) {
+                      const std::string& title, const std::string& desc, Units units) {
   const int cols = std::min<int>(3, static_cast<int>(modes.size()));
   const int rows = (static_cast<int>(modes.size()) + cols - 1) / cols;
   // the key's lines (11 units high) and the title (15) must fit: a conservative 0.62 em per
@@ -72,8 +72,12 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
     std::vector<std::array<double, 2>> rest = {page(-p.H, 0, 0), page(0, 0, 0), page(0, 0, p.L)};
     s += polyline(rest, "stroke=\"#999\" stroke-width=\"3\" stroke-dasharray=\"6,4\"");
     std::string caption = "branch " + std::to_string(m.branch) + ": " +
-                          [&] { char b[32]; std::snprintf(b, sizeof b, "%.6g", m.omega); return std::string(b); }() +
-                          " rad/s";
+                          [&] {
+                            char b[32];
+                            std::snprintf(b, sizeof b, "%.6g", in_units(m.omega, units));
+                            return std::string(b);
+                          }() +
+                          " " + units_label(units);
     if (!std::isfinite(std::abs(m.junction(0)))) {
       s += text(ox + pw / 2, oy + 22, caption, " text-anchor=\"middle\" font-weight=\"bold\"");
       s += text(ox + pw / 2, oy + 40, std::string("no single mode: ") + to_string(m.status),

@@ -6,12 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "options.hpp"
+
 namespace perpgyro::cli {
 
 /// One panel per mode: undeformed (grey) and deformed L-frame in a 3-D projection, the tip's
 /// orbit with an arrow for its sense, and a caption with ω and the whirl.
+/// `units`: the unit of ω in the captions.
 std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double>>& modes,
-                      const std::string& title, const std::string& desc);
+                      const std::string& title, const std::string& desc,
+                      Units units = Units::rad_s);
 
 /// `frames` colour maps of Re[u_p e^{iωt}] at ωt = 2πk/frames, one colour scale for all,
 /// the Z-beam's direction marked.

@@ -66,9 +66,9 @@ void add_complex(std::string& row, std::complex<double> z) {
 // The columns every model's mode row starts with:
 // branch,omega,whirl,ellipticity,residual,status,sense, (the whirl only where the mode exists)
 template <class ModeT>
-void append_head(std::string& out, const ModeT& m, bool has) {
+void append_head(std::string& out, const ModeT& m, bool has, Units units) {
   out += std::to_string(m.branch) + ',';
-  append_number(out, usable(m.status) ? m.omega : NAN);  // a failed root is no frequency
+  append_number(out, usable(m.status) ? in_units(m.omega, units) : NAN);  // failed: no frequency
   out += std::string(",") + to_string(has ? m.whirl : Whirl::undetermined) + ',';
   append_number(out, has ? m.tip_orbit.ellipticity : NAN);
   out += ',';
@@ -83,8 +83,8 @@ int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
                   const char* const (&dofs)[N]) {
   OutputFile csv(s.output, "--output");
   const auto all = tip_modes(solver).modes(solver.solve(Om));
-  std::string out = "branch,omega,whirl,ellipticity,residual,status,sense,axis_whirl,"
-                    "axis_ellipticity";
+  std::string out = "branch,omega" + std::string(units_suffix(s.units)) +
+                    ",whirl,ellipticity,residual,status,sense,axis_whirl,axis_ellipticity";
   for (const char* d : dofs) out += std::string(",tip_") + d + "_re,tip_" + d + "_im";
   out += '\n';
   bool bad = false;
@@ -92,7 +92,7 @@ int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
     if (only != 0 && m.branch != only) continue;
     const bool has = std::isfinite(std::abs(m.tip(0)));
     bad |= !usable(m.status) || !has;
-    append_head(out, m, has);
+    append_head(out, m, has, s.units);
     out += std::string(to_string(has ? m.axis_whirl : Whirl::undetermined)) + ',';
     append_number(out, has ? m.axis_orbit.ellipticity : NAN);
     for (int i = 0; i < N; ++i) add_complex(out, m.tip(i));
@@ -142,7 +142,8 @@ int run_modes(const Settings& s) {
     if (only == 0 || m.branch == only) chosen.push_back(m);
 
   static const char* dofs[] = {"u", "v", "w", "thx", "thy", "thz"};
-  std::string out = "branch,omega,whirl,ellipticity,residual,status,sense,junction_whirl,"
+  std::string out = "branch,omega" + std::string(units_suffix(s.units)) +
+                    ",whirl,ellipticity,residual,status,sense,junction_whirl,"
                     "junction_ellipticity,axis_whirl,axis_ellipticity";
   for (const char* d : dofs) out += std::string(",tip_") + d + "_re,tip_" + d + "_im";
   for (const char* d : dofs) out += std::string(",junction_") + d + "_re,junction_" + d + "_im";
@@ -151,7 +152,7 @@ int run_modes(const Settings& s) {
   for (const Mode<double>& m : chosen) {
     const bool has = std::isfinite(std::abs(m.junction(0)));
     bad |= !usable(m.status) || !has;
-    append_head(out, m, has);
+    append_head(out, m, has, s.units);
     out += std::string(to_string(has ? m.junction_whirl : Whirl::undetermined)) + ',';
     append_number(out, has ? m.junction_orbit.ellipticity : NAN);
     out += std::string(",") + to_string(has ? m.axis_whirl : Whirl::undetermined) + ',';
@@ -167,9 +168,11 @@ int run_modes(const Settings& s) {
   std::string drawing;
   if (files.plot) {
     char t[160];
-    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, \u03a9 = %g rad/s, %s base%s",
-                  Om, to_string(s.params.base), plate_outline(s.params).c_str());
-    drawing = modes_svg(s.params, chosen, s.style.title.value_or(t), provenance(s, "modes"));
+    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, \u03a9 = %g %s, %s base%s",
+                  in_units(Om, s.units), units_label(s.units), to_string(s.params.base),
+                  plate_outline(s.params).c_str());
+    drawing = modes_svg(s.params, chosen, s.style.title.value_or(t), provenance(s, "modes"),
+                        s.units);
   }
   files.commit(drawing);
   return bad ? exit_incomplete : exit_ok;

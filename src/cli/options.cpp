@@ -210,7 +210,10 @@ std::vector<int> parse_branch_list(const std::string& text) {
   return out;
 }
 
-PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting, const Grid<double>& grid) {
+// `grid`: the sweep's, in `units`, the unit the plot is drawn in (and its ranges read in).
+PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting, const Grid<double>& grid,
+                           Units units) {
+  const std::string unit = units_label(units);
   PlotStyle style;
   for (const char* o : {"omega-range", "show-branches", "title", "legend", "inset"})
     if (vm.count(o) && !plotting) throw UsageError(std::string("--") + o + " needs --plot FILE");
@@ -218,7 +221,7 @@ PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting, const Gri
     const std::string t = vm["omega-range"].as<std::string>();
     const std::size_t colon = t.find(':');
     auto bad = [&] {
-      return UsageError("--omega-range must be LO:HI in rad/s with 0 <= LO < HI, got " +
+      return UsageError("--omega-range must be LO:HI in " + unit + " with 0 <= LO < HI, got " +
                         quoted(t));
     };
     if (colon == std::string::npos) throw bad();
@@ -235,8 +238,8 @@ PlotStyle parse_plot_style(const po::variables_map& vm, bool plotting, const Gri
   if (vm.count("inset")) {
     const std::string t = vm["inset"].as<std::string>();
     auto bad = [&](const std::string& why) {
-      return UsageError("--inset must be OMIN:OMAX:WMIN:WMAX in rad/s with OMIN < OMAX and "
-                        "0 <= WMIN < WMAX" + why + ", got " + quoted(t));
+      return UsageError("--inset must be OMIN:OMAX:WMIN:WMAX in " + unit +
+                        " with OMIN < OMAX and 0 <= WMIN < WMAX" + why + ", got " + quoted(t));
     };
     const std::vector<std::string> parts = split_list(t, ':');
     if (parts.size() != 4) throw bad("");
@@ -369,12 +372,14 @@ po::options_description io_options(Command command) {
             ? "also draw both models' branches to FILE (.svg, .png or .pdf; perpendicular dashed)"
             : "also draw the Campbell diagram omega(Omega) to FILE: .svg, .png or .pdf")(
         "omega-range", text("LO:HI"),
-        "the plot's omega axis [rad/s], 0 <= LO < HI (default: fitted to the branches drawn, "
+        "the plot's omega axis [rad/s, or --units], 0 <= LO < HI (default: fitted to the "
+        "branches drawn, "
         "from 0 unless their lowest value is over half their highest)")(
         "show-branches", text("LIST"),
         "the branches to draw, as 1-3,6 (default: all; compare: of every model)")(
         "inset", text("OMIN:OMAX:WMIN:WMAX"),
-        "draw the window Omega = OMIN..OMAX, omega = WMIN..WMAX [rad/s] zoomed inside the plot, "
+        "draw the window Omega = OMIN..OMAX, omega = WMIN..WMAX [rad/s, or --units] zoomed "
+        "inside the plot, "
         "its frame marked on the axes (placed in the emptiest corner)")(
         "title", text("TEXT"), "the plot's title (default: the model, base and L)")(
         "legend", text("none|auto|LABELS"),
@@ -382,6 +387,12 @@ po::options_description io_options(Command command) {
         "drawn; compare: one per model or base)")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
+  if (writes && command != Command::plate)
+    io.add_options()("units", text("NAME")->default_value("rad/s"),
+                     "rad/s | hz | rpm: the unit of every Omega and omega written, in the CSV "
+                     "(columns suffixed _hz or _rpm) and on the plot's axes; --omega-range and "
+                     "--inset are read in it; the inputs (--omin, --omax, --step, --Omega) stay "
+                     "in rad/s");
   io.add_options()("help,h", "show this help");
   return io;
 }
@@ -469,7 +480,15 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
-    s.style = parse_plot_style(vm, !s.plot.empty(), s.grid);
+    if (vm.count("units")) {
+      static const std::vector<std::string> units = {"rad/s", "hz", "rpm"};
+      const std::string& u = parse_name("units", get("units"), units);
+      s.units = u == "hz" ? Units::hz : u == "rpm" ? Units::rpm : Units::rad_s;
+    }
+    // the plot's ranges are read in the unit it is drawn in
+    Grid<double> drawn = s.grid;
+    drawn.omin = in_units(s.grid.omin, s.units), drawn.omax = in_units(s.grid.omax, s.units);
+    s.style = parse_plot_style(vm, !s.plot.empty(), drawn, s.units);
     if (vm.count("format"))  // map, critical, asymptotes, modes and plate have one layout
       s.format =
           parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
@@ -478,6 +497,28 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   }
   return s;
 }
+
+}  // namespace
+
+double in_units(double rad_per_s, Units u) {
+  constexpr double two_pi = 6.283185307179586476925286766559;
+  switch (u) {
+    case Units::hz: return rad_per_s / two_pi;
+    case Units::rpm: return rad_per_s * (60 / two_pi);
+    case Units::rad_s: break;
+  }
+  return rad_per_s;
+}
+
+const char* units_suffix(Units u) {
+  return u == Units::hz ? "_hz" : u == Units::rpm ? "_rpm" : "";
+}
+
+const char* units_label(Units u) {
+  return u == Units::hz ? "Hz" : u == Units::rpm ? "rpm" : "rad/s";
+}
+
+namespace {
 
 void read_config(const std::string& path, const po::options_description& keys,
                  po::variables_map& vm) {

@@ -47,6 +47,17 @@ class UsageError : public std::runtime_error {
 enum class Command { sweep, compare, params, critical, asymptotes, map, modes, plate };
 enum class Format { wide, long_ };
 
+/// The unit of every Ω and ω a command writes (--units): rad/s, the default, Hz or rpm, as
+/// rotordynamics reads Campbell diagrams. The inputs (--omin, --omax, --step, --Omega) stay in
+/// rad/s.
+enum class Units { rad_s, hz, rpm };
+/// A frequency or speed given in rad/s, in `u`.
+double in_units(double rad_per_s, Units u);
+/// The suffix of a column holding values in `u`: "", "_hz" or "_rpm".
+const char* units_suffix(Units u);
+/// The unit's name on a plot's axis: "rad/s", "Hz" or "rpm".
+const char* units_label(Units u);
+
 /// One physical parameter: its option (and INI key) and the Parameters member behind it.
 /// A physical parameter's row of the library's table (option, member, unit, range, ...).
 using ParamOption = ParameterSpec<double>;
@@ -81,6 +92,7 @@ struct Settings {
   PlotStyle style;
   int threads = 0;   ///< 0: all cores
   bool quiet = false;
+  Units units = Units::rad_s;  ///< what the outputs' Ω and ω are written in
   /// Everything parsed, for the command's own options (the `extra` of `parse`).
   boost::program_options::variables_map values;
 };

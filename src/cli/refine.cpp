@@ -25,17 +25,20 @@ const po::options_description& refine_options() {
   return d;
 }
 
-std::string crossings_header() {
-  return "lower_branch,upper_branch,Omega,Omega_error,gap,omega_lower,omega_upper,kind,status\n";
+std::string crossings_header(Units units) {
+  std::string h = "lower_branch,upper_branch";
+  for (const char* c : {"Omega", "Omega_error", "gap", "omega_lower", "omega_upper"})
+    (h += ',') += std::string(c) + units_suffix(units);
+  return h + ",kind,status\n";
 }
 
-void append_crossing(std::string& out, const GapMinimum<double>& m) {
+void append_crossing(std::string& out, const GapMinimum<double>& m, Units units) {
   out += std::to_string(m.lower) + ',' + std::to_string(m.lower + 1) + ',';
   const double nan = std::numeric_limits<double>::quiet_NaN();  // from roots not usable
   const bool ok = usable(m.status);
   for (double x : {m.gyricity, m.gyricity_error, ok ? m.gap : nan, ok ? m.omega_lower : nan,
                    ok ? m.omega_upper : nan}) {
-    append_number(out, x);
+    append_number(out, in_units(x, units));
     out += ',';
   }
   ((out += to_string(m.kind)) += ',') += to_string(m.status);

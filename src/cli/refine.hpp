@@ -19,8 +19,8 @@ namespace perpgyro::cli {
 const boost::program_options::options_description& refine_options();
 
 /// The CSV header and one row of the crossings report.
-std::string crossings_header();
-void append_crossing(std::string& out, const GapMinimum<double>& m);
+std::string crossings_header(Units units = Units::rad_s);
+void append_crossing(std::string& out, const GapMinimum<double>& m, Units units = Units::rad_s);
 
 /// Collects the gap minima of one model's sweep point by point and, at the end, locates them
 /// and writes the report. Construct before the sweep: it opens --crossings FILE at once.
@@ -30,6 +30,7 @@ class Refiner {
   /// nullopt-like: `active()` is false when neither --refine nor --crossings was given.
   explicit Refiner(const Settings& s) {
     const auto& vm = s.values;
+    units_ = s.units;
     const bool to_file = vm.count("crossings") > 0;
     if (!to_file && !(vm.count("refine") && vm["refine"].as<bool>())) return;
     if (to_file) {
@@ -56,12 +57,12 @@ class Refiner {
   /// Locates every minimum found and writes the report (to the file: written, not yet
   /// committed); returns how many were not located.
   std::size_t finish(const SolverT& solver) {
-    std::string out = crossings_header();
+    std::string out = crossings_header(units_);
     std::size_t missed = 0;
     for (const auto& c : scanner_->finish()) {
       const GapMinimum<double> m = locate_gap_minimum(solver, scanner_->grid(), c);
       missed += m.kind == CrossingKind::not_located;
-      append_crossing(out, m);
+      append_crossing(out, m, units_);
     }
     if (file_) {
       file_->write(out);
@@ -75,6 +76,7 @@ class Refiner {
  private:
   std::optional<OutputFile> file_;
   std::optional<GapScanner<double, SolverT::branches>> scanner_;
+  Units units_ = Units::rad_s;
 };
 
 }  // namespace perpgyro::cli

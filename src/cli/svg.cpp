@@ -78,22 +78,35 @@ CampbellPlot::CampbellPlot(std::size_t points, std::vector<Family> families,
 
 namespace {
 
-// Appends one point's roots, NaN where not usable.
-void append_roots(std::vector<double>& omega, std::size_t families, const RootsView* views) {
+// Appends one point's roots in `units`, NaN where not usable.
+void append_roots(std::vector<double>& omega, std::size_t families, const RootsView* views,
+                  Units units) {
   for (std::size_t f = 0; f < families; ++f)
     for (int k = 0; k < views[f].branches; ++k)
-      omega.push_back(usable(views[f].roots[k].status) ? views[f].roots[k].omega
-                                                       : std::numeric_limits<double>::quiet_NaN());
+      omega.push_back(usable(views[f].roots[k].status)
+                          ? in_units(views[f].roots[k].omega, units)
+                          : std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace
 
-void CampbellPlot::add(double gyricity, const RootsView* views) {
+void CampbellPlot::set_overlay(Overlay overlay) {
+  for (Overlay::Curve& c : overlay.curves) {
+    for (double& g : c.gyricity) g = in_units(g, units_);
+    for (double& w : c.omega) w = in_units(w, units_);
+  }
+  for (Overlay::Marker& m : overlay.markers)
+    m.gyricity = in_units(m.gyricity, units_), m.omega = in_units(m.omega, units_);
+  overlay_ = std::move(overlay);
+}
+
+void CampbellPlot::add(double gyricity_rad_s, const RootsView* views) {
+  const double gyricity = in_units(gyricity_rad_s, units_);
   const std::size_t seen = seen_++;
   if (style_.inset && gyricity >= style_.inset->omin && gyricity <= style_.inset->omax &&
       inset_seen_++ % inset_stride_ == 0) {
     inset_gyricity_.push_back(gyricity);
-    append_roots(inset_omega_, families_.size(), views);
+    append_roots(inset_omega_, families_.size(), views, units_);
     if (inset_gyricity_.size() >= 2 * max_samples_) {  // keep every other one from now on
       for (std::size_t i = 0; 2 * i < inset_gyricity_.size(); ++i) {
         inset_gyricity_[i] = inset_gyricity_[2 * i];
@@ -107,7 +120,7 @@ void CampbellPlot::add(double gyricity, const RootsView* views) {
   }
   if (seen % stride_ != 0 && seen + 1 != points_) return;
   gyricity_.push_back(gyricity);
-  append_roots(omega_, families_.size(), views);
+  append_roots(omega_, families_.size(), views, units_);
 }
 
 void check_style(const PlotStyle& style, const std::vector<Family>& families) {
@@ -198,9 +211,10 @@ std::string CampbellPlot::svg(const std::string& default_title, const std::strin
   out += svg::x_ticks(frame, x, svg::linear_ticks(x.lo, x.hi, x_step), true);
   out += svg::y_ticks(frame, y, svg::linear_ticks(y.lo, y.hi, y_step), true);
   out += plot_rect(" fill=\"none\" class=\"axis\"") + "\n";
-  out += text((left + right) / 2, bottom + 45, Anchor::middle, "gyricity \u03a9 [rad/s]");
+  const std::string unit = units_label(units_);
+  out += text((left + right) / 2, bottom + 45, Anchor::middle, "gyricity \u03a9 [" + unit + "]");
   const double mid = (top + bottom) / 2;
-  out += text(22, mid, Anchor::middle, "eigenfrequency \u03c9 [rad/s]",
+  out += text(22, mid, Anchor::middle, "eigenfrequency \u03c9 [" + unit + "]",
               " transform=\"rotate(-90 22 " + num(mid) + ")\"");
 
   // One <path> per branch drawn; a point without a usable value starts a new subpath. The

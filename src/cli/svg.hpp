@@ -38,11 +38,15 @@ class CampbellPlot {
   CampbellPlot(std::size_t points, std::vector<Family> families,
                std::size_t max_samples = default_samples);
 
-  /// One Ω point; views[f] holds family f's roots.
+  /// Draws every Ω and ω in `u` (and reads the style's ranges in it); rad/s until called, and
+  /// to be called before the first add() or set_overlay().
+  void set_units(Units u) { units_ = u; }
+
+  /// One Ω point [rad/s]; views[f] holds family f's roots.
   void add(double gyricity, const RootsView* views);
 
-  /// Lines and markers to draw over the branches (they do not change the axes).
-  void set_overlay(Overlay overlay) { overlay_ = std::move(overlay); }
+  /// Lines and markers to draw over the branches (they do not change the axes), in rad/s.
+  void set_overlay(Overlay overlay);
 
   /// The ω axis, the branches drawn, the title and the legend (check_style() first).
   void set_style(PlotStyle style) { style_ = std::move(style); }
@@ -64,6 +68,7 @@ class CampbellPlot {
   std::vector<double> inset_gyricity_, inset_omega_;
   Overlay overlay_;
   PlotStyle style_;
+  Units units_ = Units::rad_s;
 };
 
 /// Throws UsageError when `style` names a branch no family has, or gives --legend labels that

@@ -52,9 +52,11 @@ int run_observed(const Settings& s, const char* command, const std::vector<Famil
   const std::size_t points = s.grid.size();
   CsvWriter csv(*out.table, s.format, families,
                 extras ? extras->row.columns : std::vector<std::string>{},
-                extras && extras->row.label ? extras->row.labels : std::vector<std::string>{});
+                extras && extras->row.label ? extras->row.labels : std::vector<std::string>{}, "",
+                s.units);
   std::optional<CampbellPlot> plot;
   if (out.plot) plot.emplace(points, families);
+  if (plot) plot->set_units(s.units);
   if (plot && extras) plot->set_overlay(extras->overlay);
   if (plot) plot->set_style(s.style);
   Progress progress(!s.quiet, points);

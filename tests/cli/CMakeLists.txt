@@ -16,7 +16,7 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
              model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
              asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
-             beam_mass)
+             beam_mass units)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -239,6 +239,16 @@ cli_bad(rho_orders "--orders is not available with beams with mass"
 cli_bad(rho_refine "--refine is not available with beams with mass" sweep --rho-z 1 --refine)
 cli_bad(n_branches_orders "--orders needs every branch" sweep --n-branches 3 --orders 1 --plot x.svg)
 cli_bad(n_branches_refine "--refine needs every branch" sweep --n-branches 3 --refine)
+
+# --units: bad input (good input: cases.sh units).
+cli_bad(units_unknown "--units must be rad/s|hz|rpm, got 'khz'" sweep --units khz)
+cli_bad(units_misspelt "did you mean 'rpm'?" critical --orders 1 --units rmp)
+cli_bad(units_params "unknown option '--units'" params --units hz)
+cli_bad(units_plate "unknown option '--units'" plate --branch 1 --units hz)
+cli_bad(units_omega_range "--omega-range must be LO:HI in Hz with 0 <= LO < HI"
+        sweep --units hz --omega-range 5:1 --plot x.svg)
+cli_bad(units_inset "the window's Omega within the sweep's (0 to 254.64790894703253)"
+        sweep --units hz --inset 300:400:1:2 --plot x.svg)
 
 # The junction angle: good input (cases.sh junction_angle) and bad.
 add_test(NAME cli.junction_angle

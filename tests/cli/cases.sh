@@ -1218,4 +1218,78 @@ PY
   cmp -s r1.csv r2.csv || fail "params round trip"
 }
 
+case_units() {  # --units hz|rpm: every Omega and omega converted, columns suffixed, axes named
+  python3 - "$bin" <<'PY' || fail "--units"
+import csv, io, math, subprocess, sys
+tool = sys.argv[1]
+def run(*args):
+    return list(csv.reader(io.StringIO(subprocess.run([tool, *args], check=True,
+                capture_output=True, text=True).stdout)))
+f = {"hz": 1 / (2 * math.pi), "rpm": 60 / (2 * math.pi)}
+def same(a, b, scale, what):  # a in the unit, b in rad/s: equal to 2 ulps
+    for x, y in zip(a, b):
+        if x in ("nan",) or y in ("nan",):
+            assert x == y, what
+            continue
+        x, y = float(x), float(y) * scale
+        assert abs(x - y) <= 4e-16 * abs(y), (what, x, y)
+commands = [
+    (["sweep", "--omax", "300", "--step", "7", "--sensitivity", "Omega,L"], None),
+    (["sweep", "--omax", "300", "--step", "7", "--format", "long"], None),
+    (["compare", "--omax", "200", "--step", "10"], None),
+    (["map", "--vary", "L", "--from", "0.1", "--to", "0.4", "--count", "3", "--omax", "100", "--step", "50"], None),
+    (["critical", "--orders", "1,3"], None),
+    (["modes", "--Omega", "120"], None),
+    (["sweep", "--omax", "50", "--step", "25", "--rho-x", "2700", "--n-branches", "8"], None),
+]
+for unit, scale in f.items():
+    for args, _ in commands:
+        ref, got = run(*args), run(*args, "--units", unit)
+        assert len(ref) == len(got), args
+        for name_r, name_g in zip(ref[0], got[0]):
+            converted = name_r in ("Omega", "omega") or name_r.startswith("omega_") or \
+                ("_omega_" in name_r) or (name_r.startswith("domega") and not name_r.endswith("dOmega"))
+            assert name_g == (name_r + "_" + unit if converted else name_r), (args, name_r, name_g)
+            j = ref[0].index(name_r)
+            col_r, col_g = [r[j] for r in ref[1:]], [r[j] for r in got[1:]]
+            if converted:
+                same(col_g, col_r, scale, (args, name_r))
+            else:
+                assert col_g == col_r, (args, name_r)
+    # asymptotes: the precession's c/Omega takes f^2, a locked tilt f, the nutation slope none
+    ref, got = run("asymptotes", "-q"), run("asymptotes", "-q", "--units", unit)
+    assert got[0] == ["branch", "asymptote", "coefficient_" + unit, "correction_" + unit], got[0]
+    for r, g in zip(ref[1:], got[1:]):
+        power = {"precession": 2, "locked": 1, "nutation": 0}[r[1]]
+        same([g[2]], [r[2]], scale ** power, ("coefficient", r))
+        same([g[3]], [r[3]], scale ** 2, ("correction", r))
+    # the precession asymptote in the unit still predicts the sweep's branch 1 in the unit
+    Om = 5000.0
+    s = run("sweep", "--omin", str(Om), "--omax", str(Om), "--units", unit)[1]
+    c = float(got[1][2])
+    assert abs(c / (Om * scale) / float(s[1]) - 1) < 1e-3, (c, s)
+PY
+  "$bin" sweep --omax 100 --crossings r.csv -o /dev/null
+  "$bin" sweep --omax 100 --crossings h.csv --units hz -o /dev/null
+  expect_eq "$(head -n 1 h.csv)" "lower_branch,upper_branch,Omega_hz,Omega_error_hz,gap_hz,omega_lower_hz,omega_upper_hz,kind,status" "crossings header"
+  paste -d, r.csv h.csv | tail -n +2 | awk -F, '{ for (k = 3; k <= 7; ++k) { d = $k / (2 * 3.141592653589793) - $(k + 9)
+      if (d < 0) d = -d; if (d > 1e-12 * ($k + 1)) exit 1 } }' || fail "crossings in Hz"
+  # the plot: axes in the unit, ranges read in it, ticks over the converted data
+  "$bin" sweep --omax 1600 --units rpm --omega-range 0:3000 --inset 300:600:400:560 --plot p.svg -o p.csv
+  svg_texts p.svg > t.txt
+  grep -qx "gyricity Ω \[rpm\]" t.txt || fail "x axis: $(grep gyricity t.txt)"
+  grep -qx "eigenfrequency ω \[rpm\]" t.txt || fail "y axis"
+  # --omega-range 0:3000 in rpm: its ticks, not the fitted 0 to 8000 rpm; the x ticks to 15000
+  grep -qx 3000 t.txt && ! grep -qx 8000 t.txt && grep -qx 15000 t.txt || fail "ticks in rpm"
+  render p.svg
+  "$bin" map --vary L --from 0.1 --to 0.4 --count 3 --omax 100 --step 50 --units hz --plot m.svg -o /dev/null
+  svg_texts m.svg > m.txt
+  grep -qx "gyricity Ω \[Hz\]" m.txt || fail "map axis"
+  grep -qx "ω₁ \[Hz\]" m.txt || fail "map colour bar"
+  "$bin" modes --Omega 120 --branch 2 --units rpm --plot mo.svg -o /dev/null
+  svg_texts mo.svg > mo.txt
+  grep -q "^branch 2: [0-9.]* rpm" mo.txt || fail "modes caption"
+  grep -q "Ω = 1145.92 rpm" mo.txt || fail "modes title: $(head -n 1 mo.txt)"
+}
+
 "case_$name"

@@ -5,6 +5,8 @@
 #include <optional>
 #include <perpgyro/version.hpp>
 
+#include "output.hpp"
+
 namespace perpgyro::cli {
 
 namespace po = boost::program_options;
@@ -105,9 +107,23 @@ class OwnOptions {
 
 int run(const CommandSpec& c, const std::vector<std::string>& args) {
   const OwnOptions own(c);
-  const std::optional<Settings> s = parse(c.id, args, own.get());
+  std::optional<Settings> s = parse(c.id, args, own.get());
   if (!s) return exit_ok;  // --help: parse() printed the command's help
-  return c.run(*s);
+  if (s->meta.empty()) return c.run(*s);
+  // --meta: opened with the other outputs' checks, before anything is computed, and committed
+  // after the command has committed its data (a failed run leaves no meta file)
+  s->command_line = {"perpgyro", c.name};
+  s->command_line.insert(s->command_line.end(), args.begin(), args.end());
+  const bool table = !(c.id == Command::plate && s->output.empty());
+  if (table) check_distinct(s->meta, "--meta", s->output.empty() ? "-" : s->output, "--output");
+  check_distinct(s->meta, "--meta", s->plot, "--plot");
+  if (s->values.count("crossings"))
+    check_distinct(s->meta, "--meta", s->values["crossings"].as<std::string>(), "--crossings");
+  OutputFile meta(s->meta, "--meta");
+  const int code = c.run(*s);
+  meta.write(meta_json(*s, c.id, code));
+  meta.commit();
+  return code;
 }
 
 // `perpgyro help [COMMAND]`: the top-level help, or the command's, as COMMAND --help prints it.

@@ -27,6 +27,11 @@ struct CommandSpec {
 /// parameters as an INI file.
 std::string provenance(const Settings& s, const std::string& command);
 
+/// The --meta file of a command run that ended with `exit_code`: the version and the command
+/// line, the date, the model, base, units and grid, every parameter's effective value, the base
+/// springs with their error estimates, and the outputs, as JSON (meta.cpp).
+std::string meta_json(const Settings& s, Command command, int exit_code);
+
 /// Every command, in the top-level help's order.
 const std::vector<CommandSpec>& commands();
 

@@ -387,6 +387,12 @@ po::options_description io_options(Command command) {
         "drawn; compare: one per model or base)")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
+  if (writes)
+    io.add_options()("meta", text("FILE"),
+                     "also write what produced the data to FILE as JSON (atomically, after "
+                     "it): the version and command line, the date, the model, base, units and "
+                     "grid, every parameter's effective value, the base springs with their "
+                     "error estimates, the outputs and the exit status");
   if (writes && command != Command::plate)
     io.add_options()("units", text("NAME")->default_value("rad/s"),
                      "rad/s | hz | rpm: the unit of every Omega and omega written, in the CSV "
@@ -494,6 +500,12 @@ Settings settings_from(const po::variables_map& vm, Command command) {
           parse_name("format", get("format"), formats) == "long" ? Format::long_ : Format::wide;
     if (vm.count("threads")) s.threads = parse_threads(get("threads"));
     if (vm.count("quiet")) s.quiet = vm["quiet"].as<bool>();
+    if (vm.count("meta")) {
+      s.meta = get("meta");
+      if (s.meta.empty() || s.meta == "-")
+        throw UsageError("--meta needs a file name (the data may be on stdout), got " +
+                         quoted(s.meta));
+    }
   }
   return s;
 }

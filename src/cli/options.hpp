@@ -93,6 +93,8 @@ struct Settings {
   int threads = 0;   ///< 0: all cores
   bool quiet = false;
   Units units = Units::rad_s;  ///< what the outputs' Ω and ω are written in
+  std::string meta;  ///< --meta FILE: the run's provenance as JSON; empty: none
+  std::vector<std::string> command_line;  ///< "perpgyro", the command and its arguments
   /// Everything parsed, for the command's own options (the `extra` of `parse`).
   boost::program_options::variables_map values;
 };

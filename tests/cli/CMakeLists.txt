@@ -16,7 +16,7 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
              model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
              asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
-             beam_mass units)
+             beam_mass units meta)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -249,6 +249,12 @@ cli_bad(units_omega_range "--omega-range must be LO:HI in Hz with 0 <= LO < HI"
         sweep --units hz --omega-range 5:1 --plot x.svg)
 cli_bad(units_inset "the window's Omega within the sweep's (0 to 254.64790894703253)"
         sweep --units hz --inset 300:400:1:2 --plot x.svg)
+
+# --meta: bad input (good input: cases.sh meta).
+cli_bad(meta_dash "--meta needs a file name" sweep --meta -)
+cli_bad(meta_is_output "--meta and --output name the same file 'x.csv'" sweep -o x.csv --meta x.csv)
+cli_bad(meta_is_plot "--meta and --plot name the same file './x.svg'" sweep --plot x.svg --meta ./x.svg)
+cli_bad(meta_unwritable "--meta: cannot write 'no-such-dir/m.json'" critical --orders 1 --meta no-such-dir/m.json)
 
 # The junction angle: good input (cases.sh junction_angle) and bad.
 add_test(NAME cli.junction_angle

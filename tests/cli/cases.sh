@@ -1292,4 +1292,58 @@ PY
   grep -q "Ω = 1145.92 rpm" mo.txt || fail "modes title: $(head -n 1 mo.txt)"
 }
 
+case_meta() {  # --meta FILE.json: the command line, params' values and springs, grid, outputs
+  "$bin" sweep --base square-plate --side 2.5 --L 0.3 --Iz 3 --omax 40 --step 0.5 --units rpm \
+    -o s.csv --plot s.svg --meta s.json -q
+  "$bin" params --base square-plate --side 2.5 --L 0.3 --Iz 3 > p.ini
+  local rc=0
+  "$bin" sweep --omin 1e200 --omax 1e200 -o bad.csv --meta bad.json 2> /dev/null || rc=$?
+  expect_eq "$rc" 3 "incomplete run"
+  "$bin" compare --omax 20 --meta c.json -q > c.csv
+  python3 - "$("$bin" --version)" <<'PY' || fail "meta contents"
+import datetime, json, re, sys
+m = json.load(open("s.json"))
+assert m["command_line"] == ["perpgyro", "sweep", "--base", "square-plate", "--side", "2.5",
+    "--L", "0.3", "--Iz", "3", "--omax", "40", "--step", "0.5", "--units", "rpm", "-o", "s.csv",
+    "--plot", "s.svg", "--meta", "s.json", "-q"], m["command_line"]
+assert "perpgyro " + m["perpgyro"] == sys.argv[1], (m["perpgyro"], sys.argv[1])
+assert m["model"] == "perpendicular" and m["base"] == "square-plate" and m["units"] == "rpm"
+rows = open("s.csv").read().splitlines()
+assert m["grid"] == {"omin": 0, "omax": 40, "step": 0.5, "points": len(rows) - 1, "unit": "rad/s"}, m["grid"]
+assert m["outputs"] == {"output": "s.csv", "plot": "s.svg"} and m["exit_status"] == 0
+when = datetime.datetime.strptime(m["date"], "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=datetime.timezone.utc)
+assert abs((datetime.datetime.now(datetime.timezone.utc) - when).total_seconds()) < 600, when
+# every value params prints (given or, commented, the unset rule's), and its springs
+ini, springs = {}, {}
+for line in open("p.ini"):
+    g = re.match(r"^#? *([A-Za-z][A-Za-z0-9-]*) = (\S+)", line)
+    if g and g.group(1) not in ("model", "base", "omin", "omax", "step"):
+        ini[g.group(1)] = float(g.group(2))
+    g = re.match(r"^#   (k_\w+) = (\S+) .*\(estimated error (\S+)\)", line)
+    if g:
+        springs[g.group(1)] = (float(g.group(2)), float(g.group(3)))
+assert ini == m["parameters"], (ini, m["parameters"])
+assert m["unset"] == {}, m["unset"]  # --side and --Iz set every optional one
+for k, (value, error) in springs.items():
+    assert m["springs"][k] == value, k
+    assert abs(m["springs"]["error_" + k] / error - 1) < 0.05, k  # params prints 2 digits
+assert m["springs"]["status"] == "ok" and len(springs) == 3
+b = json.load(open("bad.json"))
+assert b["exit_status"] == 3 and b["springs"] is None and b["unset"] == {"Iz": "follows I1", "side-y": "2R", "side-z": "2R"}
+c = json.load(open("c.json"))
+assert c["model"] is None and c["outputs"] == {"output": "-", "plot": None}
+PY
+  # every command that writes data takes it; a failed run leaves none
+  "$bin" map --vary L --from 0.1 --to 0.2 --count 2 --omax 10 -o /dev/null --meta m.json
+  "$bin" critical --orders 1 -o /dev/null --meta k.json
+  "$bin" asymptotes -q -o /dev/null --meta a.json
+  "$bin" modes --Omega 10 -o /dev/null --meta mo.json
+  "$bin" plate --base circular-plate --branch 1 --Omega 10 --plot pl.svg --meta pl.json
+  for f in m k a mo pl; do python3 -c 'import json, sys; json.load(open(sys.argv[1]))' $f.json || fail "$f.json"; done
+  expect_eq "$(python3 -c 'import json; print(json.load(open("pl.json"))["outputs"]["output"])')" None "plate without -o"
+  ! "$bin" sweep --L -1 --meta x.json 2> /dev/null || fail "bad input ran"
+  "$bin" sweep --omax 1 --meta x.json > /dev/full 2> /dev/null && fail "a full disk passed"
+  [ ! -e x.json ] || fail "a failed run left its meta file"
+}
+
 "case_$name"

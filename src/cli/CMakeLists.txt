@@ -52,7 +52,8 @@ add_executable(perpgyro_cli
   heatmap.cpp
   modes.cpp
   mode_svg.cpp
-  meta.cpp)
+  meta.cpp
+  manual.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 # two unity files of 8 sources: 45 s of compile time instead of 95 s
 if(PERPGYRO_UNITY_CLI)
@@ -65,3 +66,16 @@ endif()
 perpgyro_warnings(perpgyro_cli)
 
 install(TARGETS perpgyro_cli)
+
+# The man page and the bash completion, written by the tool itself from its option tables.
+set(perpgyro_man ${CMAKE_CURRENT_BINARY_DIR}/perpgyro.1)
+set(perpgyro_completion ${CMAKE_CURRENT_BINARY_DIR}/perpgyro.bash)
+add_custom_command(OUTPUT ${perpgyro_man} ${perpgyro_completion}
+  COMMAND perpgyro_cli --man > ${perpgyro_man}
+  COMMAND perpgyro_cli --bash-completion > ${perpgyro_completion}
+  DEPENDS perpgyro_cli
+  COMMENT "Writing perpgyro.1 and perpgyro.bash")
+add_custom_target(perpgyro_manual ALL DEPENDS ${perpgyro_man} ${perpgyro_completion})
+install(FILES ${perpgyro_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${perpgyro_completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME perpgyro)

@@ -66,7 +66,10 @@ std::string usage() {
          two_columns("  -h [ --help ]", 18,
                      "show this help; 'perpgyro <command> --help' lists a command's options",
                      width) +
-         two_columns("  --version", 18, "print the version", width);
+         two_columns("  --version", 18, "print the version", width) +
+         two_columns("  --man", 18, "print the man page perpgyro(1) (roff)", width) +
+         two_columns("  --bash-completion", 18,
+                     "print the bash completion script (source it, or install it)", width);
 }
 
 // The command names, separated by ", " and the last one by `last`.
@@ -154,6 +157,12 @@ int run_command_line(const std::vector<std::string>& argv) {
   if (first == "help") return help(rest);
   if (first == "--version") {
     std::cout << "perpgyro " << perpgyro::version << "\n";
+    return exit_ok;
+  }
+  if (first == "--man" || first == "--bash-completion") {
+    if (!rest.empty())
+      throw UsageError("unexpected argument '" + rest.front() + "' after '" + first + "'");
+    std::cout << (first == "--man" ? man_page() : bash_completion());
     return exit_ok;
   }
   return run(find_command(first), rest);

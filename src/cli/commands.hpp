@@ -32,6 +32,12 @@ std::string provenance(const Settings& s, const std::string& command);
 /// springs with their error estimates, and the outputs, as JSON (meta.cpp).
 std::string meta_json(const Settings& s, Command command, int exit_code);
 
+/// The man page perpgyro(1) in roff, and a bash completion script (commands, options, and the
+/// values of --base, --model, --format and --units): `perpgyro --man`, `--bash-completion`
+/// (manual.cpp), from the same tables as the help.
+std::string man_page();
+std::string bash_completion();
+
 /// Every command, in the top-level help's order.
 const std::vector<CommandSpec>& commands();
 

@@ -615,9 +615,8 @@ std::string to_ini(const Settings& s) {
   return out;
 }
 
-std::string help_text(Command command, const po::options_description* extra) {
-  const unsigned width = help_width();
-  std::ostringstream s;  // the usage line, then the description (filled below)
+std::string help_intro(Command command) {
+  std::ostringstream s;  // the usage line, then the description
   if (command == Command::sweep)
     s << "Usage: perpgyro sweep [options]\n"
          "Computes the eigenfrequency branches omega(Omega) of a model (the perpendicular\n"
@@ -670,7 +669,12 @@ std::string help_text(Command command, const po::options_description* extra) {
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
          "INI file that 'perpgyro sweep --config FILE' reads back.\n";
-  const std::string intro = s.str();
+  return s.str();
+}
+
+std::string help_text(Command command, const po::options_description* extra) {
+  const unsigned width = help_width();
+  const std::string intro = help_intro(command);
   const std::size_t usage_end = intro.find('\n');
   std::ostringstream out;
   out << fill(intro.substr(0, usage_end), width, 4) << fill(intro.substr(usage_end + 1), width);
@@ -688,18 +692,26 @@ std::string help_text(Command command, const po::options_description* extra) {
     options += line.size() > width && line[0] != ' ' ? fill(line, width, 2) : line + '\n';
   out << fill("Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.", width)
       << options;
+  const std::string exits = exit_status_text(command);
+  if (!exits.empty()) out << '\n' << fill(exits, width);
+  return out.str();
+}
+
+std::string exit_status_text(Command command) {
   const std::string exits = "Exit status: 0 done, 1 output write failed, 2 bad input (nothing "
                             "written), 3 ";
   if (command == Command::critical || command == Command::asymptotes)
-    out << '\n' << fill(exits + "some values are not usable (see the status column and stderr).",
-                        width);
-  else if (command == Command::modes || command == Command::plate)
-    out << '\n' << fill(exits + "some branch has no usable mode (see its status).", width);
-  else if (command != Command::params)
-    out << '\n' << fill(exits + "sweep incomplete (some rows have a status other than ok, "
-                                "multiple or ill_conditioned; see the status column and stderr).",
-                        width);
-  return out.str();
+    return exits + "some values are not usable (see the status column and stderr).";
+  if (command == Command::modes || command == Command::plate)
+    return exits + "some branch has no usable mode (see its status).";
+  if (command != Command::params)
+    return exits + "sweep incomplete (some rows have a status other than ok, multiple or "
+                   "ill_conditioned; see the status column and stderr).";
+  return "";
+}
+
+po::options_description command_options(Command command, const po::options_description* extra) {
+  return all_options(command, extra);
 }
 
 void check_parameters(const Parameters<double>& p) {

@@ -145,6 +145,15 @@ std::string fill(const std::string& text, unsigned width, unsigned hang = 0);
 std::string two_columns(const std::string& left, std::size_t column, const std::string& right,
                         unsigned width);
 
+/// The usage line and the description of `perpgyro <command> --help`, unfilled (lines of at
+/// most 90 characters).
+std::string help_intro(Command command);
+/// Its "Exit status: ..." paragraph, unfilled; empty for params.
+std::string exit_status_text(Command command);
+/// Every option of the command, its own (`extra`) among them, in help order.
+boost::program_options::options_description command_options(
+    Command command, const boost::program_options::options_description* extra = nullptr);
+
 /// The option reference printed by `perpgyro <command> --help`.
 std::string help_text(Command command,
                       const boost::program_options::options_description* extra = nullptr);

@@ -16,7 +16,7 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
              model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
              asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
-             beam_mass units meta)
+             beam_mass units meta manual)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})

@@ -1346,4 +1346,50 @@ PY
   [ ! -e x.json ] || fail "a failed run left its meta file"
 }
 
+case_manual() {  # --man and --bash-completion: every command and option, rendered, installed
+  local build
+  build=$(cd "$(dirname "$bin")/../.." && pwd)
+  "$bin" --man > perpgyro.1
+  "$bin" --bash-completion > perpgyro.bash
+  cmp -s perpgyro.1 "$(dirname "$bin")/perpgyro.1" || fail "the built man page is not --man's"
+  cmp -s perpgyro.bash "$(dirname "$bin")/perpgyro.bash" || fail "the built completion differs"
+  if command -v groff > /dev/null; then
+    groff -man -Tutf8 -ww -z perpgyro.1 2> groff.txt
+    [ ! -s groff.txt ] || fail "groff warns: $(head -n 3 groff.txt)"
+  fi
+  # every option of every command's --help is in its man section and its completion list
+  for c in $("$bin" --help | sed -n '/^Commands:/,/^$/s/^  \([a-z]*\) .*/\1/p'); do
+    "$bin" "$c" --help | sed -n 's/^  \(-[a-z] \[ \)\{0,1\}--\([A-Za-z0-9-]*\).*/\2/p' | sort -u > help.txt
+    [ "$(wc -l < help.txt)" -ge 10 ] || fail "$c: too few options in its help"
+    awk -v c="$c" '$0 == ".SS " c { on = 1; next } /^\.S[SH] / { on = 0 }
+      on && /^\\fB\\-\\-/ { sub(/^\\fB\\-\\-/, ""); sub(/\\fR.*/, ""); gsub(/\\-/, "-"); print }' \
+      perpgyro.1 | sort -u > man.txt
+    cmp -s help.txt man.txt || fail "$c: man options differ from --help: $(diff help.txt man.txt | head -n 4)"
+    bash -c 'source ./perpgyro.bash; COMP_WORDS=(perpgyro "$1" --); COMP_CWORD=2; _perpgyro
+      printf "%s\n" "${COMPREPLY[@]}"' _ "$c" | sed 's/^--//' | sort -u > comp.txt
+    cmp -s help.txt comp.txt || fail "$c: completion differs from --help: $(diff help.txt comp.txt | head -n 4)"
+  done
+  complete_words() {  # the completions of a command line whose last word is being typed
+    bash -c 'source ./perpgyro.bash; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _perpgyro
+      printf "%s " "${COMPREPLY[@]}"' _ "$@"
+  }
+  expect_eq "$(complete_words perpgyro sw)" "sweep " "command"
+  expect_eq "$(complete_words perpgyro help m)" "map modes " "help's command"
+  expect_eq "$(complete_words perpgyro sweep --base c)" "clamped circular-plate " "--base"
+  expect_eq "$(complete_words perpgyro map --model p)" "perpendicular parallel " "--model"
+  expect_eq "$(complete_words perpgyro sweep --format "")" "wide long " "--format"
+  expect_eq "$(complete_words perpgyro critical --units "")" "rad/s hz rpm " "--units"
+  expect_eq "$(complete_words perpgyro sweep --n-b)" "--n-branches " "an option"
+  # cmake --install puts both where man and bash-completion look
+  cmake --install "$build" --prefix "$PWD/prefix" > /dev/null
+  cmp -s prefix/share/man/man1/perpgyro.1 perpgyro.1 || fail "installed man page"
+  cmp -s prefix/share/bash-completion/completions/perpgyro perpgyro.bash || fail "installed completion"
+  if command -v man > /dev/null; then
+    MANWIDTH=80 man -l prefix/share/man/man1/perpgyro.1 > man.txt 2> /dev/null
+    grep -q "^       --units NAME" man.txt || fail "man does not render --units"
+  fi
+  ! "$bin" --man extra 2> err.txt || fail "--man took an argument"
+  grep -q "unexpected argument 'extra' after '--man'" err.txt || fail "--man extra: $(cat err.txt)"
+}
+
 "case_$name"

@@ -164,8 +164,14 @@ double largest_deflection(const PlateField<double>& f, int nr, int nt) {
   return umax > 0 ? umax : 1;
 }
 
-// The crest at `phase`, the largest deflection on a grid twice as fine: (r, theta).
-std::pair<double, double> crest(const PlateField<double>& f, double phase, int nr, int nt) {
+// The crest at `phase`, the largest deflection on a grid twice as fine, and whether there is
+// one: a standing pattern passes through a flat plate twice a period (at Ω = 0, say), where the
+// largest "deflection" is rounding and marks nothing.
+struct Crest {
+  double r, theta;
+  bool flat;
+};
+Crest crest(const PlateField<double>& f, double phase, int nr, int nt, double umax) {
   const double a = f.shapes.a, R = f.shapes.R;
   double best = -1e300, bt = 0, br = a;
   for (int i = 0; i <= 2 * nr; ++i)
@@ -174,7 +180,32 @@ std::pair<double, double> crest(const PlateField<double>& f, double phase, int n
       const double v = f.at_phase(r, t, phase);
       if (v > best) best = v, bt = t, br = r;
     }
-  return {br, bt};
+  return {br, bt, !(best > 1e-9 * umax)};
+}
+
+// "ωt = 90°", and " (flat)" where the plate is flat at that phase.
+std::string phase_label(int k, int frames, bool flat) {
+  char lab[64];
+  std::snprintf(lab, sizeof lab, "ωt = %d°%s", static_cast<int>(std::lround(360.0 * k / frames)),
+                flat ? " (flat)" : "");
+  return lab;
+}
+
+// The colour scale of the frames, at (x, y): deflection over the largest of all frames, −1 to 1.
+std::string colour_bar(double x, double y) {
+  constexpr int steps = 31;
+  constexpr double width = 186, height = 10;
+  std::string s = "<g class=\"colour-bar\">\n";
+  for (int i = 0; i < steps; ++i)
+    s += svg::rect("%.1f", x + width * i / steps, y, width / steps + 0.3, height,
+                   " stroke=\"none\" fill=\"" + diverging(-1 + 2.0 * (i + 0.5) / steps) + "\"");
+  s += svg::rect("%.1f", x, y, width, height, " fill=\"none\" stroke=\"black\"");
+  s += text(x, y + height + 13, "\u22121", " text-anchor=\"middle\" font-size=\"11\"");
+  s += text(x + width / 2, y + height + 13, "0", " text-anchor=\"middle\" font-size=\"11\"");
+  s += text(x + width, y + height + 13, "+1", " text-anchor=\"middle\" font-size=\"11\"");
+  s += text(x + width + 12, y + height - 1,
+            "deflection along +x over the largest of all frames", " font-size=\"11\"");
+  return s + "</g>\n";
 }
 
 // The plate's rim, the X-beam's base and the Z-beam's direction (+z, up on the page) on a disc
@@ -198,7 +229,7 @@ std::string travel_text(const PlateField<double>& f) {
 std::string plate_svg(const PlateField<double>& f, int frames, const std::string& title,
                       const std::string& desc) {
   const int cols = std::min(frames, 4), rows = (frames + cols - 1) / cols;
-  const double cell = 220, w = cols * cell, h = rows * cell + 100;
+  const double cell = 220, w = std::max(cols * cell, 560.0), h = rows * cell + 140;
   std::string s = header(w, h, title, desc);
   const double a = f.shapes.a, R = f.shapes.R;
   const int nr = 18, nt = 72;
@@ -227,14 +258,14 @@ std::string plate_svg(const PlateField<double>& f, int frames, const std::string
       }
     s += "</g>\n";
     s += disc_marks(cx, cy, sc, a, R);
-    // the crest: largest deflection at this phase
-    const auto [br, bt] = crest(f, phase, nr, nt);
-    s += circle(cx + sc * br * std::cos(bt), cy - sc * br * std::sin(bt), "4",
-                "fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"");
-    char lab[64];
-    std::snprintf(lab, sizeof lab, "ωt = %d°", static_cast<int>(std::lround(360.0 * k / frames)));
-    s += text(cx, cy + 0.5 * cell - 8, lab, " text-anchor=\"middle\"");
+    // the crest: largest deflection at this phase, if the plate is not flat
+    const Crest c = crest(f, phase, nr, nt, umax);
+    if (!c.flat)
+      s += circle(cx + sc * c.r * std::cos(c.theta), cy - sc * c.r * std::sin(c.theta), "4",
+                  "class=\"crest\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"");
+    s += text(cx, cy + 0.5 * cell - 8, phase_label(k, frames, c.flat), " text-anchor=\"middle\"");
   }
+  s += colour_bar(12, h - 82);
   const std::string travel = travel_text(f);
   s += text(12, h - 40, "Viewed from above (+x): y to the right, z up. Red: deflection along +x, "
                         "blue: along -x; one scale for all frames.", " font-size=\"11\"");
@@ -260,7 +291,7 @@ std::string discrete_animation(const char* attribute, const std::string& values)
 
 std::string plate_animation_svg(const PlateField<double>& f, int frames, const std::string& title,
                                 const std::string& desc) {
-  const double cell = 360, w = 640, h = cell + 130;
+  const double cell = 360, w = 640, h = cell + 170;
   std::string s = header(w, h, title, desc);
   const double a = f.shapes.a, R = f.shapes.R;
   const int nr = 18, nt = 72;
@@ -300,26 +331,30 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
   }
   s += "</g>\n";
   s += disc_marks(cx, cy, sc, a, R);
-  // the crest ring and the phase label, frame by frame
-  std::string xs, ys;
+  // the crest ring (hidden where the plate is flat) and the phase label, frame by frame
+  std::string xs, ys, shown;
+  std::vector<Crest> crests;
   for (int k = 0; k < frames; ++k) {
-    const auto [br, bt] = crest(f, 2 * pi * k / frames, nr, nt);
-    xs += (k ? ";" : "") + num(cx + sc * br * std::cos(bt));
-    ys += (k ? ";" : "") + num(cy - sc * br * std::sin(bt));
+    crests.push_back(crest(f, 2 * pi * k / frames, nr, nt, umax));
+    const Crest& c = crests.back();
+    xs += (k ? ";" : "") + num(cx + sc * c.r * std::cos(c.theta));
+    ys += (k ? ";" : "") + num(cy - sc * c.r * std::sin(c.theta));
+    shown += std::string(k ? ";" : "") + (c.flat ? "hidden" : "visible");
   }
   s += "<circle class=\"crest\" cx=\"" + xs.substr(0, xs.find(';')) + "\" cy=\"" +
        ys.substr(0, ys.find(';')) + "\" r=\"5\" fill=\"none\" stroke=\"black\" "
-       "stroke-width=\"1.5\">" + discrete_animation("cx", xs) + discrete_animation("cy", ys) +
-       "</circle>\n";
+       "stroke-width=\"1.5\" visibility=\"" + shown.substr(0, shown.find(';')) + "\">" +
+       discrete_animation("cx", xs) + discrete_animation("cy", ys) +
+       discrete_animation("visibility", shown) + "</circle>\n";
   for (int k = 0; k < frames; ++k) {
     std::string vis;
     for (int m = 0; m < frames; ++m) vis += std::string(m ? ";" : "") + (m == k ? "visible" : "hidden");
-    char lab[64];
-    std::snprintf(lab, sizeof lab, "ωt = %d°", static_cast<int>(std::lround(360.0 * k / frames)));
     s += "<text class=\"phase\" x=\"" + num(cx) + "\" y=\"" + num(cy + 0.5 * cell - 4) +
          "\" text-anchor=\"middle\" visibility=\"" + (k == 0 ? "visible" : "hidden") + "\">" +
-         svg::escape(lab) + discrete_animation("visibility", vis) + "</text>\n";
+         svg::escape(phase_label(k, frames, crests[static_cast<std::size_t>(k)].flat)) +
+         discrete_animation("visibility", vis) + "</text>\n";
   }
+  s += colour_bar(12, h - 96);
   const std::string travel = travel_text(f);
   char per[96];
   std::snprintf(per, sizeof per, "One period in 3 s, %d phases; ", frames);

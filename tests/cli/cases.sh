@@ -650,6 +650,24 @@ case_plate_outputs() {  # the polar-grid CSV and the SVG, written atomically
   grep -q "<svg" c.svg || fail "no SVG"
   grep -q "<title>Plate under branch 3 ([0-9.]* rad/s), Ω = 400 rad/s, circular-plate base" c.svg ||
     fail "the plate plot's title: $(grep -o '<title>[^<]*' c.svg)"
+  # a colour bar from -1 to +1 of the largest deflection; at Omega = 0 (a standing pattern) no
+  # crest on the two flat frames
+  "$bin" plate --base circular-plate --Omega 0 --branch 1 --frames 4 --plot z.svg
+  python3 - c.svg z.svg <<'PY' || fail "the plate plot's colour bar or crests"
+import sys, xml.dom.minidom
+for name, crests in ((sys.argv[1], 6), (sys.argv[2], 2)):
+    doc = xml.dom.minidom.parse(name)
+    bar = [g for g in doc.getElementsByTagName("g") if g.getAttribute("class") == "colour-bar"]
+    assert len(bar) == 1, name
+    assert len(bar[0].getElementsByTagName("rect")) == 32, name  # 31 swatches and the frame
+    labels = [t.firstChild.data for t in bar[0].getElementsByTagName("text")]
+    assert labels[:3] == ["\u22121", "0", "+1"], labels
+    found = [c for c in doc.getElementsByTagName("circle") if c.getAttribute("class") == "crest"]
+    assert len(found) == crests, (name, len(found))
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+assert "ωt = 90° (flat)" in texts and "ωt = 270° (flat)" in texts and "ωt = 180°" in texts
+PY
+  render z.svg
 }
 
 case_sweep_whirl() {  # whirl columns: the modes command's labels; Omega = 0 flat; -Omega alike
@@ -740,8 +758,10 @@ pz = complex(float(row["base_phiz_re"]), float(row["base_phiz_im"]))
 py = complex(float(row["base_phiy_re"]), float(row["base_phiy_im"]))
 sense = 1 if (pz * py.conjugate()).imag > 0 else -1
 ring = [c for c in doc.getElementsByTagName("circle") if c.getAttribute("class") == "crest"][0]
-xs, ys = ([float(v) for v in a.getAttribute("values").split(";")]
-          for a in ring.getElementsByTagName("animate"))
+ring_anim = {a.getAttribute("attributeName"): a.getAttribute("values")
+             for a in ring.getElementsByTagName("animate")}
+xs, ys = ([float(v) for v in ring_anim[k].split(";")] for k in ("cx", "cy"))
+assert ring_anim["visibility"] == ";".join(["visible"] * frames), ring_anim["visibility"]
 rim = max(doc.getElementsByTagName("circle"), key=lambda c: float(c.getAttribute("r")))
 cx, cy = float(rim.getAttribute("cx")), float(rim.getAttribute("cy"))
 ang = [math.atan2(-(y - cy), x - cx) for x, y in zip(xs, ys)]
@@ -749,6 +769,19 @@ steps = [(ang[(k + 1) % frames] - ang[k] + math.pi) % (2 * math.pi) - math.pi fo
 # never backwards, one full turn per period (a flat tilt orbit makes the crest dwell and jump)
 assert all(s * sense >= 0 for s in steps), (sense, steps)
 assert abs(sum(steps) - 2 * math.pi * sense) < 1e-9, (sense, steps)
+PY
+  # at Omega = 0 the pattern stands (the mode is real, its largest junction unknown 1): the plate
+  # is flat at 90 and 270 degrees, where no crest is marked
+  "$bin" plate --base circular-plate --Omega 0 --branch 1 --frames 4 --animate --plot s.svg
+  python3 - s.svg <<'PY' || fail "the standing pattern's crest"
+import sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+ring = [c for c in doc.getElementsByTagName("circle") if c.getAttribute("class") == "crest"][0]
+vis = [a.getAttribute("values") for a in ring.getElementsByTagName("animate")
+       if a.getAttribute("attributeName") == "visibility"]
+assert vis == ["visible;hidden;visible;hidden"], vis
+phases = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.getAttribute("class") == "phase"]
+assert phases == ["ωt = 0°", "ωt = 90° (flat)", "ωt = 180°", "ωt = 270° (flat)"], phases
 PY
   # the frame grid for comparison is several times larger
   "$bin" plate --base circular-plate --Omega 400 --branch 1 --frames 12 --plot g.svg

@@ -53,7 +53,8 @@ add_executable(perpgyro_cli
   modes.cpp
   mode_svg.cpp
   meta.cpp
-  manual.cpp)
+  manual.cpp
+  plot.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
 # two unity files of 8 sources: 45 s of compile time instead of 95 s
 if(PERPGYRO_UNITY_CLI)

@@ -41,6 +41,10 @@ const std::vector<CommandSpec>& commands() {
        "the plate's deflection under one mode (plate bases); SVG colour maps over\n"
        "a period with --plot FILE, the field on a polar grid with -o FILE",
        9, plate_options, run_plate},
+      {"plot", Command::plot,
+       "overlay the branches of CSV files from sweep or compare in one plot\n"
+       "(perpgyro plot a.csv b.csv --plot ab.svg)",
+       9, plot_options, run_plot},
   };
   return table;
 }

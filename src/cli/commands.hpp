@@ -52,6 +52,7 @@ boost::program_options::options_description map_options();
 boost::program_options::options_description critical_options();
 boost::program_options::options_description modes_options();
 boost::program_options::options_description plate_options();
+boost::program_options::options_description plot_options();
 int run_sweep(const Settings& s);
 int run_compare(const Settings& s);
 int run_params(const Settings& s);
@@ -60,5 +61,6 @@ int run_asymptotes(const Settings& s);
 int run_map(const Settings& s);
 int run_modes(const Settings& s);
 int run_plate(const Settings& s);
+int run_plot(const Settings& s);
 
 }  // namespace perpgyro::cli

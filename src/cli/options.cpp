@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -333,6 +334,21 @@ po::options_description model_options(bool with_model = true, bool with_grid = t
 }
 
 po::options_description io_options(Command command) {
+  if (command == Command::plot) {  // no parameters: it draws what other commands wrote
+    po::options_description io = option_group("Output");
+    io.add_options()("plot", text("FILE"), "required: the drawing, .svg, .png or .pdf")(
+        "omega-range", text("LO:HI"),
+        "the omega axis, in the files' unit, 0 <= LO < HI (default: fitted to the branches "
+        "drawn)")("show-branches", text("LIST"),
+                  "the branches to draw, as 1-3,6 (default: all), of every file")(
+        "inset", text("OMIN:OMAX:WMIN:WMAX"),
+        "draw the window Omega = OMIN..OMAX, omega = WMIN..WMAX (the files' unit) zoomed "
+        "inside the plot")("title", text("TEXT"), "the plot's title (default: the files' names)")(
+        "legend", text("none|auto|LABELS"),
+        "the legend: none, auto (default: --labels, the meta files' differences, or the file "
+        "names), or its entries as A,B,... (one per file and model)")("help,h", "show this help");
+    return io;
+  }
   const bool writes = command != Command::params;
   const bool sweeps = command == Command::sweep || command == Command::compare;
   po::options_description io = option_group(writes ? "Input and output" : "Input");
@@ -411,11 +427,17 @@ std::string command_name(Command command) {
          : command == Command::asymptotes ? "perpgyro asymptotes"
          : command == Command::modes      ? "perpgyro modes"
          : command == Command::plate      ? "perpgyro plate"
+         : command == Command::plot       ? "perpgyro plot"
                                           : "perpgyro params";
 }
 
 po::options_description all_options(Command command, const po::options_description* extra) {
   po::options_description all = option_group();
+  if (command == Command::plot) {
+    if (extra) all.add(*extra);
+    all.add(io_options(command));
+    return all;
+  }
   all.add(model_options(command != Command::compare,
                         command != Command::modes && command != Command::plate));
   if (extra) all.add(*extra);
@@ -467,6 +489,20 @@ void validate(const Settings& s) {
 Settings settings_from(const po::variables_map& vm, Command command) {
   auto get = [&](const char* key) { return vm[key].as<std::string>(); };
   Settings s;
+  if (command == Command::plot) {
+    if (vm.count("input")) s.inputs = vm["input"].as<std::vector<std::string>>();
+    if (s.inputs.empty())
+      throw UsageError("plot needs one or more CSV files, e.g. 'perpgyro plot a.csv b.csv "
+                       "--plot ab.svg'");
+    if (!vm.count("plot")) throw UsageError("plot needs --plot FILE (.svg, .png or .pdf)");
+    s.plot = get("plot");
+    s.model.reset();
+    // the window's Omega is checked against the files' grid once they are read
+    Grid<double> any;
+    any.omin = -std::numeric_limits<double>::max(), any.omax = std::numeric_limits<double>::max();
+    s.style = parse_plot_style(vm, true, any, Units::rad_s);
+    return s;
+  }
   if (command == Command::compare)
     s.model.reset();
   else
@@ -665,6 +701,13 @@ std::string help_intro(Command command) {
          "phases of one period (--plot), and writes the complex field on a polar grid as CSV\n"
          "(-o): r,theta,y,z,u_re,u_im, the deflection at phase wt being\n"
          "u_re cos(wt) - u_im sin(wt).\n";
+  else if (command == Command::plot)
+    s << "Usage: perpgyro plot A.csv [B.csv ...] --plot OUT [--labels a,b,...] [options]\n"
+         "Overlays the branches of CSV files written by sweep or compare (wide or long, any\n"
+         "--units, all in one unit and on one Omega grid) in one Campbell diagram, one colour\n"
+         "and line style per file and model. The legend takes --labels, else the parameters in\n"
+         "which the files' meta files (A.json beside A.csv, from --meta) differ, else the\n"
+         "file names.\n";
   else
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"
@@ -690,8 +733,9 @@ std::string help_text(Command command, const po::options_description* extra) {
   options.clear();
   for (std::string line; std::getline(lines, line);)
     options += line.size() > width && line[0] != ' ' ? fill(line, width, 2) : line + '\n';
-  out << fill("Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.", width)
-      << options;
+  if (command != Command::plot)
+    out << fill("Defaults are the paper's Table 1 with L = 0.5 m; SI units throughout.", width);
+  out << options;
   const std::string exits = exit_status_text(command);
   if (!exits.empty()) out << '\n' << fill(exits, width);
   return out.str();
@@ -704,6 +748,8 @@ std::string exit_status_text(Command command) {
     return exits + "some values are not usable (see the status column and stderr).";
   if (command == Command::modes || command == Command::plate)
     return exits + "some branch has no usable mode (see its status).";
+  if (command == Command::plot)
+    return "Exit status: 0 done, 1 output write failed, 2 bad input (nothing written).";
   if (command != Command::params)
     return exits + "sweep incomplete (some rows have a status other than ok, multiple or "
                    "ill_conditioned; see the status column and stderr).";
@@ -732,7 +778,14 @@ void validate_settings(const Settings& s) { validate(s); }
 
 std::optional<Settings> parse(Command command, const std::vector<std::string>& args,
                               const po::options_description* extra) {
-  const po::options_description options = all_options(command, extra);
+  po::options_description options = all_options(command, extra);
+  po::positional_options_description positional;
+  if (command == Command::plot) {  // the input files: positional, not listed as an option
+    po::options_description inputs;
+    inputs.add_options()("input", po::value<std::vector<std::string>>());
+    options.add(inputs);
+    positional.add("input", -1);
+  }
   po::variables_map vm;
   try {
     // No abbreviations: a shortened name would silently change meaning as options are added.
@@ -740,7 +793,7 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
         po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
     po::store(po::command_line_parser(args)
                   .options(options)
-                  .positional(po::positional_options_description())
+                  .positional(positional)
                   .style(style)
                   .run(),
               vm);

@@ -44,7 +44,7 @@ class UsageError : public std::runtime_error {
   }
 };
 
-enum class Command { sweep, compare, params, critical, asymptotes, map, modes, plate };
+enum class Command { sweep, compare, params, critical, asymptotes, map, modes, plate, plot };
 enum class Format { wide, long_ };
 
 /// The unit of every Ω and ω a command writes (--units): rad/s, the default, Hz or rpm, as
@@ -95,6 +95,7 @@ struct Settings {
   Units units = Units::rad_s;  ///< what the outputs' Ω and ω are written in
   std::string meta;  ///< --meta FILE: the run's provenance as JSON; empty: none
   std::vector<std::string> command_line;  ///< "perpgyro", the command and its arguments
+  std::vector<std::string> inputs;  ///< plot: the CSV files to draw
   /// Everything parsed, for the command's own options (the `extra` of `parse`).
   boost::program_options::variables_map values;
 };

@@ -16,7 +16,7 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
              model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_disc
              asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
-             beam_mass units meta manual)
+             beam_mass units meta manual plot_overlay)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -200,9 +200,9 @@ cli_bad(crossings_is_output_dot "--crossings and --output name the same file"
 
 # The command table: every command named by the unknown-command errors; help CMD.
 cli_bad(unknown_command_lists_all
-        "(commands: sweep, compare, map, params, critical, asymptotes, modes, plate)" frobnicate)
+        "(commands: sweep, compare, map, params, critical, asymptotes, modes, plate, plot)" frobnicate)
 cli_bad(option_before_command
-        "expected a command (sweep, compare, map, params, critical, asymptotes, modes or plate)"
+        "expected a command (sweep, compare, map, params, critical, asymptotes, modes, plate or plot)"
         --frobnicate)
 cli_bad(help_unknown_command "unknown command 'swep'" help swep)
 cli_bad(help_extra_argument "unexpected argument 'extra' after 'perpgyro help sweep'"
@@ -255,6 +255,23 @@ cli_bad(meta_dash "--meta needs a file name" sweep --meta -)
 cli_bad(meta_is_output "--meta and --output name the same file 'x.csv'" sweep -o x.csv --meta x.csv)
 cli_bad(meta_is_plot "--meta and --plot name the same file './x.svg'" sweep --plot x.svg --meta ./x.svg)
 cli_bad(meta_unwritable "--meta: cannot write 'no-such-dir/m.json'" critical --orders 1 --meta no-such-dir/m.json)
+
+# plot: bad input (good input: cases.sh plot_overlay).
+cli_bad(plot_no_files "plot needs one or more CSV files" plot --plot x.svg)
+cli_bad(plot_no_plot "plot needs --plot FILE" plot ${data}/sweep_short.csv)
+cli_bad(plot_missing "plot: cannot read 'missing.csv': No such file or directory"
+        plot missing.csv --plot x.svg)
+cli_bad(plot_directory "plot: cannot read" plot @SRC@/tests --plot x.svg)
+cli_bad(plot_not_a_sweep "its first column is 'L', not Omega" plot ${data}/map_short.csv --plot x.svg)
+cli_bad(plot_garbage "line 3: 'abc' is not a number" plot ${data}/garbage.csv --plot x.svg)
+cli_bad(plot_ragged "line 2: 3 fields, the header has 8" plot ${data}/ragged.csv --plot x.svg)
+cli_bad(plot_units "is in Hz" plot ${data}/sweep_short.csv ${data}/sweep_short_hz.csv --plot x.svg)
+cli_bad(plot_labels "--labels gives 1 labels for 2 files"
+        plot ${data}/sweep_short.csv ${data}/sweep_short.csv --labels a --plot x.svg)
+cli_bad(plot_inset "--inset: the window's Omega must lie within the files' (0 to 2)"
+        plot ${data}/sweep_short.csv --inset 5:6:1:2 --plot x.svg)
+cli_bad(plot_same_file "name the same file" plot ${data}/sweep_short.csv --plot ${data}/sweep_short.csv)
+cli_bad(plot_option "unknown option '--L'" plot ${data}/sweep_short.csv --L 1 --plot x.svg)
 
 # The junction angle: good input (cases.sh junction_angle) and bad.
 add_test(NAME cli.junction_angle

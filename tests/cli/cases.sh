@@ -1393,7 +1393,7 @@ case_manual() {  # --man and --bash-completion: every command and option, render
   # every option of every command's --help is in its man section and its completion list
   for c in $("$bin" --help | sed -n '/^Commands:/,/^$/s/^  \([a-z]*\) .*/\1/p'); do
     "$bin" "$c" --help | sed -n 's/^  \(-[a-z] \[ \)\{0,1\}--\([A-Za-z0-9-]*\).*/\2/p' | sort -u > help.txt
-    [ "$(wc -l < help.txt)" -ge 10 ] || fail "$c: too few options in its help"
+    [ "$(wc -l < help.txt)" -ge 6 ] || fail "$c: too few options in its help"
     awk -v c="$c" '$0 == ".SS " c { on = 1; next } /^\.S[SH] / { on = 0 }
       on && /^\\fB\\-\\-/ { sub(/^\\fB\\-\\-/, ""); sub(/\\fR.*/, ""); gsub(/\\-/, "-"); print }' \
       perpgyro.1 | sort -u > man.txt
@@ -1423,6 +1423,60 @@ case_manual() {  # --man and --bash-completion: every command and option, render
   fi
   ! "$bin" --man extra 2> err.txt || fail "--man took an argument"
   grep -q "unexpected argument 'extra' after '--man'" err.txt || fail "--man extra: $(cat err.txt)"
+}
+
+case_plot_overlay() {  # plot A.csv B.csv: the files' branches as sweep --plot draws them
+  "$bin" sweep --L 0.5 -o a.csv --meta a.json --plot a.svg -q
+  "$bin" sweep --L 0.1 -o b.csv --meta b.json -q
+  "$bin" sweep --L 0.5 --format long -o al.csv -q
+  "$bin" sweep --units hz -o h.csv --plot h.svg -q
+  "$bin" compare --omax 800 -o c.csv -q
+  "$bin" plot a.csv --plot pa.svg
+  "$bin" plot al.csv --plot pl.svg
+  "$bin" plot h.csv --plot ph.svg
+  "$bin" plot a.csv b.csv --plot ab.svg --omega-range 0:1000 --inset 40:70:45:56
+  "$bin" plot c.csv --plot pc.svg
+  cp a.csv x.csv && cp b.csv y.csv  # no meta files: the names
+  "$bin" plot x.csv y.csv --plot xy.svg
+  "$bin" plot x.csv y.csv --labels "first,second" --plot lab.png
+  head -c 8 lab.png | od -An -c | grep -q "P   N   G" || fail "PNG"
+  python3 - <<'PY' || fail "the overlays"
+import xml.dom.minidom
+def doc(name):
+    return xml.dom.minidom.parse(name)
+def paths(name):
+    return [p.getAttribute("d") for p in doc(name).getElementsByTagName("path")
+            if p.getAttribute("class") == "branch"]
+def texts(name):
+    return [t.firstChild.data for t in doc(name).getElementsByTagName("text") if t.firstChild]
+def points(d):
+    return [tuple(map(float, p.split(","))) for p in d.replace("M", " ").replace("L", " ").split()]
+# one file: exactly the branches sweep --plot drew from the same numbers, wide or long
+assert paths("pa.svg") == paths("a.svg") and len(paths("a.svg")) == 6
+assert paths("pl.svg") == paths("a.svg")
+# a file in Hz: the sweep's Hz plot, to the last printed digit of the page (0.1), its axes
+assert len(paths("ph.svg")) == len(paths("h.svg")) == 6
+for p, q in zip(paths("ph.svg"), paths("h.svg")):
+    assert len(points(p)) == len(points(q)) > 1000
+    assert all(abs(x - u) < 0.11 and abs(y - v) < 0.11 for (x, y), (u, v) in zip(points(p), points(q)))
+assert "gyricity \u03a9 [Hz]" in texts("ph.svg")
+# two files: 12 branches, one entry each, named by the parameter their meta files differ in
+t = texts("ab.svg")
+assert len(paths("ab.svg")) == 12 and "L = 0.5 m" in t and "L = 0.1 m" in t, t
+assert "1000" in t and "5000" not in t  # --omega-range
+assert sum("inset-branch" in p.getAttribute("class") for p in doc("ab.svg").getElementsByTagName("path")) == 12
+# compare's two models: 11 branches, named
+assert len(paths("pc.svg")) == 11 and "c perpendicular" in texts("pc.svg") and "c parallel" in texts("pc.svg")
+assert "x" in texts("xy.svg") and "y" in texts("xy.svg")
+PY
+  render ab.svg
+  # the files must agree: one unit, one grid, tables of sweep or compare
+  local rc=0
+  "$bin" sweep --omax 100 -o short.csv -q
+  "$bin" plot a.csv short.csv --plot z.svg 2> e1.txt || rc=$?
+  expect_eq "$rc" 2 "two grids"
+  grep -q "short.csv's Omega grid differs from a.csv's" e1.txt || fail "grid message: $(cat e1.txt)"
+  [ ! -e z.svg ] || fail "a refused plot was written"
 }
 
 "case_$name"

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "svg_doc.hpp"
 
@@ -93,6 +95,45 @@ void MapPlot::add(std::size_t row, std::size_t column, double param, double gyri
                                      : std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+
+// A label's extent on the page, conservatively: 0.6 em per character of its 9-unit text.
+struct Box {
+  double x0, y0, x1, y1;
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+// One label for a contour level at the midpoint of one of its segments: the one nearest a
+// place along the plot that differs from level to level and branch to branch (the golden
+// ratio's steps spread them), among those whose label overlaps no label already placed and
+// stays inside the plot; none if there is no such segment.
+std::string contour_label(const std::vector<std::array<double, 2>>& mids, const std::string& value,
+                          const char* colour, int branch, int level, std::vector<Box>& placed) {
+  if (mids.empty()) return "";
+  const double phase = std::fmod(0.618034 * level + 0.29 * branch, 1.0);
+  const double target = left + (right - left) * (0.12 + 0.76 * phase);
+  std::vector<std::size_t> order(mids.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::abs(mids[a][0] - target) < std::abs(mids[b][0] - target);
+  });
+  const double half_w = 0.6 * 9 * static_cast<double>(value.size()) / 2 + 1, half_h = 5.5;
+  for (std::size_t i : order) {
+    const Box b{mids[i][0] - half_w, mids[i][1] - half_h, mids[i][0] + half_w, mids[i][1] + half_h};
+    if (b.x0 < left || b.x1 > right || b.y0 < top || b.y1 > bottom) continue;
+    if (std::any_of(placed.begin(), placed.end(), [&](const Box& o) { return o.overlaps(b); }))
+      continue;
+    placed.push_back(b);
+    return "<text class=\"contour-label\" x=\"" + num(mids[i][0]) + "\" y=\"" +
+           num(mids[i][1] + 3) + "\" text-anchor=\"middle\" font-size=\"9\" fill=\"" + colour +
+           "\" stroke=\"#fff\" stroke-width=\"2.5\" paint-order=\"stroke\">" + value +
+           "</text>\n";
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string MapPlot::svg(const std::string& title, const std::string& desc) const {
   // a single value gets an axis of ±10% around it (±1 around 0), so that a positive
   // parameter keeps a positive axis
@@ -163,8 +204,11 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
                                                   units_label(axes_.units) + "]",
                 " transform=\"rotate(-90 " + num(lx) + " " + num(mid) + ")\"");
   } else {
-    // Contour lines of every branch, by marching squares on the kept cells' centres.
+    // Contour lines of every branch, by marching squares on the kept cells' centres, each level
+    // labelled once where its label overlaps no other (drawn after every line)
     int row = 0;
+    std::string labels;
+    std::vector<Box> placed;
     for (int k = 0; k < branches_; ++k) {
       double lo = HUGE_VAL, hi = -HUGE_VAL;
       for (std::size_t r = 0; r < kept_rows_; ++r)
@@ -178,6 +222,7 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
       const double first = std::ceil(lo / step);
       for (int level = 0; (first + level) * step < hi; ++level) {
         const double v = (first + level) * step;
+        std::vector<std::array<double, 2>> mids;  // the level's segments' midpoints
         for (std::size_t r = 0; r + 1 < kept_rows_; ++r)
           for (std::size_t c = 0; c + 1 < kept_columns_; ++c) {
             const double z[4] = {value(r, c, k), value(r, c + 1, k), value(r + 1, c + 1, k),
@@ -199,10 +244,13 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
                 ++n;
               }
             }
-            for (int i = 0; i + 1 < n; i += 2)  // 2 or 4 crossings: one or two segments
+            for (int i = 0; i + 1 < n; i += 2) {  // 2 or 4 crossings: one or two segments
               d += "M" + num(cx[i]) + "," + num(cy[i]) + "L" +
                    num(cx[i + 1]) + "," + num(cy[i + 1]);
+              mids.push_back({(cx[i] + cx[i + 1]) / 2, (cy[i] + cy[i + 1]) / 2});
+            }
           }
+        labels += contour_label(mids, num("%g", v), stroke, k, level, placed);
       }
       out += "<path class=\"contour\" stroke=\"" + std::string(stroke) + "\" d=\"" + d + "\"/>\n";
       const double ly = top + 10 + 36 * row++;
@@ -213,6 +261,7 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
                   "every " + num("%g", step) + " " + units_label(axes_.units),
                   " font-size=\"11\"");
     }
+    out += labels;
   }
   // axes on top of the cells
   out += svg::rect("%g", left, top, right - left, bottom - top, " fill=\"none\" class=\"axis\"") +

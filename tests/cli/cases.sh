@@ -621,6 +621,33 @@ c = xml.dom.minidom.parse(sys.argv[2])
 paths = [p for p in c.getElementsByTagName("path") if p.getAttribute("class") == "contour"]
 assert len(paths) == 6, f"{len(paths)} contour paths"
 assert all(p.getAttribute("d").startswith("M") for p in paths)
+# each level's label: a multiple of its branch's step (the legend's "every S"), at the middle
+# of one of that branch's segments, inside the plot, overlapping no other label
+texts = [t for t in c.getElementsByTagName("text")]
+steps = [float(t.firstChild.data.split()[1]) for t in texts if t.firstChild and t.firstChild.data.startswith("every ")]
+assert len(steps) == 6, steps
+labels = [t for t in texts if t.getAttribute("class") == "contour-label"]
+assert len(labels) >= 6, len(labels)
+frame = max((r for r in c.getElementsByTagName("rect") if r.getAttribute("fill") == "none"),
+            key=lambda r: float(r.getAttribute("width")))
+fx, fy = float(frame.getAttribute("x")), float(frame.getAttribute("y"))
+fw, fh = float(frame.getAttribute("width")), float(frame.getAttribute("height"))
+boxes, seen = [], set()
+for t in labels:
+    k = [p.getAttribute("stroke") for p in paths].index(t.getAttribute("fill"))
+    seen.add(k)
+    v, x, y = float(t.firstChild.data), float(t.getAttribute("x")), float(t.getAttribute("y")) - 3
+    assert abs(v / steps[k] - round(v / steps[k])) < 1e-9, (v, steps[k])
+    d = paths[k].getAttribute("d").replace("M", " ").replace("L", " ").split()
+    pts = [tuple(map(float, q.split(","))) for q in d]
+    mids = [((a[0] + b[0]) / 2, (a[1] + b[1]) / 2) for a, b in zip(pts[::2], pts[1::2])]
+    assert min((mx - x) ** 2 + (my - y) ** 2 for mx, my in mids) < 0.2 ** 2, (v, x, y)
+    w = 0.6 * 9 * len(t.firstChild.data) / 2
+    box = (x - w, y - 4.5, x + w, y + 4.5)
+    assert fx <= box[0] and box[2] <= fx + fw and fy <= box[1] and box[3] <= fy + fh, box
+    assert not any(b[0] < box[2] and box[0] < b[2] and b[1] < box[3] and box[1] < b[3] for b in boxes)
+    boxes.append(box)
+assert len(seen) == 6, seen  # every branch labelled
 PY
 }
 

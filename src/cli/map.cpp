@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <type_traits>
 #include <perpgyro/model/ex_ctbc.hpp>
 #include <perpgyro/model/parallel.hpp>
 #include <string>
@@ -41,7 +42,11 @@ const po::options_description& axis_options() {
         "log", po::bool_switch(), "space the values geometrically (--from, --to > 0)")(
         "branch", po::value<std::string>()->value_name("K"),
         "the branch the --plot colour map shows (default 1)")(
-        "contours", po::bool_switch(), "--plot draws every branch as contour lines instead");
+        "contours", po::bool_switch(), "--plot draws every branch as contour lines instead")(
+        "n-branches", po::value<std::string>()->value_name("N"),
+        "the N lowest branches, 1..200 (default: the model's all, six with beams with mass); "
+        "more than the massless model's need beams with mass (--rho-x, --rho-z, or --vary "
+        "rho-x or rho-z)");
     return o;
   }();
   return d;
@@ -68,20 +73,20 @@ double number(const po::variables_map& vm, const char* key) {
   return x;
 }
 
-// The parameter axis, every value checked as a full parameter set before anything is written.
-Axis parse_axis(const Settings& s, int branches) {
+// The parameter axis, every value checked as a full parameter set (and by `check`) before
+// anything is written.
+template <class Check>
+Axis parse_axis(const Settings& s, int branches, Check&& check) {
   const po::variables_map& vm = s.values;
   std::vector<std::string> names;
-  // the beam densities are the sweep's alone (the map's solvers are massless)
-  for (const ParamOption& o : param_options())
-    if (!o.beam_mass) names.push_back(o.option);
+  for (const ParamOption& o : param_options()) names.push_back(o.option);
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : "|") + n;
   if (!vm.count("vary")) throw UsageError("--vary is required: one of " + list);
   const std::string name = get(vm, "vary");
   Axis a;
   for (const ParamOption& o : param_options())
-    if (name == o.option && !o.beam_mass) a.option = &o;
+    if (name == o.option) a.option = &o;
   if (!a.option)
     throw UsageError("--vary must be one of " + list + ", got '" + name + "'" +
                      suggestion(name, names));
@@ -117,6 +122,7 @@ Axis parse_axis(const Settings& s, int branches) {
     a.option->set(probe.params, v);
     try {
       validate_settings(probe);
+      check(probe.params);
     } catch (const UsageError& e) {
       throw UsageError("--vary " + name + " = " + shortest(v) + " (value " + std::to_string(j + 1) +
                        " of " + std::to_string(count) + "): " + e.what());
@@ -126,10 +132,13 @@ Axis parse_axis(const Settings& s, int branches) {
   return a;
 }
 
-template <class SolverT>
-int run_model(const Settings& s, const std::string& model_title) {
-  constexpr int branches = SolverT::branches;
-  const Axis axis = parse_axis(s, branches);
+// The map of `branches` branches, each value's solver made by make(parameters): the model's
+// massless solver (its lowest `shown`, all when 0), or MassiveBranches. `check` refuses a value
+// its solver cannot take, before anything is written.
+template <class Make, class Check>
+int run_model(const Settings& s, const std::string& model_title, int branches, int shown,
+              Make&& make, Check&& check) {
+  const Axis axis = parse_axis(s, branches, check);
   CommandOutputs out(s.output, s.plot);
 
   const std::string name = axis.option->option;
@@ -147,10 +156,11 @@ int run_model(const Settings& s, const std::string& model_title) {
     const double v = axis.values[j];
     Parameters<double> p = s.params;
     axis.option->set(p, v);
-    const SolverT solver(p);  // once per parameter value
+    const auto solver = make(p);  // once per parameter value
     csv.set_lead(shortest(v));
     report.set_place(name + " = " + shortest(v) + ", ");
-    SolverTuple<SolverT> sources(solver);
+    SolverTuple<std::decay_t<decltype(solver)>> sources(solver);
+    sources.limit_branches(shown);
     sweep_blocks(s.grid, s.threads, sources, csv, nullptr, &progress,
                  [&](std::size_t i, double gyricity, const RootsView* views) {
                    report.add(gyricity, views, &progress);
@@ -175,9 +185,37 @@ int run_model(const Settings& s, const std::string& model_title) {
 po::options_description map_options() { return axis_options(); }
 
 int run_map(const Settings& s) {
+  const int shown = branch_request(s);
+  // beams with mass: a density given, or varied
+  const ParamOption* varied =
+      s.values.count("vary") ? find_parameter(s.values["vary"].as<std::string>()) : nullptr;
+  if (!s.params.massless_beams() || (varied && varied->beam_mass)) {
+    if (s.model != Model::perpendicular)
+      throw UsageError("--rho-x and --rho-z (beams with mass) are solved for --model "
+                       "perpendicular only so far, got '" + std::string(to_string(*s.model)) + "'");
+    const int n = shown > 0 ? shown : 6;
+    return run_model(
+        s, "Perpendicular gyroscope, beams with mass", n, 0,
+        [n](const Parameters<double>& p) {
+          try {
+            return MassiveBranches<double>(p, n);
+          } catch (const ParameterError& e) {
+            throw UsageError(option_message(e));
+          }
+        },
+        [n](const Parameters<double>& p) {
+          if (p.massless_beams() && n > 6)
+            throw UsageError("massless beams have 6 branches, --n-branches " +
+                             std::to_string(n) + " needs a density > 0");
+        });
+  }
   return visit_model(*s.model, [&](auto m) {
+    using SolverT = ModelSolver<double, decltype(m)::value>;
     using Traits = ModelTraits<decltype(m)::value>;
-    return run_model<ModelSolver<double, decltype(m)::value>>(s, Traits::title);
+    check_massless_branches(shown, SolverT::branches, Traits::name);
+    return run_model(
+        s, Traits::title, shown > 0 ? shown : SolverT::branches, shown,
+        [](const Parameters<double>& p) { return SolverT(p); }, [](const Parameters<double>&) {});
   });
 }
 

@@ -548,6 +548,20 @@ Settings settings_from(const po::variables_map& vm, Command command) {
 
 }  // namespace
 
+int branch_request(const Settings& s) {
+  if (!s.values.count("n-branches")) return 0;
+  return static_cast<int>(parse_integer("n-branches", s.values["n-branches"].as<std::string>(), 1,
+                                        max_massive_branches, "branches computed and written"));
+}
+
+void check_massless_branches(int shown, int all, const char* model) {
+  if (shown > all)
+    throw UsageError("--n-branches " + std::to_string(shown) + ": massless beams have " +
+                     std::to_string(all) + " branches (--model " + model +
+                     "), so it must be in [1, " + std::to_string(all) +
+                     "]; more need beams with mass (--rho-x, --rho-z)");
+}
+
 double in_units(double rad_per_s, Units u) {
   constexpr double two_pi = 6.283185307179586476925286766559;
   switch (u) {
@@ -818,12 +832,14 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
   validate(s);
   // beams with mass: the sweep's solver has them; every other command's route would refuse
   // the density deep inside (model_system), so say so here, before anything is written
-  if (!s.params.massless_beams() && command != Command::sweep && command != Command::params) {
+  if (!s.params.massless_beams() && command != Command::sweep && command != Command::map &&
+      command != Command::params) {
     const bool x = s.params.rho_x != 0;
     throw UsageError(std::string(x ? "--rho-x " : "--rho-z ") +
                      shortest(x ? s.params.rho_x : s.params.rho_z) +
-                     ": beams with mass are solved by 'perpgyro sweep' only so far; '" +
-                     command_name(command) + "' solves massless beams (--rho-x and --rho-z 0)");
+                     ": beams with mass are solved by 'perpgyro sweep' and 'perpgyro map' only "
+                     "so far; '" + command_name(command) +
+                     "' solves massless beams (--rho-x and --rho-z 0)");
   }
   s.values = std::move(vm);
   return s;

@@ -168,6 +168,13 @@ std::vector<std::string> split_list(const std::string& text, char separator = ',
 long parse_integer(const std::string& option, const std::string& text, long lo, long hi,
                    const char* what = nullptr);
 
+/// --n-branches N (sweep, map), checked to be in 1..200; 0 when not given.
+int branch_request(const Settings& s);
+
+/// --n-branches with a massless model of `all` branches: refused above `all` (more need beams
+/// with mass), naming the model.
+void check_massless_branches(int shown, int all, const char* model);
+
 /// The names --model and --base take (the Python package's model and base too).
 const std::vector<std::string>& model_names();
 const std::vector<std::string>& base_names();

@@ -244,13 +244,6 @@ po::options_description compare_options() {
   return extra;
 }
 
-// --n-branches N, or 0 when not given.
-int branch_request(const Settings& s) {
-  if (!s.values.count("n-branches")) return 0;
-  return static_cast<int>(parse_integer("n-branches", s.values["n-branches"].as<std::string>(), 1,
-                                        max_massive_branches, "branches computed and written"));
-}
-
 // Beams with mass (--rho-x, --rho-z): the N lowest branches of the perpendicular gyroscope,
 // each certified by the Wittrick–Williams count (MassiveBranches). The Campbell extras are
 // the massless models' and are refused.
@@ -298,12 +291,7 @@ int run_sweep(const Settings& s) {
   return with_solver(s, [&](const auto& solver) {
     using SolverT = std::decay_t<decltype(solver)>;
     using Traits = typename SolverT::traits;
-    if (shown > SolverT::branches)
-      throw UsageError("--n-branches " + std::to_string(shown) + ": massless beams have " +
-                       std::to_string(SolverT::branches) + " branches (--model " +
-                       Traits::name + "), so it must be in [1, " +
-                       std::to_string(SolverT::branches) +
-                       "]; more need beams with mass (--rho-x, --rho-z)");
+    check_massless_branches(shown, SolverT::branches, Traits::name);
     if (shown > 0 && shown < SolverT::branches)
       for (const char* o : {"orders", "crossings"})
         if (s.values.count(o))

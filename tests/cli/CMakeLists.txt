@@ -222,14 +222,21 @@ cli_bad(n_branches_zero
         sweep --n-branches 0 --rho-x 1)
 cli_bad(n_branches_201 "must be an integer in [1, 200], got '201'" sweep --n-branches 201)
 cli_bad(n_branches_text "must be an integer in [1, 200], got 'six'" sweep --n-branches six)
-cli_bad(rho_map "--rho-x 2700: beams with mass are solved by 'perpgyro sweep' only so far"
-        map --vary L --from 0.1 --to 0.5 --rho-x 2700)
+cli_bad(rho_map_model "solved for --model perpendicular only so far, got 'ex-ctbc'"
+        map --vary rho-x --from 0 --to 10 --count 2 --model ex-ctbc)
+cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams have 6 branches, --n-branches 8 needs a density > 0"
+        map --vary rho-x --from 0 --to 2700 --count 2 --n-branches 8 --omax 0)
+cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
+        map --vary L --from 0.1 --to 0.5 --n-branches 7)
 cli_bad(rho_compare "'perpgyro compare' solves massless beams" compare --rho-z 1)
+cli_bad(rho_compare_text "beams with mass are solved by 'perpgyro sweep' and 'perpgyro map' only so far"
+        compare --rho-z 1)
 cli_bad(rho_critical "'perpgyro critical' solves massless beams" critical --rho-x 1)
 cli_bad(rho_modes "'perpgyro modes' solves massless beams" modes --rho-x 1)
 cli_bad(rho_asymptotes "'perpgyro asymptotes' solves massless beams" asymptotes --rho-x 1)
 cli_bad(rho_plate "'perpgyro plate' solves massless beams" plate --branch 1 --rho-x 1)
-cli_bad(vary_rho "--vary must be one of" map --vary rho-x --from 0 --to 1)
+cli_bad(vary_rho_negative "--vary rho-x = -1 (value 1 of 2): --rho-x (X-beam density [kg/m^3]) must be >= 0"
+        map --vary rho-x --from -1 --to 1 --count 2)
 cli_bad(sensitivity_rho "--sensitivity" sweep --sensitivity rho-x)
 cli_bad(rho_model "solved for --model perpendicular only so far, got 'parallel'"
         sweep --rho-x 1 --model parallel)

@@ -1270,6 +1270,26 @@ texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstC
 assert "branch 16" in texts and "branch 17" not in texts and "\u2026 and 4 more" in texts, texts
 PY
   render p.svg
+  # map over a density: at Omega = 0 every branch falls as the beams get heavier (Rayleigh), the
+  # massless value first (to 1e-9 of the massless sweep), each value as sweep --rho-x gives it
+  "$bin" map --vary rho-x --from 0 --to 8000 --count 5 --rho-z 2700 --omax 0 -o map.csv
+  "$bin" sweep --omax 0 --rho-z 2700 --rho-x 4000 --format long | tail -n +2 > s4000.csv
+  awk -F, '$1 == 4000' map.csv | cut -d, -f2- | cmp -s - s4000.csv || fail "map at rho-x 4000"
+  "$bin" map --vary rho-z --from 0 --to 0 --count 1 --omax 0 -o z0.csv
+  "$bin" sweep --omax 0 --format long | tail -n +2 > massless.csv
+  python3 - map.csv z0.csv massless.csv <<'PY' || fail "map over the density"
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))[1:]
+by = {}
+for r in rows:
+    by.setdefault(int(r[2]), []).append((float(r[0]), float(r[3])))
+assert len(by) == 6 and all(len(v) == 5 for v in by.values())
+for k, v in by.items():
+    assert all(b[1] < a[1] for a, b in zip(v, v[1:])), (k, v)  # heavier, lower
+z0 = [float(r[3]) for r in list(csv.reader(open(sys.argv[2])))[1:]]
+ml = [float(r[2]) for r in list(csv.reader(open(sys.argv[3])))]
+assert len(z0) == len(ml) == 6 and all(abs(a / b - 1) < 1e-9 for a, b in zip(z0, ml)), (z0, ml)
+PY
   # the densities are parameters like any other: params writes them, --config reads them back
   "$bin" params --rho-x 2700 > pa.ini
   grep -q '^rho-x = 2700 ' pa.ini || fail "params: $(grep rho pa.ini)"

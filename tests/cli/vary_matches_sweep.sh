@@ -14,20 +14,10 @@ keys=$("$bin" params --base rectangular-plate |
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 checked=0
-# the beam densities are solved by sweep alone (beams with mass); map refuses them as --vary
-sweep_only=" rho-x rho-z "
 while read -r key value; do
-  if [[ $sweep_only == *" $key "* ]]; then
-    if "$bin" map --vary "$key" --from 1 --to 1 --count 1 "${base[@]}" > "$tmp/map.csv" 2> "$tmp/err"; then
-      echo "FAIL: map --vary $key ran; it is a sweep-only parameter" >&2
-      exit 1
-    fi
-    grep -q "^error: --vary must be one of" "$tmp/err" || { echo "FAIL: --vary $key: $(cat "$tmp/err")" >&2; exit 1; }
-    [ ! -s "$tmp/map.csv" ] || { echo "FAIL: --vary $key wrote rows" >&2; exit 1; }
-    continue
-  fi
-  # a value off the default (10% up; the Poisson ratio down, to stay below 0.5)
-  v=$(awk -v x="$value" -v k="$key" 'BEGIN { printf "%.6g", (k == "nu") ? x * 0.9 : x * 1.1 }')
+  # a value off the default (10% up; the Poisson ratio down, to stay below 0.5; a density from
+  # 0, the massless beam, to aluminium's)
+  v=$(awk -v x="$value" -v k="$key" 'BEGIN { printf "%.6g", (k == "nu") ? x * 0.9 : x == 0 ? 2700 : x * 1.1 }')
   "$bin" map --vary "$key" --from "$v" --to "$v" --count 1 "${base[@]}" > "$tmp/map.csv"
   "$bin" sweep --"$key" "$v" "${base[@]}" --format long > "$tmp/sweep.csv"
   # map: P,Omega,branch,omega,status; sweep --format long: Omega,branch,omega,status

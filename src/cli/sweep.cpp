@@ -80,14 +80,17 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
                       SolverTuple<Solvers...>(solvers...));
 }
 
-// compare --bases a,b,c: the perpendicular gyroscope on each base (the paper's figure 7).
-int run_compare_bases(const Settings& s, const std::string& list) {
+// compare --bases a,b,c: the perpendicular gyroscope on each base (the paper's figure 7), each
+// base's solver made by make(parameters) (with beams with mass: MassiveBranches).
+template <class SolverT, class Make>
+int compare_bases(const Settings& s, const std::string& list, int branches, Make&& make,
+                  const std::string& what) {
   if (!s.values["base"].defaulted())
     throw UsageError("--bases replaces --base; give one of them");
   if (list.find(',') == std::string::npos)
     throw UsageError("--bases needs at least two bases, got '" + list + "'");
   std::vector<Family> families;
-  std::vector<Solver<double>> solvers;
+  std::vector<SolverT> solvers;
   std::string names;
   for (const std::string& name : split_list(list)) {
     const std::optional<BaseKind> base = parse_base(name);
@@ -99,17 +102,26 @@ int run_compare_bases(const Settings& s, const std::string& list) {
     Parameters<double> p = s.params;
     p.base = *base;
     try {
-      solvers.emplace_back(p);
+      solvers.push_back(make(p));
     } catch (const ParameterError& e) {
       throw UsageError("--bases: on the " + name + " base: " + option_message(e));
     }
-    families.push_back({name, Solver<double>::branches, families.size() % 2 == 1,
-                        name + plate_outline(p)});
+    families.push_back({name, branches, families.size() % 2 == 1, name + plate_outline(p)});
     names += (names.empty() ? "" : ", ") + families.back().label;
   }
-  return run_observed(s, "compare", families,
-                      "Perpendicular gyroscope on " + names + ", " + length_text(s), nullptr,
-                      [](double, const RootsView*) {}, SolverList<Solver<double>>(solvers));
+  return run_observed(s, "compare", families, what + " on " + names + ", " + length_text(s),
+                      nullptr, [](double, const RootsView*) {}, SolverList<SolverT>(solvers));
+}
+
+int run_compare_bases(const Settings& s, const std::string& list) {
+  if (s.params.massless_beams())
+    return compare_bases<Solver<double>>(
+        s, list, Solver<double>::branches, [](const Parameters<double>& p) { return Solver<double>(p); },
+        "Perpendicular gyroscope");
+  return compare_bases<MassiveBranches<double>>(
+      s, list, 6, [](const Parameters<double>& p) { return MassiveBranches<double>(p, 6); },
+      "Perpendicular gyroscope, beams of " + shortest(s.params.rho_x) + " and " +
+          shortest(s.params.rho_z) + " kg/m³,");
 }
 
 namespace po = boost::program_options;
@@ -309,6 +321,10 @@ int run_sweep(const Settings& s) {
 
 int run_compare(const Settings& s) {
   if (s.values.count("bases")) return run_compare_bases(s, s.values["bases"].as<std::string>());
+  if (!s.params.massless_beams())
+    throw UsageError("--rho-x and --rho-z: compare's parallel gyroscope has massless beams only "
+                     "so far; with beams with mass give --bases (the perpendicular gyroscope on "
+                     "several bases)");
   const std::vector<Family> families = {{"perpendicular", Solver<double>::branches, true},
                                         {"parallel", ParallelSolver<double>::branches, false}};
   const std::string title = "Perpendicular (dashed, " + length_text(s) +

@@ -228,9 +228,9 @@ cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams 
         map --vary rho-x --from 0 --to 2700 --count 2 --n-branches 8 --omax 0)
 cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
         map --vary L --from 0.1 --to 0.5 --n-branches 7)
-cli_bad(rho_compare "'perpgyro compare' solves massless beams" compare --rho-z 1)
-cli_bad(rho_compare_text "beams with mass are solved by 'perpgyro sweep' and 'perpgyro map' only so far"
-        compare --rho-z 1)
+cli_bad(rho_compare "compare's parallel gyroscope has massless beams only so far" compare --rho-z 1)
+cli_bad(rho_critical_text "beams with mass are solved by 'perpgyro sweep', 'map' and 'compare --bases' only so far"
+        critical --orders 1 --rho-z 1)
 cli_bad(rho_critical "'perpgyro critical' solves massless beams" critical --rho-x 1)
 cli_bad(rho_modes "'perpgyro modes' solves massless beams" modes --rho-x 1)
 cli_bad(rho_asymptotes "'perpgyro asymptotes' solves massless beams" asymptotes --rho-x 1)

@@ -1290,6 +1290,12 @@ z0 = [float(r[3]) for r in list(csv.reader(open(sys.argv[2])))[1:]]
 ml = [float(r[2]) for r in list(csv.reader(open(sys.argv[3])))]
 assert len(z0) == len(ml) == 6 and all(abs(a / b - 1) < 1e-9 for a, b in zip(z0, ml)), (z0, ml)
 PY
+  # compare --bases with mass: each base's columns are that base's sweep with mass
+  "$bin" compare --bases clamped,log-plate --rho-x 2700 --rho-z 7800 --omax 100 --step 20 > cb.csv
+  "$bin" sweep --rho-x 2700 --rho-z 7800 --omax 100 --step 20 > s1.csv
+  "$bin" sweep --base log-plate --rho-x 2700 --rho-z 7800 --omax 100 --step 20 > s2.csv
+  cut -d, -f1-7,14 cb.csv | tail -n +2 | cmp -s - <(tail -n +2 s1.csv) || fail "compare --bases, clamped"
+  cut -d, -f1,8-13,15 cb.csv | tail -n +2 | cmp -s - <(tail -n +2 s2.csv) || fail "compare --bases, log-plate"
   # the densities are parameters like any other: params writes them, --config reads them back
   "$bin" params --rho-x 2700 > pa.ini
   grep -q '^rho-x = 2700 ' pa.ini || fail "params: $(grep rho pa.ini)"

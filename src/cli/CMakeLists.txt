@@ -56,9 +56,9 @@ add_executable(perpgyro_cli
   manual.cpp
   plot.cpp)
 set_target_properties(perpgyro_cli PROPERTIES OUTPUT_NAME perpgyro)
-# two unity files of 8 sources: 45 s of compile time instead of 95 s
+# two unity files of 9 sources: about half the compile time of the 18 apart
 if(PERPGYRO_UNITY_CLI)
-  set_target_properties(perpgyro_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set_target_properties(perpgyro_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
 endif()
 target_link_libraries(perpgyro_cli PRIVATE perpgyro_cli_core)
 if(OpenMP_CXX_FOUND)

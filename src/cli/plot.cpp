@@ -266,9 +266,11 @@ std::vector<std::string> file_labels(const Settings& s) {
       const ParamOption* o = find_parameter(key);
       for (std::size_t f = 0; f < n; ++f) {
         const auto it = metas[f].find(key);
-        const std::string v = it == metas[f].end() ? "?" : it->second;
-        out[f] += (out[f].empty() ? "" : ", ") + key + " = " + v +
-                  (o && std::string(o->unit) != "-" ? " " + std::string(o->unit) : "");
+        if (!out[f].empty()) out[f] += ", ";
+        out[f] += key;
+        out[f] += " = ";
+        out[f] += it == metas[f].end() ? "?" : it->second;
+        if (o && std::string(o->unit) != "-") (out[f] += ' ') += o->unit;
       }
     }
   }

@@ -134,6 +134,24 @@ std::string contour_label(const std::vector<std::array<double, 2>>& mids, const 
 
 }  // namespace
 
+void check_map_style(const PlotStyle& style, int branches, int branch) {
+  const bool contours = branch == 0;
+  if (!contours && !style.branches.empty())
+    throw UsageError("--show-branches picks the branches --contours draws; the colour map draws "
+                     "one, --branch K");
+  if (!contours && (!style.legend || !style.labels.empty()))
+    throw UsageError("--legend is for --contours: the colour map's key is its colour bar");
+  for (int b : style.branches)
+    if (b > branches)
+      throw UsageError("--show-branches: there is no branch " + std::to_string(b) +
+                       " (the map has branches 1-" + std::to_string(branches) + ")");
+  const std::size_t drawn = style.branches.empty() ? static_cast<std::size_t>(branches)
+                                                   : style.branches.size();
+  if (!style.labels.empty() && style.labels.size() != drawn)
+    throw UsageError("--legend gives " + std::to_string(style.labels.size()) +
+                     " labels, but the map contours " + std::to_string(drawn) + " branches");
+}
+
 std::string MapPlot::svg(const std::string& title, const std::string& desc) const {
   // a single value gets an axis of ±10% around it (±1 around 0), so that a positive
   // parameter keeps a positive axis
@@ -171,8 +189,10 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
         if (std::isfinite(value(r, c, k))) lo = std::min(lo, value(r, c, k)), hi = std::max(hi, value(r, c, k));
     if (!(hi >= lo)) lo = 0, hi = 1;
     if (!(hi > lo)) lo -= 0.5, hi += 0.5;
-    auto level = [&](double w) {
-      return std::isfinite(w) ? std::min(levels - 1, static_cast<int>((w - lo) / (hi - lo) * levels))
+    if (style_.omega_range) lo = style_.omega_range->first, hi = style_.omega_range->second;
+    auto level = [&](double w) {  // values beyond the scale take its end colours
+      return std::isfinite(w) ? std::clamp(static_cast<int>(std::floor((w - lo) / (hi - lo) * levels)),
+                                           0, levels - 1)
                               : -1;
     };
     out += "<g shape-rendering=\"crispEdges\">\n";
@@ -209,11 +229,20 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
     int row = 0;
     std::string labels;
     std::vector<Box> placed;
+    std::size_t entry = 0;
     for (int k = 0; k < branches_; ++k) {
+      if (!style_.branches.empty() &&
+          !std::binary_search(style_.branches.begin(), style_.branches.end(), k + 1))
+        continue;
+      const std::string name = style_.labels.empty() ? "branch " + std::to_string(k + 1)
+                                                     : style_.labels[std::min(entry, style_.labels.size() - 1)];
+      ++entry;
       double lo = HUGE_VAL, hi = -HUGE_VAL;
       for (std::size_t r = 0; r < kept_rows_; ++r)
         for (std::size_t c = 0; c < kept_columns_; ++c)
           if (std::isfinite(value(r, c, k))) lo = std::min(lo, value(r, c, k)), hi = std::max(hi, value(r, c, k));
+      if (style_.omega_range)  // levels only within the range asked for
+        lo = std::max(lo, style_.omega_range->first), hi = std::min(hi, style_.omega_range->second);
       if (!(hi > lo)) continue;
       const double step = svg::tick_step((hi - lo) / 2);  // about twelve levels
       const char* stroke = branch_colours[k % branch_colours.size()];
@@ -253,10 +282,11 @@ std::string MapPlot::svg(const std::string& title, const std::string& desc) cons
         labels += contour_label(mids, num("%g", v), stroke, k, level, placed);
       }
       out += "<path class=\"contour\" stroke=\"" + std::string(stroke) + "\" d=\"" + d + "\"/>\n";
+      if (!style_.legend) continue;
       const double ly = top + 10 + 36 * row++;
       out += line(right + 20, ly, right + 50, ly,
                   "stroke=\"" + std::string(stroke) + "\" stroke-width=\"2.5\"");
-      out += text(right + 58, ly + 4, Anchor::start, "branch " + std::to_string(k + 1));
+      out += text(right + 58, ly + 4, Anchor::start, name);
       out += text(right + 58, ly + 20, Anchor::start,
                   "every " + num("%g", step) + " " + units_label(axes_.units),
                   " font-size=\"11\"");

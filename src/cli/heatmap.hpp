@@ -11,6 +11,11 @@
 
 namespace perpgyro::cli {
 
+/// Throws UsageError when `style` asks a map for what it cannot draw: --show-branches or
+/// --legend without --contours (`branch` > 0: a colour map, whose key is its colour bar), a
+/// branch it does not have, or a number of labels other than the branches contoured.
+void check_map_style(const PlotStyle& style, int branches, int branch);
+
 class MapPlot {
  public:
   struct Axes {
@@ -28,6 +33,11 @@ class MapPlot {
   void add(std::size_t row, std::size_t column, double param, double gyricity,
            const Root<double>* roots);
 
+  /// --omega-range: the colour scale, or the range of the contour levels, in the plot's unit;
+  /// --show-branches: the branches contoured; --legend: the contours' legend (check_map_style()
+  /// first).
+  void set_style(PlotStyle style) { style_ = std::move(style); }
+
   std::string svg(const std::string& title, const std::string& desc) const;
 
  private:
@@ -38,6 +48,7 @@ class MapPlot {
   std::size_t rows_, columns_;
   int branches_, branch_;
   Axes axes_;
+  PlotStyle style_;
   std::size_t row_stride_, column_stride_, kept_rows_, kept_columns_;
   std::vector<double> param_, gyricity_;
   std::vector<double> omega_;  // [kept row][kept column][branch]; NaN where not usable

@@ -139,14 +139,17 @@ template <class Make, class Check>
 int run_model(const Settings& s, const std::string& model_title, int branches, int shown,
               Make&& make, Check&& check) {
   const Axis axis = parse_axis(s, branches, check);
+  if (!s.plot.empty()) check_map_style(s.style, branches, axis.branch);
   CommandOutputs out(s.output, s.plot);
 
   const std::string name = axis.option->option;
   const std::size_t points = s.grid.size();
   std::optional<MapPlot> plot;
-  if (out.plot)
+  if (out.plot) {
     plot.emplace(axis.values.size(), points, branches, axis.branch,
                  MapPlot::Axes{axis.option->described(), axis.log, s.units});
+    plot->set_style(s.style);
+  }
   // the sweep's long rows, each after the parameter's value
   const std::vector<Family> families = {{"", branches}};
   CsvWriter csv(*out.table, Format::long_, families, {}, {}, name, s.units);
@@ -170,8 +173,13 @@ int run_model(const Settings& s, const std::string& model_title, int branches, i
   progress.clear();
   std::string drawing;
   if (plot) {
-    const std::string what = axis.branch > 0 ? "branch " + std::to_string(axis.branch)
-                                             : std::string("contours of every branch");
+    std::string what = axis.branch > 0 ? "branch " + std::to_string(axis.branch)
+                                       : std::string("contours of every branch");
+    if (axis.branch == 0 && !s.style.branches.empty()) {
+      what = "contours of branch" + std::string(s.style.branches.size() > 1 ? "es " : " ");
+      for (std::size_t i = 0; i < s.style.branches.size(); ++i)
+        what += (i ? ", " : "") + std::to_string(s.style.branches[i]);
+    }
     drawing = plot->svg(s.style.title.value_or(model_title + " (" + to_string(s.params.base) +
                                                " base" + plate_outline(s.params) + "): " + what),
                         provenance(s, "map --vary " + name));

@@ -358,6 +358,13 @@ po::options_description io_options(Command command) {
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
         "plot", text("FILE"), "also draw the map to FILE: .svg, .png or .pdf (see --branch, --contours)")(
+        "omega-range", text("LO:HI"),
+        "the colour map's scale, or the range of the contour levels, in omega [rad/s, or "
+        "--units], 0 <= LO < HI (default: the branch's values)")(
+        "show-branches", text("LIST"), "with --contours: the branches to contour, as 1-3,6")(
+        "legend", text("none|auto|LABELS"),
+        "with --contours: the legend: none, auto (default), or its entries as A,B,... (one per "
+        "branch contoured)")(
         "title", text("TEXT"), "the plot's title (default: the model, base and branch)")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");

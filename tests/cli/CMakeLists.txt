@@ -120,8 +120,8 @@ cli_bad(legend_count "--legend gives 2 labels, but the legend has 3 entries (one
 cli_bad(legend_count_compare "--legend gives 1 labels, but the legend has 2 entries (one per family)"
         compare -o out.csv --plot p.svg --legend a)
 cli_bad(legend_empty_label "an empty label in 'a,,b'" sweep -o out.csv --plot p.svg --legend a,,b)
-cli_bad(omega_range_on_map "unknown option '--omega-range'"
-        map --vary L --plot p.svg --omega-range 1:2)
+cli_bad(inset_on_map "unknown option '--inset'"
+        map --vary L --plot p.svg --inset 1:2:3:4)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
 cli_bad(ax_too_big_square "--ax (X-beam radius [m]) must be < half the plate's shorter side (0.5)"
         sweep --base square-plate --side 1 --ax 0.5)
@@ -279,6 +279,18 @@ cli_bad(plot_inset "--inset: the window's Omega must lie within the files' (0 to
         plot ${data}/sweep_short.csv --inset 5:6:1:2 --plot x.svg)
 cli_bad(plot_same_file "name the same file" plot ${data}/sweep_short.csv --plot ${data}/sweep_short.csv)
 cli_bad(plot_option "unknown option '--L'" plot ${data}/sweep_short.csv --L 1 --plot x.svg)
+
+# map's plot options: bad input (good input: cases.sh map_svg).
+cli_bad(map_show_branches_colour_map "--show-branches picks the branches --contours draws"
+        map --vary L --from 0.1 --to 1 --count 2 --omax 10 --show-branches 2 --plot x.svg)
+cli_bad(map_show_branches_none "--show-branches: there is no branch 9 (the map has branches 1-6)"
+        map --vary L --from 0.1 --to 1 --count 2 --omax 10 --contours --show-branches 9 --plot x.svg)
+cli_bad(map_legend_colour_map "--legend is for --contours"
+        map --vary L --from 0.1 --to 1 --count 2 --omax 10 --legend none --plot x.svg)
+cli_bad(map_legend_count "--legend gives 2 labels, but the map contours 6 branches"
+        map --vary L --from 0.1 --to 1 --count 2 --omax 10 --contours --legend a,b --plot x.svg)
+cli_bad(map_omega_range_no_plot "--omega-range needs --plot FILE"
+        map --vary L --from 0.1 --to 1 --count 2 --omax 10 --omega-range 1:2)
 
 # The junction angle: good input (cases.sh junction_angle) and bad.
 add_test(NAME cli.junction_angle

@@ -649,6 +649,31 @@ for t in labels:
     boxes.append(box)
 assert len(seen) == 6, seen  # every branch labelled
 PY
+  # the plot options: --show-branches and --legend for the contours, --omega-range for the scale
+  local A=(--vary L --from 0.1 --to 1 --count 12 --omax 1600 --step 80 -o /dev/null -q)
+  "$bin" map "${A[@]}" --contours --show-branches 2,5 --legend second,fifth --omega-range 0:600 --plot c2.svg
+  "$bin" map "${A[@]}" --contours --legend none --plot c0.svg
+  "$bin" map "${A[@]}" --branch 1 --omega-range 5:20 --plot b1.svg
+  python3 - c2.svg c0.svg b1.svg <<'PY' || fail "map's plot options"
+import sys, xml.dom.minidom
+docs = [xml.dom.minidom.parse(n) for n in sys.argv[1:]]
+def texts(d, cls=None):
+    return [t.firstChild.data for t in d.getElementsByTagName("text")
+            if t.firstChild and (cls is None or t.getAttribute("class") == cls)]
+c2, c0, b1 = docs
+paths = [p for p in c2.getElementsByTagName("path") if p.getAttribute("class") == "contour"]
+assert len(paths) == 2, len(paths)
+assert "second" in texts(c2) and "fifth" in texts(c2) and "branch 1" not in texts(c2)
+assert all(float(v) <= 600 for v in texts(c2, "contour-label")), texts(c2, "contour-label")
+assert c2.getElementsByTagName("title")[0].firstChild.data.endswith("contours of branches 2, 5")
+assert len([p for p in c0.getElementsByTagName("path") if p.getAttribute("class") == "contour"]) == 6
+assert not [t for t in texts(c0) if t.startswith("every ") or t.startswith("branch ")], texts(c0)
+ticks = [float(t) for t in texts(b1) if t.replace(".", "").isdigit()]
+bar = [t for t in b1.getElementsByTagName("text") if t.getAttribute("text-anchor") == "start"
+       and t.firstChild and t.firstChild.data.replace(".", "").isdigit()]
+values = [float(t.firstChild.data) for t in bar]
+assert min(values) == 5 and max(values) == 20, values
+PY
 }
 
 case_modes_csv() {  # one row per branch; the whirl of precession and nutation (docs/model.md)

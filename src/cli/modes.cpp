@@ -1,4 +1,5 @@
 // perpgyro modes and perpgyro plate: the mode shapes at one gyricity, as CSV and drawings.
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <charconv>
 #include <cmath>
@@ -132,6 +133,13 @@ int run_modes(const Settings& s) {
     static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
     return run_tip_modes(s, Om, only, Solver<double>(s.params), dofs);
   }
+  if (!s.style.branches.empty()) {
+    if (only != 0) throw UsageError("--show-branches and --branch exclude each other");
+    if (s.style.branches.back() > branches)
+      throw UsageError("--show-branches: there is no branch " +
+                       std::to_string(s.style.branches.back()) + " (the modes are 1-" +
+                       std::to_string(branches) + ")");
+  }
   CommandOutputs files(s.output, s.plot);
 
   const Solver<double> solver(s.params);
@@ -171,7 +179,12 @@ int run_modes(const Settings& s) {
     std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, \u03a9 = %g %s, %s base%s",
                   in_units(Om, s.units), units_label(s.units), to_string(s.params.base),
                   plate_outline(s.params).c_str());
-    drawing = modes_svg(s.params, chosen, s.style.title.value_or(t), provenance(s, "modes"),
+    std::vector<Mode<double>> drawn;  // --show-branches: some of them
+    for (const Mode<double>& m : chosen)
+      if (s.style.branches.empty() ||
+          std::binary_search(s.style.branches.begin(), s.style.branches.end(), m.branch))
+        drawn.push_back(m);
+    drawing = modes_svg(s.params, drawn, s.style.title.value_or(t), provenance(s, "modes"),
                         s.units);
   }
   files.commit(drawing);

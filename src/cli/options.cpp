@@ -410,6 +410,10 @@ po::options_description io_options(Command command) {
         "drawn; compare: one per model or base)")(
         "threads", text("N"), "worker threads (default: all cores)")(
         "quiet,q", po::bool_switch(), "no progress bar and no notes on stderr");
+  if (command == Command::modes)  // after the chain of output options above
+    io.add_options()("show-branches", text("LIST"),
+                     "the modes --plot draws, as 1-3,6 (default: all, or --branch's); the CSV "
+                     "keeps every branch (or --branch's)");
   if (writes)
     io.add_options()("meta", text("FILE"),
                      "also write what produced the data to FILE as JSON (atomically, after "

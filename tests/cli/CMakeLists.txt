@@ -280,6 +280,11 @@ cli_bad(plot_inset "--inset: the window's Omega must lie within the files' (0 to
 cli_bad(plot_same_file "name the same file" plot ${data}/sweep_short.csv --plot ${data}/sweep_short.csv)
 cli_bad(plot_option "unknown option '--L'" plot ${data}/sweep_short.csv --L 1 --plot x.svg)
 
+cli_bad(modes_show_branches_none "--show-branches: there is no branch 7 (the modes are 1-6)"
+        modes --Omega 10 --show-branches 7 --plot x.svg)
+cli_bad(modes_show_branches_and_branch "--show-branches and --branch exclude each other"
+        modes --Omega 10 --branch 2 --show-branches 2 --plot x.svg)
+
 # map's plot options: bad input (good input: cases.sh map_svg).
 cli_bad(map_show_branches_colour_map "--show-branches picks the branches --contours draws"
         map --vary L --from 0.1 --to 1 --count 2 --omax 10 --show-branches 2 --plot x.svg)

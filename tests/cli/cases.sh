@@ -691,6 +691,20 @@ case_modes_csv() {  # one row per branch; the whirl of precession and nutation (
   grep -q "<svg" m.svg || fail "no SVG"
   grep -q "<title>Modes of the perpendicular gyroscope, Ω = 400 rad/s, clamped base</title>" m.svg ||
     fail "the modes plot's title: $(grep -o '<title>[^<]*' m.svg)"
+  # --show-branches: those panels only, their captions the CSV's frequencies; the CSV keeps all
+  "$bin" modes --Omega 400 --show-branches 2,5 --plot s.svg > s.csv
+  expect_eq "$(tail -n +2 s.csv | wc -l)" 6 "CSV rows with --show-branches"
+  python3 - s.svg s.csv <<'PY' || fail "modes --show-branches"
+import csv, re, sys, xml.dom.minidom
+texts = [t.firstChild.data for t in xml.dom.minidom.parse(sys.argv[1]).getElementsByTagName("text")
+         if t.firstChild]
+caps = [t for t in texts if re.match(r"branch \d: ", t)]
+rows = {r["branch"]: float(r["omega"]) for r in csv.DictReader(open(sys.argv[2]))}
+assert [c.split(":")[0] for c in caps] == ["branch 2", "branch 5"], caps
+for c in caps:
+    k, w = re.match(r"branch (\d): (\S+) rad/s", c).groups()
+    assert abs(float(w) / rows[k] - 1) < 1e-5, (c, rows[k])
+PY
 }
 
 case_plate_outputs() {  # the polar-grid CSV and the SVG, written atomically

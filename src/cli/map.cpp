@@ -198,10 +198,8 @@ int run_map(const Settings& s) {
   const ParamOption* varied =
       s.values.count("vary") ? find_parameter(s.values["vary"].as<std::string>()) : nullptr;
   if (!s.params.massless_beams() || (varied && varied->beam_mass)) {
-    if (s.model != Model::perpendicular)
-      throw UsageError("--rho-x and --rho-z (beams with mass) are solved for --model "
-                       "perpendicular only so far, got '" + std::string(to_string(*s.model)) + "'");
-    const int n = shown > 0 ? shown : 6;
+    check_massive_model(s);
+    const int n = shown > 0 ? shown : default_massive_branches;
     return run_model(
         s, "Perpendicular gyroscope, beams with mass", n, 0,
         [n](const Parameters<double>& p) {

@@ -115,11 +115,22 @@ const std::vector<std::string>& base_names() {
   return names;
 }
 
+const std::vector<std::string>& format_names() {
+  static const std::vector<std::string> names = {"wide", "long"};
+  return names;
+}
+
+// in the order of Units
+const std::vector<std::string>& units_names() {
+  static const std::vector<std::string> names = {"rad/s", "hz", "rpm"};
+  return names;
+}
+
 namespace {
 
 const std::vector<std::string>& models = model_names();
 const std::vector<std::string>& bases = base_names();
-const std::vector<std::string> formats = {"wide", "long"};
+const std::vector<std::string>& formats = format_names();
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
@@ -534,9 +545,9 @@ Settings settings_from(const po::variables_map& vm, Command command) {
     if (vm.count("output")) s.output = get("output");
     if (vm.count("plot")) s.plot = get("plot");
     if (vm.count("units")) {
-      static const std::vector<std::string> units = {"rad/s", "hz", "rpm"};
+      const std::vector<std::string>& units = units_names();
       const std::string& u = parse_name("units", get("units"), units);
-      s.units = u == "hz" ? Units::hz : u == "rpm" ? Units::rpm : Units::rad_s;
+      s.units = static_cast<Units>(std::find(units.begin(), units.end(), u) - units.begin());
     }
     // the plot's ranges are read in the unit it is drawn in
     Grid<double> drawn = s.grid;
@@ -563,6 +574,12 @@ int branch_request(const Settings& s) {
   if (!s.values.count("n-branches")) return 0;
   return static_cast<int>(parse_integer("n-branches", s.values["n-branches"].as<std::string>(), 1,
                                         max_massive_branches, "branches computed and written"));
+}
+
+void check_massive_model(const Settings& s) {
+  if (s.model != Model::perpendicular)
+    throw UsageError("--rho-x and --rho-z (beams with mass) are solved for --model perpendicular "
+                     "only so far, got '" + std::string(to_string(*s.model)) + "'");
 }
 
 void check_massless_branches(int shown, int all, const char* model) {
@@ -593,11 +610,12 @@ const char* units_label(Units u) {
 
 namespace {
 
-void read_config(const std::string& path, const po::options_description& keys,
-                 po::variables_map& vm) {
+}  // namespace
+
+std::string read_text_file(const std::string& path, const std::string& who) {
   // fopen, not ifstream: errno gives the reason, and a directory is refused, not read as empty
   auto cannot = [&](int err) {
-    throw UsageError("--config: cannot read " + quoted(path) + ": " + std::strerror(err));
+    throw UsageError(who + ": cannot read " + quoted(path) + ": " + std::strerror(err));
   };
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "r"),
                                                               &std::fclose);
@@ -610,7 +628,14 @@ void read_config(const std::string& path, const po::options_description& keys,
   for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), file.get())) > 0;)
     text.append(buf.data(), n);
   if (std::ferror(file.get())) cannot(errno);
-  std::istringstream in(text);
+  return text;
+}
+
+namespace {
+
+void read_config(const std::string& path, const po::options_description& keys,
+                 po::variables_map& vm) {
+  std::istringstream in(read_text_file(path, "--config"));
   try {
     po::store(po::parse_config_file(in, keys), vm);
   } catch (const po::unknown_option& e) {

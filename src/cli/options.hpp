@@ -175,9 +175,19 @@ int branch_request(const Settings& s);
 /// with mass), naming the model.
 void check_massless_branches(int shown, int all, const char* model);
 
-/// The names --model and --base take (the Python package's model and base too).
+/// Beams with mass are solved for the perpendicular model only: UsageError for another.
+void check_massive_model(const Settings& s);
+
+/// The names --model and --base take (the Python package's model and base too), and those
+/// of --format and --units.
 const std::vector<std::string>& model_names();
 const std::vector<std::string>& base_names();
+const std::vector<std::string>& format_names();
+const std::vector<std::string>& units_names();
+
+/// The whole of a text file; UsageError "<who>: cannot read 'PATH': <reason>" when it cannot be
+/// read (missing, a directory, no permission).
+std::string read_text_file(const std::string& path, const std::string& who);
 
 /// The candidate nearest to `word` by edit distance, or "" when none is plausibly meant.
 std::string closest(std::string_view word, const std::vector<std::string>& candidates);

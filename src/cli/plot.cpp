@@ -1,14 +1,11 @@
 // `perpgyro plot A.csv [B.csv ...] --plot OUT`: the branches of CSV files written by sweep or
 // compare, overlaid in one Campbell diagram (one colour and line style per file and model).
 #include <boost/program_options.hpp>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
-#include <memory>
 #include <perpgyro/version.hpp>
 #include <string>
 #include <vector>
@@ -24,18 +21,6 @@ namespace perpgyro::cli {
 namespace {
 
 namespace po = boost::program_options;
-
-std::string read_file(const std::string& path, const char* what) {
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "r"),
-                                                           &std::fclose);
-  if (!f) throw UsageError(std::string(what) + ": cannot read '" + path + "': " + std::strerror(errno));
-  std::string text;
-  char buf[65536];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) text.append(buf, n);
-  if (std::ferror(f.get()))
-    throw UsageError(std::string(what) + ": cannot read '" + path + "': " + std::strerror(errno));
-  return text;
-}
 
 // One CSV of sweep or compare: per Ω point the roots of every model in it, as written.
 struct Table {
@@ -70,7 +55,7 @@ class Reader {
   }
 
   Table read() const {
-    const std::string text = read_file(path_, "plot");
+    const std::string text = read_text_file(path_, "plot");
     std::vector<std::vector<std::string>> rows;
     std::size_t start = 0;
     while (start < text.size()) {
@@ -199,7 +184,7 @@ std::map<std::string, std::string> meta_values(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "r");
   if (!f) return out;
   std::fclose(f);
-  const std::string text = read_file(path, "plot");
+  const std::string text = read_text_file(path, "plot");
   auto string_after = [&](const std::string& key) {
     const std::size_t at = text.find("\"" + key + "\": \"");
     if (at == std::string::npos) return std::string();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -119,7 +120,10 @@ int run_compare_bases(const Settings& s, const std::string& list) {
         s, list, Solver<double>::branches, [](const Parameters<double>& p) { return Solver<double>(p); },
         "Perpendicular gyroscope");
   return compare_bases<MassiveBranches<double>>(
-      s, list, 6, [](const Parameters<double>& p) { return MassiveBranches<double>(p, 6); },
+      s, list, default_massive_branches,
+      [](const Parameters<double>& p) {
+        return MassiveBranches<double>(p, default_massive_branches);
+      },
       "Perpendicular gyroscope, beams of " + shortest(s.params.rho_x) + " and " +
           shortest(s.params.rho_z) + " kg/m³,");
 }
@@ -256,22 +260,27 @@ po::options_description compare_options() {
   return extra;
 }
 
+namespace {
+
+// The first of `options` given: a value, or a switch turned on; null when none is.
+const char* first_given(const po::variables_map& vm, std::initializer_list<const char*> options) {
+  for (const char* o : options) {
+    if (!vm.count(o)) continue;
+    const bool* on = boost::any_cast<bool>(&vm[o].value());
+    if (!on || *on) return o;
+  }
+  return nullptr;
+}
+
 // Beams with mass (--rho-x, --rho-z): the N lowest branches of the perpendicular gyroscope,
 // each certified by the Wittrick–Williams count (MassiveBranches). The Campbell extras are
 // the massless models' and are refused.
 int sweep_massive(const Settings& s, int branches) {
-  if (s.model != Model::perpendicular)
-    throw UsageError("--rho-x and --rho-z (beams with mass) are solved for --model perpendicular "
-                     "only so far, got '" + std::string(to_string(*s.model)) + "'");
-  const po::variables_map& vm = s.values;
-  for (const char* o : {"orders", "sensitivity", "crossings"})
-    if (vm.count(o))
-      throw UsageError(std::string("--") + o +
-                       " is not available with beams with mass (--rho-x, --rho-z) yet");
-  for (const char* o : {"asymptotes", "whirl", "refine"})
-    if (vm[o].as<bool>())
-      throw UsageError(std::string("--") + o +
-                       " is not available with beams with mass (--rho-x, --rho-z) yet");
+  check_massive_model(s);
+  if (const char* o = first_given(
+          s.values, {"orders", "sensitivity", "crossings", "asymptotes", "whirl", "refine"}))
+    throw UsageError(std::string("--") + o +
+                     " is not available with beams with mass (--rho-x, --rho-z) yet");
   std::optional<MassiveBranches<double>> solver;
   try {
     solver.emplace(s.params, branches);
@@ -286,6 +295,8 @@ int sweep_massive(const Settings& s, int branches) {
                       SolverTuple<MassiveBranches<double>>(*solver));
 }
 
+}  // namespace
+
 int run_sweep(const Settings& s) {
   // the plot-only options, and every list, checked before anything is computed or written
   if (s.plot.empty() && (s.values.count("orders") || s.values["asymptotes"].as<bool>()))
@@ -299,19 +310,15 @@ int run_sweep(const Settings& s) {
                        "bases, not on " + std::string(to_string(s.params.base)));
   }
   const int shown = branch_request(s);
-  if (!s.params.massless_beams()) return sweep_massive(s, shown > 0 ? shown : 6);
+  if (!s.params.massless_beams())
+    return sweep_massive(s, shown > 0 ? shown : default_massive_branches);
   return with_solver(s, [&](const auto& solver) {
     using SolverT = std::decay_t<decltype(solver)>;
     using Traits = typename SolverT::traits;
     check_massless_branches(shown, SolverT::branches, Traits::name);
     if (shown > 0 && shown < SolverT::branches)
-      for (const char* o : {"orders", "crossings"})
-        if (s.values.count(o))
-          throw UsageError(std::string("--") + o + " needs every branch; leave out --n-branches");
-    if (shown > 0 && shown < SolverT::branches)
-      for (const char* o : {"asymptotes", "refine"})
-        if (s.values[o].as<bool>())
-          throw UsageError(std::string("--") + o + " needs every branch; leave out --n-branches");
+      if (const char* o = first_given(s.values, {"orders", "crossings", "asymptotes", "refine"}))
+        throw UsageError(std::string("--") + o + " needs every branch; leave out --n-branches");
     // the L of a model without a Z-beam is not part of its title
     const std::string where =
         base_text(s) + (Traits::has_z_beam ? ", " + length_text(s) : std::string());

@@ -257,7 +257,7 @@ py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads, int n_br
                           std::to_string(all) + " branches (model '" + to_string(s.model) +
                           "'), so it must be in [1, " + std::to_string(all) +
                           "]; more need beams with mass (rho_x, rho_z)");
-  const int N = n_branches > 0 ? n_branches : massive ? 6 : all;
+  const int N = n_branches > 0 ? n_branches : massive ? default_massive_branches : all;
   py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
   Status8 roots({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
   Status8 status(static_cast<py::ssize_t>(n));

@@ -25,6 +25,9 @@ struct MassiveSpectrum {
 
 /// Largest number of branches one solve may ask for.
 inline constexpr int max_massive_branches = 200;
+/// The branches the tool and the Python package compute with mass unless told (--n-branches):
+/// as many as the massless model has.
+inline constexpr int default_massive_branches = 6;
 
 template <class T = double>
 class MassiveSolver {

@@ -28,9 +28,14 @@ namespace po = boost::program_options;
 using P = Parameters<double>;
 
 std::string plate_outline(const Parameters<double>& p) {
-  if (p.base == BaseKind::square_plate) return " (side " + shortest(p.plate_side_y()) + " m)";
+  auto length = [](double x) {  // six digits: a label, not a value to read back
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return std::string(buf);
+  };
+  if (p.base == BaseKind::square_plate) return " (side " + length(p.plate_side_y()) + " m)";
   if (p.base == BaseKind::rectangular_plate)
-    return " (" + shortest(p.plate_side_y()) + " m \u00d7 " + shortest(p.plate_side_z()) + " m)";
+    return " (" + length(p.plate_side_y()) + " m \u00d7 " + length(p.plate_side_z()) + " m)";
   return "";
 }
 
@@ -172,6 +177,19 @@ long parse_integer(const std::string& option, const std::string& text, long lo, 
   throw UsageError("--" + option + (what ? std::string(" (") + what + ")" : std::string()) +
                    " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
                    "], got '" + text + "'");
+}
+
+void assign_parameter(Parameters<double>& p, const std::string& option, const std::string& text) {
+  if (option == "side") {  // the CLI's shorthand for both sides
+    p.side_y = p.side_z = parse_number("side", text, "plate side [m]");
+    return;
+  }
+  for (const ParamOption& o : param_options())
+    if (option == o.option) {
+      o.set(p, parse_number(o.option, text, o.described().c_str()));
+      return;
+    }
+  throw UsageError("there is no parameter '" + option + "' (perpgyro params lists them)");
 }
 
 namespace {
@@ -532,14 +550,12 @@ Settings settings_from(const po::variables_map& vm, Command command) {
   s.params.base = *parse_base(parse_name("base", get("base"), bases));
   for (const GridOption& o : grid_options)
     if (vm.count(o.option)) s.grid.*o.field = parse_number(o.option, get(o.option), o.what);
-  for (const ParamOption& o : param_options()) {
-    if (!vm.count(o.option)) continue;
-    o.set(s.params, parse_number(o.option, get(o.option), o.described().c_str()));
-  }
+  for (const ParamOption& o : param_options())
+    if (vm.count(o.option)) assign_parameter(s.params, o.option, get(o.option));
   if (vm.count("side")) {
     if (vm.count("side-y") || vm.count("side-z"))
       throw UsageError("--side sets both --side-y and --side-z; give either --side or those");
-    s.params.side_y = s.params.side_z = parse_number("side", get("side"), "plate side [m]");
+    assign_parameter(s.params, "side", get("side"));
   }
   if (command != Command::params) {
     if (vm.count("output")) s.output = get("output");
@@ -632,6 +648,35 @@ std::string read_text_file(const std::string& path, const std::string& who) {
 }
 
 namespace {
+
+// Why a command's drawing takes no `option` of the Campbell plots' (null: it is not one of
+// them, or the command takes it).
+const char* plot_option_absent(Command command, const std::string& option) {
+  const bool axis = option == "omega-range" || option == "inset";
+  if (!axis && option != "show-branches" && option != "legend" && option != "title") return nullptr;
+  switch (command) {
+    case Command::critical:
+    case Command::asymptotes:
+    case Command::params:
+      return "it draws no plot (sweep --plot draws the Campbell diagram)";
+    case Command::plate:
+      return option == "title" ? nullptr
+                               : "it draws one mode's plate field, with no omega axis and no "
+                                 "branches to label (--branch picks the mode)";
+    case Command::modes:
+      return option == "show-branches" || option == "title"
+                 ? nullptr
+                 : "its panels draw mode shapes, each captioned by its branch and omega: there "
+                   "is no omega axis to range or zoom, and its key (the line styles) is fixed "
+                   "(--show-branches picks the panels)";
+    case Command::map:
+      return option == "inset" ? "omega is the map's colour, not an axis (--omega-range sets "
+                                 "its scale; narrow --omin/--omax and --from/--to to zoom)"
+                               : nullptr;
+    default:
+      return nullptr;
+  }
+}
 
 void read_config(const std::string& path, const po::options_description& keys,
                  po::variables_map& vm) {
@@ -851,6 +896,8 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
     const std::string name = e.get_option_name();
     const std::size_t start = name.find_first_not_of('-');  // npos: dashes only ("---")
     const std::string bare = start == std::string::npos ? "" : name.substr(start);
+    if (const char* why = plot_option_absent(command, bare))
+      throw UsageError("--" + bare + " is not an option of '" + command_name(command) + "': " + why);
     const std::string hint = suggestion(bare, option_names(options), "--");
     throw UsageError("unknown option " + quoted(name) +
                      (hint.empty() ? "; see '" + command_name(command) + " --help'" : hint));

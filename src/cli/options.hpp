@@ -62,6 +62,11 @@ const char* units_label(Units u);
 /// A physical parameter's row of the library's table (option, member, unit, range, ...).
 using ParamOption = ParameterSpec<double>;
 
+/// Sets the parameter of option name `option` (a row of the table, or "side": both sides) to
+/// the number `text`. Throws UsageError naming the option when either is not one. The values
+/// are checked later, with the rest of the set.
+void assign_parameter(Parameters<double>& p, const std::string& option, const std::string& text);
+
 /// The physical parameters in help and INI order: the library's table.
 inline const auto& param_options() { return parameter_table<double>; }
 

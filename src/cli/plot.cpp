@@ -1,5 +1,6 @@
 // `perpgyro plot A.csv [B.csv ...] --plot OUT`: the branches of CSV files written by sweep or
 // compare, overlaid in one Campbell diagram (one colour and line style per file and model).
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <charconv>
 #include <cmath>
@@ -281,19 +282,27 @@ int run_plot(const Settings& s) {
     tables.push_back(Reader(in).read());
   }
   const Table& first = tables.front();
+  // One Omega axis: every file's points, in rad/s. A file is drawn over its own range, its
+  // branches interpolated linearly at the others' points (on its own polyline, so drawn as
+  // written).
+  std::vector<double> grid;
   for (const Table& t : tables) {
-    if (t.units != first.units)
-      throw UsageError("plot: " + t.path + " is in " + units_label(t.units) + ", " + first.path +
-                       " in " + units_label(first.units) + "; draw files of one unit");
-    if (t.gyricity != first.gyricity)
-      throw UsageError("plot: " + t.path + "'s Omega grid differs from " + first.path +
-                       "'s; the files must share one grid");
+    const double per_rad_s = in_units(1, t.units);
+    for (std::size_t i = 0; i < t.gyricity.size(); ++i) {
+      if (i > 0 && !(t.gyricity[i] > t.gyricity[i - 1]))
+        throw UsageError("plot: " + t.path + ": Omega does not increase at " +
+                         shortest(t.gyricity[i]) + "; not a CSV of sweep or compare");
+      grid.push_back(t.gyricity[i] / per_rad_s);
+    }
   }
-  if (s.style.inset && !(s.style.inset->omax > first.gyricity.front() &&
-                         s.style.inset->omin < first.gyricity.back()))
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  const double per_rad_s = in_units(1, first.units);  // drawn in the first file's unit
+  if (s.style.inset && !(s.style.inset->omax > grid.front() * per_rad_s &&
+                         s.style.inset->omin < grid.back() * per_rad_s))
     throw UsageError("--inset: the window's Omega must lie within the files' (" +
-                     shortest(first.gyricity.front()) + " to " +
-                     shortest(first.gyricity.back()) + ")");
+                     shortest(grid.front() * per_rad_s) + " to " +
+                     shortest(grid.back() * per_rad_s) + ")");
   const std::vector<std::string> labels = file_labels(s);
   std::vector<Family> families;
   for (std::size_t f = 0; f < tables.size(); ++f)
@@ -304,22 +313,35 @@ int run_plot(const Settings& s) {
     }
   check_style(s.style, families);
   CommandOutputs out("", s.plot, true);  // no table
-  const double per_rad_s = in_units(1, first.units);
-  CampbellPlot plot(first.gyricity.size(), families);
+  CampbellPlot plot(grid.size(), families);
   plot.set_units(first.units);
   plot.set_style(s.style);
   std::vector<Root<double>> roots;
   std::vector<RootsView> views;
-  for (std::size_t i = 0; i < first.gyricity.size(); ++i) {
+  std::vector<std::size_t> next(tables.size(), 0);  // per file: its first point >= the grid's
+  for (const double g : grid) {
     roots.clear();
     views.clear();
-    for (const Table& t : tables) {
-      const int columns = t.columns();
-      for (int c = 0; c < columns; ++c) {
+    for (std::size_t f = 0; f < tables.size(); ++f) {
+      const Table& t = tables[f];
+      const double per = in_units(1, t.units);
+      std::size_t& j = next[f];
+      while (j < t.gyricity.size() && t.gyricity[j] / per < g) ++j;
+      const auto columns = static_cast<std::size_t>(t.columns());
+      for (std::size_t c = 0; c < columns; ++c) {
+        double w = std::numeric_limits<double>::quiet_NaN();  // outside the file's range
+        if (j < t.gyricity.size()) {
+          const double hi = t.gyricity[j] / per, w_hi = t.omega[j * columns + c] / per;
+          if (hi == g) {
+            w = w_hi;
+          } else if (j > 0) {
+            const double lo = t.gyricity[j - 1] / per, w_lo = t.omega[(j - 1) * columns + c] / per;
+            w = w_lo + (w_hi - w_lo) * ((g - lo) / (hi - lo));  // NaN when either end is
+          }
+        }
         Root<double> r;
-        r.omega = t.omega[i * static_cast<std::size_t>(columns) + static_cast<std::size_t>(c)] /
-                  per_rad_s;
-        r.status = std::isfinite(r.omega) ? Status::ok : Status::failed;
+        r.omega = w;
+        r.status = std::isfinite(w) ? Status::ok : Status::failed;
         roots.push_back(r);
       }
     }
@@ -329,7 +351,7 @@ int run_plot(const Settings& s) {
         views.push_back({roots.data() + at, b, Status::ok});
         at += static_cast<std::size_t>(b);
       }
-    plot.add(first.gyricity[i] / per_rad_s, views.data());
+    plot.add(g, views.data());
   }
   std::string names;
   for (const std::string& in : s.inputs) names += (names.empty() ? "" : ", ") + stem(in);

@@ -82,7 +82,8 @@ int run_families(const Settings& s, const char* command, const std::vector<Famil
 }
 
 // compare --bases a,b,c: the perpendicular gyroscope on each base (the paper's figure 7), each
-// base's solver made by make(parameters) (with beams with mass: MassiveBranches).
+// base's solver made by make(parameters) (with beams with mass: MassiveBranches). An item may
+// change parameters for its base alone: square-plate:side=3.14159:L=0.1.
 template <class SolverT, class Make>
 int compare_bases(const Settings& s, const std::string& list, int branches, Make&& make,
                   const std::string& what) {
@@ -93,21 +94,41 @@ int compare_bases(const Settings& s, const std::string& list, int branches, Make
   std::vector<Family> families;
   std::vector<SolverT> solvers;
   std::string names;
-  for (const std::string& name : split_list(list)) {
-    const std::optional<BaseKind> base = parse_base(name);
+  for (const std::string& item : split_list(list)) {
+    const std::vector<std::string> parts = split_list(item, ':');
+    const std::optional<BaseKind> base = parse_base(parts.front());
     if (!base)
       throw UsageError("--bases must be a comma-separated list of clamped, log-plate, "
-                       "circular-plate, square-plate, rectangular-plate; got '" + name + "'");
+                       "circular-plate, square-plate, rectangular-plate (each optionally "
+                       "followed by :option=value), got '" + item + "'");
     for (const Family& f : families)
-      if (f.name == name) throw UsageError("--bases names '" + name + "' twice");
+      if (f.name == item) throw UsageError("--bases names '" + item + "' twice");
     Parameters<double> p = s.params;
     p.base = *base;
+    std::string changed;  // the item's own values, for its label (the sides are in the outline)
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+      const std::size_t eq = parts[i].find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw UsageError("--bases: '" + item + "': each change must be option=value, got '" +
+                         parts[i] + "'");
+      const std::string option = parts[i].substr(0, eq);
+      try {
+        assign_parameter(p, option, parts[i].substr(eq + 1));
+      } catch (const UsageError& e) {
+        throw UsageError("--bases: in '" + item + "': " + e.what());
+      }
+      if (option.rfind("side", 0) != 0)
+        changed += (changed.empty() ? " [" : ", ") + option + " " + parts[i].substr(eq + 1);
+    }
+    if (!changed.empty()) changed += "]";
     try {
+      check_parameters(p);
       solvers.push_back(make(p));
     } catch (const ParameterError& e) {
-      throw UsageError("--bases: on the " + name + " base: " + option_message(e));
+      throw UsageError("--bases: on the " + item + " base: " + option_message(e));
     }
-    families.push_back({name, branches, families.size() % 2 == 1, name + plate_outline(p)});
+    families.push_back(
+        {item, branches, families.size() % 2 == 1, parts.front() + plate_outline(p) + changed});
     names += (names.empty() ? "" : ", ") + families.back().label;
   }
   return run_observed(s, "compare", families, what + " on " + names + ", " + length_text(s),
@@ -256,7 +277,8 @@ po::options_description compare_options() {
   extra.add_options()("bases", po::value<std::string>()->value_name("LIST"),
                       "instead of the two models on --base: the perpendicular gyroscope on each "
                       "base of the comma-separated LIST (e.g. circular-plate,square-plate), "
-                      "columns prefixed by the base");
+                      "columns prefixed by the item; an item may change parameters for its "
+                      "base alone, as square-plate:side=3.14159:L=0.1");
   return extra;
 }
 

@@ -120,8 +120,6 @@ cli_bad(legend_count "--legend gives 2 labels, but the legend has 3 entries (one
 cli_bad(legend_count_compare "--legend gives 1 labels, but the legend has 2 entries (one per family)"
         compare -o out.csv --plot p.svg --legend a)
 cli_bad(legend_empty_label "an empty label in 'a,,b'" sweep -o out.csv --plot p.svg --legend a,,b)
-cli_bad(inset_on_map "unknown option '--inset'"
-        map --vary L --plot p.svg --inset 1:2:3:4)
 cli_bad(params_bad_value "--nu" params --nu 0.7)
 cli_bad(ax_too_big_square "--ax (X-beam radius [m]) must be < half the plate's shorter side (0.5)"
         sweep --base square-plate --side 1 --ax 0.5)
@@ -135,6 +133,22 @@ cli_bad(negative_side "--side-y (square/rectangular plate: side along y [m]) mus
 cli_bad(bases_unknown "--bases must be a comma-separated list" compare --bases circular,square-plate)
 cli_bad(bases_and_base "--bases replaces --base" compare --base clamped --bases clamped,log-plate)
 cli_bad(bases_only_one "--bases needs at least two bases" compare --bases square-plate)
+cli_bad(bases_change_value "--bases: in 'square-plate:side=abc': --side (plate side [m]) must be a finite number, got 'abc'"
+        compare --bases clamped,square-plate:side=abc)
+cli_bad(bases_change_name "--bases: in 'clamped:lenght=1': there is no parameter 'lenght'"
+        compare --bases clamped,clamped:lenght=1)
+cli_bad(bases_change_form "each change must be option=value, got 'side'"
+        compare --bases clamped,square-plate:side)
+cli_bad(bases_change_range "--bases: on the clamped:L=-1 base: --L" compare --bases clamped,clamped:L=-1)
+cli_bad(bases_twice "--bases names 'clamped:L=1' twice" compare --bases clamped:L=1,clamped:L=1)
+cli_bad(inset_map "--inset is not an option of 'perpgyro map': omega is the map's colour"
+        map --vary L --from 0.1 --to 0.5 --count 3 --plot m.svg --inset 0:1:0:1)
+cli_bad(inset_modes "--inset is not an option of 'perpgyro modes': its panels draw mode shapes"
+        modes --plot m.svg --inset 0:1:0:1)
+cli_bad(legend_modes "--legend is not an option of 'perpgyro modes'" modes --plot m.svg --legend none)
+cli_bad(range_plate "--omega-range is not an option of 'perpgyro plate': it draws one mode's plate field"
+        plate --base circular-plate --plot p.svg --omega-range 0:1)
+cli_bad(legend_critical "--legend is not an option of 'perpgyro critical': it draws no plot" critical --legend none)
 # a base's own check names the options, not the library's members
 cli_bad(bases_square_sides
         "--bases: on the square-plate base: --side-z (rectangular plate: side along z [m]) must be equal to --side-y"
@@ -272,7 +286,6 @@ cli_bad(plot_directory "plot: cannot read" plot @SRC@/tests --plot x.svg)
 cli_bad(plot_not_a_sweep "its first column is 'L', not Omega" plot ${data}/map_short.csv --plot x.svg)
 cli_bad(plot_garbage "line 3: 'abc' is not a number" plot ${data}/garbage.csv --plot x.svg)
 cli_bad(plot_ragged "line 2: 3 fields, the header has 8" plot ${data}/ragged.csv --plot x.svg)
-cli_bad(plot_units "is in Hz" plot ${data}/sweep_short.csv ${data}/sweep_short_hz.csv --plot x.svg)
 cli_bad(plot_labels "--labels gives 1 labels for 2 files"
         plot ${data}/sweep_short.csv ${data}/sweep_short.csv --labels a --plot x.svg)
 cli_bad(plot_inset "--inset: the window's Omega must lie within the files' (0 to 2)"

@@ -481,6 +481,27 @@ PY
   "$bin" sweep --base square-plate --side 2.5 --omax 10 --plot s.svg > /dev/null
   grep -q "<title>Perpendicular gyroscope, square-plate base (side 2.5 m), L = 0.5 m</title>" \
     s.svg || fail "sweep's title: $(grep -o '<title>[^<]*' s.svg)"
+  # an item's own parameters: its columns are the sweep with those parameters
+  local eq=square-plate:side=1.7724538509055159
+  "$bin" compare --bases "square-plate,$eq,clamped:L=0.1:m=2" "${opts[@]}" --plot e.svg > e.csv
+  expect_eq "$(head -n 1 e.csv | cut -d, -f8,14,22)" \
+    "${eq}_omega_1,clamped:L=0.1:m=2_omega_1,clamped:L=0.1:m=2_status" "header of changed items"
+  "$bin" sweep --base square-plate --side 1.7724538509055159 "${opts[@]}" > sq2.csv
+  "$bin" sweep --base clamped --L 0.1 --m 2 --omax 100 --step 5 > cl.csv
+  cut -d, -f1-7,20 e.csv | tail -n +2 | cmp -s - <(tail -n +2 sq.csv) ||
+    fail "the unchanged square-plate columns differ from sweep"
+  cut -d, -f1,8-13,21 e.csv | tail -n +2 | cmp -s - <(tail -n +2 sq2.csv) ||
+    fail "$eq columns differ from sweep --side 1.7724538509055159"
+  cut -d, -f1,14-19,22 e.csv | tail -n +2 | cmp -s - <(tail -n +2 cl.csv) ||
+    fail "clamped:L=0.1:m=2 columns differ from sweep --L 0.1 --m 2"
+  python3 - e.svg <<'PY' || fail "compare --bases: the items' labels"
+import sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+for label in ["square-plate (side 2 m)", "square-plate (side 1.77245 m)",
+              "clamped [L 0.1, m 2]"]:
+    assert label in texts, (label, texts)
+PY
 }
 
 case_critical() {  # every crossing lies on its branch: the sweep at that Omega agrees to 1e-12
@@ -1562,12 +1583,41 @@ assert len(paths("pc.svg")) == 11 and "c perpendicular" in texts("pc.svg") and "
 assert "x" in texts("xy.svg") and "y" in texts("xy.svg")
 PY
   render ab.svg
-  # the files must agree: one unit, one grid, tables of sweep or compare
+  # other grids and units: each file over its own Omega range, on its own polyline
+  "$bin" sweep --omax 100 --step 5 -o short.csv -q
+  "$bin" plot a.csv short.csv --plot as.svg
+  "$bin" plot h.csv a.csv --plot ha.svg
+  python3 - <<'PY' || fail "overlays of other grids and units"
+import bisect, xml.dom.minidom
+def paths(name):
+    return [p.getAttribute("d") for p in xml.dom.minidom.parse(name).getElementsByTagName("path")
+            if p.getAttribute("class") == "branch"]
+def points(d):
+    return [tuple(map(float, p.split(","))) for p in d.replace("M", " ").replace("L", " ").split()]
+# short.csv ends at Omega = 100 of a.csv's 1600, both from 0: a sixteenth of the width
+p = paths("as.svg")
+assert len(p) == 12
+for long_, short in zip(p[:6], p[6:]):
+    a, b = points(long_), points(short)
+    wa, wb = a[-1][0] - a[0][0], b[-1][0] - b[0][0]
+    assert abs(a[0][0] - b[0][0]) < 0.11 and abs(wb - wa / 16) < 0.2, (wa, wb)
+# a.csv (rad/s) drawn in h.csv's Hz: every point on h.csv's polyline, to the page's 0.1
+p = paths("ha.svg")
+assert len(p) == 12
+for hz, rad in zip(p[:6], p[6:]):
+    h = sorted(points(hz))
+    xs = [x for x, _ in h]
+    for x, y in points(rad):
+        i = bisect.bisect_left(xs, x - 0.11)
+        assert any(abs(u - x) < 0.11 and abs(v - y) < 0.11 for u, v in h[i:i + 8]), (x, y)
+PY
+  render as.svg
+  # tables of sweep or compare, Omega increasing
   local rc=0
-  "$bin" sweep --omax 100 -o short.csv -q
-  "$bin" plot a.csv short.csv --plot z.svg 2> e1.txt || rc=$?
-  expect_eq "$rc" 2 "two grids"
-  grep -q "short.csv's Omega grid differs from a.csv's" e1.txt || fail "grid message: $(cat e1.txt)"
+  { cat short.csv; tail -n 1 short.csv; } > twice.csv
+  "$bin" plot a.csv twice.csv --plot z.svg 2> e1.txt || rc=$?
+  expect_eq "$rc" 2 "Omega not increasing"
+  grep -q "twice.csv: Omega does not increase at 100" e1.txt || fail "message: $(cat e1.txt)"
   [ ! -e z.svg ] || fail "a refused plot was written"
 }
 

@@ -367,3 +367,70 @@ TEST_CASE("modes: a mode's status is its root's, as a sweep writes it", "[modes]
     }
   }
 }
+
+TEST_CASE("modes at other angles: at 90 the flexibility route gives the paper's fields",
+          "[modes][angle]") {
+  // AngledBeams with K from the angled flexibility (docs/equations.md §23.2, not the paper's Q)
+  // and the tip motion of the paper's mode: the junction, the Z-beam's fields and resultants
+  for (const Parameters<double>& p : parameter_sets(57, 2)) {
+    const ModeShapes<double> shapes(p);
+    const Solver<double> solver(p);
+    const BaseSprings<double> s = shapes.springs();
+    const AngledBeams<double> beams(p, s, linalg::inverse(angled_tip_flexibility(p, s)));
+    for (double Om : {0.0, 300.0, 1600.0})
+      for (const Mode<double>& m : shapes.modes(solver.solve(Om))) {
+        INFO(to_string(p.base) << " Omega " << Om << " branch " << m.branch);
+        const CVector6<double> r = beams.junction(m.tip);
+        REQUIRE((r - m.junction).norm() <= 1e-9 * scale_of(m.junction));
+        const ZBeamMode<double> z = beams.z_beam(m.junction, m.tip);
+        for (double zeta : {0.0, 0.3 * p.L, 0.8 * p.L, p.L}) {
+          const CVector6<double> q = z.kinematics(zeta), q0 = m.z_beam.kinematics(zeta);
+          REQUIRE((q - q0).norm() <= 1e-9 * q0.norm());
+          const CVector6<double> f = z.resultants(p, zeta), f0 = m.z_beam.resultants(p, zeta);
+          REQUIRE((f - f0).norm() <= 1e-8 * f0.norm());
+        }
+      }
+  }
+}
+
+TEST_CASE("modes at other angles: the tip's motion, the junction's balance, continuity",
+          "[modes][angle]") {
+  std::mt19937_64 g(5151);
+  int n = 0;
+  for (Parameters<double> p : parameter_sets(58, 2)) {
+    std::uniform_real_distribution<double> angle(20, 180);
+    do p.junction_angle = angle(g);
+    while (!(p.H - p.L * std::cos(p.junction_angle * M_PI / 180) > 0.05 * p.H));
+    const ModeShapes<double> shapes(p);
+    const Solver<double> solver(p);
+    const Matrix6<double> K = frame_tip_stiffness(p);  // formulation B: its own assembly
+    const Matrix6<double> K_X = junction_stiffness(p, shapes.springs());
+    const Matrix6<double> Lam = tip_frame_6(p);
+    for (double Om : {0.0, 250.0, 1600.0})
+      for (const Mode<double>& m : shapes.modes(solver.solve(Om))) {
+        INFO(to_string(p.base) << " angle " << p.junction_angle << " Omega " << Om << " branch "
+                               << m.branch);
+        ++n;
+        REQUIRE(m.status == Status::ok);
+        REQUIRE(m.residual < 1e-12);
+        int k = 0;
+        REQUIRE(m.junction.cwiseAbs().maxCoeff(&k) == Approx(1.0).epsilon(1e-15));
+        // the Z-beam's tip, by its cubics, solves the tip's equation of motion of the frame
+        const Matrix6<cd> P = dynamic_stiffness(K, p, m.omega, Om);
+        const double norm_P = linalg::self_adjoint(P, Eigen::EigenvaluesOnly)
+                                  .eigenvalues()
+                                  .cwiseAbs()
+                                  .maxCoeff();
+        REQUIRE((P * m.tip).norm() <= 1e-9 * norm_P * m.tip.norm());
+        // the junction's balance: the X-beam's top load is the Z-beam's resultant at ζ = 0
+        const CVector6<double> fx = K_X.cast<cd>() * m.junction;
+        const CVector6<double> fz = Lam.transpose().cast<cd>() * m.z_beam.resultants(p, 0.0);
+        REQUIRE((fx - fz).norm() <= 1e-9 * fx.norm());
+        // the beams meet: the X-beam's top is the junction, the Z-beam starts there
+        REQUIRE((x_beam_kinematics(m.x_beam, 0.0) - m.junction).norm() <= 1e-12);
+        REQUIRE((Lam.transpose().cast<cd>() * m.z_beam.kinematics(0.0) - m.junction).norm() <=
+                1e-12);
+      }
+  }
+  REQUIRE(n > 0);
+}

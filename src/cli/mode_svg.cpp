@@ -44,7 +44,7 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
   // character; the panels are centred on a canvas widened for them
   static const char* const key[2] = {
       "grey dashed: at rest; blue: X-beam; red: Z-beam; green: tip orbit (dot at phase 0, bar: "
-      "sense); orange: spinner. x up, z (spin axis) right and back.",
+      "sense); orange: spinner. x up, z right and back; the spin axis along the Z-beam.",
       "Deflections scaled so that the largest is 20% of the frame; shown at the phase where the "
       "motion is largest."};
   const double key_width =
@@ -53,7 +53,17 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
   const double w = std::max({cols * pw, key_width, 24 + 0.62 * 15 * double(svg::text_length(title))});
   const double x0 = (w - cols * pw) / 2;
   std::string s = header(w, h, title, desc);
-  const double size = std::max(p.H, p.L);
+  // the Z-beam along e3 = (−cos α, 0, sin α); its fields and the tip are in the tip frame
+  // (rows e1, e2, e3), turned to global components by Rᵀ (docs/equations.md §23.1)
+  const double ca = std::cos(p.junction_angle * pi / 180), sa = std::sin(p.junction_angle * pi / 180);
+  const double e3[3] = {p.junction_angle == 90 ? 0.0 : -ca, 0, p.junction_angle == 90 ? 1.0 : sa};
+  const double e1[3] = {e3[2], 0, -e3[0]};
+  auto global = [&](const std::complex<double>* q, std::complex<double> phase, int d) {
+    // component d of Rᵀ q (q: tip-frame translation)
+    return std::real((e1[d] * q[0] + (d == 1 ? q[1] : 0.0) + e3[d] * q[2]) * phase);
+  };
+  const double top = std::max(0.0, p.L * e3[0]), right = p.L * e3[2];
+  const double size = std::max(p.H + top, right);
   const int n = 24;
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const Mode<double>& m = modes[k];
@@ -62,14 +72,15 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
     const double oy = 40 + static_cast<double>(row) * ph;
     // page position: the frame spans about 70% of the panel
     const double scale = 0.55 * pw / size;
-    const auto c0 = project(-p.H / 2, 0, p.L / 2);
+    const auto c0 = project((top - p.H) / 2, 0, right / 2);
     auto page = [&](double x, double y, double z) {
       const auto q = project(x, y, z);
       return std::array<double, 2>{ox + pw / 2 + (q[0] - c0[0]) * scale,
                                    oy + ph / 2 + 10 - (q[1] - c0[1]) * scale};
     };
     s += svg::rect("%.1f", ox + 4, oy + 4, pw - 8, ph - 8, " fill=\"none\" stroke=\"#ccc\"") + "\n";
-    std::vector<std::array<double, 2>> rest = {page(-p.H, 0, 0), page(0, 0, 0), page(0, 0, p.L)};
+    std::vector<std::array<double, 2>> rest = {page(-p.H, 0, 0), page(0, 0, 0),
+                                               page(p.L * e3[0], 0, p.L * e3[2])};
     s += polyline(rest, "stroke=\"#999\" stroke-width=\"3\" stroke-dasharray=\"6,4\"");
     std::string caption = "branch " + std::to_string(m.branch) + ": " +
                           [&] {
@@ -108,14 +119,16 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
       const auto qx = x_beam_kinematics(m.x_beam, x);
       const auto qz = m.z_beam.kinematics(z);
       xb.push_back(page(x + g * std::real(qx(0) * e), g * std::real(qx(1) * e), g * std::real(qx(2) * e)));
-      zb.push_back(page(g * std::real(qz(0) * e), g * std::real(qz(1) * e), z + g * std::real(qz(2) * e)));
+      zb.push_back(page(z * e3[0] + g * global(qz.data(), e, 0), g * global(qz.data(), e, 1),
+                        z * e3[2] + g * global(qz.data(), e, 2)));
     }
     s += polyline(xb, "stroke=\"#0072B2\" stroke-width=\"3\"");
     s += polyline(zb, "stroke=\"#D55E00\" stroke-width=\"3\"");
     for (int j = 0; j <= 72; ++j) {
       const std::complex<double> f = std::polar(1.0, 2 * pi * j / 72);
-      orbit.push_back(page(g * std::real(m.tip(0) * f), g * std::real(m.tip(1) * f),
-                           p.L + g * std::real(m.tip(2) * f)));
+      orbit.push_back(page(p.L * e3[0] + g * global(m.tip.data(), f, 0),
+                           g * global(m.tip.data(), f, 1),
+                           p.L * e3[2] + g * global(m.tip.data(), f, 2)));
     }
     s += polyline(orbit, "stroke=\"#009E73\" stroke-width=\"1.5\"");
     // sense of the orbit: a dot at phase 0 and one a little later
@@ -123,8 +136,9 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
     s += circle(a0[0], a0[1], "3", "fill=\"#009E73\"");
     s += line(a0[0], a0[1], a1[0], a1[1], "stroke=\"#009E73\" stroke-width=\"3\"");
     // spinner
-    const auto tip = page(g * std::real(m.tip(0) * e), g * std::real(m.tip(1) * e),
-                          p.L + g * std::real(m.tip(2) * e));
+    const auto tip = page(p.L * e3[0] + g * global(m.tip.data(), e, 0),
+                          g * global(m.tip.data(), e, 1),
+                          p.L * e3[2] + g * global(m.tip.data(), e, 2));
     s += circle(tip[0], tip[1], "6", "fill=\"#E69F00\" stroke=\"black\"");
     s += text(ox + pw / 2, oy + 22, caption, " text-anchor=\"middle\" font-weight=\"bold\"");
     char line[160];
@@ -167,20 +181,23 @@ double largest_deflection(const PlateField<double>& f, int nr, int nt) {
 // The crest at `phase`, the largest deflection on a grid twice as fine, and whether there is
 // one: a standing pattern passes through a flat plate twice a period (at Ω = 0, say), where the
 // largest "deflection" is rounding and marks nothing.
+// A plate pressed down everywhere has no crest above it, but is not flat.
 struct Crest {
   double r, theta;
-  bool flat;
+  bool flat;   // no deflection at all at this phase
+  bool found;  // a crest above the plane to mark
 };
 Crest crest(const PlateField<double>& f, double phase, int nr, int nt, double umax) {
   const double a = f.shapes.a, R = f.shapes.R;
-  double best = -1e300, bt = 0, br = a;
+  double best = -1e300, bt = 0, br = a, largest = 0;
   for (int i = 0; i <= 2 * nr; ++i)
     for (int j = 0; j < 2 * nt; ++j) {
       const double r = a + (R - a) * std::pow(double(i) / (2 * nr), 1.5), t = pi * j / nt;
       const double v = f.at_phase(r, t, phase);
+      largest = std::max(largest, std::abs(v));
       if (v > best) best = v, bt = t, br = r;
     }
-  return {br, bt, !(best > 1e-9 * umax)};
+  return {br, bt, !(largest > 1e-9 * umax), best > 1e-9 * umax};
 }
 
 // "ωt = 90°", and " (flat)" where the plate is flat at that phase.
@@ -208,13 +225,16 @@ std::string colour_bar(double x, double y) {
   return s + "</g>\n";
 }
 
-// The plate's rim, the X-beam's base and the Z-beam's direction (+z, up on the page) on a disc
-// drawn at (cx, cy), `sc` page units per metre.
-std::string disc_marks(double cx, double cy, double sc, double a, double R) {
-  return circle(cx, cy, num(sc * R), "fill=\"none\" stroke=\"black\"") +
-         circle(cx, cy, num(std::max(2.0, sc * a)), "fill=\"black\"") +
-         line(cx, cy, cx, cy - 0.5 * sc * R, "stroke=\"#333\" stroke-width=\"2\"") +
-         text(cx + 4, cy - 0.5 * sc * R, "Z-beam", " font-size=\"10\"");
+// The plate's rim, the X-beam's base and the Z-beam's direction (towards +z, up on the page,
+// foreshortened by sin α; at 180° it points straight at the viewer) on a disc drawn at (cx, cy),
+// `sc` page units per metre.
+std::string disc_marks(double cx, double cy, double sc, double a, double R, double angle) {
+  std::string s = circle(cx, cy, num(sc * R), "fill=\"none\" stroke=\"black\"") +
+                  circle(cx, cy, num(std::max(2.0, sc * a)), "fill=\"black\"");
+  if (angle == 180) return s + text(cx + 6, cy - 6, "Z-beam (up, +x)", " font-size=\"10\"");
+  const double reach = 0.5 * sc * R * std::sin(angle * pi / 180);
+  return s + line(cx, cy, cx, cy - reach, "stroke=\"#333\" stroke-width=\"2\"") +
+         text(cx + 4, cy - reach, "Z-beam", " font-size=\"10\"");
 }
 
 std::string travel_text(const PlateField<double>& f) {
@@ -227,7 +247,7 @@ std::string travel_text(const PlateField<double>& f) {
 }  // namespace
 
 std::string plate_svg(const PlateField<double>& f, int frames, const std::string& title,
-                      const std::string& desc) {
+                      const std::string& desc, double junction_angle) {
   const int cols = std::min(frames, 4), rows = (frames + cols - 1) / cols;
   const double cell = 220, w = std::max(cols * cell, 560.0), h = rows * cell + 140;
   std::string s = header(w, h, title, desc);
@@ -257,10 +277,10 @@ std::string plate_svg(const PlateField<double>& f, int frames, const std::string
              "\" stroke-width=\"0.3\"/>\n";
       }
     s += "</g>\n";
-    s += disc_marks(cx, cy, sc, a, R);
+    s += disc_marks(cx, cy, sc, a, R, junction_angle);
     // the crest: largest deflection at this phase, if the plate is not flat
     const Crest c = crest(f, phase, nr, nt, umax);
-    if (!c.flat)
+    if (c.found)
       s += circle(cx + sc * c.r * std::cos(c.theta), cy - sc * c.r * std::sin(c.theta), "4",
                   "class=\"crest\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"");
     s += text(cx, cy + 0.5 * cell - 8, phase_label(k, frames, c.flat), " text-anchor=\"middle\"");
@@ -290,7 +310,8 @@ std::string discrete_animation(const char* attribute, const std::string& values)
 }  // namespace
 
 std::string plate_animation_svg(const PlateField<double>& f, int frames, const std::string& title,
-                                const std::string& desc) {
+                                const std::string& desc,
+                               double junction_angle) {
   const double cell = 360, w = 640, h = cell + 170;
   std::string s = header(w, h, title, desc);
   const double a = f.shapes.a, R = f.shapes.R;
@@ -330,7 +351,7 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
     }
   }
   s += "</g>\n";
-  s += disc_marks(cx, cy, sc, a, R);
+  s += disc_marks(cx, cy, sc, a, R, junction_angle);
   // the crest ring (hidden where the plate is flat) and the phase label, frame by frame
   std::string xs, ys, shown;
   std::vector<Crest> crests;
@@ -339,7 +360,7 @@ std::string plate_animation_svg(const PlateField<double>& f, int frames, const s
     const Crest& c = crests.back();
     xs += (k ? ";" : "") + num(cx + sc * c.r * std::cos(c.theta));
     ys += (k ? ";" : "") + num(cy - sc * c.r * std::sin(c.theta));
-    shown += std::string(k ? ";" : "") + (c.flat ? "hidden" : "visible");
+    shown += std::string(k ? ";" : "") + (c.found ? "visible" : "hidden");
   }
   s += "<circle class=\"crest\" cx=\"" + xs.substr(0, xs.find(';')) + "\" cy=\"" +
        ys.substr(0, ys.find(';')) + "\" r=\"5\" fill=\"none\" stroke=\"black\" "

@@ -18,15 +18,15 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
                       Units units = Units::rad_s);
 
 /// `frames` colour maps of Re[u_p e^{iωt}] at ωt = 2πk/frames, one colour scale for all,
-/// the Z-beam's direction marked.
+/// the Z-beam's direction marked (seen from above, at the junction angle given in degrees).
 std::string plate_svg(const PlateField<double>& f, int frames, const std::string& title,
-                      const std::string& desc);
+                      const std::string& desc, double junction_angle = 90);
 
 /// The same as one animated disc: SMIL animations of the cells' colour through the `frames`
 /// phases (discrete keyframes, one period in 3 s), the crest ring moving with them. Colours
 /// are quantised to 31 levels and neighbouring cells of a ring with the same colours in every
 /// frame merged, to keep the file small.
 std::string plate_animation_svg(const PlateField<double>& f, int frames, const std::string& title,
-                                const std::string& desc);
+                                const std::string& desc, double junction_angle = 90);
 
 }  // namespace perpgyro::cli

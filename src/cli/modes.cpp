@@ -109,6 +109,11 @@ int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
 po::options_description modes_options() { return mode_options(false); }
 po::options_description plate_options() { return mode_options(true); }
 
+// ", junction angle 60°" away from the paper's right angle.
+std::string angle_text(const Parameters<double>& p) {
+  return p.junction_angle == 90 ? std::string() : ", junction angle " + shortest(p.junction_angle) + "\u00b0";
+}
+
 int run_modes(const Settings& s) {
   const double Om = gyricity_of(s);
   const Model model = *s.model;
@@ -125,13 +130,6 @@ int run_modes(const Settings& s) {
     }
     static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
     return run_tip_modes(s, Om, only, ExCtbcSolver<double>(s.params), dofs);
-  }
-  if (s.params.junction_angle != 90) {  // beam fields and the frame drawing: the right angle only
-    if (!s.plot.empty())
-      throw UsageError("--plot draws the frame at --junction-angle 90 only; at other angles "
-                       "give -o FILE or nothing (tip columns in the tip frame)");
-    static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
-    return run_tip_modes(s, Om, only, Solver<double>(s.params), dofs);
   }
   if (!s.style.branches.empty()) {
     if (only != 0) throw UsageError("--show-branches and --branch exclude each other");
@@ -176,9 +174,9 @@ int run_modes(const Settings& s) {
   std::string drawing;
   if (files.plot) {
     char t[160];
-    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, \u03a9 = %g %s, %s base%s",
+    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, \u03a9 = %g %s, %s base%s%s",
                   in_units(Om, s.units), units_label(s.units), to_string(s.params.base),
-                  plate_outline(s.params).c_str());
+                  plate_outline(s.params).c_str(), angle_text(s.params).c_str());
     std::vector<Mode<double>> drawn;  // --show-branches: some of them
     for (const Mode<double>& m : chosen)
       if (s.style.branches.empty() ||
@@ -204,9 +202,6 @@ int run_plate(const Settings& s) {
   if (animate && s.plot.empty()) throw UsageError("--animate draws an SVG and needs --plot FILE");
   if (animate && plot_format(s.plot) != PlotFormat::svg)
     throw UsageError("--animate draws an SVG animation: give --plot FILE.svg, got '" + s.plot + "'");
-  if (s.params.junction_angle != 90)
-    throw UsageError("--junction-angle must be 90 for the plate field (the mode's beam fields "
-                     "are the right angle's), got " + shortest(s.params.junction_angle));
   if (s.plot.empty() && s.output.empty())
     throw UsageError("nothing to do: give --plot FILE.svg and/or -o FILE.csv");
   CommandOutputs files(s.output, s.plot, true);  // no CSV without -o
@@ -239,11 +234,12 @@ int run_plate(const Settings& s) {
   std::string drawing;
   if (files.plot) {
     char t[200];
-    std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), \u03a9 = %g rad/s, %s base",
-                  branch, m.omega, Om, to_string(s.params.base));
+    std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), \u03a9 = %g rad/s, %s base%s",
+                  branch, m.omega, Om, to_string(s.params.base), angle_text(s.params).c_str());
     const std::string title = s.style.title.value_or(t);
-    drawing = animate ? plate_animation_svg(f, frames, title, provenance(s, "plate"))
-                      : plate_svg(f, frames, title, provenance(s, "plate"));
+    const double angle = s.params.junction_angle;
+    drawing = animate ? plate_animation_svg(f, frames, title, provenance(s, "plate"), angle)
+                      : plate_svg(f, frames, title, provenance(s, "plate"), angle);
   }
   files.commit(drawing);
   return exit_ok;

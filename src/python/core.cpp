@@ -547,7 +547,7 @@ struct ModeColumns {
 };
 
 // The modes at one gyricity, as `perpgyro modes` computes them: on the perpendicular model at
-// the right angle the null vectors of Q with the junction and the base, else the tip pencil's.
+// every angle the junction and the base too (docs/equations.md §23.7), else the tip pencil's.
 py::dict modes(double gyricity, const py::dict& kw) {
   const Setup s = setup_from(kw);
   check(s);
@@ -560,7 +560,7 @@ py::dict modes(double gyricity, const py::dict& kw) {
   std::vector<std::complex<double>> junction, base;
   std::vector<double> junction_ellipticity;
   std::vector<std::string> junction_whirl;
-  const bool frame = s.model == Model::perpendicular && s.params.junction_angle == 90;
+  const bool frame = s.model == Model::perpendicular;  // beam fields at every angle
   int dofs = 0;
   {
     py::gil_scoped_release free;

@@ -324,8 +324,6 @@ cli_bad(junction_angle_tip_below_base
         sweep --L 2 --junction-angle 45)
 cli_bad(junction_angle_map "--vary junction-angle = 30 (value 1 of 3): ${angle_what} must be > acos(--H/--L)"
         map --vary junction-angle --from 30 --to 90 --count 3 --L 1.5)
-cli_bad(junction_angle_modes_plot "--plot draws the frame at --junction-angle 90 only"
-        modes --Omega 1 --junction-angle 120 --plot m.svg)
 
 # Output integrity: SIGINT, SIGTERM, SIGKILL and a full disk (/dev/full) mid-sweep, a full
 # disk and a closed pipe for every command (interrupted.sh).

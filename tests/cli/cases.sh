@@ -1040,6 +1040,28 @@ PY
   expect_eq "$(tail -n 1 as.csv | cut -d, -f3)" 0.5 "nutation slope"
   "$bin" modes --Omega 100 --junction-angle 120 > mo.csv
   expect_eq "$(tail -n +2 mo.csv | wc -l)" 6 "modes rows"
+  head -n 1 mo.csv | grep -q ',junction_u_re,' || fail "modes at 120: no junction columns"
+  # the drawing tilted: the Z-beam at rest leans towards the base below 90, continues the
+  # X-beam at 180 (the rest line's three points on one page line)
+  local a
+  for a in 60 180; do
+    "$bin" modes --Omega 100 --junction-angle $a --plot "mo$a.svg" -o /dev/null
+    render "mo$a.svg"
+  done
+  python3 - mo60.svg mo180.svg <<'PY' || fail "the tilted frame at rest"
+import sys, xml.dom.minidom
+def rest(name):
+    for p in xml.dom.minidom.parse(name).getElementsByTagName("polyline"):
+        if "stroke-dasharray" in p.getAttribute("style") + p.toxml():
+            return [tuple(map(float, q.split(","))) for q in p.getAttribute("points").split()]
+(b, j, t) = rest(sys.argv[1])[:3]
+assert t[1] > j[1] and t[0] > j[0], (b, j, t)  # page y down: the tip below the junction
+(b, j, t) = rest(sys.argv[2])[:3]
+cross = (j[0] - b[0]) * (t[1] - b[1]) - (j[1] - b[1]) * (t[0] - b[0])
+assert abs(cross) < 1e-6 * ((j[0] - b[0]) ** 2 + (j[1] - b[1]) ** 2) + 1, (b, j, t)
+PY
+  "$bin" plate --base circular-plate --branch 3 --Omega 100 --junction-angle 120 -o pl.csv
+  expect_eq "$(tail -n +2 pl.csv | wc -l)" 2952 "plate field rows at 120"
   "$bin" params --junction-angle 120 > pa.ini
   grep -q '^junction-angle = 120 ' pa.ini || fail "params: $(grep junction pa.ini)"
   "$bin" sweep --omax 0 --config pa.ini | tail -n 1 > r1.csv

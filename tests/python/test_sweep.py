@@ -237,6 +237,8 @@ def test_modes_equal_the_tools_columns(cli, args, params):
         d = short.get(dof, dof)
         assert same(m["tip"][:, j].real, table[f"tip_{d}_re"]), dof
         assert same(m["tip"][:, j].imag, table[f"tip_{d}_im"]), dof
+    # the perpendicular model has its beams' fields at every angle, the others the tip only
+    assert ("junction" in m) == (params.get("model", "perpendicular") == "perpendicular")
     if "junction" in m:
         assert list(m["junction_whirl"]) == list(table["junction_whirl"])
         assert same(m["base"][:, 0].real, table["base_Up_re"])

@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include <perpgyro/model/angle.hpp>
 #include <perpgyro/solve/linalg.hpp>
 #include <perpgyro/solve/model_solver.hpp>
 
@@ -90,19 +91,87 @@ CVector6<T> x_beam_resultants(const Parameters<T>& p, const XBeamField<T>& c, T 
   return f;
 }
 
-/// The Z-beam's fields for a complex junction state: the real fields of Re r and Im r.
+/// The Z-beam's fields for a complex junction state. At 90° the real fields of Re r and Im r
+/// (the paper's); at other angles cubics in ζ, the distance from the junction along the beam,
+/// in the tip frame (docs/equations.md §23.7). Either way kinematics and resultants are in the
+/// tip frame, which is the global frame at 90°.
 template <class T>
 struct ZBeamMode {
+  using C = std::complex<T>;
   ZBeamField<T> re, im;
+  bool angled = false;
+  Eigen::Matrix<C, 6, 4> coefficients = Eigen::Matrix<C, 6, 4>::Zero();  ///< angled: q(ζ)
+  CVector6<T> load = CVector6<T>::Zero();  ///< angled: the load at the tip, tip frame
 
   CVector6<T> kinematics(T z) const {
-    return z_beam_kinematics(re, z).template cast<std::complex<T>>() +
-           std::complex<T>(0, 1) * z_beam_kinematics(im, z).template cast<std::complex<T>>();
+    if (angled) return coefficients * Eigen::Matrix<C, 4, 1>(C(1), C(z), C(z * z), C(z * z * z));
+    return z_beam_kinematics(re, z).template cast<C>() +
+           C(0, 1) * z_beam_kinematics(im, z).template cast<C>();
   }
   CVector6<T> resultants(const Parameters<T>& p, T z) const {
-    return z_beam_resultants(p, re, z).template cast<std::complex<T>>() +
-           std::complex<T>(0, 1) * z_beam_resultants(p, im, z).template cast<std::complex<T>>();
+    if (angled) {  // the tip load carried back: M(ζ) = M + (L − ζ) e3 × F
+      CVector6<T> f = load;
+      f(3) -= (p.L - z) * load(1);
+      f(4) += (p.L - z) * load(0);
+      return f;
+    }
+    return z_beam_resultants(p, re, z).template cast<C>() +
+           C(0, 1) * z_beam_resultants(p, im, z).template cast<C>();
   }
+};
+
+/// The beams' motion under a tip motion d (tip frame) at any junction angle, by flexibilities
+/// (docs/equations.md §23.7): the tip load f = K d loads the X-beam at the junction through the
+/// rigid transport, r = C_X (ΛT)ᵀ f, and the Z-beam as a cantilever on the moving junction.
+template <class T>
+class AngledBeams {
+ public:
+  AngledBeams(const Parameters<T>& p, const BaseSprings<T>& s, const Matrix6<T>& K_tip)
+      : p_(p), K_(K_tip), R_(tip_frame(p)) {
+    const Matrix6<T> LT = tip_frame_6(p) * junction_to_tip(p);
+    J_ = junction_flexibility(p, s) * LT.transpose() * K_tip;
+  }
+
+  /// The junction's motion r (global components).
+  CVector6<T> junction(const CVector6<T>& d) const { return J_.template cast<std::complex<T>>() * d; }
+
+  /// The Z-beam's fields for the junction motion r and the tip motion d.
+  ZBeamMode<T> z_beam(const CVector6<T>& r, const CVector6<T>& d) const {
+    using C = std::complex<T>;
+    using namespace dof;
+    const Section<T> Z = p_.z_section();
+    const Eigen::Matrix<C, 3, 3> R = R_.template cast<C>();
+    const Eigen::Matrix<C, 3, 1> t = R * r.template head<3>(), th = R * r.template tail<3>();
+    ZBeamMode<T> z;
+    z.angled = true;
+    z.load = K_.template cast<C>() * d;
+    const CVector6<T>& f = z.load;
+    const T L = p_.L, EI = Z.EI;
+    auto& c = z.coefficients;
+    // rigid: t + θ × ζ e3 and θ; cantilever: F1, M2 bend u (θy = u′), F2, M1 bend v (θx = −v′)
+    c(u, 0) = t(0), c(u, 1) = th(1), c(u, 2) = (L * f(u) + f(theta_y)) / (2 * EI),
+    c(u, 3) = -f(u) / (6 * EI);
+    c(v, 0) = t(1), c(v, 1) = -th(0), c(v, 2) = (L * f(v) - f(theta_x)) / (2 * EI),
+    c(v, 3) = -f(v) / (6 * EI);
+    c(w, 0) = t(2), c(w, 1) = f(w) / Z.EA;
+    c(theta_x, 0) = th(0), c(theta_x, 1) = (f(theta_x) - L * f(v)) / EI,
+    c(theta_x, 2) = f(v) / (2 * EI);
+    c(theta_y, 0) = th(1), c(theta_y, 1) = (L * f(u) + f(theta_y)) / EI,
+    c(theta_y, 2) = -f(u) / (2 * EI);
+    c(theta_z, 0) = th(2), c(theta_z, 1) = f(theta_z) / Z.GJ;
+    return z;
+  }
+
+  /// Tip-frame components of a global vector's translation part.
+  Eigen::Matrix<std::complex<T>, 3, 1> to_tip_frame(const CVector6<T>& r) const {
+    return R_.template cast<std::complex<T>>() * r.template head<3>();
+  }
+
+ private:
+  Parameters<T> p_;
+  Matrix6<T> K_;
+  Eigen::Matrix<T, 3, 3> R_;
+  Matrix6<T> J_;  // d -> r
 };
 
 /// Below this minor/major axis ratio an orbit counts as flat ("linear"). Rounding leaves
@@ -182,8 +251,8 @@ struct Mode {
   /// second-smallest eigenvalue in size: the distance to a second mode at ω, relative (tiny for
   /// a repeated root). A Hermitian eigenvector's error is about ε / separation.
   T separation = std::numeric_limits<T>::quiet_NaN();
-  CVector6<T> junction;  ///< r = [u0, v0, w0, θx, θy, θz]
-  CVector6<T> tip;       ///< [u, v, w, θx, θy, θz] at the spinner, A r
+  CVector6<T> junction;  ///< r = [u0, v0, w0, θx, θy, θz], global components
+  CVector6<T> tip;       ///< [u, v, w, θx, θy, θz] at the spinner, tip frame (global at 90°)
   C U_p, phi_y, phi_z;   ///< base motion (docs/equations.md §4.1 definitions); zero when clamped
   XBeamField<T> x_beam;
   ZBeamMode<T> z_beam;
@@ -237,6 +306,7 @@ class ModeShapes {
  private:
   T separation(T omega, T gyricity) const;
   void fill_fields(Mode<T>& m) const;
+  void angled_mode(Mode<T>& m) const;
 
   Parameters<T> p_;
   BaseSprings<T> springs_;
@@ -245,6 +315,7 @@ class ModeShapes {
   Equilibration<T> e_;
   Matrix6<T> K_tip_;
   Vector6<T> mass_scale_;  // M^-½
+  AngledBeams<T> angled_;  // the fields at other angles than 90°
 };
 
 // Out of the class, so that `extern template` (PERPGYRO_EXTERN_TEMPLATES) keeps them out of
@@ -256,14 +327,11 @@ ModeShapes<T>::ModeShapes(const Parameters<T>& p, const BaseSprings<T>& s, int)
       K_X_(junction_stiffness(p, s)),
       q_(assemble_q(p, s)),
       e_(equilibrate(q_)),
-      K_tip_(q_.tip_stiffness()),
-      mass_scale_(spinner_mass(p).cwiseSqrt().cwiseInverse()) {
+      K_tip_(right_angle(p) ? q_.tip_stiffness()
+                            : ModelTraits<Model::perpendicular>::tip_stiffness(p, s)),
+      mass_scale_(spinner_mass(p).cwiseSqrt().cwiseInverse()),
+      angled_(p, s, K_tip_) {
   detail::require_massless(p);
-  // the beam fields are the paper's, for the right angle (docs/equations.md §23.3)
-  if (!right_angle(p))
-    throw ParameterError("junction_angle",
-                         "ModeShapes: beam fields need junction_angle = 90; at other angles "
-                         "use the tip modes (tip_modes.hpp)");
 }
 
 template <class T>
@@ -291,6 +359,10 @@ Mode<T> ModeShapes<T>::mode(T omega, T gyricity, int branch, Status root_status)
   // badly scaled sets whose roots are well apart (a_x = 3e-5 m; Ω = 1e12 rad/s).
   m.status = root_status;
   m.separation = separation(omega, gyricity);
+  if (!right_angle(p_)) {
+    angled_mode(m);
+    return m;
+  }
   const Matrix6<Cx> Qs = e_.row.template cast<Cx>().asDiagonal() * q_(omega, gyricity) *
                          e_.col.template cast<Cx>().asDiagonal();
   const Eigen::JacobiSVD<Matrix6<Cx>> svd(Qs, Eigen::ComputeFullV);
@@ -341,6 +413,47 @@ void ModeShapes<T>::fill_fields(Mode<T>& m) const {
   using namespace dof;
   m.tip_orbit = orbit(m.tip(u), m.tip(v));
   m.junction_orbit = orbit(r(u), r(v));
+  m.axis_orbit = orbit(m.tip(theta_y), -m.tip(theta_x));
+  m.whirl = whirl_of(m.tip_orbit, m.gyricity);
+  m.junction_whirl = whirl_of(m.junction_orbit, m.gyricity);
+  m.axis_whirl = whirl_of(m.axis_orbit, m.gyricity);
+}
+
+// Other angles than 90° (docs/equations.md §23.7): the tip motion is the null vector of the
+// tip pencil, and the beams follow from it by flexibilities.
+template <class T>
+void ModeShapes<T>::angled_mode(Mode<T>& m) const {
+  using Cx = std::complex<T>;
+  const Matrix6<Cx> P = dynamic_stiffness(K_tip_, p_, m.omega, m.gyricity);
+  const Matrix6<Cx> S = mass_scale_.template cast<Cx>().asDiagonal() * P *
+                        mass_scale_.template cast<Cx>().asDiagonal();
+  const auto es = linalg::self_adjoint(S);
+  int i0 = 0;
+  es.eigenvalues().cwiseAbs().minCoeff(&i0);
+  CVector6<T> d = mass_scale_.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
+  CVector6<T> r = angled_.junction(d);
+  int k = 0;
+  r.cwiseAbs().maxCoeff(&k);  // as at 90°: the largest junction unknown real and 1
+  const Cx scale = Cx(1) / r(k);
+  r *= scale;
+  d *= scale;
+  r(k) = Cx(1);
+  m.junction = r;
+  const T norm_P = linalg::self_adjoint(P, Eigen::EigenvaluesOnly)
+                       .eigenvalues()
+                       .cwiseAbs()
+                       .maxCoeff();
+  m.residual = (P * d).norm() / (norm_P * d.norm());
+  m.x_beam = x_beam_field(p_, K_X_, r, springs_);
+  m.z_beam = angled_.z_beam(r, d);
+  m.tip = m.z_beam.kinematics(p_.L);
+  m.U_p = m.x_beam.U_p;
+  m.phi_y = m.x_beam.phi_y;
+  m.phi_z = m.x_beam.phi_z;
+  using namespace dof;
+  const auto t = angled_.to_tip_frame(r);  // the junction's orbit normal to the spin axis
+  m.tip_orbit = orbit(m.tip(u), m.tip(v));
+  m.junction_orbit = orbit(t(0), t(1));
   m.axis_orbit = orbit(m.tip(theta_y), -m.tip(theta_x));
   m.whirl = whirl_of(m.tip_orbit, m.gyricity);
   m.junction_whirl = whirl_of(m.junction_orbit, m.gyricity);

@@ -5,15 +5,35 @@
 namespace perpgyro::cli {
 
 std::vector<double> parse_orders(const std::string& text) {
-  std::vector<double> out;
-  for (const std::string& item : split_list(text)) {
+  constexpr std::size_t max_orders = 100000;
+  auto bad = [&](const std::string& why) {
+    return UsageError("--orders must be a comma-separated list of numbers > 0 (k of the lines "
+                      "omega = k Omega) or ranges FIRST:LAST:STEP" + why + ", got '" + text + "'");
+  };
+  auto number = [&](const std::string& item) {
     double k = 0;
     const char* end = item.data() + item.size();
     const auto [ptr, ec] = std::from_chars(item.data(), end, k);
     if (item.empty() || ec != std::errc() || ptr != end || !std::isfinite(k) || !(k > 0))
-      throw UsageError("--orders must be a comma-separated list of numbers > 0 (k of the lines "
-                       "omega = k Omega), got '" + text + "'");
-    out.push_back(k);
+      throw bad("");
+    return k;
+  };
+  std::vector<double> out;
+  for (const std::string& item : split_list(text)) {
+    const std::vector<std::string> parts = split_list(item, ':');
+    if (parts.size() == 1) {
+      out.push_back(number(item));
+      continue;
+    }
+    if (parts.size() != 3) throw bad("");
+    // a range is a grid: FIRST + i STEP as the decimal it means, none above LAST
+    Grid<double> g;
+    g.omin = number(parts[0]), g.omax = number(parts[1]), g.step = number(parts[2]);
+    if (!(g.omax >= g.omin)) throw bad(" (a range's LAST >= FIRST)");
+    if (!((g.omax - g.omin) / g.step < double(max_orders))) throw bad(" (at most 100000 orders)");
+    const GridPoints<double> points = g.points();
+    for (std::size_t i = 0; i < g.size(); ++i) out.push_back(points.at(i));
+    if (out.size() > max_orders) throw bad(" (at most 100000 orders)");
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include "csv.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "sweep_loop.hpp"
 
 namespace perpgyro::cli {
 
@@ -21,8 +22,10 @@ int write_critical(const Settings& s, const std::vector<double>& orders, const S
   std::string csv = "order,branch,Omega" + unit + ",omega" + unit + ",status\n";
   std::vector<std::string> notes;
   bool unusable = false;
+  Progress progress(!s.quiet, orders.size(), "orders");
   for (double k : orders) {
     const auto cs = critical_speeds(solver, k);
+    progress.advance(1);
     for (int i = 0; i < cs.count; ++i) {
       const auto& c = cs.crossings[i];
       csv += shortest(k) + "," + std::to_string(c.branch) + ",";
@@ -41,6 +44,7 @@ int write_critical(const Settings& s, const std::vector<double>& orders, const S
       notes.push_back(no_crossing_note(cs.missing, cs.missing_branch, k,
                                        s.params.I1 / s.params.I0));
   }
+  progress.clear();
   out.write(csv);
   out.commit();
   for (const std::string& n : notes)
@@ -54,7 +58,8 @@ boost::program_options::options_description critical_options() {
   namespace po = boost::program_options;
   po::options_description extra = option_group("Critical speeds");
   extra.add_options()("orders", po::value<std::string>()->value_name("K1,K2,..."),
-                      "required: the excitation orders k of the lines omega = k Omega, each > 0 "
+                      "required: the excitation orders k of the lines omega = k Omega, each > 0, "
+                      "as a list 1,3 or ranges FIRST:LAST:STEP (at most 100000) "
                       "(1: unbalance, 3: three-bladed rotor)");
   return extra;
 }

@@ -409,7 +409,9 @@ po::options_description io_options(Command command) {
   else if (writes && !sweeps)  // critical, asymptotes: one small table
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(
-        "quiet,q", po::bool_switch(), "no notes on stderr");
+        "quiet,q", po::bool_switch(),
+        command == Command::critical ? "no progress bar and no notes on stderr"
+                                     : "no notes on stderr");
   else if (sweeps)
     io.add_options()("output,o", text("FILE"),
                      "write the CSV to FILE (atomically) instead of stdout")(

@@ -27,8 +27,9 @@ std::string duration_text(double seconds) {
 
 }  // namespace
 
-Progress::Progress(bool enabled, std::size_t total)
-    : enabled_(enabled && ::isatty(STDERR_FILENO)), total_(total), start_(Clock::now()) {}
+Progress::Progress(bool enabled, std::size_t total, const char* unit)
+    : enabled_(enabled && ::isatty(STDERR_FILENO)), unit_(unit), total_(total),
+      start_(Clock::now()) {}
 
 void Progress::advance(std::size_t n) {
   done_ += n;
@@ -42,9 +43,10 @@ void Progress::advance(std::size_t n) {
   const double rate = static_cast<double>(done_) / seconds;  // points per second
   const double left = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
   // \033[K: clear what a longer line before left
-  std::fprintf(stderr, "\r[%s%s] %3d%% of %zu points, %.3g points/s, ETA %s\033[K",
+  std::fprintf(stderr, "\r[%s%s] %3d%% of %zu %s, %.3g %s/s, ETA %s\033[K",
                std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-               static_cast<int>(100 * done_ / total_), total_, rate, duration_text(left).c_str());
+               static_cast<int>(100 * done_ / total_), total_, unit_, rate, unit_,
+               duration_text(left).c_str());
   shown_ = true;
 }
 

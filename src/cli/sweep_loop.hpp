@@ -31,13 +31,15 @@ namespace perpgyro::cli {
 /// second: short runs and redirected output stay clean.
 class Progress {
  public:
-  Progress(bool enabled, std::size_t total);
+  /// `unit`: what is counted, "points" in the sweeps ("orders" in critical).
+  Progress(bool enabled, std::size_t total, const char* unit = "points");
   void advance(std::size_t n);
   void clear();
 
  private:
   using Clock = std::chrono::steady_clock;
   bool enabled_;
+  const char* unit_;
   std::size_t total_, done_ = 0;
   Clock::time_point start_, last_;
   bool shown_ = false;

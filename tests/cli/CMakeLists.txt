@@ -148,6 +148,10 @@ cli_bad(inset_modes "--inset is not an option of 'perpgyro modes': its panels dr
 cli_bad(legend_modes "--legend is not an option of 'perpgyro modes'" modes --plot m.svg --legend none)
 cli_bad(range_plate "--omega-range is not an option of 'perpgyro plate': it draws one mode's plate field"
         plate --base circular-plate --plot p.svg --omega-range 0:1)
+cli_bad(orders_range_form "--orders must be a comma-separated list of numbers > 0 (k of the lines omega = k Omega) or ranges FIRST:LAST:STEP, got '1:2'"
+        critical --orders 1:2)
+cli_bad(orders_range_backwards "(a range's LAST >= FIRST), got '3:1:1'" critical --orders 3:1:1)
+cli_bad(orders_range_many "(at most 100000 orders)" critical --orders 1:1e6:1)
 cli_bad(legend_critical "--legend is not an option of 'perpgyro critical': it draws no plot" critical --legend none)
 # a base's own check names the options, not the library's members
 cli_bad(bases_square_sides

@@ -257,6 +257,11 @@ case_progress() {  # a bar with rate and ETA on a terminal only (script(1) gives
   tr '\r' '\n' < tty.txt > bar.txt
   grep -Eq 'of 5000002 points, .* points/s, ETA' bar.txt ||
     fail "map: no progress bar over every value: $(tail -c 300 bar.txt)"
+  # critical: 49 971 orders, a couple of seconds
+  script -qec "$(printf '%q ' "$bin" critical --orders 0.6:1000:0.02 -o /dev/null)" tty.txt > /dev/null
+  tr '\r' '\n' < tty.txt > bar.txt
+  grep -Eq 'of 49971 orders, [0-9.e+]+ orders/s, ETA' bar.txt ||
+    fail "critical: no progress bar over the orders: $(tail -c 300 bar.txt)"
   script -qec "$(printf '%q ' "$bin" sweep "${long[@]}" -q)" tty.txt > /dev/null
   ! grep -q 'points/s' tty.txt || fail "sweep -q drew a progress bar"
   "$bin" sweep "${long[@]}" 2> err.txt
@@ -505,6 +510,10 @@ PY
 }
 
 case_critical() {  # every crossing lies on its branch: the sweep at that Omega agrees to 1e-12
+  # a range FIRST:LAST:STEP is its decimals, listed
+  "$bin" critical --orders 0.6:1.2:0.2,3 > r.csv
+  "$bin" critical --orders 0.6,0.8,1,1.2,3 > l.csv
+  cmp -s r.csv l.csv || fail "--orders 0.6:1.2:0.2,3 is not 0.6,0.8,1,1.2,3"
   "$bin" critical --orders 1,3 > c.csv 2> err.txt
   expect_eq "$(head -n 1 c.csv)" "order,branch,Omega,omega,status" "header"
   expect_eq "$(wc -l < c.csv)" 13 "line count (six crossings per order)"

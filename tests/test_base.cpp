@@ -266,3 +266,36 @@ TEST_CASE("paper §6c: plate shape moves only the plate-dominated branch", "[bas
   CHECK(s6 < c6);
   CHECK(e6 > c6);
 }
+
+TEST_CASE("thickness, Ep and nu only scale the springs: rescaled equals a fresh plate solve",
+          "[base]") {
+  // docs/equations.md §6.6: at a fixed geometry every base's springs are D times numbers of the
+  // geometry. The rescaled springs of one solve must equal each fresh solve (Trefftz series on
+  // the polygons, closed forms on the circles) to rounding.
+  for (BaseKind base : {BaseKind::log_plate, BaseKind::circular_plate, BaseKind::square_plate,
+                        BaseKind::rectangular_plate}) {
+    P from;
+    from.base = base;
+    if (base == BaseKind::rectangular_plate) from.side_y = 2.0, from.side_z = 3.1;
+    const BaseSprings<double> s = base_springs(from);
+    for (const auto& [h, E, nu] : {std::array<double, 3>{0.003, 70e9, 0.3}, {0.05, 2e11, 0.3},
+                                   {0.01, 70e9, -0.9}, {0.02, 1e9, 0.499}}) {
+      P to = from;
+      to.h = h, to.E_p = E, to.nu_p = nu;
+      const BaseSprings<double> fresh = base_springs(to), r = rescaled_springs(s, from, to);
+      INFO(to_string(base) << " h " << h << " E " << E << " nu " << nu);
+      REQUIRE(r.k_axial == Approx(fresh.k_axial).epsilon(1e-13));
+      REQUIRE(r.k_tilt_y == Approx(fresh.k_tilt_y).epsilon(1e-13));
+      REQUIRE(r.k_tilt_z == Approx(fresh.k_tilt_z).epsilon(1e-13));
+      REQUIRE(r.error_tilt_y == Approx(fresh.error_tilt_y).epsilon(1e-6).margin(1e-300));
+      REQUIRE(r.status == fresh.status);
+    }
+    // anything else changed: refused
+    P other = from;
+    other.a_x *= 1.1;
+    REQUIRE_THROWS_AS(rescaled_springs(s, from, other), ParameterError);
+  }
+  // a clamped base has no plate to rescale
+  P c;
+  REQUIRE(rescaled_springs(base_springs(c), c, c).clamped);
+}

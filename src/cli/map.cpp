@@ -155,11 +155,21 @@ int run_model(const Settings& s, const std::string& model_title, int branches, i
   CsvWriter csv(*out.table, Format::long_, families, {}, {}, name, s.units);
   Report report(families, {"map", "points", "its rows"});
   Progress progress(!s.quiet, points * axis.values.size());  // over every value
+  // a square or rectangular plate's thickness, Ep or nu only scale its springs: one plate solve
+  // (docs/equations.md §6.6)
+  const bool rescale = axis.option->plate_rigidity && is_polygon_plate(s.params.base);
+  std::optional<std::pair<Parameters<long double>, BaseSprings<long double>>> plate;
   for (std::size_t j = 0; j < axis.values.size(); ++j) {
     const double v = axis.values[j];
     Parameters<double> p = s.params;
     axis.option->set(p, v);
-    const auto solver = make(p);  // once per parameter value
+    std::optional<BaseSprings<long double>> springs;
+    if (rescale) {
+      const Parameters<long double> pw = detail::cast_parameters<long double>(p);
+      if (!plate) plate.emplace(pw, base_springs(pw));
+      springs = rescaled_springs(plate->second, plate->first, pw);
+    }
+    const auto solver = make(p, springs ? &*springs : nullptr);  // once per parameter value
     csv.set_lead(shortest(v));
     report.set_place(name + " = " + shortest(v) + ", ");
     SolverTuple<std::decay_t<decltype(solver)>> sources(solver);
@@ -202,7 +212,7 @@ int run_map(const Settings& s) {
     const int n = shown > 0 ? shown : default_massive_branches;
     return run_model(
         s, "Perpendicular gyroscope, beams with mass", n, 0,
-        [n](const Parameters<double>& p) {
+        [n](const Parameters<double>& p, const BaseSprings<long double>*) {
           try {
             return MassiveBranches<double>(p, n);
           } catch (const ParameterError& e) {
@@ -221,7 +231,10 @@ int run_map(const Settings& s) {
     check_massless_branches(shown, SolverT::branches, Traits::name);
     return run_model(
         s, Traits::title, shown > 0 ? shown : SolverT::branches, shown,
-        [](const Parameters<double>& p) { return SolverT(p); }, [](const Parameters<double>&) {});
+        [](const Parameters<double>& p, const BaseSprings<long double>* springs) {
+          return springs ? SolverT(p, *springs) : SolverT(p);
+        },
+        [](const Parameters<double>&) {});
   });
 }
 

@@ -625,6 +625,21 @@ case_map_csv() {  # map: long rows per parameter value, each block the sweep at 
     awk -F, -v v="$v" 'NR > 1 && $1 == v' m.csv | cut -d, -f2- | cmp -s - s.csv \
       || fail "map rows for L = $v differ from sweep --L $v"
   done
+  # a square plate's thickness or nu: one plate solve, rescaled (docs/equations.md §6.6); each
+  # block is the fresh sweep at that value to rounding
+  local var
+  for var in "thickness 0.004 0.02" "nu -0.8 0.45"; do
+    set -- $var
+    "$bin" map --base rectangular-plate --side-z 3 --vary "$1" --from "$2" --to "$3" --count 3 \
+      --omax 40 --step 20 -o mp.csv
+    for v in $(tail -n +2 mp.csv | cut -d, -f1 | uniq); do
+      "$bin" sweep --base rectangular-plate --side-z 3 --"$1" "$v" --omax 40 --step 20 \
+        --format long | tail -n +2 > s.csv
+      awk -F, -v v="$v" 'NR > 1 && $1 == v' mp.csv | cut -d, -f2- | paste -d, - s.csv |
+        awk -F, '{ d = ($3 - $7) / $7; if ($4 != $8 || d * d > 1e-24) bad = 1 } END { exit bad }' \
+        || fail "map --vary $1 = $v on a rectangular plate differs from the sweep beyond 1e-12"
+    done
+  done
   # --log: geometric values, end points exact; any parameter, any model
   "$bin" map --model parallel --vary thickness --from 0.001 --to 0.1 --count 3 --log \
     --base circular-plate --omax 0 -o t.csv

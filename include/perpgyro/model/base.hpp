@@ -119,6 +119,27 @@ BaseSprings<T> base_springs(const Parameters<T>& p) {
   return s;
 }
 
+/// The springs of `to` from `s`, the springs of `from`, when the two differ at most in the plate
+/// constants that enter through D alone (thickness, Ep, nu: ParameterSpec::plate_rigidity): the
+/// massless plate's springs are D times a function of its geometry (docs/equations.md §6.6), so
+/// one plate solve serves every such value. Throws ParameterError when anything else differs.
+template <class T>
+BaseSprings<T> rescaled_springs(const BaseSprings<T>& s, const Parameters<T>& from,
+                                const Parameters<T>& to) {
+  bool same = from.base == to.base;
+  for (const ParameterSpec<T>& row : parameter_table<T>)
+    if (!row.plate_rigidity) same = same && row.value(from) == row.value(to);
+  if (!same)
+    throw ParameterError("base", "rescaled_springs: the parameter sets differ in more than the "
+                                 "plate's thickness, Ep and nu");
+  if (s.clamped) return s;
+  const T r = to.plate_rigidity() / from.plate_rigidity();
+  BaseSprings<T> out = s;
+  out.k_axial *= r, out.k_tilt_y *= r, out.k_tilt_z *= r;
+  out.error_axial *= r, out.error_tilt_y *= r, out.error_tilt_z *= r;
+  return out;
+}
+
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template BaseSprings<double> base_springs<double>(const Parameters<double>&);
 extern template BaseSprings<long double> base_springs<long double>(const Parameters<long double>&);

@@ -154,6 +154,9 @@ struct ParameterSpec {
   /// a beam density: solved by MassiveSolver only, not differentiated (--sensitivity), not
   /// varied by the massless analyses
   bool beam_mass = false;
+  /// a plate constant that enters the base springs through D = E h³/(12(1 − ν²)) alone, so that
+  /// at a fixed geometry the springs scale with D (rescaled_springs, model/base.hpp)
+  bool plate_rigidity = false;
 
   /// "X-beam radius [m]"
   std::string described() const { return std::string(what) + " [" + unit + "]"; }
@@ -225,9 +228,12 @@ inline constexpr std::array<ParameterSpec<T>, 21> parameter_table = {{
      nullptr, &Parameters<T>::I_z, &Parameters<T>::Iz, "follows I1"},
     {"R", "R", "Plate (used by the plate bases, checked on every base)", "plate radius", "m", 0,
      detail::unbounded, true, &Parameters<T>::R},
-    {"thickness", "h", "", "plate thickness", "m", 0, detail::unbounded, true, &Parameters<T>::h},
-    {"Ep", "E_p", "", "plate Young's modulus", "Pa", 0, detail::unbounded, true, &Parameters<T>::E_p},
-    {"nu", "nu_p", "", "plate Poisson ratio", "-", -1, 0.5, true, &Parameters<T>::nu_p},
+    {"thickness", "h", "", "plate thickness", "m", 0, detail::unbounded, true, &Parameters<T>::h,
+     nullptr, nullptr, nullptr, false, false, false, true},
+    {"Ep", "E_p", "", "plate Young's modulus", "Pa", 0, detail::unbounded, true, &Parameters<T>::E_p,
+     nullptr, nullptr, nullptr, false, false, false, true},
+    {"nu", "nu_p", "", "plate Poisson ratio", "-", -1, 0.5, true, &Parameters<T>::nu_p, nullptr,
+     nullptr, nullptr, false, false, false, true},
     {"side-y", "side_y", "", "square/rectangular plate: side along y", "m", 0, detail::unbounded, true,
      nullptr, &Parameters<T>::side_y, &Parameters<T>::plate_side_y, "2R"},
     {"side-z", "side_z", "", "rectangular plate: side along z", "m", 0, detail::unbounded, true, nullptr,

@@ -99,8 +99,12 @@ TEST_CASE("plate mirror symmetries: square tilts equal, rectangle sides swap the
           "[plate_stiffness]") {
   const double a = 0.02;
   const PlateStiffness<double> sq = rectangular_plate_stiffness(2.0, 2.0, a, D);
-  // the two tilts come from different harmonics (sin nθ and cos nθ): equal only by symmetry
-  CHECK(rel(sq.k_tilt_y, sq.k_tilt_z) < 1e-10);
+  // a square solves one tilt and turns it; the rectangle's route solves both, from different
+  // harmonics (sin nθ and cos nθ): equal only by symmetry
+  const PlateStiffness<double> both = rectangular_plate_stiffness(2.0, 2.0 * (1 + 1e-15), a, D);
+  CHECK(sq.k_tilt_y == sq.k_tilt_z);
+  CHECK(rel(both.k_tilt_y, both.k_tilt_z) < 1e-10);
+  CHECK(rel(sq.k_tilt_y, both.k_tilt_z) < 1e-10);
   const PlateStiffness<double> yz = rectangular_plate_stiffness(2.0, 1.0, a, D);
   const PlateStiffness<double> zy = rectangular_plate_stiffness(1.0, 2.0, a, D);
   CHECK(rel(yz.k_tilt_y, yz.k_tilt_z) > 0.05);

@@ -128,6 +128,8 @@ R trefftz_stiffness(const std::vector<EdgePoint>& edge, R a, R D, PlateProblem p
 
   Matrix A(rows, cols);
   Vector b(rows);
+  std::vector<plate_real> cos_n(static_cast<std::size_t>(max_order) + 2),
+      sin_n(static_cast<std::size_t>(max_order) + 2);
   for (std::size_t i = 0; i < edge.size(); ++i) {
     const EdgePoint& e = edge[i];
     const auto row = static_cast<Eigen::Index>(2 * i);  // its value row; row + 1: its slope
@@ -136,10 +138,14 @@ R trefftz_stiffness(const std::vector<EdgePoint>& edge, R a, R D, PlateProblem p
     const plate_real et_n = (-e.z * e.ny + e.y * e.nz) / r;  // e_θ · n
     const plate_real wt = std::sqrt(e.weight);
     const plate_real rho = r / a, lr = std::log(rho);
+    // cos nθ and sin nθ of the orders used (and 1, the rigid tilt), once per point rather than
+    // twice for each of an order's two basis functions
+    for (const int n : orders) sin_n[n] = std::sin(n * th), cos_n[n] = std::cos(n * th);
+    sin_n[1] = std::sin(th), cos_n[1] = std::cos(th);
     // w = f(r) T(nθ): value and normal derivative f' T e_r·n + f T'/r e_θ·n
     auto put = [&](int col, int n, plate_real f, plate_real df, plate_real* w, plate_real* dn) {
-      const plate_real T = sine ? std::sin(n * th) : std::cos(n * th);
-      const plate_real dT = sine ? n * std::cos(n * th) : -n * std::sin(n * th);
+      const plate_real T = sine ? sin_n[n] : cos_n[n];
+      const plate_real dT = sine ? n * cos_n[n] : -n * sin_n[n];
       *w = f * T;
       *dn = df * T * er_n + f / r * dT * et_n;
       if (col >= 0) {
@@ -210,7 +216,10 @@ PlateStiffness<T> plate_stiffness_from(const std::vector<EdgePoint>& fine_edge,
                                     PlateProblem::tilt_about_z};
   T* value[3] = {&out.k_axial, &out.k_tilt_y, &out.k_tilt_z};
   T* error[3] = {&out.error_axial, &out.error_tilt_y, &out.error_tilt_z};
-  for (int i = 0; i < 3; ++i) {
+  // an outline with the diagonal mirrors (axial_step 4: a square, a circle) turns the tilt
+  // about y into the tilt about z: one problem, solved once
+  const bool mirrored = axial_step == 4;
+  for (int i = 0; i < (mirrored ? 2 : 3); ++i) {
     const plate_real fine =
         trefftz_stiffness<plate_real>(fine_edge, a, D, problems[i], max_order, axial_step);
     const plate_real coarse =
@@ -224,6 +233,7 @@ PlateStiffness<T> plate_stiffness_from(const std::vector<EdgePoint>& fine_edge,
     }
     out.status = worst(out.status, s);
   }
+  if (mirrored) out.k_tilt_z = out.k_tilt_y, out.error_tilt_z = out.error_tilt_y;
   return out;
 }
 

@@ -48,6 +48,20 @@ printf 'N = 1000000, T = 2, CSV to a file: '
 /usr/bin/time -f '%e s wall, %U s user, %S s sys, %M kB max RSS' \
   "$tool" sweep -q --omax 1000000 --threads 2 -o "$tmp/big.csv" 2>&1
 echo "  ($(wc -c < "$tmp/big.csv") bytes, $(wc -l < "$tmp/big.csv") lines)"
+# Start-up: the whole process of a run that computes nothing, the median of 11.
+for _ in 1 2 3 4 5 6 7 8 9 10 11; do wall "$tool" --version; done | sort -n | sed -n 6p |
+  awk '{ printf "perpgyro --version, whole process (median of 11): %.3f s\n", $1 }'
+# Plates: the square plate's set-up (its plate solve) per parameter set, and maps over the
+# square's side (a plate solve per value) and over its thickness (one solve, rescaled).
+echo "== square plate"
+PERPGYRO_BENCH_BASE=square-plate "$build/bench/bench_solver" --benchmark_filter=solver_setup \
+  --benchmark_min_time=0.5 2>/dev/null | grep 'solver setup'
+for v in "side-y 1.5 3" "thickness 0.005 0.02"; do
+  set -- $v
+  printf 'map --base square-plate --vary %s --count 20 --omax 100 --step 10: ' "$1"
+  /usr/bin/time -f '%e s wall' "$tool" map -q --base square-plate --vary "$1" --from "$2" \
+    --to "$3" --count 20 --omax 100 --step 10 -o /dev/null 2>&1
+done
 uptime
 if [ -e "$build/python/perpgyro/__init__.py" ]; then
   echo "== Python package (bench/python.py)"

@@ -17,6 +17,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include <perpgyro/analysis/massive_critical.hpp>
+#include <perpgyro/analysis/massive_modes.hpp>
+#include <perpgyro/analysis/modes.hpp>
 #include <perpgyro/model/massive_frame.hpp>
 #include <perpgyro/model/member.hpp>
 #include <perpgyro/reference/frame.hpp>
@@ -571,4 +574,71 @@ TEST_CASE("massive solver: random densities, the count at random ω, heavier bea
       for (int k = 0; k < 8; ++k) CHECK(heavy.roots[k].omega < r.roots[k].omega);
     }
   }
+}
+
+TEST_CASE("critical speeds with mass: on the solver's branches, and the massless ones as rho -> 0",
+          "[massive]") {
+  // the count on the line ω = kΩ locates each crossing (docs/equations.md §26.7); the
+  // determinant solver at that Ω must put branch j on the line, and nearly massless beams must
+  // give the exact crossings of the massless pencil (analysis/critical.hpp)
+  Parameters<double> p;
+  for (double k : {1.0, 3.0}) {
+    const auto exact = critical_speeds(Solver<double>(p), k);
+    Parameters<double> q = p;
+    q.rho_x = q.rho_z = 1e-6;
+    const auto light = massive_critical_speeds(MassiveSolver<double>(q), k, 6);
+    REQUIRE(light.status == Status::ok);
+    REQUIRE(static_cast<int>(light.crossings.size()) == exact.count);
+    for (int i = 0; i < exact.count; ++i) {
+      REQUIRE(light.crossings[i].branch == exact.crossings[i].branch);
+      REQUIRE(light.crossings[i].gyricity == Approx(exact.crossings[i].gyricity).epsilon(1e-8));
+    }
+  }
+  std::mt19937_64 g(2606);
+  std::uniform_real_distribution<double> rho(100, 8000);
+  for (int set = 0; set < 3; ++set) {
+    Parameters<double> q = p;
+    q.rho_x = rho(g), q.rho_z = rho(g);
+    const MassiveSolver<double> solver(q);
+    const auto cs = massive_critical_speeds(solver, 1.0, 8);
+    INFO("rho " << q.rho_x << ", " << q.rho_z);
+    REQUIRE(cs.status == Status::ok);
+    REQUIRE(cs.crossings.size() == 8);  // I1/I0 = 0.5 < 1: every branch meets the line
+    for (const CriticalSpeed<double>& c : cs.crossings) {
+      REQUIRE(c.omega == c.gyricity);
+      const MassiveSpectrum<double> sp = solver.solve(c.gyricity, c.branch);
+      REQUIRE(sp.roots.back().omega == Approx(c.omega).epsilon(1e-11));
+    }
+  }
+  REQUIRE_THROWS_AS(massive_critical_speeds(MassiveSolver<double>(p), 0.0, 6), ParameterError);
+}
+
+TEST_CASE("whirl with mass: the massless modes as rho -> 0, null vectors at rounding", "[massive]") {
+  // docs/equations.md §26.8: the tip pencil's null vector with the condensed D_tip(ω)
+  Parameters<double> p;
+  Parameters<double> light = p, heavy = p;
+  light.rho_x = light.rho_z = 1e-6;
+  heavy.rho_x = 2700, heavy.rho_z = 1200;
+  const Solver<double> s0(p);
+  const ModeShapes<double> shapes(s0);
+  const MassiveSolver<double> ml(light), mh(heavy);
+  for (double Om : {0.0, 80.0, 400.0, 1600.0}) {
+    const auto exact = shapes.modes(s0.solve(Om));
+    const MassiveSpectrum<double> sl = ml.solve(Om, 6), sh = mh.solve(Om, 10);
+    for (int k = 0; k < 6; ++k) {
+      INFO("Omega " << Om << " branch " << k + 1);
+      const TipMode<double, 6> t = massive_tip_mode(ml, sl.roots[k].omega, Om, k + 1);
+      REQUIRE(t.whirl == exact[k].whirl);
+      REQUIRE(t.tip_orbit.ellipticity == Approx(exact[k].tip_orbit.ellipticity).margin(1e-6));
+      REQUIRE(t.axis_whirl == exact[k].axis_whirl);
+    }
+    for (int k = 0; k < 10; ++k) {
+      const TipMode<double, 6> t = massive_tip_mode(mh, sh.roots[k].omega, Om, k + 1);
+      INFO("heavy, Omega " << Om << " branch " << k + 1);
+      REQUIRE(t.residual < 1e-12);
+      if (Om == 0) REQUIRE(t.whirl == Whirl::linear);
+    }
+  }
+  // no usable root, no vector
+  REQUIRE(std::isnan(massive_tip_mode(mh, 100.0, 0.0, 1, Status::failed).tip(0).real()));
 }

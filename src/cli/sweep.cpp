@@ -9,6 +9,7 @@
 #include <optional>
 #include <perpgyro/model/ex_ctbc.hpp>
 #include <perpgyro/model/parallel.hpp>
+#include <perpgyro/analysis/massive_modes.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 #include <string>
 #include <utility>
@@ -300,7 +301,7 @@ const char* first_given(const po::variables_map& vm, std::initializer_list<const
 int sweep_massive(const Settings& s, int branches) {
   check_massive_model(s);
   if (const char* o = first_given(
-          s.values, {"orders", "sensitivity", "crossings", "asymptotes", "whirl", "refine"}))
+          s.values, {"orders", "sensitivity", "crossings", "asymptotes", "refine"}))
     throw UsageError(std::string("--") + o +
                      " is not available with beams with mass (--rho-x, --rho-z) yet");
   std::optional<MassiveBranches<double>> solver;
@@ -309,10 +310,20 @@ int sweep_massive(const Settings& s, int branches) {
   } catch (const ParameterError& e) {
     throw UsageError(option_message(e));
   }
+  SweepExtras extras;
+  if (s.values["whirl"].as<bool>()) {  // the tip pencil's null vector (docs/equations.md §26.8)
+    extras.row.labels = {"whirl"};
+    const MassiveSolver<double>* m = &solver->solver();
+    extras.row.label = [m](double gyricity, const RootsView& v, const char** out) {
+      for (int k = 0; k < v.branches; ++k)
+        out[k] = whirl_label(massive_tip_mode(*m, v.roots[k].omega, gyricity, k + 1,
+                                              v.roots[k].status));
+    };
+  }
   const std::string title = "Perpendicular gyroscope, beams of " + shortest(s.params.rho_x) +
                             " and " + shortest(s.params.rho_z) + " kg/m³, " + base_text(s) +
                             ", " + length_text(s);
-  return run_observed(s, "sweep", {{"", branches}}, title, nullptr,
+  return run_observed(s, "sweep", {{"", branches}}, title, &extras,
                       [](double, const RootsView*) {},
                       SolverTuple<MassiveBranches<double>>(*solver));
 }

@@ -18,6 +18,7 @@
 #include <perpgyro/analysis/critical.hpp>
 #include <perpgyro/analysis/crossings.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
+#include <perpgyro/analysis/massive_critical.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 #include <perpgyro/sweep.hpp>
 #include <perpgyro/version.hpp>
@@ -227,7 +228,7 @@ void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, in
 std::string mass_message(const Parameters<double>& p, const std::string& function) {
   const bool x = p.rho_x != 0;
   return std::string(x ? "rho_x = " : "rho_z = ") + cli::shortest(x ? p.rho_x : p.rho_z) +
-         ": beams with mass are solved by perpgyro.sweep only so far; perpgyro." + function +
+         ": beams with mass are solved by perpgyro.sweep and perpgyro.critical only so far; perpgyro." + function +
          " solves massless beams (rho_x and rho_z 0)";
 }
 void require_massless(const Setup& s, const char* function) {
@@ -422,19 +423,47 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
 }
 
 // Every crossing of each order: rows (order, branch, Omega, omega, status).
-py::dict critical(const std::vector<double>& orders, const py::dict& kw) {
+py::dict critical(const std::vector<double>& orders, const py::dict& kw, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  require_massless(s, "critical");
   for (double k : orders)
     if (!(k > 0) || !std::isfinite(k))
       throw py::value_error("orders must be finite and > 0, got " + cli::shortest(k));
+  const bool massive = !s.params.massless_beams();
+  if (n_branches != 0 && !massive)
+    throw py::value_error("n_branches is for beams with mass (rho_x, rho_z); massless beams "
+                          "give the crossings of every branch");
+  if (massive && s.model != Model::perpendicular)
+    throw py::value_error("beams with mass (rho_x, rho_z) are solved for model='perpendicular' "
+                          "only so far, got '" + std::string(to_string(s.model)) + "'");
+  if (n_branches < 0 || n_branches > max_massive_branches)
+    throw py::value_error("n_branches must be an integer in [1, 200], got " +
+                          std::to_string(n_branches));
   std::vector<double> order, gyricity, omega;
   std::vector<int> branch, status;
   std::vector<std::string> missing;
   {
     py::gil_scoped_release free;
-    visit_model(s.model, [&](auto model) {
+    if (massive) {  // docs/equations.md §26.7: the count on each line
+      const MassiveSolver<double> solver(s.params);
+      const int n = n_branches > 0 ? n_branches : default_massive_branches;
+      for (double k : orders) {
+        const MassiveCriticalSpeeds<double> cs = massive_critical_speeds(solver, k, n);
+        std::vector<bool> met(static_cast<std::size_t>(n) + 1, false);
+        for (const CriticalSpeed<double>& c : cs.crossings) {
+          met[static_cast<std::size_t>(c.branch)] = true;
+          order.push_back(k);
+          branch.push_back(c.branch);
+          gyricity.push_back(usable(c.status) ? c.gyricity : nan);
+          omega.push_back(usable(c.status) ? c.omega : nan);
+          status.push_back(static_cast<int>(c.status));
+        }
+        // a branch left above the line: the tool's note, as one word per order
+        missing.emplace_back(std::all_of(met.begin() + 1, met.end(), [](bool b) { return b; })
+                                 ? "none"
+                                 : "above_line");
+      }
+    } else visit_model(s.model, [&](auto model) {
       const ModelSolver<double, decltype(model)::value> solver(s.params);
       for (double k : orders) {
         const auto cs = critical_speeds(solver, k);

@@ -14,7 +14,7 @@ catch_discover_tests(cli_values TEST_PREFIX "cli_values: ")
 foreach(case header_rows decimal_step long_format output_file config_precedence table1
              params_roundtrip threads svg help_version help_width incomplete model_parallel
              model_ex_ctbc
-             compare_csv compare_svg square_plate compare_bases critical critical_disc
+             compare_csv compare_svg square_plate compare_bases critical critical_mass critical_disc
              asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
              beam_mass units meta manual plot_overlay)
   add_test(NAME cli.${case}
@@ -247,9 +247,14 @@ cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams 
 cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
         map --vary L --from 0.1 --to 0.5 --n-branches 7)
 cli_bad(rho_compare "compare's parallel gyroscope has massless beams only so far" compare --rho-z 1)
-cli_bad(rho_critical_text "beams with mass are solved by 'perpgyro sweep', 'map' and 'compare --bases' only so far"
-        critical --orders 1 --rho-z 1)
-cli_bad(rho_critical "'perpgyro critical' solves massless beams" critical --rho-x 1)
+cli_bad(rho_modes_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical' and 'compare --bases' only so far"
+        modes --rho-z 1)
+cli_bad(rho_critical_model "solved for --model perpendicular only so far, got 'ex-ctbc'"
+        critical --orders 1 --rho-x 1 --model ex-ctbc)
+cli_bad(n_branches_critical_massless "--n-branches is for beams with mass (--rho-x, --rho-z)"
+        critical --orders 1 --n-branches 3)
+cli_bad(n_branches_critical_range "--n-branches (branches computed and written) must be an integer in [1, 200]"
+        critical --orders 1 --rho-x 1 --n-branches 201)
 cli_bad(rho_modes "'perpgyro modes' solves massless beams" modes --rho-x 1)
 cli_bad(rho_asymptotes "'perpgyro asymptotes' solves massless beams" asymptotes --rho-x 1)
 cli_bad(rho_plate "'perpgyro plate' solves massless beams" plate --branch 1 --rho-x 1)
@@ -258,7 +263,6 @@ cli_bad(vary_rho_negative "--vary rho-x = -1 (value 1 of 2): --rho-x (X-beam den
 cli_bad(sensitivity_rho "--sensitivity" sweep --sensitivity rho-x)
 cli_bad(rho_model "solved for --model perpendicular only so far, got 'parallel'"
         sweep --rho-x 1 --model parallel)
-cli_bad(rho_whirl "--whirl is not available with beams with mass" sweep --rho-x 1 --whirl)
 cli_bad(rho_orders "--orders is not available with beams with mass"
         sweep --rho-x 1 --orders 1 --plot x.svg)
 cli_bad(rho_refine "--refine is not available with beams with mass" sweep --rho-z 1 --refine)

@@ -509,6 +509,25 @@ for label in ["square-plate (side 2 m)", "square-plate (side 1.77245 m)",
 PY
 }
 
+case_critical_mass() {  # beams with mass: each crossing on the sweep's branch, and rho -> 0
+  local rho=(--rho-x 2700 --rho-z 2700)
+  "$bin" critical --orders 1,3 "${rho[@]}" --n-branches 8 > c.csv 2> err.txt
+  expect_eq "$(head -n 1 c.csv)" "order,branch,Omega,omega,status" "header"
+  expect_eq "$(tail -n +2 c.csv | cut -d, -f5 | sort -u)" ok "statuses"
+  expect_eq "$(awk -F, '$1 == 1' c.csv | wc -l)" 8 "crossings of order 1"
+  tail -n +2 c.csv | while IFS=, read -r k b O w st; do
+    "$bin" sweep "${rho[@]}" --n-branches 8 --omin "$O" --omax "$O" --step 1 > s.csv
+    awk -F, -v b="$b" -v w="$w" 'NR == 2 { d = ($(b + 1) - w) / w; if (d * d > 1e-22) exit 1 }' s.csv \
+      || fail "order $k branch $b: the sweep with mass at Omega = $O gives $(sed -n 2p s.csv | cut -d, -f$((b + 1))), not $w"
+  done
+  # nearly massless beams: the massless crossings (the beams' own modes far above)
+  "$bin" critical --orders 1 --rho-x 1e-6 --rho-z 1e-6 > m.csv
+  "$bin" critical --orders 1 > z.csv
+  paste -d, m.csv z.csv | tail -n +2 |
+    awk -F, '{ d = ($3 - $8) / $8; if ($2 != $7 || d * d > 1e-16) bad = 1 } END { exit bad }' ||
+    fail "critical with rho 1e-6 differs from the massless crossings beyond 1e-8"
+}
+
 case_critical() {  # every crossing lies on its branch: the sweep at that Omega agrees to 1e-12
   # a range FIRST:LAST:STEP is its decimals, listed
   "$bin" critical --orders 0.6:1.2:0.2,3 > r.csv
@@ -1408,6 +1427,15 @@ PY
   "$bin" sweep --omax 0 --config pa.ini --n-branches 8 | tail -n 1 > r1.csv
   "$bin" sweep --omax 0 --rho-x 2700 --n-branches 8 | tail -n 1 > r2.csv
   cmp -s r1.csv r2.csv || fail "params round trip"
+  # --whirl: nearly massless beams give the massless labels; at rest every orbit is flat
+  "$bin" sweep --rho-x 1e-6 --rho-z 1e-6 --whirl --omin 50 --omax 1600 --step 50 > wl.csv
+  "$bin" sweep --whirl --omin 50 --omax 1600 --step 50 > w0.csv
+  cmp -s <(cut -d, -f9-14 wl.csv) <(cut -d, -f9-14 w0.csv) ||
+    fail "whirl with rho 1e-6 differs from the massless labels"
+  "$bin" sweep --rho-x 2700 --rho-z 2700 --n-branches 8 --whirl --omax 0 > wh.csv
+  expect_eq "$(head -n 1 wh.csv | cut -d, -f11-)" \
+    "whirl_1,whirl_2,whirl_3,whirl_4,whirl_5,whirl_6,whirl_7,whirl_8" "whirl columns with mass"
+  expect_eq "$(tail -n 1 wh.csv | cut -d, -f11- | tr ',' '\n' | sort -u)" linear "whirl at rest"
 }
 
 case_units() {  # --units hz|rpm: every Omega and omega converted, columns suffixed, axes named

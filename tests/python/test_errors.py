@@ -43,12 +43,17 @@ def test_value_error_with_the_tools_message(cli, args, params):
 
 def test_beams_with_mass_outside_sweep_and_branch_counts():
     # the massless routes refuse a density rather than drop it; sweep checks n_branches
-    for f in (lambda **k: perpgyro.critical([1], **k), perpgyro.asymptotes,
-              lambda **k: perpgyro.modes(10.0, **k),
+    for f in (perpgyro.asymptotes, lambda **k: perpgyro.modes(10.0, **k),
               lambda **k: perpgyro.sensitivity([0.0], "L", **k)):
         with pytest.raises(ValueError, match=r"^rho_x = 2700: beams with mass are solved by "
-                                             r"perpgyro.sweep only so far"):
+                                             r"perpgyro.sweep and perpgyro.critical only so far"):
             f(rho_x=2700)
+    with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):
+        perpgyro.critical([1], n_branches=3)
+    with pytest.raises(ValueError, match=r"model='perpendicular' only so far, got 'parallel'"):
+        perpgyro.critical([1], model="parallel", rho_x=1)
+    with pytest.raises(ValueError, match=r"^n_branches must be an integer in \[1, 200\]"):
+        perpgyro.critical([1], rho_x=1, n_branches=0)
     with pytest.raises(ValueError, match=r"^n_branches = 7: massless beams have 6 branches"):
         perpgyro.sweep([0.0], n_branches=7)
     with pytest.raises(ValueError, match=r"model 'perpendicular' only so far, got 'parallel'"):

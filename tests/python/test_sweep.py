@@ -188,6 +188,15 @@ def test_critical_equals_the_tool(cli):
     assert same(c["Omega"], table["Omega"]) and same(c["omega"], table["omega"])
 
 
+def test_critical_with_mass_equals_the_tool(cli):
+    args = ["--orders", "1,3", "--rho-x", "2700", "--rho-z", "1000", "--n-branches", "7"]
+    table = read_csv(cli("critical", *args).stdout)
+    c = perpgyro.critical([1, 3], rho_x=2700, rho_z=1000, n_branches=7)
+    assert len(c["branch"]) == 14 and list(c["missing"]) == ["none", "none"]
+    assert same(c["order"], table["order"]) and same(c["branch"], table["branch"])
+    assert same(c["Omega"], table["Omega"]) and same(c["omega"], table["omega"])
+
+
 def test_critical_lies_on_its_line_and_on_a_branch():
     c = perpgyro.critical([2])
     assert np.allclose(c["omega"], 2 * c["Omega"], rtol=1e-14)

@@ -238,7 +238,7 @@ inline constexpr std::array<ParameterSpec<T>, 21> parameter_table = {{
      nullptr, &Parameters<T>::side_y, &Parameters<T>::plate_side_y, "2R"},
     {"side-z", "side_z", "", "rectangular plate: side along z", "m", 0, detail::unbounded, true, nullptr,
      &Parameters<T>::side_z, &Parameters<T>::plate_side_z, "2R"},
-    {"rho-x", "rho_x", "Beam mass (0: the paper's massless beams; sweep, map, compare --bases)",
+    {"rho-x", "rho_x", "Beam mass (0: the paper's massless beams; sweep, map, critical, compare --bases)",
      "X-beam density", "kg/m^3", 0, detail::unbounded, false, &Parameters<T>::rho_x, nullptr,
      nullptr, nullptr, false, true, true},
     {"rho-z", "rho_z", "", "Z-beam density", "kg/m^3", 0, detail::unbounded, false,

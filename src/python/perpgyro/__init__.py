@@ -71,6 +71,15 @@ def _threads(threads):
     return int(threads)
 
 
+def _n_branches(n):
+    """The tool's --n-branches: None (0, the default), or an integer in 1..200."""
+    if n is None:
+        return 0
+    if isinstance(n, bool) or not isinstance(n, (int, _np.integer)) or not 1 <= n <= 200:
+        raise ValueError(f"n_branches must be an integer in [1, 200], got {n!r}")
+    return int(n)
+
+
 def sweep(Omega=None, *, threads=0, n_branches=None, **params):
     """The eigenfrequencies at every gyricity of ``Omega`` [rad/s] (1-D; default: ``grid()``).
 
@@ -82,12 +91,8 @@ def sweep(Omega=None, *, threads=0, n_branches=None, **params):
     Wittrick-Williams count.
     """
     Omega = _gyricities(Omega)
-    if n_branches is None:
-        n_branches = 0
-    elif (isinstance(n_branches, bool) or not isinstance(n_branches, (int, _np.integer))
-          or not 1 <= n_branches <= 200):
-        raise ValueError(f"n_branches must be an integer in [1, 200], got {n_branches!r}")
-    omega, root_status, status = _core.sweep(Omega, params, _threads(threads), int(n_branches))
+    omega, root_status, status = _core.sweep(Omega, params, _threads(threads),
+                                             _n_branches(n_branches))
     return Sweep(Omega, omega, root_status, status, params)
 
 
@@ -154,12 +159,16 @@ def crossings(Omega=None, *, threads=0, **params):
     return d
 
 
-def critical(orders, **params):
+def critical(orders, *, n_branches=None, **params):
     """The exact crossings of every branch with the lines omega = k Omega, k in ``orders``:
     a dict of arrays order, branch, Omega, omega, status (one entry per crossing) and
-    ``missing``, per order the reason a branch has no crossing ("none" when every one has)."""
+    ``missing``, per order the reason a branch has no crossing ("none" when every one has).
+    With beams with mass (rho_x, rho_z) the crossings of the ``n_branches`` lowest branches
+    (1..200, default 6; the tool's critical --n-branches), each located on the count of
+    the branches below the line; ``missing`` is then "above_line" for an order where some of
+    them never meet it."""
     orders = [float(k) for k in _np.atleast_1d(_np.asarray(orders, dtype=_np.float64))]
-    return _core.critical(orders, params)
+    return _core.critical(orders, params, _n_branches(n_branches))
 
 
 def asymptotes(**params):

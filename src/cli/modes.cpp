@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <perpgyro/plate/field.hpp>
+#include <perpgyro/analysis/massive_modes.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 
 #include "commands.hpp"
@@ -27,7 +28,12 @@ po::options_description mode_options(bool plate) {
                   "gyricity Omega [rad/s], any finite value (required)")(
       "branch", po::value<std::string>()->value_name("K"),
       plate ? "branch 1..6 whose plate field to draw (required)"
-            : "only branch K, 1..6 (1..5 for --model parallel; default: all)");
+            : "only branch K, 1..6 (1..5 for --model parallel, 1..N with --n-branches N; "
+              "default: all)");
+  if (!plate)
+    o.add_options()("n-branches", po::value<std::string>()->value_name("N"),
+                    "with beams with mass (--rho-x, --rho-z): the modes of the N lowest "
+                    "branches, 1..200 (default 6), the tip's motion only");
   if (plate)
     o.add_options()("frames", po::value<std::string>()->value_name("F")->default_value("12"),
                     "phases drawn over one period, 1..48")(
@@ -79,11 +85,9 @@ void append_head(std::string& out, const ModeT& m, bool has, Units units) {
 
 // modes --model ex-ctbc|parallel: the tip-level pencil's null vectors, tip columns only (these
 // models have no junction fields here).
-template <int N, class SolverT>
-int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
-                  const char* const (&dofs)[N]) {
+template <int N, class Modes>
+int write_tip_modes(const Settings& s, int only, const Modes& all, const char* const (&dofs)[N]) {
   OutputFile csv(s.output, "--output");
-  const auto all = tip_modes(solver).modes(solver.solve(Om));
   std::string out = "branch,omega" + std::string(units_suffix(s.units)) +
                     ",whirl,ellipticity,residual,status,sense,axis_whirl,axis_ellipticity";
   for (const char* d : dofs) out += std::string(",tip_") + d + "_re,tip_" + d + "_im";
@@ -104,6 +108,34 @@ int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
   return bad ? exit_incomplete : exit_ok;
 }
 
+template <int N, class SolverT>
+int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
+                  const char* const (&dofs)[N]) {
+  return write_tip_modes(s, only, tip_modes(solver).modes(solver.solve(Om)), dofs);
+}
+
+// Beams with mass: the N lowest roots' tip modes (docs/equations.md §26.8), tip columns only.
+int run_massive_modes(const Settings& s, double Om) {
+  check_massive_model(s);
+  if (!s.plot.empty())
+    throw UsageError("--plot draws the massless beams' fields; with beams with mass (--rho-x, "
+                     "--rho-z) modes gives the tip's motion only: give -o FILE or nothing");
+  const int shown = branch_request(s);
+  const int n = shown > 0 ? shown : default_massive_branches;
+  const int only = s.values.count("branch") ? integer_of(s, "branch", 1, n, "branch") : 0;
+  std::vector<TipMode<double, 6>> all;
+  try {
+    const MassiveSolver<double> solver(s.params);
+    const MassiveSpectrum<double> sp = solver.solve(Om, n);
+    for (int k = 0; k < n; ++k)
+      all.push_back(massive_tip_mode(solver, sp.roots[k].omega, Om, k + 1, sp.roots[k].status));
+  } catch (const ParameterError& e) {
+    throw UsageError(option_message(e));
+  }
+  static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
+  return write_tip_modes(s, only, all, dofs);
+}
+
 }  // namespace
 
 po::options_description modes_options() { return mode_options(false); }
@@ -116,6 +148,10 @@ std::string angle_text(const Parameters<double>& p) {
 
 int run_modes(const Settings& s) {
   const double Om = gyricity_of(s);
+  if (!s.params.massless_beams()) return run_massive_modes(s, Om);
+  if (s.values.count("n-branches"))
+    throw UsageError("--n-branches is for beams with mass (--rho-x, --rho-z); massless beams "
+                     "give every mode");
   const Model model = *s.model;
   const int branches = model == Model::parallel ? 5 : 6;
   const int only = s.values.count("branch") ? integer_of(s, "branch", 1, branches, "branch") : 0;

@@ -19,6 +19,7 @@
 #include <perpgyro/analysis/crossings.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
 #include <perpgyro/analysis/massive_critical.hpp>
+#include <perpgyro/analysis/massive_modes.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 #include <perpgyro/sweep.hpp>
 #include <perpgyro/version.hpp>
@@ -228,9 +229,26 @@ void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, in
 std::string mass_message(const Parameters<double>& p, const std::string& function) {
   const bool x = p.rho_x != 0;
   return std::string(x ? "rho_x = " : "rho_z = ") + cli::shortest(x ? p.rho_x : p.rho_z) +
-         ": beams with mass are solved by perpgyro.sweep and perpgyro.critical only so far; perpgyro." + function +
+         ": beams with mass are solved by perpgyro.sweep, critical and modes only so far; "
+         "perpgyro." + function +
          " solves massless beams (rho_x and rho_z 0)";
 }
+// critical and modes with beams with mass: n_branches (0: the default six) only with a
+// density, the perpendicular model only. Whether the beams have mass.
+bool check_branches_with_mass(const Setup& s, int n_branches, const char* massless_gives) {
+  const bool massive = !s.params.massless_beams();
+  if (n_branches != 0 && !massive)
+    throw py::value_error(std::string("n_branches is for beams with mass (rho_x, rho_z); "
+                                      "massless beams give ") + massless_gives);
+  if (massive && s.model != Model::perpendicular)
+    throw py::value_error("beams with mass (rho_x, rho_z) are solved for model='perpendicular' "
+                          "only so far, got '" + std::string(to_string(s.model)) + "'");
+  if (n_branches < 0 || n_branches > max_massive_branches)
+    throw py::value_error("n_branches must be an integer in [1, 200], got " +
+                          std::to_string(n_branches));
+  return massive;
+}
+
 void require_massless(const Setup& s, const char* function) {
   if (!s.params.massless_beams()) throw py::value_error(mass_message(s.params, function));
 }
@@ -429,16 +447,7 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw, int n_b
   for (double k : orders)
     if (!(k > 0) || !std::isfinite(k))
       throw py::value_error("orders must be finite and > 0, got " + cli::shortest(k));
-  const bool massive = !s.params.massless_beams();
-  if (n_branches != 0 && !massive)
-    throw py::value_error("n_branches is for beams with mass (rho_x, rho_z); massless beams "
-                          "give the crossings of every branch");
-  if (massive && s.model != Model::perpendicular)
-    throw py::value_error("beams with mass (rho_x, rho_z) are solved for model='perpendicular' "
-                          "only so far, got '" + std::string(to_string(s.model)) + "'");
-  if (n_branches < 0 || n_branches > max_massive_branches)
-    throw py::value_error("n_branches must be an integer in [1, 200], got " +
-                          std::to_string(n_branches));
+  const bool massive = check_branches_with_mass(s, n_branches, "the crossings of every branch");
   std::vector<double> order, gyricity, omega;
   std::vector<int> branch, status;
   std::vector<std::string> missing;
@@ -577,10 +586,10 @@ struct ModeColumns {
 
 // The modes at one gyricity, as `perpgyro modes` computes them: on the perpendicular model at
 // every angle the junction and the base too (docs/equations.md §23.7), else the tip pencil's.
-py::dict modes(double gyricity, const py::dict& kw) {
+py::dict modes(double gyricity, const py::dict& kw, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  require_massless(s, "modes");
+  const bool massive = check_branches_with_mass(s, n_branches, "every mode");
   if (!std::isfinite(gyricity))
     throw py::value_error("Omega (gyricity [rad/s]) must be a finite number, got " +
                           cli::shortest(gyricity));
@@ -589,11 +598,21 @@ py::dict modes(double gyricity, const py::dict& kw) {
   std::vector<std::complex<double>> junction, base;
   std::vector<double> junction_ellipticity;
   std::vector<std::string> junction_whirl;
-  const bool frame = s.model == Model::perpendicular;  // beam fields at every angle
+  const bool frame = s.model == Model::perpendicular && !massive;  // beam fields, any angle
   int dofs = 0;
   {
     py::gil_scoped_release free;
-    if (frame) {
+    if (massive) {  // the tip's motion (docs/equations.md §26.8)
+      const MassiveSolver<double> solver(s.params);
+      const int n = n_branches > 0 ? n_branches : default_massive_branches;
+      const MassiveSpectrum<double> sp = solver.solve(gyricity, n);
+      dofs = 6;
+      for (int k = 0; k < n; ++k) {
+        const TipMode<double, 6> m =
+            massive_tip_mode(solver, sp.roots[k].omega, gyricity, k + 1, sp.roots[k].status);
+        c.add(m, std::isfinite(std::abs(m.tip(0))), 6);
+      }
+    } else if (frame) {
       const Solver<double> solver(s.params);
       const ModeShapes<double> shapes(solver);
       dofs = 6;

@@ -247,15 +247,17 @@ cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams 
 cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
         map --vary L --from 0.1 --to 0.5 --n-branches 7)
 cli_bad(rho_compare "compare's parallel gyroscope has massless beams only so far" compare --rho-z 1)
-cli_bad(rho_modes_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical' and 'compare --bases' only so far"
-        modes --rho-z 1)
+cli_bad(rho_asymptotes_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes' and 'compare --bases' only so far"
+        asymptotes --rho-z 1)
+cli_bad(rho_modes_plot "with beams with mass (--rho-x, --rho-z) modes gives the tip's motion only"
+        modes --Omega 1 --rho-z 1 --plot m.svg)
+cli_bad(n_branches_modes_massless "--n-branches is for beams with mass" modes --Omega 1 --n-branches 3)
 cli_bad(rho_critical_model "solved for --model perpendicular only so far, got 'ex-ctbc'"
         critical --orders 1 --rho-x 1 --model ex-ctbc)
 cli_bad(n_branches_critical_massless "--n-branches is for beams with mass (--rho-x, --rho-z)"
         critical --orders 1 --n-branches 3)
 cli_bad(n_branches_critical_range "--n-branches (branches computed and written) must be an integer in [1, 200]"
         critical --orders 1 --rho-x 1 --n-branches 201)
-cli_bad(rho_modes "'perpgyro modes' solves massless beams" modes --rho-x 1)
 cli_bad(rho_asymptotes "'perpgyro asymptotes' solves massless beams" asymptotes --rho-x 1)
 cli_bad(rho_plate "'perpgyro plate' solves massless beams" plate --branch 1 --rho-x 1)
 cli_bad(vary_rho_negative "--vary rho-x = -1 (value 1 of 2): --rho-x (X-beam density [kg/m^3]) must be >= 0"

@@ -1436,6 +1436,22 @@ PY
   expect_eq "$(head -n 1 wh.csv | cut -d, -f11-)" \
     "whirl_1,whirl_2,whirl_3,whirl_4,whirl_5,whirl_6,whirl_7,whirl_8" "whirl columns with mass"
   expect_eq "$(tail -n 1 wh.csv | cut -d, -f11- | tr ',' '\n' | sort -u)" linear "whirl at rest"
+  # modes with mass: the tip's motion of the N lowest roots, on the sweep's roots, and the
+  # massless tip modes as rho -> 0
+  "$bin" modes --Omega 300 --rho-x 2700 --rho-z 2700 --n-branches 8 > mm.csv
+  expect_eq "$(head -n 1 mm.csv | cut -d, -f1-9)" \
+    "branch,omega,whirl,ellipticity,residual,status,sense,axis_whirl,axis_ellipticity" "modes header"
+  expect_eq "$(tail -n +2 mm.csv | wc -l)" 8 "modes rows with mass"
+  "$bin" sweep --rho-x 2700 --rho-z 2700 --n-branches 8 --omin 300 --omax 300 --whirl > ms.csv
+  expect_eq "$(tail -n +2 mm.csv | cut -d, -f2 | tr '\n' ,)" "$(tail -n 1 ms.csv | cut -d, -f2-9)," \
+    "modes' omega with mass is the sweep's"
+  expect_eq "$(tail -n +2 mm.csv | cut -d, -f3 | tr '\n' ,)" "$(tail -n 1 ms.csv | cut -d, -f11-18)," \
+    "modes' whirl with mass is the sweep's"
+  "$bin" modes --Omega 300 --rho-x 1e-6 --rho-z 1e-6 > ml.csv
+  "$bin" modes --Omega 300 > m0.csv
+  paste -d, <(cut -d, -f1,3 ml.csv) <(cut -d, -f1,3 m0.csv) | tail -n +2 |
+    awk -F, '$1 != $3 || $2 != $4 { bad = 1 } END { exit bad }' ||
+    fail "modes with rho 1e-6: whirl differs from the massless modes"
 }
 
 case_units() {  # --units hz|rpm: every Omega and omega converted, columns suffixed, axes named

@@ -254,6 +254,17 @@ def test_modes_equal_the_tools_columns(cli, args, params):
         assert same(m["junction"][:, 3].imag, table["junction_thx_im"])
 
 
+def test_modes_with_mass_equal_the_tools_columns(cli):
+    table = read_csv(cli("modes", "--Omega", "250", "--rho-x", "2700", "--rho-z", "900",
+                         "--n-branches", "9").stdout)
+    m = perpgyro.modes(250.0, rho_x=2700, rho_z=900, n_branches=9)
+    assert len(m["branch"]) == 9 and "junction" not in m
+    for key in ("branch", "omega", "ellipticity", "residual", "sense", "axis_ellipticity"):
+        assert same(m[key], table[key]), key
+    assert list(m["whirl"]) == list(table["whirl"])
+    assert same(m["tip"][:, 0].real, table["tip_u_re"])
+
+
 def test_modes_whirl_as_rotordynamics_says():
     # the falling branch (omega_1 ~ P/Omega) whirls backward, the rising nutation branch
     # (omega_N ~ I1/I0 Omega) forward, on every model; the frequencies are the sweep's

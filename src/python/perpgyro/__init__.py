@@ -122,18 +122,20 @@ def sensitivity(Omega, names, *, threads=0, **params):
     return {n: d[:, :, i] for i, n in enumerate(names)}
 
 
-def modes(Omega, **params):
+def modes(Omega, *, n_branches=None, **params):
     """The modes of every branch at the gyricity ``Omega`` [rad/s], as ``perpgyro modes``:
     a dict of per-branch arrays: branch, omega, whirl (forward, backward, linear, undetermined:
     the tip orbit's sense relative to the spin), ellipticity, residual, status, sense,
     axis_whirl, axis_ellipticity, and tip (branches, dofs) complex amplitudes of the tip DOFs
-    named by ``dofs`` (the largest real and 1). On the perpendicular model at the right angle
-    also junction_whirl, junction_ellipticity, junction (branches, 6) and base (branches, 3:
-    U_p, phi_y, phi_z). A branch without a single mode (a multiple or unusable root) has NaN
-    amplitudes and whirl undetermined."""
+    named by ``dofs`` (the largest real and 1). On the perpendicular model (massless beams, any
+    junction angle) also junction_whirl, junction_ellipticity, junction (branches, 6) and base
+    (branches, 3: U_p, phi_y, phi_z). With beams with mass (rho_x, rho_z) the tip's motion of
+    the ``n_branches`` lowest branches (1..200, default 6), as ``perpgyro modes --n-branches``.
+    A branch without a single mode (a multiple or unusable root) has NaN amplitudes and whirl
+    undetermined."""
     if isinstance(Omega, bool) or _np.ndim(Omega) != 0:
         raise TypeError(f"Omega must be one real number, got {type(Omega).__name__}")
-    d = _core.modes(float(Omega), params)
+    d = _core.modes(float(Omega), params, _n_branches(n_branches))
     for key in ("whirl", "axis_whirl", "junction_whirl"):
         if key in d:
             d[key] = _np.asarray(d[key], dtype=object)

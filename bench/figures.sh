@@ -56,7 +56,7 @@ for _ in 1 2 3 4 5 6 7 8 9 10 11; do wall "$tool" --version; done | sort -n | se
 echo "== square plate"
 PERPGYRO_BENCH_BASE=square-plate "$build/bench/bench_solver" --benchmark_filter=solver_setup \
   --benchmark_min_time=0.5 2>/dev/null | grep 'solver setup'
-for v in "side-y 1.5 3" "thickness 0.005 0.02"; do
+for v in "side 1.5 3" "thickness 0.005 0.02"; do
   set -- $v
   printf 'map --base square-plate --vary %s --count 20 --omax 100 --step 10: ' "$1"
   /usr/bin/time -f '%e s wall' "$tool" map -q --base square-plate --vary "$1" --from "$2" \

@@ -34,7 +34,8 @@ const po::options_description& axis_options() {
     po::options_description o = option_group("Parameter axis (command line only)");
     o.add_options()("vary", po::value<std::string>()->value_name("NAME"),
                     "the parameter to vary: any physical parameter option's name (H, ax, "
-                    "..., L, m, I0, I1, Iz, R, thickness, Ep, nu); overrides its option")(
+                    "..., L, m, I0, I1, Iz, R, thickness, Ep, nu), or side (a square plate's side, as "
+                    "--side); overrides its option")(
         "from", po::value<std::string>()->value_name("N"), "its first value")(
         "to", po::value<std::string>()->value_name("N"), "its last value")(
         "count", po::value<std::string>()->value_name("N")->default_value("32"),
@@ -54,6 +55,7 @@ const po::options_description& axis_options() {
 
 struct Axis {
   const ParamOption* option = nullptr;
+  std::string name, described;  // the option's, or "side" for a square plate's side-y
   std::vector<double> values;
   bool log = false;
   int branch = 1;  // 0: contours
@@ -87,9 +89,17 @@ Axis parse_axis(const Settings& s, int branches, Check&& check) {
   Axis a;
   for (const ParamOption& o : param_options())
     if (name == o.option) a.option = &o;
+  if (name == "side") {  // as --side: on a square plate, side-z follows side-y
+    if (s.params.base != BaseKind::square_plate)
+      throw UsageError("--vary side is the square plate's side (--base square-plate); on a "
+                       "rectangular plate vary side-y or side-z");
+    a.option = find_parameter("side-y");
+  }
   if (!a.option)
-    throw UsageError("--vary must be one of " + list + ", got '" + name + "'" +
-                     suggestion(name, names));
+    throw UsageError("--vary must be one of " + list + " (or side on a square plate), got '" +
+                     name + "'" + suggestion(name, names));
+  a.name = name;
+  a.described = name == "side" ? std::string("square plate: side [m]") : a.option->described();
   const double from = number(vm, "from"), to = number(vm, "to");
   const long count = parse_integer("count", get(vm, "count"), 1, max_count);
   a.log = vm["log"].as<bool>();
@@ -142,12 +152,12 @@ int run_model(const Settings& s, const std::string& model_title, int branches, i
   if (!s.plot.empty()) check_map_style(s.style, branches, axis.branch);
   CommandOutputs out(s.output, s.plot);
 
-  const std::string name = axis.option->option;
+  const std::string& name = axis.name;
   const std::size_t points = s.grid.size();
   std::optional<MapPlot> plot;
   if (out.plot) {
     plot.emplace(axis.values.size(), points, branches, axis.branch,
-                 MapPlot::Axes{axis.option->described(), axis.log, s.units});
+                 MapPlot::Axes{axis.described, axis.log, s.units});
     plot->set_style(s.style);
   }
   // the sweep's long rows, each after the parameter's value

@@ -133,6 +133,8 @@ cli_bad(negative_side "--side-y (square/rectangular plate: side along y [m]) mus
 cli_bad(bases_unknown "--bases must be a comma-separated list" compare --bases circular,square-plate)
 cli_bad(bases_and_base "--bases replaces --base" compare --base clamped --bases clamped,log-plate)
 cli_bad(bases_only_one "--bases needs at least two bases" compare --bases square-plate)
+cli_bad(vary_side_rectangle "--vary side is the square plate's side (--base square-plate)"
+        map --base rectangular-plate --vary side --from 2 --to 3 --count 2)
 cli_bad(bases_change_value "--bases: in 'square-plate:side=abc': --side (plate side [m]) must be a finite number, got 'abc'"
         compare --bases clamped,square-plate:side=abc)
 cli_bad(bases_change_name "--bases: in 'clamped:lenght=1': there is no parameter 'lenght'"

@@ -659,6 +659,13 @@ case_map_csv() {  # map: long rows per parameter value, each block the sweep at 
         || fail "map --vary $1 = $v on a rectangular plate differs from the sweep beyond 1e-12"
     done
   done
+  # --vary side: a square plate's side, each block the sweep with --side
+  "$bin" map --base square-plate --vary side --from 1.5 --to 2.5 --count 2 --omax 40 --step 20 \
+    -o sq.csv
+  expect_eq "$(head -n 1 sq.csv)" "side,Omega,branch,omega,status" "--vary side header"
+  "$bin" sweep --base square-plate --side 2.5 --omax 40 --step 20 --format long | tail -n +2 > s.csv
+  awk -F, 'NR > 1 && $1 == 2.5' sq.csv | cut -d, -f2- | cmp -s - s.csv ||
+    fail "map --vary side = 2.5 differs from sweep --side 2.5"
   # --log: geometric values, end points exact; any parameter, any model
   "$bin" map --model parallel --vary thickness --from 0.001 --to 0.1 --count 3 --log \
     --base circular-plate --omax 0 -o t.csv

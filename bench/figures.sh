@@ -48,9 +48,12 @@ printf 'N = 1000000, T = 2, CSV to a file: '
 /usr/bin/time -f '%e s wall, %U s user, %S s sys, %M kB max RSS' \
   "$tool" sweep -q --omax 1000000 --threads 2 -o "$tmp/big.csv" 2>&1
 echo "  ($(wc -c < "$tmp/big.csv") bytes, $(wc -l < "$tmp/big.csv") lines)"
-# Start-up: the whole process of a run that computes nothing, the median of 11.
-for _ in 1 2 3 4 5 6 7 8 9 10 11; do wall "$tool" --version; done | sort -n | sed -n 6p |
-  awk '{ printf "perpgyro --version, whole process (median of 11): %.3f s\n", $1 }'
+# Start-up: the whole process of a run that computes nothing, the mean of 50 in a row (time's
+# 10 ms steps cannot see one).
+t0=$(date +%s%N)
+for _ in $(seq 50); do "$tool" --version > /dev/null; done
+t1=$(date +%s%N)
+echo "$t0 $t1" | awk '{ printf "perpgyro --version, whole process (mean of 50): %.1f ms\n", ($2 - $1) / 5e7 }'
 # Plates: the square plate's set-up (its plate solve) per parameter set, and maps over the
 # square's side (a plate solve per value) and over its thickness (one solve, rescaled).
 echo "== square plate"

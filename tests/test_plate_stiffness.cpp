@@ -153,3 +153,26 @@ TEST_CASE("plate solver refuses an inclusion that does not fit", "[plate_stiffne
   CHECK_THROWS_AS(rectangular_plate_stiffness(1.0, 1.0, 0.02, -D), std::invalid_argument);
   CHECK_THROWS_AS(circular_plate_stiffness_trefftz(0.02, 0.02, D), std::invalid_argument);
 }
+
+TEST_CASE("an inclusion near the plate's edge: the status degrades, an ok spring stays right",
+          "[plate_stiffness]") {
+  // the reference: the same series at order 200 (the default is 64), a second discretisation.
+  // Where the default solve says ok, it agrees to 1e-8; everywhere its error estimate covers
+  // the gap to the finer solve, so a flagged spring is never passed off as accurate.
+  for (double a : {0.9, 0.95, 0.98}) {
+    const PlateStiffness<double> k = rectangular_plate_stiffness(2.0, 2.0, a, D);
+    PlateStiffnessOptions fine;
+    fine.max_order = 200;
+    const PlateStiffness<double> f = rectangular_plate_stiffness(2.0, 2.0, a, D, fine);
+    INFO("a = " << a << " of the half-side 1, status " << to_string(k.status));
+    const double pairs[3][3] = {{k.k_axial, k.error_axial, f.k_axial},
+                                {k.k_tilt_y, k.error_tilt_y, f.k_tilt_y},
+                                {k.k_tilt_z, k.error_tilt_z, f.k_tilt_z}};
+    for (const auto& p : pairs) {
+      const double gap = std::abs(p[0] - p[2]);
+      CHECK(gap <= p[1]);
+      if (k.status == Status::ok) CHECK(gap <= 1e-8 * p[2]);
+    }
+    if (a >= 0.95) CHECK(k.status != Status::ok);
+  }
+}

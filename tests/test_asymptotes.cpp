@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/Dense>
+#include <boost/multiprecision/cpp_dec_float.hpp>
 
 #include <perpgyro/analysis/asymptotes.hpp>
 #include <perpgyro/reference/frame.hpp>
@@ -112,4 +114,38 @@ TEST_CASE("nutation offset: omega_N^2 - (I1 Omega / I0)^2 tends to it", "[asympt
   const double w = solver.solve(gyricity).roots[5].omega;
   const double lead = a.nutation_slope * gyricity;
   REQUIRE((w - lead) * (w + lead) == Approx(a.nutation_offset).epsilon(1e-3));
+}
+
+TEST_CASE("precession correction keeps its digits when a mode the tilts hardly move dominates",
+          "[asymptotes]") {
+  // docs/equations.md §18.2: Σ1/λ − Σ1/μ as a sum of positive terms. The reference forms the
+  // two traces tr(F M) and tr(K_rr⁻¹ M_r) from the same F in 50 digits, inverting K and its
+  // block, and subtracts them there. Softening both beams' torsion makes the torsional mode
+  // dominate both traces: subtracting them in extended precision lost 1.7e-7 at 1e-12.
+  using mp = boost::multiprecision::cpp_dec_float_50;
+  for (double g : {1.0, 1e-4, 1e-8, 1e-12}) {
+    P p;
+    p.G_x *= g, p.G_z *= g;
+    const Solver<double> solver(p);
+    const auto sys = solver.system();
+    Eigen::Matrix<mp, 6, 6> F;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) F(i, j) = (mp(sys.F(i, j)) + mp(sys.F(j, i))) / 2;
+    const Eigen::Matrix<mp, 6, 6> K = F.fullPivLu().inverse();
+    std::vector<int> rest;
+    for (int i = 0; i < 6; ++i)
+      if (i != sys.a && i != sys.b) rest.push_back(i);
+    Eigen::Matrix<mp, 4, 4> K_rr;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) K_rr(i, j) = K(rest[i], rest[j]);
+    const Eigen::Matrix<mp, 4, 4> S = K_rr.fullPivLu().inverse();
+    mp trace_lambda = 0, trace_mu = 0;
+    for (int i = 0; i < 6; ++i) trace_lambda += F(i, i) * mp(sys.mass(i));
+    for (int i = 0; i < 4; ++i) trace_mu += S(i, i) * mp(sys.mass(rest[i]));
+    const mp det = F(sys.a, sys.a) * F(sys.b, sys.b) - F(sys.a, sys.b) * F(sys.b, sys.a);
+    const mp P2 = 1 / (mp(sys.I1) * mp(sys.I1) * det);
+    const double want = static_cast<double>(P2 * (trace_mu - trace_lambda) / 2);
+    INFO("G scaled by " << g);
+    REQUIRE(asymptotes(solver).correction[0] == Approx(want).epsilon(1e-14));
+  }
 }

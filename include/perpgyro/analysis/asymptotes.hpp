@@ -61,10 +61,18 @@ auto asymptotes(const SolverT& solver) {
   const W det_ab = sys.F(sys.a, sys.a) * sys.F(sys.b, sys.b) - sys.F(sys.a, sys.b) * sys.F(sys.b, sys.a);
   const W P = 1 / (sys.I1 * std::sqrt(det_ab));
   a.precession = static_cast<T>(P);
-  W inv_lambda = 0, inv_mu = 0;
-  for (int i = 0; i < N; ++i) inv_lambda += 1 / W(d.lambda[i]);
-  for (int j = 0; j < N - 2; ++j) inv_mu += 1 / W(d.mu[j]);
-  a.correction[0] = static_cast<T>(P * P * (inv_mu - inv_lambda) / 2);
+  // Σ1/λ − Σ1/μ = tr(F M) − tr(K_rr⁻¹ M_r), written as the sum of the positive terms it is
+  // (docs/equations.md §18.2): subtracting the two sums cancels when a mode the pair hardly
+  // moves dominates both (a soft torsion, say)
+  const W fa = std::sqrt(sys.F(sys.a, sys.a));
+  const W l21 = sys.F(sys.b, sys.a) / fa, l22 = std::sqrt(det_ab) / fa;  // F_ab,ab = L Lᵀ
+  W gap = sys.mass(sys.a) * sys.F(sys.a, sys.a) + sys.mass(sys.b) * sys.F(sys.b, sys.b);
+  for (int r = 0; r < N; ++r) {
+    if (r == sys.a || r == sys.b) continue;
+    const W y1 = sys.F(r, sys.a) / fa, y2 = (sys.F(r, sys.b) - l21 * y1) / l22;  // L⁻¹ F_ab,r
+    gap += sys.mass(r) * (y1 * y1 + y2 * y2);
+  }
+  a.correction[0] = static_cast<T>(-P * P * gap / 2);
   a.error_order[0] = 2;
   const T slope = a.nutation_slope;
   a.correction[N - 1] = a.nutation_offset / (2 * slope * slope);

@@ -367,11 +367,11 @@ po::options_description io_options(Command command) {
     po::options_description io = option_group("Output");
     io.add_options()("plot", text("FILE"), "required: the drawing, .svg, .png or .pdf")(
         "omega-range", text("LO:HI"),
-        "the omega axis, in the files' unit, 0 <= LO < HI (default: fitted to the branches "
+        "the omega axis, in the first file's unit, 0 <= LO < HI (default: fitted to the branches "
         "drawn)")("show-branches", text("LIST"),
                   "the branches to draw, as 1-3,6 (default: all), of every file")(
         "inset", text("OMIN:OMAX:WMIN:WMAX"),
-        "draw the window Omega = OMIN..OMAX, omega = WMIN..WMAX (the files' unit) zoomed "
+        "draw the window Omega = OMIN..OMAX, omega = WMIN..WMAX (the first file's unit) zoomed "
         "inside the plot")("title", text("TEXT"), "the plot's title (default: the files' names)")(
         "legend", text("none|auto|LABELS"),
         "the legend: none, auto (default: --labels, the meta files' differences, or the file "
@@ -801,10 +801,10 @@ std::string help_intro(Command command) {
   else if (command == Command::plot)
     s << "Usage: perpgyro plot A.csv [B.csv ...] --plot OUT [--labels a,b,...] [options]\n"
          "Overlays the branches of CSV files written by sweep or compare (wide or long, any\n"
-         "--units, all in one unit and on one Omega grid) in one Campbell diagram, one colour\n"
-         "and line style per file and model. The legend takes --labels, else the parameters in\n"
-         "which the files' meta files (A.json beside A.csv, from --meta) differ, else the\n"
-         "file names.\n";
+         "--units and Omega grid; each file over its own Omega range, all in the first file's\n"
+         "unit) in one Campbell diagram, one colour and line style per file and model. The\n"
+         "legend takes --labels, else the parameters in which the files' meta files (A.json\n"
+         "beside A.csv, from --meta) differ, else the file names.\n";
   else
     s << "Usage: perpgyro params [options]\n"
          "Prints the effective parameters (defaults, --config file and options combined) as an\n"

@@ -604,6 +604,7 @@ TEST_CASE("critical speeds with mass: on the solver's branches, and the massless
     INFO("rho " << q.rho_x << ", " << q.rho_z);
     REQUIRE(cs.status == Status::ok);
     REQUIRE(cs.crossings.size() == 8);  // I1/I0 = 0.5 < 1: every branch meets the line
+    REQUIRE(cs.above.empty());
     for (const CriticalSpeed<double>& c : cs.crossings) {
       REQUIRE(c.omega == c.gyricity);
       const MassiveSpectrum<double> sp = solver.solve(c.gyricity, c.branch);
@@ -611,6 +612,18 @@ TEST_CASE("critical speeds with mass: on the solver's branches, and the massless
     }
   }
   REQUIRE_THROWS_AS(massive_critical_speeds(MassiveSolver<double>(p), 0.0, 6), ParameterError);
+  // massless beams and a disc (I1/I0 = 2 > k = 1): the nutation branch never meets the line, as
+  // the massless pencil says; the count stops growing and branch 6 is left above
+  Parameters<double> disc = p;
+  disc.I1 = 2 * disc.I0;
+  disc.I_z = disc.I1;
+  const auto pencil = critical_speeds(Solver<double>(disc), 1.0);
+  const auto counted = massive_critical_speeds(MassiveSolver<double>(disc), 1.0, 6);
+  REQUIRE(pencil.missing == NoCrossing::nutation_above);
+  REQUIRE(static_cast<int>(counted.crossings.size()) == pencil.count);
+  REQUIRE(counted.above == std::vector<int>{6});
+  for (int i = 0; i < pencil.count; ++i)
+    REQUIRE(counted.crossings[i].gyricity == Approx(pencil.crossings[i].gyricity).epsilon(1e-12));
 }
 
 TEST_CASE("whirl with mass: the massless modes as rho -> 0, null vectors at rounding", "[massive]") {

@@ -16,46 +16,65 @@ namespace perpgyro::cli {
 
 namespace {
 
+// The CSV both routes write, row by row, with the notes for stderr and the progress bar;
+// finish() writes it and gives the exit status.
+class CriticalTable {
+ public:
+  CriticalTable(const Settings& s, std::size_t orders)
+      : s_(s), out_(s.output, "--output"), progress_(!s.quiet, orders, "orders") {
+    const std::string unit = units_suffix(s.units);
+    csv_ = "order,branch,Omega" + unit + ",omega" + unit + ",status\n";
+  }
+  // one crossing of order k; `which` names it in the error note ("crossing 2", "branch 7")
+  void add(double k, const CriticalSpeed<double>& c, const std::string& which) {
+    csv_ += shortest(k) + "," + std::to_string(c.branch) + ",";
+    const double nan = std::numeric_limits<double>::quiet_NaN();  // a failed crossing
+    append_number(csv_, usable(c.status) ? in_units(c.gyricity, s_.units) : nan);
+    csv_ += ',';
+    append_number(csv_, usable(c.status) ? in_units(c.omega, s_.units) : nan);
+    csv_ += std::string(",") + to_string(c.status) + "\n";
+    if (!usable(c.status)) error("order " + shortest(k) + ", " + which + ": " + to_string(c.status));
+  }
+  void error(const std::string& what) {
+    unusable_ = true;
+    notes_.push_back("error: " + what);
+  }
+  void note(const std::string& what) { notes_.push_back(what); }
+  void order_done() { progress_.advance(1); }
+  int finish() {
+    progress_.clear();
+    out_.write(csv_);
+    out_.commit();
+    for (const std::string& n : notes_)
+      if (!s_.quiet || n.rfind("error", 0) == 0) std::cerr << n << "\n";
+    return unusable_ ? exit_incomplete : exit_ok;
+  }
+
+ private:
+  const Settings& s_;
+  OutputFile out_;
+  Progress progress_;
+  std::string csv_;
+  std::vector<std::string> notes_;
+  bool unusable_ = false;
+};
+
 template <class SolverT>
 int write_critical(const Settings& s, const std::vector<double>& orders, const SolverT& solver) {
-  OutputFile out(s.output, "--output");
-  const std::string unit = units_suffix(s.units);
-  std::string csv = "order,branch,Omega" + unit + ",omega" + unit + ",status\n";
-  std::vector<std::string> notes;
-  bool unusable = false;
-  Progress progress(!s.quiet, orders.size(), "orders");
+  CriticalTable table(s, orders.size());
   for (double k : orders) {
     const auto cs = critical_speeds(solver, k);
-    progress.advance(1);
-    for (int i = 0; i < cs.count; ++i) {
-      const auto& c = cs.crossings[i];
-      csv += shortest(k) + "," + std::to_string(c.branch) + ",";
-      const double nan = std::numeric_limits<double>::quiet_NaN();  // a failed crossing
-      append_number(csv, usable(c.status) ? in_units(c.gyricity, s.units) : nan);
-      csv += ',';
-      append_number(csv, usable(c.status) ? in_units(c.omega, s.units) : nan);
-      csv += std::string(",") + to_string(c.status) + "\n";
-      if (!usable(c.status)) {
-        unusable = true;
-        notes.push_back("error: order " + shortest(k) + ", crossing " + std::to_string(i + 1) +
-                        ": " + to_string(c.status));
-      }
-    }
+    table.order_done();
+    for (int i = 0; i < cs.count; ++i)
+      table.add(k, cs.crossings[i], "crossing " + std::to_string(i + 1));
     if (cs.missing != NoCrossing::none)
-      notes.push_back(no_crossing_note(cs.missing, cs.missing_branch, k,
-                                       s.params.I1 / s.params.I0));
+      table.note(no_crossing_note(cs.missing, cs.missing_branch, k, s.params.I1 / s.params.I0));
   }
-  progress.clear();
-  out.write(csv);
-  out.commit();
-  for (const std::string& n : notes)
-    if (!s.quiet || n.rfind("error", 0) == 0) std::cerr << n << "\n";
-  return unusable ? exit_incomplete : exit_ok;
+  return table.finish();
 }
 
 // Beams with mass: the crossings of the N lowest branches (docs/equations.md §26.7).
 int write_massive_critical(const Settings& s, const std::vector<double>& orders, int branches) {
-  OutputFile out(s.output, "--output");
   const MassiveSolver<double> solver = [&] {
     try {
       return MassiveSolver<double>(s.params);
@@ -63,44 +82,19 @@ int write_massive_critical(const Settings& s, const std::vector<double>& orders,
       throw UsageError(option_message(e));
     }
   }();
-  const std::string unit = units_suffix(s.units);
-  std::string csv = "order,branch,Omega" + unit + ",omega" + unit + ",status\n";
-  std::vector<std::string> notes;
-  bool unusable = false;
-  Progress progress(!s.quiet, orders.size(), "orders");
+  CriticalTable table(s, orders.size());
   for (double k : orders) {
     const MassiveCriticalSpeeds<double> cs = massive_critical_speeds(solver, k, branches);
-    progress.advance(1);
-    std::vector<bool> met(static_cast<std::size_t>(branches) + 1, false);
-    for (const CriticalSpeed<double>& c : cs.crossings) {
-      met[static_cast<std::size_t>(c.branch)] = true;
-      csv += shortest(k) + "," + std::to_string(c.branch) + ",";
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      append_number(csv, usable(c.status) ? in_units(c.gyricity, s.units) : nan);
-      csv += ',';
-      append_number(csv, usable(c.status) ? in_units(c.omega, s.units) : nan);
-      csv += std::string(",") + to_string(c.status) + "\n";
-      if (!usable(c.status)) {
-        unusable = true;
-        notes.push_back("error: order " + shortest(k) + ", branch " + std::to_string(c.branch) +
-                        ": " + to_string(c.status));
-      }
-    }
-    if (cs.status == Status::failed && cs.crossings.empty()) {
-      unusable = true;
-      notes.push_back("error: order " + shortest(k) + ": the count on the line failed");
-    }
-    for (int j = 1; j <= branches; ++j)
-      if (!met[static_cast<std::size_t>(j)])
-        notes.push_back("note: order " + shortest(k) + ": branch " + std::to_string(j) +
-                        " never meets omega = " + shortest(k) + " Omega (it stays above the line)");
+    table.order_done();
+    for (const CriticalSpeed<double>& c : cs.crossings)
+      table.add(k, c, "branch " + std::to_string(c.branch));
+    if (cs.status == Status::failed && cs.crossings.empty())
+      table.error("order " + shortest(k) + ": the count on the line failed");
+    for (const int j : cs.above)
+      table.note("note: order " + shortest(k) + ": branch " + std::to_string(j) +
+                 " never meets omega = " + shortest(k) + " Omega (it stays above the line)");
   }
-  progress.clear();
-  out.write(csv);
-  out.commit();
-  for (const std::string& n : notes)
-    if (!s.quiet || n.rfind("error", 0) == 0) std::cerr << n << "\n";
-  return unusable ? exit_incomplete : exit_ok;
+  return table.finish();
 }
 
 }  // namespace

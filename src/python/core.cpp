@@ -458,9 +458,7 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw, int n_b
       const int n = n_branches > 0 ? n_branches : default_massive_branches;
       for (double k : orders) {
         const MassiveCriticalSpeeds<double> cs = massive_critical_speeds(solver, k, n);
-        std::vector<bool> met(static_cast<std::size_t>(n) + 1, false);
         for (const CriticalSpeed<double>& c : cs.crossings) {
-          met[static_cast<std::size_t>(c.branch)] = true;
           order.push_back(k);
           branch.push_back(c.branch);
           gyricity.push_back(usable(c.status) ? c.gyricity : nan);
@@ -468,9 +466,7 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw, int n_b
           status.push_back(static_cast<int>(c.status));
         }
         // a branch left above the line: the tool's note, as one word per order
-        missing.emplace_back(std::all_of(met.begin() + 1, met.end(), [](bool b) { return b; })
-                                 ? "none"
-                                 : "above_line");
+        missing.emplace_back(cs.above.empty() ? "none" : "above_line");
       }
     } else visit_model(s.model, [&](auto model) {
       const ModelSolver<double, decltype(model)::value> solver(s.params);

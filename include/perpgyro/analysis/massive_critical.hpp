@@ -23,6 +23,8 @@ struct MassiveCriticalSpeeds {
   Status status = Status::failed;  ///< the worst status of the crossings (ok when none)
   /// the scan's step in Ω [rad/s]: two crossings of one branch closer than this can be missed
   T resolution = 0;
+  /// the branches (1-based, ascending) with no crossing: they stay above the line
+  std::vector<int> above;
 };
 
 namespace detail {
@@ -116,7 +118,13 @@ MassiveCriticalSpeeds<T> massive_critical_speeds(const MassiveSolver<T>& solver,
                    [](const CriticalSpeed<T>& a, const CriticalSpeed<T>& b) {
                      return a.branch < b.branch;
                    });
-  for (const CriticalSpeed<T>& c : out.crossings) out.status = worst(out.status, c.status);
+  std::vector<bool> met(static_cast<std::size_t>(branches) + 1, false);
+  for (const CriticalSpeed<T>& c : out.crossings) {
+    out.status = worst(out.status, c.status);
+    met[static_cast<std::size_t>(c.branch)] = true;
+  }
+  for (int j = 1; j <= branches; ++j)
+    if (!met[static_cast<std::size_t>(j)]) out.above.push_back(j);
   return out;
 }
 

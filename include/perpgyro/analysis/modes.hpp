@@ -208,6 +208,39 @@ Orbit<T> orbit(std::complex<T> a, std::complex<T> b) {
   return o;
 }
 
+namespace detail {
+
+/// The null vector of the Hermitian pencil value P at a root: y, the eigenvector of the
+/// mass-scaled M^-½ P M^-½ whose eigenvalue is nearest zero, turned back to x = M^-½ y
+/// (unnormalised); the separation |λ₂| / max|λ| of those eigenvalues (Mode::separation); and
+/// ‖P‖₂, for the residual ‖P x‖ / (‖P‖₂ ‖x‖).
+template <class T, int N>
+struct PencilNullVector {
+  Eigen::Matrix<std::complex<T>, N, 1> x;
+  T separation;
+  T norm;
+};
+
+template <class T, int N>
+PencilNullVector<T, N> pencil_null_vector(const Eigen::Matrix<std::complex<T>, N, N>& P,
+                                          const Eigen::Matrix<T, N, 1>& mass_scale) {
+  using Cx = std::complex<T>;
+  const Eigen::Matrix<Cx, N, N> S =
+      mass_scale.template cast<Cx>().asDiagonal() * P * mass_scale.template cast<Cx>().asDiagonal();
+  const auto es = linalg::self_adjoint(S);
+  Eigen::Matrix<T, N, 1> ev = es.eigenvalues().cwiseAbs();
+  int i0 = 0;
+  ev.minCoeff(&i0);
+  PencilNullVector<T, N> out;
+  out.x = mass_scale.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
+  std::sort(ev.data(), ev.data() + N);
+  out.separation = ev(1) / ev(N - 1);
+  out.norm = linalg::self_adjoint(P, Eigen::EigenvaluesOnly).eigenvalues().cwiseAbs().maxCoeff();
+  return out;
+}
+
+}  // namespace detail
+
 /// Whirl relative to the spin.
 enum class Whirl {
   forward,      ///< the orbit turns about +z in the sense of the spin
@@ -358,11 +391,11 @@ Mode<T> ModeShapes<T>::mode(T omega, T gyricity, int branch, Status root_status)
   // multiple. The separation, relative to the largest eigenvalue, falls below any threshold on
   // badly scaled sets whose roots are well apart (a_x = 3e-5 m; Ω = 1e12 rad/s).
   m.status = root_status;
-  m.separation = separation(omega, gyricity);
   if (!right_angle(p_)) {
     angled_mode(m);
     return m;
   }
+  m.separation = separation(omega, gyricity);
   const Matrix6<Cx> Qs = e_.row.template cast<Cx>().asDiagonal() * q_(omega, gyricity) *
                          e_.col.template cast<Cx>().asDiagonal();
   const Eigen::JacobiSVD<Matrix6<Cx>> svd(Qs, Eigen::ComputeFullV);
@@ -425,12 +458,9 @@ template <class T>
 void ModeShapes<T>::angled_mode(Mode<T>& m) const {
   using Cx = std::complex<T>;
   const Matrix6<Cx> P = dynamic_stiffness(K_tip_, p_, m.omega, m.gyricity);
-  const Matrix6<Cx> S = mass_scale_.template cast<Cx>().asDiagonal() * P *
-                        mass_scale_.template cast<Cx>().asDiagonal();
-  const auto es = linalg::self_adjoint(S);
-  int i0 = 0;
-  es.eigenvalues().cwiseAbs().minCoeff(&i0);
-  CVector6<T> d = mass_scale_.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
+  const detail::PencilNullVector<T, 6> null = detail::pencil_null_vector(P, mass_scale_);
+  m.separation = null.separation;
+  CVector6<T> d = null.x;
   CVector6<T> r = angled_.junction(d);
   int k = 0;
   r.cwiseAbs().maxCoeff(&k);  // as at 90°: the largest junction unknown real and 1
@@ -439,11 +469,7 @@ void ModeShapes<T>::angled_mode(Mode<T>& m) const {
   d *= scale;
   r(k) = Cx(1);
   m.junction = r;
-  const T norm_P = linalg::self_adjoint(P, Eigen::EigenvaluesOnly)
-                       .eigenvalues()
-                       .cwiseAbs()
-                       .maxCoeff();
-  m.residual = (P * d).norm() / (norm_P * d.norm());
+  m.residual = (P * d).norm() / (null.norm * d.norm());
   m.x_beam = x_beam_field(p_, K_X_, r, springs_);
   m.z_beam = angled_.z_beam(r, d);
   m.tip = m.z_beam.kinematics(p_.L);

@@ -121,26 +121,15 @@ TipMode<T, N> TipModes<T, N>::mode(T omega, T gyricity, int branch, Status root_
     return m;
   }
   const CMatrix P = pencil(omega, gyricity);
-  const CMatrix S = scale_.template cast<Cx>().asDiagonal() * P *
-                    scale_.template cast<Cx>().asDiagonal();
-  const auto es = linalg::self_adjoint(S);
-  const Vector ev = es.eigenvalues().cwiseAbs();
-  int i0 = 0;
-  ev.minCoeff(&i0);
-  Vector sorted = ev;
-  std::sort(sorted.data(), sorted.data() + N);
-  m.separation = sorted(1) / sorted(N - 1);
-  Eigen::Matrix<Cx, N, 1> x = scale_.template cast<Cx>().asDiagonal() * es.eigenvectors().col(i0);
+  const detail::PencilNullVector<T, N> null = detail::pencil_null_vector(P, scale_);
+  m.separation = null.separation;
+  Eigen::Matrix<Cx, N, 1> x = null.x;
   int k = 0;
   x.cwiseAbs().maxCoeff(&k);
   x /= x(k);
   x(k) = Cx(1);
   m.tip = x;
-  const T norm_P = linalg::self_adjoint(P, Eigen::EigenvaluesOnly)
-                       .eigenvalues()
-                       .cwiseAbs()
-                       .maxCoeff();
-  m.residual = (P * x).norm() / (norm_P * x.norm());
+  m.residual = (P * x).norm() / (null.norm * x.norm());
   // An orbit of rounding noise (the parallel gyroscope's axial mode has v = w = 0 exactly)
   // is no orbit: flat, rather than a sense picked by the noise.
   const T energy = (mass_.cwiseSqrt().template cast<Cx>().asDiagonal() * x).norm();

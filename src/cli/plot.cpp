@@ -29,7 +29,7 @@ struct Table {
   Units units = Units::rad_s;
   std::vector<std::string> models;  // "" for a single-model table
   std::vector<int> branches;        // per model
-  std::vector<double> gyricity;     // as written, in `units`
+  std::vector<double> gyricity;     // as written, in `units` (run_plot turns both to rad/s)
   std::vector<double> omega;        // per point, every model's branches in turn; NaN: unusable
   int columns() const {
     int n = 0;
@@ -286,14 +286,14 @@ int run_plot(const Settings& s) {
   // branches interpolated linearly at the others' points (on its own polyline, so drawn as
   // written).
   std::vector<double> grid;
-  for (const Table& t : tables) {
+  for (Table& t : tables) {
     const double per_rad_s = in_units(1, t.units);
-    for (std::size_t i = 0; i < t.gyricity.size(); ++i) {
+    for (std::size_t i = 0; i < t.gyricity.size(); ++i)
       if (i > 0 && !(t.gyricity[i] > t.gyricity[i - 1]))
         throw UsageError("plot: " + t.path + ": Omega does not increase at " +
                          shortest(t.gyricity[i]) + "; not a CSV of sweep or compare");
-      grid.push_back(t.gyricity[i] / per_rad_s);
-    }
+    for (double& g : t.gyricity) grid.push_back(g /= per_rad_s);  // from here on in rad/s
+    for (double& w : t.omega) w /= per_rad_s;
   }
   std::sort(grid.begin(), grid.end());
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
@@ -324,18 +324,17 @@ int run_plot(const Settings& s) {
     views.clear();
     for (std::size_t f = 0; f < tables.size(); ++f) {
       const Table& t = tables[f];
-      const double per = in_units(1, t.units);
       std::size_t& j = next[f];
-      while (j < t.gyricity.size() && t.gyricity[j] / per < g) ++j;
+      while (j < t.gyricity.size() && t.gyricity[j] < g) ++j;
       const auto columns = static_cast<std::size_t>(t.columns());
       for (std::size_t c = 0; c < columns; ++c) {
         double w = std::numeric_limits<double>::quiet_NaN();  // outside the file's range
         if (j < t.gyricity.size()) {
-          const double hi = t.gyricity[j] / per, w_hi = t.omega[j * columns + c] / per;
+          const double hi = t.gyricity[j], w_hi = t.omega[j * columns + c];
           if (hi == g) {
             w = w_hi;
           } else if (j > 0) {
-            const double lo = t.gyricity[j - 1] / per, w_lo = t.omega[(j - 1) * columns + c] / per;
+            const double lo = t.gyricity[j - 1], w_lo = t.omega[(j - 1) * columns + c];
             w = w_lo + (w_hi - w_lo) * ((g - lo) / (hi - lo));  // NaN when either end is
           }
         }

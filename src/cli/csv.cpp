@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -26,6 +27,12 @@ std::string shortest(double x) {
   std::string s;
   append_number(s, x);
   return s;
+}
+
+std::string six_digits(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
 }
 
 CsvTable::CsvTable(Format format, std::vector<Family> families,

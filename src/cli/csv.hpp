@@ -18,6 +18,8 @@ void append_number(std::string& out, double x);
 /// value a failed solve leaves is no eigenfrequency.
 void append_root(std::string& out, const Root<double>& r);
 std::string shortest(double x);
+/// `x` to six significant digits ("%.6g"): a label on a plot, not a value to read back.
+std::string six_digits(double x);
 
 /// The CSV layout of a sweep, without any output: the header and the rows of each Ω point.
 /// Wide layout: one row per Ω, the ω columns of every family, then one status column per

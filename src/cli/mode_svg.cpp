@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <utility>
 
+#include <perpgyro/model/angle.hpp>
+
+#include "csv.hpp"
 #include "svg_doc.hpp"
 
 namespace perpgyro::cli {
@@ -55,12 +58,11 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
   std::string s = header(w, h, title, desc);
   // the Z-beam along e3 = (−cos α, 0, sin α); its fields and the tip are in the tip frame
   // (rows e1, e2, e3), turned to global components by Rᵀ (docs/equations.md §23.1)
-  const double ca = std::cos(p.junction_angle * pi / 180), sa = std::sin(p.junction_angle * pi / 180);
-  const double e3[3] = {p.junction_angle == 90 ? 0.0 : -ca, 0, p.junction_angle == 90 ? 1.0 : sa};
-  const double e1[3] = {e3[2], 0, -e3[0]};
+  const Eigen::Matrix3d R = tip_frame(p);  // exact at 90° and 180°
+  const double e3[3] = {R(2, 0), R(2, 1), R(2, 2)};
   auto global = [&](const std::complex<double>* q, std::complex<double> phase, int d) {
     // component d of Rᵀ q (q: tip-frame translation)
-    return std::real((e1[d] * q[0] + (d == 1 ? q[1] : 0.0) + e3[d] * q[2]) * phase);
+    return std::real((R(0, d) * q[0] + R(1, d) * q[1] + R(2, d) * q[2]) * phase);
   };
   const double top = std::max(0.0, p.L * e3[0]), right = p.L * e3[2];
   const double size = std::max(p.H + top, right);
@@ -83,12 +85,7 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
                                                page(p.L * e3[0], 0, p.L * e3[2])};
     s += polyline(rest, "stroke=\"#999\" stroke-width=\"3\" stroke-dasharray=\"6,4\"");
     std::string caption = "branch " + std::to_string(m.branch) + ": " +
-                          [&] {
-                            char b[32];
-                            std::snprintf(b, sizeof b, "%.6g", in_units(m.omega, units));
-                            return std::string(b);
-                          }() +
-                          " " + units_label(units);
+                          six_digits(in_units(m.omega, units)) + " " + units_label(units);
     if (!std::isfinite(std::abs(m.junction(0)))) {
       s += text(ox + pw / 2, oy + 22, caption, " text-anchor=\"middle\" font-weight=\"bold\"");
       s += text(ox + pw / 2, oy + 40, std::string("no single mode: ") + to_string(m.status),
@@ -232,7 +229,7 @@ std::string disc_marks(double cx, double cy, double sc, double a, double R, doub
   std::string s = circle(cx, cy, num(sc * R), "fill=\"none\" stroke=\"black\"") +
                   circle(cx, cy, num(std::max(2.0, sc * a)), "fill=\"black\"");
   if (angle == 180) return s + text(cx + 6, cy - 6, "Z-beam (up, +x)", " font-size=\"10\"");
-  const double reach = 0.5 * sc * R * std::sin(angle * pi / 180);
+  const double reach = 0.5 * sc * R * detail::sin_cos_degrees(angle).sin;
   return s + line(cx, cy, cx, cy - reach, "stroke=\"#333\" stroke-width=\"2\"") +
          text(cx + 4, cy - reach, "Z-beam", " font-size=\"10\"");
 }

@@ -28,14 +28,10 @@ namespace po = boost::program_options;
 using P = Parameters<double>;
 
 std::string plate_outline(const Parameters<double>& p) {
-  auto length = [](double x) {  // six digits: a label, not a value to read back
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return std::string(buf);
-  };
-  if (p.base == BaseKind::square_plate) return " (side " + length(p.plate_side_y()) + " m)";
+  if (p.base == BaseKind::square_plate) return " (side " + six_digits(p.plate_side_y()) + " m)";
   if (p.base == BaseKind::rectangular_plate)
-    return " (" + length(p.plate_side_y()) + " m \u00d7 " + length(p.plate_side_z()) + " m)";
+    return " (" + six_digits(p.plate_side_y()) + " m \u00d7 " + six_digits(p.plate_side_z()) +
+           " m)";
   return "";
 }
 

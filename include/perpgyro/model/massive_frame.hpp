@@ -41,8 +41,12 @@ class MassiveFrame {
   const Member<W>& z_member() const noexcept { return z_; }
   const Parameters<W>& parameters() const noexcept { return p_; }
 
-  /// Assembly at ω and condensation onto the tip, docs/equations.md §26.4.
-  MassiveFrameState<W> state(W omega) const {
+  const detail::FrameLayout<W>& layout() const noexcept { return layout_; }
+
+  /// The assembled dynamic stiffness at ω, docs/equations.md §26.4: DOFs 0-5 the base node,
+  /// 6-11 the junction, 12-17 the tip, each [u, v, w, θx, θy, θz] in global components; a
+  /// held base DOF is a decoupled unit equation.
+  Eigen::Matrix<W, 18, 18> assembled(W omega) const {
     using Matrix18 = Eigen::Matrix<W, 18, 18>;
     Matrix18 K = Matrix18::Zero();
     K.template block<12, 12>(0, 0) +=
@@ -50,6 +54,12 @@ class MassiveFrame {
     K.template block<12, 12>(6, 6) +=
         detail::element_to_global(member_dynamic_stiffness(z_, omega), layout_.R_z);
     layout_.apply_base(K);
+    return K;
+  }
+
+  /// Assembly at ω and condensation onto the tip, docs/equations.md §26.4.
+  MassiveFrameState<W> state(W omega) const {
+    const Eigen::Matrix<W, 18, 18> K = assembled(omega);
     MassiveFrameState<W> st;
     st.members = member_clamped_count(x_, omega) + member_clamped_count(z_, omega);
     // The interior block's eigenvalues give its inertia (Haynsworth: the full count is its

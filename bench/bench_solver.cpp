@@ -86,11 +86,35 @@ void massive_10_branches(benchmark::State& state) {
   }
 }
 
+// The same swept: 1024 Ω points, step 1, each continued from its neighbours (§26.6).
+void massive_10_branches_sweep(benchmark::State& state) {
+  Parameters<double> p = params();
+  p.rho_x = p.rho_z = 2700;
+  const MassiveBranches<double> solver(p, 10);
+  const Grid<double> grid{0, 1023, 1};
+  for (auto _ : state) benchmark::DoNotOptimize(sweep(solver, grid, 1));
+  state.SetItemsProcessed(state.iterations() * 1024);
+}
+
+// One evaluation of the Wittrick–Williams count and determinant (§26.5).
+void massive_count(benchmark::State& state) {
+  Parameters<double> p = params();
+  p.rho_x = p.rho_z = 2700;
+  const MassiveSolver<double> solver(p);
+  long double w = 100;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(frame_count(solver.frame(), w, 50.0L));
+    w = w < 2000 ? w + 1 : 100;
+  }
+}
+
 BENCHMARK(det_solver);
 BENCHMARK(det_solver_sweep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(hermitian_route);
 BENCHMARK(solver_setup);
 BENCHMARK(massive_10_branches)->Unit(benchmark::kMillisecond);
+BENCHMARK(massive_10_branches_sweep)->Unit(benchmark::kMillisecond);
+BENCHMARK(massive_count)->Unit(benchmark::kMicrosecond);
 // the median of 7: on a shared machine the second core's speed varies from run to run
 BENCHMARK(sweep_threads)
     ->Arg(1)
@@ -156,9 +180,15 @@ int main(int argc, char** argv) {
   std::printf("ratio            %8.1f x (Hermitian / det solver sweep)\n", herm / swept);
   std::printf("solver setup     %8.3f us per parameter set\n", get("solver_setup") / 1e3);
   const double massive = get("massive_10_branches");
-  std::printf("beams with mass  %8.1f us per Omega point, 10 branches (%.0f x the massless sweep's "
-              "6)\n",
+  const double massive_swept = get("massive_10_branches_sweep") / 1024;
+  std::printf("beams with mass  %8.1f us per Omega point, 10 branches, alone (%.0f x the massless "
+              "sweep's 6)\n",
               massive / 1e3, massive / swept);
+  std::printf("beams with mass  %8.1f us per Omega point, 10 branches, swept (%.0f x the massless "
+              "sweep's 6)\n",
+              massive_swept / 1e3, massive_swept / swept);
+  std::printf("beams with mass  %8.2f us per count evaluation (%.0f evaluations per swept point)\n",
+              get("massive_count") / 1e3, massive_swept / get("massive_count"));
   std::printf("sweep of 1000001 points (median of 7): %.1f ms on 1 thread, %.1f ms on 2 "
               "(scaling %.2f x)\n",
               s1 / 1e6, s2 / 1e6, s1 / s2);

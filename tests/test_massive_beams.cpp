@@ -451,19 +451,49 @@ TEST_CASE("massless routes refuse beams with mass, naming the density", "[massiv
   }
 }
 
-TEST_CASE("massive sweep: MassiveBranches through the library's sweep equals solve point by point",
+TEST_CASE("massive sweep: continued from point to point, every root certified by the count",
           "[massive]") {
+  // The sweep brackets each root about its extrapolation and keeps the bracket only where the
+  // count at its ends isolates that root (docs/equations.md §26.6). Checked against the cold
+  // solve at every point, and by the count itself a little off each root: exactly k roots below
+  // ω_k (1 − 1e-11) and k + 1 below ω_k (1 + 1e-11).
   Parameters<double> p = massive(Parameters<double>{}, Densities{2700, 2700});
   const MassiveBranches<double> b(p, 8);
+  const MassiveSolver<double>& solver = b.solver();
   Grid<double> grid;
-  grid.omin = 0, grid.omax = 300, grid.step = 100;
+  grid.omin = 0, grid.omax = 600, grid.step = 2;  // three continuation runs
   const std::vector<MassiveSpectrum<double>> s = sweep(b, grid, 2);
-  REQUIRE(s.size() == 4);
+  REQUIRE(s.size() == 301);
+  long swept = 0, cold = 0;
+  double worst = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const MassiveSpectrum<double> one = b.solver().solve(grid.at(i), 8);
+    const double Om = grid.at(i);
+    const MassiveSpectrum<double> one = solver.solve(Om, 8);
     REQUIRE(s[i].roots.size() == 8);
-    CHECK(s[i].status == Status::ok);
-    for (int k = 0; k < 8; ++k) CHECK(s[i].roots[k].omega == one.roots[k].omega);
+    REQUIRE(s[i].status == Status::ok);
+    for (int k = 0; k < 8; ++k) {
+      const double w = s[i].roots[k].omega;
+      worst = std::max(worst, std::abs(w - one.roots[k].omega) / one.roots[k].omega);
+      CHECK(solver.count(w * (1 - 1e-11), Om) == k);
+      CHECK(solver.count(w * (1 + 1e-11), Om) == k + 1);
+      swept += s[i].roots[k].iterations;
+      cold += one.roots[k].iterations;
+    }
+  }
+  // both within their certified brackets of 1e-12
+  CHECK(worst <= 2e-12);
+  // the continuation did the work: far fewer evaluations than solving every point afresh
+  CHECK(swept * 2 < cold);
+  // a jump in Ω (solve_points on arbitrary values): the extrapolation misses, the cold solve
+  // takes over, same roots
+  const std::vector<double> jumps = {0, 1, 2, 900, 901, 3};
+  std::vector<MassiveSpectrum<double>> out(jumps.size());
+  solve_points(b, jumps.data(), jumps.size(), out.data(), 1);
+  for (std::size_t i = 0; i < jumps.size(); ++i) {
+    const MassiveSpectrum<double> one = solver.solve(jumps[i], 8);
+    REQUIRE(out[i].status == Status::ok);
+    for (int k = 0; k < 8; ++k)
+      CHECK(std::abs(out[i].roots[k].omega - one.roots[k].omega) <= 2e-12 * one.roots[k].omega);
   }
   const MassiveSpectrum<double> bad = b.solve(std::numeric_limits<double>::infinity());
   CHECK(bad.status == Status::failed);
@@ -634,7 +664,11 @@ TEST_CASE("whirl with mass: the massless modes as rho -> 0, null vectors at roun
   heavy.rho_x = 2700, heavy.rho_z = 1200;
   const Solver<double> s0(p);
   const ModeShapes<double> shapes(s0);
-  const MassiveSolver<double> ml(light), mh(heavy);
+  // The heavy roots to 1e-15: a null vector's residual grows with the root's error (about ten
+  // times the relative error here), and the default 1e-12 would be read as that, not as rounding.
+  SolverOptions tight;
+  tight.rel_tol = 1e-15;
+  const MassiveSolver<double> ml(light), mh(heavy, tight);
   for (double Om : {0.0, 80.0, 400.0, 1600.0}) {
     const auto exact = shapes.modes(s0.solve(Om));
     const MassiveSpectrum<double> sl = ml.solve(Om, 6), sh = mh.solve(Om, 10);

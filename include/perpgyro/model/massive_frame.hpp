@@ -3,17 +3,17 @@
 // the tip, and the Wittrick–Williams count of the spinner's eigenfrequencies below ω.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include <perpgyro/model/member.hpp>
 #include <perpgyro/model/spinner.hpp>
 #include <perpgyro/reference/frame.hpp>
-#include <perpgyro/solve/linalg.hpp>
+#include <perpgyro/solve/hermitian_ldl.hpp>
 
 namespace perpgyro {
 
@@ -35,7 +35,8 @@ class MassiveFrame {
       : p_(p),
         x_(circular_member(p.a_x, p.E_x, p.G_x, p.rho_x, p.H)),
         z_(circular_member(p.a_z, p.E_z, p.G_z, p.rho_z, p.L)),
-        layout_(detail::frame_layout(p, s)) {}
+        layout_(detail::frame_layout(p, s)),
+        all_base_held_(std::all_of(layout_.held, layout_.held + 6, [](bool h) { return h; })) {}
 
   const Member<W>& x_member() const noexcept { return x_; }
   const Member<W>& z_member() const noexcept { return z_; }
@@ -57,28 +58,47 @@ class MassiveFrame {
     return K;
   }
 
-  /// Assembly at ω and condensation onto the tip, docs/equations.md §26.4.
+  /// Assembly at ω and condensation onto the tip, docs/equations.md §26.4. The frame is a
+  /// chain: the base, then the junction, is eliminated in turn, each by a Bunch–Kaufman
+  /// factorisation whose inertia the count adds up (Haynsworth). The blocks are those of
+  /// assembled(omega), formed without the 18×18 matrix.
   MassiveFrameState<W> state(W omega) const {
-    const Eigen::Matrix<W, 18, 18> K = assembled(omega);
+    using Block = Matrix6<W>;
+    const detail::Matrix12<W> kx =
+        detail::element_to_global(member_dynamic_stiffness(x_, omega), layout_.R_x);
+    const detail::Matrix12<W> kz =
+        detail::element_to_global(member_dynamic_stiffness(z_, omega), layout_.R_z);
     MassiveFrameState<W> st;
     st.members = member_clamped_count(x_, omega) + member_clamped_count(z_, omega);
-    // The interior block's eigenvalues give its inertia (Haynsworth: the full count is its
-    // count plus the tip's) and the inverse for the condensation.
-    using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;  // one eigensolver (linalg)
-    const auto es = linalg::self_adjoint<MatX>(K.template topLeftCorner<12, 12>());
-    const auto& lam = es.eigenvalues();
-    Eigen::Matrix<W, 12, 6> Y = es.eigenvectors().transpose() * K.template block<12, 6>(0, 12);
-    for (int i = 0; i < 12; ++i) {
-      st.interior += lam(i) < 0 ? 1 : 0;
-      st.interior_det *= lam(i);
-      Y.row(i) /= lam(i);
+    Block S2 = kx.template bottomRightCorner<6, 6>() + kz.template topLeftCorner<6, 6>();
+    if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
+      Block A1 = kx.template topLeftCorner<6, 6>();
+      Block B1 = kx.template topRightCorner<6, 6>();
+      for (int i = 0; i < 6; ++i) A1(i, i) += layout_.spring(i);
+      for (int i = 0; i < 6; ++i) {
+        if (!layout_.held[i]) continue;
+        A1.row(i).setZero();
+        A1.col(i).setZero();
+        A1(i, i) = 1;
+        B1.row(i).setZero();
+      }
+      const detail::HermitianLdl<W, 6> base(A1);
+      S2 -= B1.transpose() * base.solve(B1);
+      st.interior = base.negatives();
+      st.interior_det = base.determinant();
     }
-    const Matrix6<W> D = K.template bottomRightCorner<6, 6>() -
-                         K.template block<12, 6>(0, 12).transpose() * es.eigenvectors() * Y;
-    Matrix6<W> Lam = Matrix6<W>::Zero();  // global components to the tip frame's (§23.1)
-    Lam.template topLeftCorner<3, 3>() = layout_.turned.transpose();
-    Lam.template bottomRightCorner<3, 3>() = layout_.turned.transpose();
-    const Matrix6<W> Dt = Lam * D * Lam.transpose();
+    const detail::HermitianLdl<W, 6> junction((S2 + S2.transpose()) / 2);
+    const Block B2 = kz.template topRightCorner<6, 6>();
+    const Block D = kz.template bottomRightCorner<6, 6>() - B2.transpose() * junction.solve(B2);
+    st.interior += junction.negatives();
+    st.interior_det *= junction.determinant();
+    // global components to the tip frame's (§23.1)
+    const Eigen::Matrix<W, 3, 3> T = layout_.turned.transpose();
+    Block Dt;
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c)
+        Dt.template block<3, 3>(3 * r, 3 * c) =
+            T * D.template block<3, 3>(3 * r, 3 * c) * T.transpose();
     st.D_tip = (Dt + Dt.transpose()) / 2;
     return st;
   }
@@ -87,6 +107,7 @@ class MassiveFrame {
   Parameters<W> p_;
   Member<W> x_, z_;
   detail::FrameLayout<W> layout_;
+  bool all_base_held_;  // a clamped base: nothing to eliminate there
 };
 
 /// The Wittrick–Williams count at (ω, Ω) and a determinant that changes sign at each simple
@@ -100,16 +121,11 @@ struct FrameCount {
 template <class W>
 FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
   const MassiveFrameState<W> st = frame.state(omega);
-  const Matrix6<std::complex<W>> P =
-      dynamic_stiffness(st.D_tip, frame.parameters(), omega, gyricity);
-  const auto es = linalg::self_adjoint(P, Eigen::EigenvaluesOnly);
+  const detail::HermitianLdl<std::complex<W>, 6> tip(
+      dynamic_stiffness(st.D_tip, frame.parameters(), omega, gyricity));
   FrameCount<W> r;
-  r.count = st.members + st.interior;
-  r.det = st.interior_det;
-  for (int i = 0; i < 6; ++i) {
-    r.count += es.eigenvalues()(i) < 0 ? 1 : 0;
-    r.det *= es.eigenvalues()(i);
-  }
+  r.count = st.members + st.interior + tip.negatives();
+  r.det = st.interior_det * tip.determinant();
   return r;
 }
 

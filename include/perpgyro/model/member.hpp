@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -53,6 +54,35 @@ Member<T> circular_member(T radius, T E, T G, T rho, T length) {
 
 namespace detail {
 
+/// sin x and cos x. In long double, reduced by π/2 in three parts (Cody–Waite) below 2^30:
+/// the library's long double sin and cos reduce every argument above π/4 by the general
+/// multi-word route, which costs the count of the beams with mass about four times the
+/// functions themselves. Within 1e-19 of the library's values there.
+template <class T>
+void sin_cos(T x, T& s, T& c) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  if constexpr (std::is_same_v<T, long double>) {
+    if (abs(x) < 0x1p30L) {
+      constexpr long double P1 = 0x6487ED51p-30L, P2 = 0x85A308D3p-65L,
+                            P3 = 0x98cc51701b839a25p-132L;  // π/2 = P1 + P2 + P3
+      constexpr long double two_over_pi = 0.636619772367581343075535053490057448L;
+      const long double n = std::nearbyint(x * two_over_pi);
+      const long double r = ((x - n * P1) - n * P2) - n * P3;
+      const long double sr = sin(r), cr = cos(r);
+      switch (static_cast<long long>(n) & 3) {
+        case 0: s = sr, c = cr; return;
+        case 1: s = cr, c = -sr; return;
+        case 2: s = -sr, c = -cr; return;
+        default: s = -cr, c = sr; return;
+      }
+    }
+  }
+  s = sin(x);
+  c = cos(x);
+}
+
 /// The six dimensionless bending coefficients of docs/equations.md §26.2 at λ = βℓ: at λ = 0
 /// they are the static 12, 6, 12, 6, 4, 2.
 template <class T>
@@ -90,7 +120,8 @@ BendingCoefficients<T> bending_coefficients(T lambda) {
   // Everything divided by cosh λ, formed from e^{−λ}: no overflow at large λ.
   const T e = exp(-lambda), e2 = e * e;
   const T sech = 2 * e / (1 + e2), th = (1 - e2) / (1 + e2);
-  const T s = sin(lambda), c = cos(lambda);
+  T s, c;
+  sin_cos(lambda, s, c);
   const T delta = sech - c;
   const T l2 = lambda * lambda, l3 = l2 * lambda;
   return {l3 * (s + c * th) / delta, l2 * s * th / delta,      l3 * (th + s * sech) / delta,
@@ -107,8 +138,9 @@ void rod_coefficients(T x, T& diagonal, T& off) {
     diagonal = off = 1;
     return;
   }
-  const T s = sin(x);
-  diagonal = x * cos(x) / s;
+  T s, c;
+  sin_cos(x, s, c);
+  diagonal = x * c / s;
   off = x / s;
 }
 
@@ -193,7 +225,9 @@ int member_clamped_count(const Member<T>& m, T omega) {
   if (q >= 1) {
     const int qi = static_cast<int>(std::min(q, T(1 << 20)));
     const T e = exp(-lambda);
-    const T h = cos(lambda) - 2 * e / (1 + e * e);
+    T s, c;
+    detail::sin_cos(lambda, s, c);
+    const T h = c - 2 * e / (1 + e * e);
     const int passed = (qi % 2 == 0 ? h : -h) < 0 ? 1 : 0;
     n += 2 * (qi - 1 + passed);
   }

@@ -69,11 +69,42 @@ Matrix3<T> frame_rotation(const Vector3<T>& axis, const Vector3<T>& ref) {
 }
 
 /// A local element matrix in global DOFs: Λᵀ k Λ with Λ = diag(R, R, R, R).
+/// Formed as the 16 blocks Rᵀ k_ab R, skipping R's zeros, or as a signed permutation when R
+/// is one (both beams at the junction angle 90°): the count of the beams with mass pays this
+/// at every ω.
 template <class T>
 Matrix12<T> element_to_global(const Matrix12<T>& local, const Matrix3<T>& R) {
-  Matrix12<T> Lam = Matrix12<T>::Zero();
-  for (int b = 0; b < 4; ++b) Lam.template block<3, 3>(3 * b, 3 * b) = R;
-  return Lam.transpose() * local * Lam;
+  // a signed permutation, R(π(i), i) = ±1: out(3a+i, 3b+j) = ±local(3a+π(i), 3b+π(j))
+  int pi[3];
+  T sign[3];
+  bool permutation = true;
+  for (int i = 0; i < 3 && permutation; ++i) {
+    int nonzero = 0;
+    for (int p = 0; p < 3; ++p)
+      if (R(p, i) != 0) pi[i] = p, sign[i] = R(p, i), ++nonzero;
+    permutation = nonzero == 1 && (sign[i] == 1 || sign[i] == -1);
+  }
+  if (permutation) {
+    Matrix12<T> out;
+    for (int b = 0; b < 4; ++b)
+      for (int j = 0; j < 3; ++j)
+        for (int a = 0; a < 4; ++a)
+          for (int i = 0; i < 3; ++i)
+            out(3 * a + i, 3 * b + j) = sign[i] * sign[j] * local(3 * a + pi[i], 3 * b + pi[j]);
+    return out;
+  }
+  Matrix12<T> kr = Matrix12<T>::Zero(), out = Matrix12<T>::Zero();
+  for (int q = 0; q < 3; ++q)
+    for (int j = 0; j < 3; ++j) {
+      if (R(q, j) == 0) continue;
+      for (int b = 0; b < 4; ++b) kr.col(3 * b + j) += local.col(3 * b + q) * R(q, j);
+    }
+  for (int p = 0; p < 3; ++p)
+    for (int i = 0; i < 3; ++i) {
+      if (R(p, i) == 0) continue;
+      for (int a = 0; a < 4; ++a) out.row(3 * a + i) += R(p, i) * kr.row(3 * a + p);
+    }
+  return out;
 }
 
 template <class T>

@@ -40,6 +40,7 @@ class GyroscopicSolver {
  public:
   static constexpr int branches = N;
   using spectrum_type = Spectrum<T, N>;
+  using continuation_type = Continuation<T, N>;
   using real_type = T;
 
   GyroscopicSolver(const SpectralData<T, N>& d, SolverOptions options)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -23,16 +24,25 @@ struct MassiveSpectrum {
   Status status = Status::failed;  ///< the worst status of the roots
 };
 
+/// The roots at the last points of a sweep, for MassiveBranches::solve(Ω, c).
+template <class T>
+struct MassiveContinuation {
+  static constexpr int depth = 3;  ///< quadratic extrapolation in Ω
+  int points = 0;                  ///< filled entries below (0 .. depth)
+  std::array<T, depth> gyricity{};
+  std::array<std::vector<T>, depth> roots;
+};
+
 /// Largest number of branches one solve may ask for.
 inline constexpr int max_massive_branches = 200;
 /// The branches the tool and the Python package compute with mass unless told (--n-branches):
 /// as many as the massless model has.
 inline constexpr int default_massive_branches = 6;
 
-template <class T = double>
+template <class T = double, class W = typename detail::work_precision<T>::type>
 class MassiveSolver {
  public:
-  using work_type = typename detail::work_precision<T>::type;
+  using work_type = W;
 
   /// Validates the parameters (the densities p.rho_x and p.rho_z among them) and the options
   /// (ParameterError naming the culprit) and computes the base springs once.
@@ -59,8 +69,25 @@ class MassiveSolver {
   /// The `branches` lowest eigenfrequencies at gyricity Ω. ParameterError unless
   /// 1 ≤ branches ≤ 200, and ≤ 6 on massless beams (only six exist there).
   MassiveSpectrum<T> solve(T gyricity, int branches) const {
-    using W = work_type;
     check_branches(branches);
+    return cold(gyricity, branches);
+  }
+
+  /// The same, started from the roots at the previous points of a sweep held in `c` (and
+  /// recorded there for the next point), docs/equations.md §26.6: each root bracketed about
+  /// its extrapolation, the bracket accepted only when the count at its ends says it holds
+  /// that root alone, then polished in it; solve(Ω, branches) is the fallback. The result
+  /// agrees with it to the requested accuracy, not bit for bit.
+  MassiveSpectrum<T> solve(T gyricity, int branches, MassiveContinuation<T>& c) const {
+    check_branches(branches);
+    MassiveSpectrum<T> out;
+    if (!continued(gyricity, branches, c, out)) out = cold(gyricity, branches);
+    record(c, out);
+    return out;
+  }
+
+ private:
+  MassiveSpectrum<T> cold(T gyricity, int branches) const {
     if (!std::isfinite(static_cast<double>(gyricity)))
       throw ParameterError("gyricity", "gyricity must be finite");
     const W Om = W(gyricity);
@@ -110,7 +137,8 @@ class MassiveSolver {
       Root<T>& r = out.roots[k];
       const int jump = c_hi[k] - c_lo[k];
       if (c_lo[k] == want && jump == 1) {
-        polish(eval, k, lo[k], hi[k], tol, r, evals[k]);
+        evals[k] += 2;
+        polish(eval, k, lo[k], hi[k], eval(lo[k]).det, eval(hi[k]).det, tol, r, evals[k]);
         record(lo[k], want);
         record(hi[k], want + 1);
         worst_status = worst(worst_status, r.status);
@@ -142,6 +170,76 @@ class MassiveSolver {
     return MassiveFrame<work_type>(pw, base_springs(pw));
   }
 
+  // Every root with status ok is kept for the extrapolation; anything else starts afresh.
+  static void record(MassiveContinuation<T>& c, const MassiveSpectrum<T>& s) {
+    if (s.status != Status::ok) {
+      c.points = 0;
+      return;
+    }
+    for (int j = MassiveContinuation<T>::depth - 1; j > 0; --j) {
+      c.gyricity[j] = c.gyricity[j - 1];
+      std::swap(c.roots[j], c.roots[j - 1]);
+    }
+    c.gyricity[0] = s.gyricity;
+    c.roots[0].resize(s.roots.size());
+    for (std::size_t k = 0; k < s.roots.size(); ++k) c.roots[0][k] = s.roots[k].omega;
+    c.points = std::min(c.points + 1, MassiveContinuation<T>::depth);
+  }
+
+  // Root k is sought in (a_k, b_k] about its extrapolation p_k, of half-width twice the change
+  // from the lower-order extrapolation (quadratic against linear, linear against constant): the
+  // bracket holds root k alone when count(a_k) = k and count(b_k) = k + 1, which is all the
+  // certificate of the cold solve asks. False on any doubt: the caller solves cold.
+  bool continued(T gyricity, int branches, const MassiveContinuation<T>& c,
+                 MassiveSpectrum<T>& out) const {
+    const std::size_t n = static_cast<std::size_t>(branches);
+    if (c.points < 2 || !std::isfinite(static_cast<double>(gyricity))) return false;
+    for (int i = 0; i < c.points; ++i)
+      if (c.roots[static_cast<std::size_t>(i)].size() != n) return false;
+    const W Om = W(gyricity);
+    const W tol = W(options_.rel_tol);
+    const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
+    // Lagrange weights of the last m points at Ω
+    const auto weights = [&](int m, std::array<W, MassiveContinuation<T>::depth>& w) {
+      for (int i = 0; i < m; ++i) {
+        w[i] = 1;
+        for (int j = 0; j < m; ++j)
+          if (j != i) {
+            const W den = W(c.gyricity[i]) - W(c.gyricity[j]);
+            if (den == 0) return false;
+            w[i] *= (Om - W(c.gyricity[j])) / den;
+          }
+      }
+      return true;
+    };
+    std::array<W, MassiveContinuation<T>::depth> hi_w{}, lo_w{};
+    const int m = c.points;
+    if (!weights(m, hi_w) || !weights(m - 1, lo_w)) return false;
+    out.gyricity = gyricity;
+    out.roots.resize(n);
+    W previous_b = 0;
+    Status worst_status = Status::ok;
+    for (std::size_t k = 0; k < n; ++k) {
+      W p = 0, q = 0;
+      for (int i = 0; i < m; ++i) p += hi_w[i] * W(c.roots[i][k]);
+      for (int i = 0; i < m - 1; ++i) q += lo_w[i] * W(c.roots[i][k]);
+      const W half = std::max(2 * std::abs(p - q), 8 * tol * std::abs(p));
+      W a = p - half, b = p + half;
+      if (!(a > previous_b) || !std::isfinite(static_cast<double>(b))) return false;
+      const FrameCount<W> ea = eval(a), eb = eval(b);
+      const int want = static_cast<int>(k);
+      if (ea.count != want || eb.count != want + 1) return false;
+      Root<T>& r = out.roots[k];
+      int evals = 2;
+      polish(eval, k, a, b, ea.det, eb.det, tol, r, evals);
+      if (r.status != Status::ok) return false;
+      worst_status = worst(worst_status, r.status);
+      previous_b = b;
+    }
+    out.status = worst_status;
+    return true;
+  }
+
   // A frequency of the order of the lowest branches: √(k/m) of the static tip.
   work_type initial_scale() const {
     const Matrix6<work_type> K = frame_.state(work_type(0)).D_tip;
@@ -154,11 +252,9 @@ class MassiveSolver {
   // Regula falsi (Illinois) on the determinant between (a, b], each new point placed by the
   // count, so the bracket stays certified whatever the determinant does near a member's pole.
   template <class Eval>
-  void polish(const Eval& eval, std::size_t k, work_type& a, work_type& b, work_type tol,
-              Root<T>& r, int& evals) const {
-    using W = work_type;
+  void polish(const Eval& eval, std::size_t k, W& a, W& b, W fa, W fb, W tol, Root<T>& r,
+              int& evals) const {
     const int want = static_cast<int>(k);
-    W fa = eval(a).det, fb = eval(b).det;
     int side = 0;
     int it = 0;
     W checkpoint = b - a;
@@ -187,7 +283,7 @@ class MassiveSolver {
         side = -1;
       }
     }
-    evals += it + 2;
+    evals += it;
     r.omega = T((a + b) / 2);
     r.iterations = evals;
     r.multiplicity = 1;
@@ -220,6 +316,18 @@ class MassiveBranches {
 
   int branches() const noexcept { return branches_; }
   const MassiveSolver<T>& solver() const noexcept { return solver_; }
+
+  using continuation_type = MassiveContinuation<T>;
+
+  /// Continued from the previous points of a sweep (MassiveSolver::solve(Ω, N, c)).
+  spectrum_type solve(T gyricity, continuation_type& c) const noexcept {
+    try {
+      return solver_.solve(gyricity, branches_, c);
+    } catch (...) {
+      c.points = 0;
+      return solve(gyricity);
+    }
+  }
 
   spectrum_type solve(T gyricity) const noexcept {
     try {

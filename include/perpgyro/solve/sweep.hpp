@@ -157,7 +157,7 @@ struct continuable : std::false_type {};
 template <class SolverT, class T>
 struct continuable<SolverT, T,
                    std::void_t<decltype(std::declval<const SolverT&>().solve(
-                       T(), std::declval<Continuation<T, SolverT::branches>&>()))>>
+                       T(), std::declval<typename SolverT::continuation_type&>()))>>
     : std::true_type {};
 
 }  // namespace detail
@@ -188,7 +188,7 @@ void solve_runs(const SolverT& solver, const At& at, std::size_t first, std::siz
     for (long long r = 0; r < runs; ++r) {
       const std::size_t begin = (r0 + static_cast<std::size_t>(r)) * run;
       const std::size_t end = std::min(begin + run, first + count);
-      Continuation<T, SolverT::branches> c;
+      typename SolverT::continuation_type c;
       // points before `first` in the first run are solved only to continue from them
       for (std::size_t i = begin; i < end; ++i) {
         auto result = solver.solve(static_cast<T>(at(i)), c);  // noexcept

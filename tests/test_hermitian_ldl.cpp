@@ -1,0 +1,125 @@
+// The Bunch–Kaufman factorisation of small Hermitian matrices (solve/hermitian_ldl.hpp,
+// docs/equations.md §26.5) against Eigen's eigensolver: the inertia is the count of negative
+// eigenvalues, the determinant their product, and solve() inverts. Matrices with a zero
+// diagonal force the 2×2 pivots, graded ones the interchanges, a zero column the zero pivot.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+#include <random>
+
+#include <Eigen/Core>
+
+#include <perpgyro/solve/hermitian_ldl.hpp>
+#include <perpgyro/solve/linalg.hpp>
+
+using namespace perpgyro;
+using LD = long double;
+using CLD = std::complex<LD>;
+
+namespace {
+
+template <class S>
+S random_entry(std::mt19937_64& g) {
+  std::normal_distribution<double> d;
+  if constexpr (std::is_same_v<S, LD>) {
+    return LD(d(g));
+  } else {
+    return S(LD(d(g)), LD(d(g)));
+  }
+}
+
+// A Hermitian matrix of the given kind: 0 plain, 1 zero diagonal (2×2 pivots), 2 a plain one
+// graded over twelve decades, S a S (interchanges), 3 a plain one with a zero row and column.
+// `reference` is the matrix whose eigenvalues give the expected inertia and determinant: the
+// graded one's are a's (Sylvester), its determinant a's times det(S)², both free of the
+// eigensolver's absolute error on the small eigenvalues of the graded matrix.
+template <class S>
+Eigen::Matrix<S, 6, 6> random_hermitian(std::mt19937_64& g, int kind,
+                                        Eigen::Matrix<S, 6, 6>& reference, LD& det_factor) {
+  Eigen::Matrix<S, 6, 6> a;
+  for (int i = 0; i < 6; ++i) {
+    a(i, i) = kind == 1 ? S(0) : S(detail::real_part(random_entry<S>(g)));
+    for (int j = 0; j < i; ++j) {
+      a(i, j) = random_entry<S>(g);
+      a(j, i) = detail::conjugate(a(i, j));
+    }
+  }
+  if (kind == 3) {
+    const int k = std::uniform_int_distribution<int>(0, 5)(g);
+    a.row(k).setZero();
+    a.col(k).setZero();
+  }
+  reference = a;
+  det_factor = 1;
+  if (kind == 2) {
+    Eigen::Matrix<LD, 6, 1> s;
+    for (int i = 0; i < 6; ++i)
+      s(i) = std::pow(LD(10), LD(std::uniform_int_distribution<int>(-6, 6)(g)));
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) a(i, j) *= s(i) * s(j);
+    for (int i = 0; i < 6; ++i) det_factor *= s(i) * s(i);
+  }
+  return a;
+}
+
+template <class S>
+void check_against_eigen(std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int kind = trial % 4;
+    Eigen::Matrix<S, 6, 6> reference;
+    LD det_factor = 1;
+    const Eigen::Matrix<S, 6, 6> a = random_hermitian<S>(g, kind, reference, det_factor);
+    const detail::HermitianLdl<S, 6> f(a);
+    const auto es = linalg::self_adjoint(reference, Eigen::EigenvaluesOnly);
+    const LD scale = es.eigenvalues().cwiseAbs().maxCoeff();
+    int negatives = 0;
+    LD det = det_factor;
+    for (int i = 0; i < 6; ++i) {
+      const LD lam = es.eigenvalues()(i);
+      negatives += lam < -1e-15L * scale ? 1 : 0;
+      det *= lam;
+    }
+    INFO("trial " << trial << " kind " << kind);
+    CHECK(f.negatives() == negatives);
+    if (kind == 3) {
+      CHECK(f.zeros() == 1);
+      CHECK(f.determinant() == 0);
+      continue;
+    }
+    CHECK(f.zeros() == 0);
+    CHECK(std::abs(f.determinant() - det) <= 1e-14L * std::abs(det));
+    if (kind == 2) continue;  // a graded matrix's normwise residual says little
+    Eigen::Matrix<S, 6, 2> b;
+    for (int i = 0; i < 6; ++i) b(i, 0) = random_entry<S>(g), b(i, 1) = random_entry<S>(g);
+    const Eigen::Matrix<S, 6, 2> x = f.solve(b);
+    const LD residual = (a * x - b).norm() / (a.norm() * x.norm() + b.norm());
+    CHECK(residual < 1e-16L);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Bunch-Kaufman LDL: real symmetric inertia, determinant and solve against eigenvalues",
+          "[ldl]") {
+  check_against_eigen<LD>(3);
+}
+
+TEST_CASE("Bunch-Kaufman LDL: complex Hermitian inertia, determinant and solve against "
+          "eigenvalues", "[ldl]") {
+  check_against_eigen<CLD>(5);
+}
+
+TEST_CASE("Bunch-Kaufman LDL: the 2x2 pivots of a zero diagonal", "[ldl]") {
+  // [[0, 1], [1, 0]] twice over and a 2x2 block of each sign: eigenvalues ±1, ±2, 1 ± √2 ...
+  Eigen::Matrix<LD, 6, 6> a = Eigen::Matrix<LD, 6, 6>::Zero();
+  a(1, 0) = a(0, 1) = 1;  // ±1
+  a(3, 2) = a(2, 3) = 2;  // ±2
+  a(4, 4) = -3;
+  a(5, 5) = 5;
+  const detail::HermitianLdl<LD, 6> f(a);
+  CHECK(f.negatives() == 3);
+  CHECK(f.zeros() == 0);
+  CHECK(f.determinant() == Approx(-1.0 * -4.0 * -3.0 * 5.0).epsilon(1e-15));
+}

@@ -310,12 +310,16 @@ struct FeFrame {
   MatrixL K, M, G;
 };
 
-FeFrame fe_frame(const Parameters<double>& p, const Densities& rho, int n) {
+// The parallel gyroscope (§14, §26.11): the X-beam alone, the spinner on its top node with the
+// parallel model's mass and gyroscopic terms, and the twist held at every node.
+FeFrame fe_frame(const Parameters<double>& p, const Densities& rho, int n,
+                 Model model = Model::perpendicular) {
   const Parameters<LD> pl = detail::cast_parameters<LD>(p);
   const detail::FrameLayout<LD> lay = detail::frame_layout(pl, base_springs(pl));
+  const bool parallel = model == Model::parallel;
   FeFrame f;
   f.n = n;
-  f.size = 6 * (2 * n + 1);
+  f.size = 6 * ((parallel ? 1 : 2) * n + 1);
   f.K = MatrixL::Zero(f.size, f.size);
   f.M = MatrixL::Zero(f.size, f.size);
   f.G = MatrixL::Zero(f.size, f.size);
@@ -331,12 +335,24 @@ FeFrame fe_frame(const Parameters<double>& p, const Densities& rho, int n) {
     }
   };
   beam(circular_member<LD>(pl.a_x, pl.E_x, pl.G_x, rho.rho_x, pl.H), lay.R_x, 0);
-  beam(circular_member<LD>(pl.a_z, pl.E_z, pl.G_z, rho.rho_z, pl.L), lay.R_z, n);
-  for (int i = 0; i < 6; ++i) {
-    f.K(i, i) += lay.spring(i);
-    if (!lay.held[i]) continue;
+  if (!parallel) beam(circular_member<LD>(pl.a_z, pl.E_z, pl.G_z, rho.rho_z, pl.L), lay.R_z, n);
+  const auto hold = [&](int i) {
     f.K.row(i).setZero(), f.K.col(i).setZero(), f.M.row(i).setZero(), f.M.col(i).setZero();
     f.K(i, i) = 1;
+  };
+  for (int i = 0; i < 6; ++i) {
+    f.K(i, i) += lay.spring(i);
+    if (lay.held[i]) hold(i);
+  }
+  if (parallel) {
+    for (int node = 0; node <= n; ++node) hold(6 * node + dof::theta_x);
+    const Vector5<LD> mass = parallel_mass(pl);
+    const int t = 6 * n;
+    for (int i = 0; i < 5; ++i)
+      f.M(t + parallel_dof::junction_index[i], t + parallel_dof::junction_index[i]) += mass(i);
+    f.G(t + dof::theta_y, t + dof::theta_z) += pl.I1;
+    f.G(t + dof::theta_z, t + dof::theta_y) -= pl.I1;
+    return f;
   }
   // the spinner, given in the tip frame, in global components
   Matrix6<LD> Lam = Matrix6<LD>::Zero();
@@ -388,10 +404,10 @@ LD fe_root(const FeFrame& f, int k, LD guess, LD Om) {
 
 // The extrapolated finite-element roots 1..count at Ω, started near `guess`.
 std::vector<LD> fe_roots(const Parameters<double>& p, const Densities& rho, double Om,
-                         const std::vector<double>& guess) {
+                         const std::vector<double>& guess, Model model = Model::perpendicular) {
   std::vector<std::vector<LD>> per_root(guess.size());
   for (int n : {8, 16, 32, 64}) {
-    const FeFrame f = fe_frame(p, rho, n);
+    const FeFrame f = fe_frame(p, rho, n, model);
     for (std::size_t k = 0; k < guess.size(); ++k)
       per_root[k].push_back(fe_root(f, static_cast<int>(k) + 1, guess[k], Om));
   }
@@ -566,6 +582,81 @@ TEST_CASE("massive solver: a vanishing spinner on a straight beam gives the cant
   }
   CHECK(r.roots[0].status == Status::multiple);
   CHECK(r.roots[0].multiplicity == 2);
+}
+
+TEST_CASE("parallel gyroscope with mass: massless limit, finite elements, the cantilever",
+          "[massive]") {
+  // docs/equations.md §26.11. Massless beams: the parallel model's own solver (§14), to the
+  // tolerance; ρ = 1e-6 moves the roots by the beam's mass only.
+  for (BaseKind base : {BaseKind::clamped, BaseKind::circular_plate}) {
+    Parameters<double> p;
+    p.base = base;
+    const ModelSolver<double, Model::parallel> massless(p);
+    const MassiveSolver<double> zero(p, Model::parallel);
+    const MassiveSolver<double> light(massive(p, Densities{1e-6, 0}), Model::parallel);
+    for (double Om : {0.0, 300.0, 1600.0}) {
+      const auto a = massless.solve(Om);
+      const MassiveSpectrum<double> b = zero.solve(Om, 5), c = light.solve(Om, 5);
+      for (int k = 0; k < 5; ++k) {
+        INFO(to_string(base) << " Omega " << Om << " branch " << k + 1);
+        CHECK(std::abs(b.roots[k].omega / a.roots[k].omega - 1) < 2e-12);
+        CHECK(std::abs(c.roots[k].omega / a.roots[k].omega - 1) < 1e-8);
+      }
+    }
+    REQUIRE_THROWS_AS(zero.solve(0, 6), ParameterError);  // five branches on massless beams
+  }
+  // With mass, against the extrapolated finite elements, on both kinds of base.
+  struct Case {
+    BaseKind base;
+    double rho, Om;
+  };
+  for (const Case& c : {Case{BaseKind::clamped, 2700, 300}, Case{BaseKind::circular_plate, 7800, 60},
+                        Case{BaseKind::log_plate, 2700, 1600}}) {
+    Parameters<double> p;
+    p.base = c.base;
+    const Densities rho{c.rho, 0};
+    const MassiveSpectrum<double> r =
+        MassiveSolver<double>(massive(p, rho), Model::parallel).solve(c.Om, 10);
+    REQUIRE(r.status == Status::ok);
+    std::vector<double> guess;
+    for (const auto& x : r.roots) guess.push_back(x.omega);
+    const std::vector<LD> fe = fe_roots(p, rho, c.Om, guess, Model::parallel);
+    for (int k = 0; k < 10; ++k) {
+      const double err = double(std::abs(LD(r.roots[k].omega) / fe[k] - 1));
+      INFO(to_string(c.base) << " Omega " << c.Om << ": branch " << k + 1 << " "
+                             << r.roots[k].omega << " vs FE " << double(fe[k]));
+      CHECK(err < 1e-8);
+    }
+  }
+  // A vanishing spinner: the X-beam is a cantilever, bending roots of 1 + cos λ cosh λ = 0 in
+  // both planes and axial ones (2n − 1)πc / (2H); the twist is left out, so none of torsion.
+  Parameters<double> p;
+  p.m = p.I0 = p.I1 = 1e-20;
+  const double rho = 2700;
+  const MassiveSpectrum<double> r =
+      MassiveSolver<double>(massive(p, Densities{rho, 0}), Model::parallel).solve(0, 10);
+  const Member<LD> m = circular_member<LD>(LD(p.a_x), LD(p.E_x), LD(p.G_x), rho, LD(p.H));
+  std::vector<LD> exact;
+  for (int n = 1; n <= 6; ++n) {
+    LD x = (n - 0.5L) * kPi;  // Newton on cos λ + sech λ
+    for (int it = 0; it < 30; ++it) {
+      const LD e = std::exp(-x), sech = 2 * e / (1 + e * e), th = (1 - e * e) / (1 + e * e);
+      x -= (std::cos(x) + sech) / (-std::sin(x) - sech * th);
+    }
+    const LD w = x * x / (m.length * m.length) * std::sqrt(m.section.EI / m.rhoA);
+    exact.insert(exact.end(), {w, w});
+    exact.push_back((2 * n - 1) * kPi / (2 * m.length) * std::sqrt(m.section.EA / m.rhoA));
+  }
+  std::sort(exact.begin(), exact.end());
+  for (int k = 0; k < 10; ++k) {
+    INFO("branch " << k + 1 << ": " << r.roots[k].omega << " vs " << double(exact[k]));
+    CHECK(usable(r.roots[k].status));
+    CHECK(std::abs(r.roots[k].omega / exact[k] - 1) < 1e-10);
+  }
+  CHECK(r.roots[0].multiplicity == 2);
+  // the Ex-CTBC model has no route with mass
+  REQUIRE_THROWS_AS(MassiveSolver<double>(massive(p, Densities{rho, 0}), Model::ex_ctbc),
+                    ParameterError);
 }
 
 TEST_CASE("massive solver: random densities, the count at random ω, heavier beams lower",

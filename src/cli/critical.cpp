@@ -77,7 +77,7 @@ int write_critical(const Settings& s, const std::vector<double>& orders, const S
 int write_massive_critical(const Settings& s, const std::vector<double>& orders, int branches) {
   const MassiveSolver<double> solver = [&] {
     try {
-      return MassiveSolver<double>(s.params);
+      return MassiveSolver<double>(s.params, SolverOptions{}, *s.model);
     } catch (const ParameterError& e) {
       throw UsageError(option_message(e));
     }
@@ -118,7 +118,8 @@ int run_critical(const Settings& s) {
   const int shown = branch_request(s);
   if (!s.params.massless_beams()) {
     check_massive_model(s);
-    return write_massive_critical(s, orders, shown > 0 ? shown : default_massive_branches);
+    return write_massive_critical(s, orders,
+                                  shown > 0 ? shown : default_massive_branches_of(*s.model));
   }
   if (shown > 0)
     throw UsageError("--n-branches is for beams with mass (--rho-x, --rho-z); massless beams "

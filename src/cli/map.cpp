@@ -219,20 +219,25 @@ int run_map(const Settings& s) {
       s.values.count("vary") ? find_parameter(s.values["vary"].as<std::string>()) : nullptr;
   if (!s.params.massless_beams() || (varied && varied->beam_mass)) {
     check_massive_model(s);
-    const int n = shown > 0 ? shown : default_massive_branches;
+    const Model model = *s.model;
+    if (model == Model::parallel && varied && varied->field == &Parameters<double>::rho_z)
+      throw UsageError("--vary rho-z: the parallel gyroscope has no Z-beam");
+    const int massless = default_massive_branches_of(model);
+    const int n = shown > 0 ? shown : massless;
     return run_model(
-        s, "Perpendicular gyroscope, beams with mass", n, 0,
-        [n](const Parameters<double>& p, const BaseSprings<long double>*) {
+        s, model_title(s) + ", beams with mass", n, 0,
+        [n, model](const Parameters<double>& p, const BaseSprings<long double>*) {
           try {
-            return MassiveBranches<double>(p, n);
+            return MassiveBranches<double>(p, n, SolverOptions{}, model);
           } catch (const ParameterError& e) {
             throw UsageError(option_message(e));
           }
         },
-        [n](const Parameters<double>& p) {
-          if (p.massless_beams() && n > 6)
-            throw UsageError("massless beams have 6 branches, --n-branches " +
-                             std::to_string(n) + " needs a density > 0");
+        [n, massless](const Parameters<double>& p) {
+          if (p.massless_beams() && n > massless)
+            throw UsageError("massless beams have " + std::to_string(massless) +
+                             " branches, --n-branches " + std::to_string(n) +
+                             " needs a density > 0");
         });
   }
   return visit_model(*s.model, [&](auto m) {

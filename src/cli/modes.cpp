@@ -116,7 +116,7 @@ int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
 
 // Beams with mass: the N lowest roots' tip modes (docs/equations.md §26.8), tip columns only.
 int run_massive_modes(const Settings& s, double Om) {
-  check_massive_model(s);
+  check_massive_model(s, false);
   if (!s.plot.empty())
     throw UsageError("--plot draws the massless beams' fields; with beams with mass (--rho-x, "
                      "--rho-z) modes gives the tip's motion only: give -o FILE or nothing");

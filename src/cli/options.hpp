@@ -181,7 +181,11 @@ int branch_request(const Settings& s);
 void check_massless_branches(int shown, int all, const char* model);
 
 /// Beams with mass are solved for the perpendicular model only: UsageError for another.
-void check_massive_model(const Settings& s);
+/// UsageError unless beams with mass are solved for the model of `s` (docs/equations.md
+/// §26.11): the perpendicular one, and the parallel one when `parallel` (its --rho-z 0).
+void check_massive_model(const Settings& s, bool parallel = true);
+/// The title of the model of `s` ("Perpendicular gyroscope", ...).
+std::string model_title(const Settings& s);
 
 /// The names --model and --base take (the Python package's model and base too), and those
 /// of --format and --units.

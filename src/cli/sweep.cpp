@@ -306,7 +306,7 @@ int sweep_massive(const Settings& s, int branches) {
                      " is not available with beams with mass (--rho-x, --rho-z) yet");
   std::optional<MassiveBranches<double>> solver;
   try {
-    solver.emplace(s.params, branches);
+    solver.emplace(s.params, branches, SolverOptions{}, *s.model);
   } catch (const ParameterError& e) {
     throw UsageError(option_message(e));
   }
@@ -320,9 +320,12 @@ int sweep_massive(const Settings& s, int branches) {
                                               v.roots[k].status));
     };
   }
-  const std::string title = "Perpendicular gyroscope, beams of " + shortest(s.params.rho_x) +
-                            " and " + shortest(s.params.rho_z) + " kg/m³, " + base_text(s) +
-                            ", " + length_text(s);
+  const std::string title =
+      model_title(s) + ", " +
+      (*s.model == Model::parallel ? "a beam of " + shortest(s.params.rho_x)
+                                   : "beams of " + shortest(s.params.rho_x) + " and " +
+                                         shortest(s.params.rho_z)) +
+      " kg/m³, " + base_text(s) + ", " + length_text(s);
   return run_observed(s, "sweep", {{"", branches}}, title, &extras,
                       [](double, const RootsView*) {},
                       SolverTuple<MassiveBranches<double>>(*solver));
@@ -344,7 +347,7 @@ int run_sweep(const Settings& s) {
   }
   const int shown = branch_request(s);
   if (!s.params.massless_beams())
-    return sweep_massive(s, shown > 0 ? shown : default_massive_branches);
+    return sweep_massive(s, shown > 0 ? shown : default_massive_branches_of(*s.model));
   return with_solver(s, [&](const auto& solver) {
     using SolverT = std::decay_t<decltype(solver)>;
     using Traits = typename SolverT::traits;

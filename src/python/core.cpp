@@ -233,16 +233,33 @@ std::string mass_message(const Parameters<double>& p, const std::string& functio
          "perpgyro." + function +
          " solves massless beams (rho_x and rho_z 0)";
 }
+// Beams with mass are solved for the perpendicular and parallel models (docs/equations.md
+// §26.11); `parallel` false: the perpendicular one only.
+void check_model_with_mass(const Setup& s, bool parallel = true) {
+  if (s.model == Model::parallel && s.params.rho_z != 0)
+    throw py::value_error("rho_z = " + cli::shortest(s.params.rho_z) +
+                          ": the parallel gyroscope has no Z-beam, so rho_z must be 0");
+  if (s.params.massless_beams() || s.model == Model::perpendicular ||
+      (parallel && s.model == Model::parallel))
+    return;
+  if (!parallel)
+    throw py::value_error("the tip modes with beams with mass (rho_x, rho_z) are the "
+                          "perpendicular model's only so far, got '" +
+                          std::string(to_string(s.model)) + "'");
+  throw py::value_error("beams with mass (rho_x, rho_z) are solved for model='perpendicular' and 'parallel'"
+                          " (the Ex-CTBC model's tip conditions carry the spinner along a massless "
+                          "Z-beam), got '" + std::string(to_string(s.model)) + "'");
+}
+
 // critical and modes with beams with mass: n_branches (0: the default six) only with a
-// density, the perpendicular model only. Whether the beams have mass.
-bool check_branches_with_mass(const Setup& s, int n_branches, const char* massless_gives) {
+// density. Whether the beams have mass.
+bool check_branches_with_mass(const Setup& s, int n_branches, const char* massless_gives,
+                              bool parallel = true) {
   const bool massive = !s.params.massless_beams();
   if (n_branches != 0 && !massive)
     throw py::value_error(std::string("n_branches is for beams with mass (rho_x, rho_z); "
                                       "massless beams give ") + massless_gives);
-  if (massive && s.model != Model::perpendicular)
-    throw py::value_error("beams with mass (rho_x, rho_z) are solved for model='perpendicular' "
-                          "only so far, got '" + std::string(to_string(s.model)) + "'");
+  check_model_with_mass(s, parallel);
   if (n_branches < 0 || n_branches > max_massive_branches)
     throw py::value_error("n_branches must be an integer in [1, 200], got " +
                           std::to_string(n_branches));
@@ -267,16 +284,13 @@ py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads, int n_br
   if (n_branches < 0 || n_branches > max_massive_branches)
     throw py::value_error("n_branches must be an integer in [1, 200], got " +
                           std::to_string(n_branches));
-  if (massive && s.model != Model::perpendicular)
-    throw py::value_error("rho_x and rho_z (beams with mass) are solved for model "
-                          "'perpendicular' only so far, got '" +
-                          std::string(to_string(s.model)) + "'");
+  check_model_with_mass(s);
   if (!massive && n_branches > all)
     throw py::value_error("n_branches = " + std::to_string(n_branches) + ": massless beams have " +
                           std::to_string(all) + " branches (model '" + to_string(s.model) +
                           "'), so it must be in [1, " + std::to_string(all) +
                           "]; more need beams with mass (rho_x, rho_z)");
-  const int N = n_branches > 0 ? n_branches : massive ? default_massive_branches : all;
+  const int N = n_branches > 0 ? n_branches : massive ? default_massive_branches_of(s.model) : all;
   py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
   Status8 roots({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N)});
   Status8 status(static_cast<py::ssize_t>(n));
@@ -287,7 +301,7 @@ py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads, int n_br
   {
     py::gil_scoped_release free;  // the plate solve and the sweep touch no Python object
     if (massive) {
-      const MassiveBranches<double> solver(s.params, N);
+      const MassiveBranches<double> solver(s.params, N, SolverOptions{}, s.model);
       std::vector<MassiveSpectrum<double>> buf;
       sweep_into(solver, g, n, N, o, r, st, threads, buf);
     } else {
@@ -454,8 +468,8 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw, int n_b
   {
     py::gil_scoped_release free;
     if (massive) {  // docs/equations.md §26.7: the count on each line
-      const MassiveSolver<double> solver(s.params);
-      const int n = n_branches > 0 ? n_branches : default_massive_branches;
+      const MassiveSolver<double> solver(s.params, SolverOptions{}, s.model);
+      const int n = n_branches > 0 ? n_branches : default_massive_branches_of(s.model);
       for (double k : orders) {
         const MassiveCriticalSpeeds<double> cs = massive_critical_speeds(solver, k, n);
         for (const CriticalSpeed<double>& c : cs.crossings) {
@@ -585,7 +599,7 @@ struct ModeColumns {
 py::dict modes(double gyricity, const py::dict& kw, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  const bool massive = check_branches_with_mass(s, n_branches, "every mode");
+  const bool massive = check_branches_with_mass(s, n_branches, "every mode", false);
   if (!std::isfinite(gyricity))
     throw py::value_error("Omega (gyricity [rad/s]) must be a finite number, got " +
                           cli::shortest(gyricity));

@@ -242,8 +242,10 @@ cli_bad(n_branches_zero
         sweep --n-branches 0 --rho-x 1)
 cli_bad(n_branches_201 "must be an integer in [1, 200], got '201'" sweep --n-branches 201)
 cli_bad(n_branches_text "must be an integer in [1, 200], got 'six'" sweep --n-branches six)
-cli_bad(rho_map_model "solved for --model perpendicular only so far, got 'ex-ctbc'"
+cli_bad(rho_map_model "solved for --model perpendicular and parallel, got 'ex-ctbc'"
         map --vary rho-x --from 0 --to 10 --count 2 --model ex-ctbc)
+cli_bad(rho_map_parallel_z "--vary rho-z: the parallel gyroscope has no Z-beam"
+        map --vary rho-z --from 0 --to 10 --count 2 --model parallel)
 cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams have 6 branches, --n-branches 8 needs a density > 0"
         map --vary rho-x --from 0 --to 2700 --count 2 --n-branches 8 --omax 0)
 cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
@@ -254,7 +256,7 @@ cli_bad(rho_asymptotes_text "beams with mass are solved by 'perpgyro sweep', 'ma
 cli_bad(rho_modes_plot "with beams with mass (--rho-x, --rho-z) modes gives the tip's motion only"
         modes --Omega 1 --rho-z 1 --plot m.svg)
 cli_bad(n_branches_modes_massless "--n-branches is for beams with mass" modes --Omega 1 --n-branches 3)
-cli_bad(rho_critical_model "solved for --model perpendicular only so far, got 'ex-ctbc'"
+cli_bad(rho_critical_model "solved for --model perpendicular and parallel, got 'ex-ctbc'"
         critical --orders 1 --rho-x 1 --model ex-ctbc)
 cli_bad(n_branches_critical_massless "--n-branches is for beams with mass (--rho-x, --rho-z)"
         critical --orders 1 --n-branches 3)
@@ -265,8 +267,12 @@ cli_bad(rho_plate "'perpgyro plate' solves massless beams" plate --branch 1 --rh
 cli_bad(vary_rho_negative "--vary rho-x = -1 (value 1 of 2): --rho-x (X-beam density [kg/m^3]) must be >= 0"
         map --vary rho-x --from -1 --to 1 --count 2)
 cli_bad(sensitivity_rho "--sensitivity" sweep --sensitivity rho-x)
-cli_bad(rho_model "solved for --model perpendicular only so far, got 'parallel'"
-        sweep --rho-x 1 --model parallel)
+cli_bad(rho_model "solved for --model perpendicular and parallel, got 'ex-ctbc' (its tip conditions carry the spinner along a massless Z-beam)"
+        sweep --rho-x 1 --model ex-ctbc)
+cli_bad(rho_parallel_z "--rho-z 1: the parallel gyroscope has no Z-beam, so --rho-z must be 0"
+        sweep --rho-z 1 --model parallel)
+cli_bad(rho_modes_parallel "solved here for --model perpendicular only so far, got 'parallel'"
+        modes --Omega 1 --rho-x 1 --model parallel)
 cli_bad(rho_orders "--orders is not available with beams with mass"
         sweep --rho-x 1 --orders 1 --plot x.svg)
 cli_bad(rho_refine "--refine is not available with beams with mass" sweep --rho-z 1 --refine)

@@ -1364,6 +1364,28 @@ bad = [(k + 1, g, e) for k, (g, e) in enumerate(zip(got, exact)) if abs(g / e - 
 print(bad)
 sys.exit(1 if bad or row[11] != "multiple" else 0)
 PY
+  # the parallel gyroscope, a vanishing spinner: the X-beam (H = 1 m) alone as a cantilever,
+  # bending roots twice and axial ones, its twist left out (docs/equations.md §26.11)
+  "$bin" sweep --model parallel --omin 0 --omax 0 --m 1e-20 --I0 1e-20 --I1 1e-20 \
+    --rho-x 2700 --n-branches 9 > pc.csv
+  python3 - pc.csv <<'PY' || fail "not the parallel cantilever's frequencies"
+import csv, math, sys
+row = list(csv.reader(open(sys.argv[1])))[1]
+got = [float(x) for x in row[1:10]]
+l, a, E, rho = 1.0, 0.02, 70e9, 2700.0
+A, I = math.pi * a * a, math.pi * a**4 / 4
+exact = []
+for n in range(1, 7):
+    x = (n - 0.5) * math.pi
+    for _ in range(50):
+        x -= (math.cos(x) + 1 / math.cosh(x)) / (-math.sin(x) - math.tanh(x) / math.cosh(x))
+    w = x * x / (l * l) * math.sqrt(E * I / (rho * A))
+    exact += [w, w, (2 * n - 1) * math.pi / (2 * l) * math.sqrt(E / rho)]
+exact.sort()
+bad = [(k + 1, g, e) for k, (g, e) in enumerate(zip(got, exact)) if abs(g / e - 1) > 1e-9]
+print(bad)
+sys.exit(1 if bad or row[10] != "multiple" else 0)
+PY
   # Omega = 0, Table 1: mass lowers every frequency (Rayleigh's quotient); a vanishing density
   # gives the massless branches back
   "$bin" sweep --omax 400 --step 100 > m0.csv

@@ -51,14 +51,18 @@ def test_beams_with_mass_outside_sweep_and_branch_counts():
         perpgyro.modes(10.0, n_branches=3)
     with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):
         perpgyro.critical([1], n_branches=3)
-    with pytest.raises(ValueError, match=r"model='perpendicular' only so far, got 'parallel'"):
-        perpgyro.critical([1], model="parallel", rho_x=1)
+    with pytest.raises(ValueError, match=r"model='perpendicular' and 'parallel' .* got 'ex-ctbc'"):
+        perpgyro.critical([1], model="ex-ctbc", rho_x=1)
+    with pytest.raises(ValueError, match=r"perpendicular model's only so far, got 'parallel'"):
+        perpgyro.modes(10.0, model="parallel", rho_x=1)
     with pytest.raises(ValueError, match=r"^n_branches must be an integer in \[1, 200\]"):
         perpgyro.critical([1], rho_x=1, n_branches=0)
     with pytest.raises(ValueError, match=r"^n_branches = 7: massless beams have 6 branches"):
         perpgyro.sweep([0.0], n_branches=7)
-    with pytest.raises(ValueError, match=r"model 'perpendicular' only so far, got 'parallel'"):
+    with pytest.raises(ValueError, match=r"^rho_z = 1: the parallel gyroscope has no Z-beam"):
         perpgyro.sweep([0.0], model="parallel", rho_z=1)
+    with pytest.raises(ValueError, match=r"model='perpendicular' and 'parallel' .* got 'ex-ctbc'"):
+        perpgyro.sweep([0.0], model="ex-ctbc", rho_z=1)
     for bad in (0, 201, 2.5, True, "3"):
         with pytest.raises(ValueError, match=r"^n_branches must be an integer in \[1, 200\]"):
             perpgyro.sweep([0.0], n_branches=bad, rho_x=1)

@@ -55,6 +55,11 @@ def test_beams_with_mass_to_csv_is_the_tools_csv(cli):
         s = perpgyro.sweep(perpgyro.grid(0, 60, 20), rho_x=2700, rho_z=2700, n_branches=12)
         assert s.branches == 12
         assert s.csv(layout).encode() == expected
+    # the parallel gyroscope: the X-beam alone
+    args = ["--model", "parallel", "--omax", "60", "--step", "20", "--rho-x", "7800"]
+    expected = cli("sweep", *args).stdout
+    s = perpgyro.sweep(perpgyro.grid(0, 60, 20), model="parallel", rho_x=7800)
+    assert s.branches == 5 and s.csv("wide").encode() == expected
 
 
 @pytest.mark.parametrize("layout", ["wide", "long"])
@@ -194,6 +199,11 @@ def test_critical_with_mass_equals_the_tool(cli):
     c = perpgyro.critical([1, 3], rho_x=2700, rho_z=1000, n_branches=7)
     assert len(c["branch"]) == 14 and list(c["missing"]) == ["none", "none"]
     assert same(c["order"], table["order"]) and same(c["branch"], table["branch"])
+    assert same(c["Omega"], table["Omega"]) and same(c["omega"], table["omega"])
+    args = ["--model", "parallel", "--orders", "2", "--rho-x", "2700", "--n-branches", "4"]
+    table = read_csv(cli("critical", *args).stdout)
+    c = perpgyro.critical([2], model="parallel", rho_x=2700, n_branches=4)
+    assert len(c["branch"]) == len(table["branch"]) > 0
     assert same(c["Omega"], table["Omega"]) and same(c["omega"], table["omega"])
 
 

@@ -1,6 +1,8 @@
-// The frame of two beams with mass (docs/equations.md §26.4, §26.5): the members' exact dynamic
-// stiffnesses assembled on the layout of the frame route (reference/frame.hpp), condensed onto
-// the tip, and the Wittrick–Williams count of the spinner's eigenfrequencies below ω.
+// The frame of the beams with mass (docs/equations.md §26.4, §26.5, §26.11): the members' exact
+// dynamic stiffnesses assembled on the layout of the frame route (reference/frame.hpp),
+// condensed onto the tip, and the Wittrick–Williams count of the spinner's eigenfrequencies
+// below ω. The perpendicular gyroscope has both beams; the parallel one the X-beam alone, the
+// spinner on its top and its twist left out, as in §14.
 #pragma once
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 
 #include <perpgyro/model/member.hpp>
 #include <perpgyro/model/spinner.hpp>
+#include <perpgyro/model/system.hpp>
 #include <perpgyro/reference/frame.hpp>
 #include <perpgyro/solve/hermitian_ldl.hpp>
 
@@ -26,17 +29,22 @@ struct MassiveFrameState {
   W interior_det = 1;    ///< its determinant (for a determinant continuous between poles)
 };
 
-/// The two members of `p` with their densities (p.rho_x, p.rho_z), and the shared assembly
-/// layout.
+/// The members of `p` with their densities (p.rho_x, p.rho_z), and the shared assembly layout.
+/// `model` is Model::perpendicular or Model::parallel (ParameterError for the Ex-CTBC model,
+/// whose tip conditions carry the spinner along a massless Z-beam).
 template <class W>
 class MassiveFrame {
  public:
-  MassiveFrame(const Parameters<W>& p, const BaseSprings<W>& s)
+  MassiveFrame(const Parameters<W>& p, const BaseSprings<W>& s,
+               Model model = Model::perpendicular)
       : p_(p),
+        model_(checked(model, p)),
         x_(circular_member(p.a_x, p.E_x, p.G_x, p.rho_x, p.H)),
         z_(circular_member(p.a_z, p.E_z, p.G_z, p.rho_z, p.L)),
         layout_(detail::frame_layout(p, s)),
         all_base_held_(std::all_of(layout_.held, layout_.held + 6, [](bool h) { return h; })) {}
+
+  Model model() const noexcept { return model_; }
 
   const Member<W>& x_member() const noexcept { return x_; }
   const Member<W>& z_member() const noexcept { return z_; }
@@ -44,9 +52,9 @@ class MassiveFrame {
 
   const detail::FrameLayout<W>& layout() const noexcept { return layout_; }
 
-  /// The assembled dynamic stiffness at ω, docs/equations.md §26.4: DOFs 0-5 the base node,
-  /// 6-11 the junction, 12-17 the tip, each [u, v, w, θx, θy, θz] in global components; a
-  /// held base DOF is a decoupled unit equation.
+  /// The perpendicular gyroscope's assembled dynamic stiffness at ω, docs/equations.md §26.4:
+  /// DOFs 0-5 the base node, 6-11 the junction, 12-17 the tip, each [u, v, w, θx, θy, θz] in
+  /// global components; a held base DOF is a decoupled unit equation.
   Eigen::Matrix<W, 18, 18> assembled(W omega) const {
     using Matrix18 = Eigen::Matrix<W, 18, 18>;
     Matrix18 K = Matrix18::Zero();
@@ -64,13 +72,26 @@ class MassiveFrame {
   /// assembled(omega), formed without the 18×18 matrix.
   MassiveFrameState<W> state(W omega) const {
     using Block = Matrix6<W>;
-    const detail::Matrix12<W> kx =
+    const bool parallel = model_ == Model::parallel;
+    detail::Matrix12<W> kx =
         detail::element_to_global(member_dynamic_stiffness(x_, omega), layout_.R_x);
-    const detail::Matrix12<W> kz =
-        detail::element_to_global(member_dynamic_stiffness(z_, omega), layout_.R_z);
     MassiveFrameState<W> st;
-    st.members = member_clamped_count(x_, omega) + member_clamped_count(z_, omega);
-    Block S2 = kx.template bottomRightCorner<6, 6>() + kz.template topLeftCorner<6, 6>();
+    st.members = member_clamped_count(x_, omega, !parallel);
+    if (parallel) {  // the twist left out (§26.11): unit equations at both ends
+      for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
+        kx.row(i).setZero();
+        kx.col(i).setZero();
+        kx(i, i) = 1;
+      }
+    }
+    // the X-beam's top: the junction, or the parallel gyroscope's tip
+    Block S2 = kx.template bottomRightCorner<6, 6>();
+    detail::Matrix12<W> kz;
+    if (!parallel) {
+      kz = detail::element_to_global(member_dynamic_stiffness(z_, omega), layout_.R_z);
+      st.members += member_clamped_count(z_, omega);
+      S2 += kz.template topLeftCorner<6, 6>();
+    }
     if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
       Block A1 = kx.template topLeftCorner<6, 6>();
       Block B1 = kx.template topRightCorner<6, 6>();
@@ -86,6 +107,10 @@ class MassiveFrame {
       S2 -= B1.transpose() * base.solve(B1);
       st.interior = base.negatives();
       st.interior_det = base.determinant();
+    }
+    if (parallel) {  // the top is the tip, in global components = the parallel model's (§14)
+      st.D_tip = (S2 + S2.transpose()) / 2;
+      return st;
     }
     const detail::HermitianLdl<W, 6> junction((S2 + S2.transpose()) / 2);
     const Block B2 = kz.template topRightCorner<6, 6>();
@@ -104,7 +129,18 @@ class MassiveFrame {
   }
 
  private:
+  static Model checked(Model m, const Parameters<W>& p) {
+    if (m == Model::ex_ctbc)
+      throw ParameterError("model", "beams with mass are solved for the perpendicular and "
+                                    "parallel models; the Ex-CTBC model's tip conditions carry "
+                                    "the spinner along a massless Z-beam");
+    if (m == Model::parallel && p.rho_z != 0)
+      throw ParameterError("rho_z", "the parallel gyroscope has no Z-beam: rho_z must be 0");
+    return m;
+  }
+
   Parameters<W> p_;
+  Model model_;
   Member<W> x_, z_;
   detail::FrameLayout<W> layout_;
   bool all_base_held_;  // a clamped base: nothing to eliminate there
@@ -118,14 +154,38 @@ struct FrameCount {
   W det = 0;      ///< det of the assembled dynamic stiffness with the spinner, up to scaling
 };
 
+namespace detail {
+// P = D_tip − ω²M + iωΩG on model M's tip DOFs (§26.5, §26.11), its count and determinant
+// added to r.
+template <Model M, class W>
+void add_tip_count(const Matrix6<W>& D_tip, const Parameters<W>& p, W omega, W gyricity,
+                   FrameCount<W>& r) {
+  using Tr = ModelTraits<M>;
+  constexpr int N = Tr::dofs;
+  Eigen::Matrix<std::complex<W>, N, N> P;
+  const Eigen::Matrix<W, N, 1> mass = Tr::mass(p);
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) P(i, j) = D_tip(Tr::tip_index[i], Tr::tip_index[j]);
+  for (int i = 0; i < N; ++i) P(i, i) -= omega * omega * mass(i);
+  const std::complex<W> g(0, omega * gyricity * p.I1);
+  P(Tr::gyro_a, Tr::gyro_b) += g;
+  P(Tr::gyro_b, Tr::gyro_a) -= g;
+  const HermitianLdl<std::complex<W>, N> tip(P);
+  r.count += tip.negatives();
+  r.det *= tip.determinant();
+}
+}  // namespace detail
+
 template <class W>
 FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
   const MassiveFrameState<W> st = frame.state(omega);
-  const detail::HermitianLdl<std::complex<W>, 6> tip(
-      dynamic_stiffness(st.D_tip, frame.parameters(), omega, gyricity));
   FrameCount<W> r;
-  r.count = st.members + st.interior + tip.negatives();
-  r.det = st.interior_det * tip.determinant();
+  r.count = st.members + st.interior;
+  r.det = st.interior_det;
+  if (frame.model() == Model::parallel)
+    detail::add_tip_count<Model::parallel>(st.D_tip, frame.parameters(), omega, gyricity, r);
+  else
+    detail::add_tip_count<Model::perpendicular>(st.D_tip, frame.parameters(), omega, gyricity, r);
   return r;
 }
 

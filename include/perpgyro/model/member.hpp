@@ -200,9 +200,10 @@ T clamped_bending_root(int n) {
 }
 
 /// Number of clamped–clamped natural frequencies of the member strictly below ω (axial,
-/// torsion, bending in both planes), docs/equations.md §26.3: J₀ of the member.
+/// torsion unless `twist` is false, bending in both planes), docs/equations.md §26.3: J₀ of
+/// the member.
 template <class T>
-int member_clamped_count(const Member<T>& m, T omega) {
+int member_clamped_count(const Member<T>& m, T omega, bool twist = true) {
   using std::cos;
   using std::exp;
   using std::floor;
@@ -217,7 +218,7 @@ int member_clamped_count(const Member<T>& m, T omega) {
   };
   const T l = m.length;
   int n = rod(omega * l * sqrt(m.rhoA / m.section.EA)) +
-          rod(omega * l * sqrt(m.rhoJ / m.section.GJ));
+          (twist ? rod(omega * l * sqrt(m.rhoJ / m.section.GJ)) : 0);
   // Bending: λ_q lies in (qπ, (q+1)π), where cos λ − sech λ starts with the sign (−1)^q; it has
   // passed λ_q once that sign has flipped.
   const T lambda = detail::bending_lambda(m, omega);

@@ -65,6 +65,8 @@ struct ModelTraits<Model::perpendicular> {
   static constexpr int gyro_a = dof::theta_x, gyro_b = dof::theta_y;
   static constexpr OrbitPlane orbit = {dof::u, dof::v, dof::theta_y, dof::theta_x, -1};
   static constexpr bool has_z_beam = true;
+  /// Where each tip DOF sits among the six of the frame's last node (the beams with mass).
+  static constexpr std::array<int, 6> tip_index = {0, 1, 2, 3, 4, 5};
 
   template <class W>
   static Eigen::Matrix<W, 6, 6> tip_flexibility(const Parameters<W>& p, const BaseSprings<W>& s) {
@@ -92,6 +94,7 @@ struct ModelTraits<Model::ex_ctbc> {
   static constexpr int gyro_a = dof::theta_x, gyro_b = dof::theta_y;
   static constexpr OrbitPlane orbit = ModelTraits<Model::perpendicular>::orbit;
   static constexpr bool has_z_beam = true;
+  static constexpr std::array<int, 6> tip_index = ModelTraits<Model::perpendicular>::tip_index;
 
   template <class W>
   static Eigen::Matrix<W, 6, 6> tip_flexibility(const Parameters<W>& p, const BaseSprings<W>& s) {
@@ -119,6 +122,7 @@ struct ModelTraits<Model::parallel> {
   static constexpr OrbitPlane orbit = {parallel_dof::v, parallel_dof::w, parallel_dof::theta_z,
                                        parallel_dof::theta_y, -1};
   static constexpr bool has_z_beam = false;
+  static constexpr std::array<int, 5> tip_index = parallel_dof::junction_index;
 
   template <class W>
   static Eigen::Matrix<W, 5, 5> tip_flexibility(const Parameters<W>& p, const BaseSprings<W>& s) {

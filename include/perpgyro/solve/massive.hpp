@@ -36,8 +36,12 @@ struct MassiveContinuation {
 /// Largest number of branches one solve may ask for.
 inline constexpr int max_massive_branches = 200;
 /// The branches the tool and the Python package compute with mass unless told (--n-branches):
-/// as many as the massless model has.
+/// as many as the massless model has, 6 for the perpendicular gyroscope ...
 inline constexpr int default_massive_branches = 6;
+/// ... and 5 for the parallel one.
+inline int default_massive_branches_of(Model m) {
+  return visit_model(m, [](auto model) { return ModelTraits<decltype(model)::value>::dofs; });
+}
 
 template <class T = double, class W = typename detail::work_precision<T>::type>
 class MassiveSolver {
@@ -45,9 +49,15 @@ class MassiveSolver {
   using work_type = W;
 
   /// Validates the parameters (the densities p.rho_x and p.rho_z among them) and the options
-  /// (ParameterError naming the culprit) and computes the base springs once.
-  explicit MassiveSolver(const Parameters<T>& p, SolverOptions options = {})
-      : frame_(make_frame(p, options)), massless_(p.massless_beams()), options_(options) {}
+  /// (ParameterError naming the culprit) and computes the base springs once. The model is the
+  /// perpendicular gyroscope, or the parallel one (docs/equations.md §26.11); ParameterError
+  /// ("model") for the Ex-CTBC model.
+  explicit MassiveSolver(const Parameters<T>& p, SolverOptions options = {},
+                         Model model = Model::perpendicular)
+      : frame_(make_frame(p, options, model)),
+        massless_branches_(p.massless_beams() ? default_massive_branches_of(model) : 0),
+        options_(options) {}
+  MassiveSolver(const Parameters<T>& p, Model model) : MassiveSolver(p, SolverOptions{}, model) {}
 
   /// The count of eigenfrequencies in (0, ω) at gyricity Ω, docs/equations.md §26.5.
   int count(T omega, T gyricity) const {
@@ -56,14 +66,16 @@ class MassiveSolver {
 
   const MassiveFrame<work_type>& frame() const noexcept { return frame_; }
 
-  /// ParameterError unless 1 ≤ branches ≤ 200, and ≤ 6 on massless beams (only six exist).
+  /// ParameterError unless 1 ≤ branches ≤ 200, and on massless beams ≤ the model's DOFs
+  /// (only 6, or 5 for the parallel model, exist).
   void check_branches(int branches) const {
     if (branches < 1 || branches > max_massive_branches)
       throw ParameterError("n_branches", "n_branches must be in 1..200, got " +
                                              std::to_string(branches));
-    if (massless_ && branches > 6)
-      throw ParameterError("n_branches", "massless beams have 6 branches; asked for " +
-                                             std::to_string(branches));
+    if (massless_branches_ > 0 && branches > massless_branches_)
+      throw ParameterError("n_branches", "massless beams have " +
+                                             std::to_string(massless_branches_) +
+                                             " branches; asked for " + std::to_string(branches));
   }
 
   /// The `branches` lowest eigenfrequencies at gyricity Ω. ParameterError unless
@@ -163,11 +175,12 @@ class MassiveSolver {
   }
 
  private:
-  static MassiveFrame<work_type> make_frame(const Parameters<T>& p, const SolverOptions& o) {
+  static MassiveFrame<work_type> make_frame(const Parameters<T>& p, const SolverOptions& o,
+                                            Model model) {
     p.validate();
     o.validate();
     const Parameters<work_type> pw = detail::cast_parameters<work_type>(p);
-    return MassiveFrame<work_type>(pw, base_springs(pw));
+    return MassiveFrame<work_type>(pw, base_springs(pw), model);
   }
 
   // Every root with status ok is kept for the extrapolation; anything else starts afresh.
@@ -243,9 +256,13 @@ class MassiveSolver {
   // A frequency of the order of the lowest branches: √(k/m) of the static tip.
   work_type initial_scale() const {
     const Matrix6<work_type> K = frame_.state(work_type(0)).D_tip;
-    const Vector6<work_type> M = spinner_mass(frame_.parameters());
     work_type s = std::numeric_limits<work_type>::infinity();
-    for (int i = 0; i < 6; ++i) s = std::min(s, K(i, i) / M(i));
+    visit_model(frame_.model(), [&](auto m) {
+      using Tr = ModelTraits<decltype(m)::value>;
+      const auto M = Tr::mass(frame_.parameters());
+      for (int i = 0; i < Tr::dofs; ++i)
+        s = std::min(s, K(Tr::tip_index[i], Tr::tip_index[i]) / M(i));
+    });
     return std::isfinite(static_cast<double>(s)) && s > 0 ? std::sqrt(s) / 4 : work_type(1);
   }
 
@@ -295,7 +312,7 @@ class MassiveSolver {
   }
 
   MassiveFrame<work_type> frame_;
-  bool massless_;
+  int massless_branches_;  // the model's DOFs on massless beams, else 0 (no limit)
   SolverOptions options_;
 };
 
@@ -309,8 +326,9 @@ class MassiveBranches {
   using spectrum_type = MassiveSpectrum<T>;
 
   /// ParameterError as MassiveSolver's, and for `branches` out of its range.
-  MassiveBranches(const Parameters<T>& p, int branches, SolverOptions options = {})
-      : solver_(p, options), branches_(branches) {
+  MassiveBranches(const Parameters<T>& p, int branches, SolverOptions options = {},
+                  Model model = Model::perpendicular)
+      : solver_(p, options, model), branches_(branches) {
     solver_.check_branches(branches);
   }
 

@@ -285,10 +285,10 @@ TEST_CASE("large Omega: the solver's branches approach the asymptotes as Omega^-
       INFO(to_string(p.base) << ": branch " << k + 1 << ", Omega " << Om1 << ", errors " << e1
                              << ", " << e2 << ", corrected " << c1 << ", " << c2
                              << ", correction " << a.correction[k]);
-      CHECK(order(e1, e2, Om1, Om2) == Approx(2).margin(0.02));
-      CHECK(e2 * Om2 * Om2 == Approx(a.correction[k]).epsilon(0.01));
-      CHECK(order(c1, c2, Om1, Om2) > 3.5);
-      CHECK(std::abs(c2) < 0.02 * std::abs(e2));
+      CHECK(order(e1, e2, Om1, Om2) == Approx(2).margin(0.005));  // measured 1.998..2.001
+      CHECK(e2 * Om2 * Om2 == Approx(a.correction[k]).epsilon(1e-3));  // measured 5e-4
+      CHECK(order(c1, c2, Om1, Om2) > 3.9);  // measured 3.99..4.00
+      CHECK(std::abs(c2) < 1e-3 * std::abs(e2));  // measured 5e-4
     }
   }
 }

@@ -33,7 +33,7 @@ const std::vector<CommandSpec>& commands() {
        "(--orders 1,3); CSV order,branch,Omega,omega,status",
        12, critical_options, run_critical},
       {"asymptotes", Command::asymptotes, "the high-spin asymptotes of every branch, as CSV", 12,
-       nullptr, run_asymptotes},
+       asymptotes_options, run_asymptotes},
       {"modes", Command::modes,
        "mode shapes and whirl at one Omega; CSV, SVG of each mode with --plot FILE", 9,
        modes_options, run_modes},

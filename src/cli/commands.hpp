@@ -50,6 +50,7 @@ boost::program_options::options_description sweep_options();
 boost::program_options::options_description compare_options();
 boost::program_options::options_description map_options();
 boost::program_options::options_description critical_options();
+boost::program_options::options_description asymptotes_options();
 boost::program_options::options_description modes_options();
 boost::program_options::options_description plate_options();
 boost::program_options::options_description plot_options();

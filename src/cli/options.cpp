@@ -771,8 +771,11 @@ std::string help_intro(Command command) {
          "branch,asymptote,coefficient,correction: branch 1 omega ~ P/|Omega| (precession,\n"
          "coefficient P), the middle branches omega ~ the locked-tilt frequencies, the top one\n"
          "omega ~ (I1/I0)|Omega| (nutation); omega = asymptote * (1 + correction/Omega^2 + ...),\n"
-         "correction nan where the error is O(1/Omega) (double locked frequencies). The Omega\n"
-         "grid options are accepted and not used.\n";
+         "correction nan where the error is O(1/Omega) (double locked frequencies). With beams\n"
+         "with mass (--rho-x, --rho-z) the rows are branches 1..N (--n-branches, default 6):\n"
+         "the precession and the frequencies of the frame with the tip's tilts held; a last row\n"
+         "with an empty branch gives the nutation slope, whose branch rises through the others\n"
+         "(correction nan). The Omega grid options are accepted and not used.\n";
   else if (command == Command::map)
     s << "Usage: perpgyro map --vary NAME --from N --to N --count N [options]\n"
          "Computes the branches over a 2-D grid: the Omega grid times --count values of one\n"
@@ -915,12 +918,12 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
   // the density deep inside (model_system), so say so here, before anything is written
   if (!s.params.massless_beams() && command != Command::sweep && command != Command::map &&
       command != Command::compare && command != Command::critical && command != Command::modes &&
-      command != Command::params) {
+      command != Command::asymptotes && command != Command::params) {
     const bool x = s.params.rho_x != 0;
     throw UsageError(std::string(x ? "--rho-x " : "--rho-z ") +
                      shortest(x ? s.params.rho_x : s.params.rho_z) +
-                     ": beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes' "
-                     "and 'compare --bases' only so far; '" + command_name(command) +
+                     ": beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes', "
+                     "'asymptotes' and 'compare --bases' only so far; '" + command_name(command) +
                      "' solves massless beams (--rho-x and --rho-z 0)");
   }
   s.values = std::move(vm);

@@ -9,6 +9,7 @@
 #include <optional>
 #include <perpgyro/model/ex_ctbc.hpp>
 #include <perpgyro/model/parallel.hpp>
+#include <perpgyro/analysis/massive_critical.hpp>
 #include <perpgyro/analysis/massive_modes.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 #include <string>
@@ -296,12 +297,12 @@ const char* first_given(const po::variables_map& vm, std::initializer_list<const
 }
 
 // Beams with mass (--rho-x, --rho-z): the N lowest branches of the perpendicular gyroscope,
-// each certified by the Wittrick–Williams count (MassiveBranches). The Campbell extras are
+// each certified by the Wittrick–Williams count (MassiveBranches). --orders marks the crossings
+// of docs/equations.md §26.7, --asymptotes draws those of §26.10; the other Campbell extras are
 // the massless models' and are refused.
 int sweep_massive(const Settings& s, int branches) {
   check_massive_model(s);
-  if (const char* o = first_given(
-          s.values, {"orders", "sensitivity", "crossings", "asymptotes", "refine"}))
+  if (const char* o = first_given(s.values, {"sensitivity", "crossings", "refine"}))
     throw UsageError(std::string("--") + o +
                      " is not available with beams with mass (--rho-x, --rho-z) yet");
   std::optional<MassiveBranches<double>> solver;
@@ -311,6 +312,12 @@ int sweep_massive(const Settings& s, int branches) {
     throw UsageError(option_message(e));
   }
   SweepExtras extras;
+  const MassiveSolver<double>& massive = solver->solver();
+  if (s.values.count("orders"))
+    add_order_lines(extras.overlay, s.grid, parse_orders(s.values["orders"].as<std::string>()),
+                    [&](double k) { return massive_critical_speeds(massive, k, branches).crossings; });
+  if (s.values["asymptotes"].as<bool>())
+    add_asymptotes(extras.overlay, massive_asymptotes(massive, branches), s.grid);
   if (s.values["whirl"].as<bool>()) {  // the tip pencil's null vector (docs/equations.md §26.8)
     extras.row.labels = {"whirl"};
     const MassiveSolver<double>* m = &solver->solver();

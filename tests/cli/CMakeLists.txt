@@ -15,7 +15,7 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
              params_roundtrip threads svg help_version help_width incomplete model_parallel
              model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_mass critical_disc
-             asymptotes sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
+             asymptotes asymptotes_mass sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
              beam_mass units meta manual plot_overlay)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
@@ -249,8 +249,8 @@ cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams 
 cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
         map --vary L --from 0.1 --to 0.5 --n-branches 7)
 cli_bad(rho_compare "compare's parallel gyroscope has massless beams only so far" compare --rho-z 1)
-cli_bad(rho_asymptotes_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes' and 'compare --bases' only so far"
-        asymptotes --rho-z 1)
+cli_bad(rho_plate_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes', 'asymptotes' and 'compare --bases' only so far"
+        plate --branch 1 --rho-z 1)
 cli_bad(rho_modes_plot "with beams with mass (--rho-x, --rho-z) modes gives the tip's motion only"
         modes --Omega 1 --rho-z 1 --plot m.svg)
 cli_bad(n_branches_modes_massless "--n-branches is for beams with mass" modes --Omega 1 --n-branches 3)
@@ -260,15 +260,22 @@ cli_bad(n_branches_critical_massless "--n-branches is for beams with mass (--rho
         critical --orders 1 --n-branches 3)
 cli_bad(n_branches_critical_range "--n-branches (branches computed and written) must be an integer in [1, 200]"
         critical --orders 1 --rho-x 1 --n-branches 201)
-cli_bad(rho_asymptotes "'perpgyro asymptotes' solves massless beams" asymptotes --rho-x 1)
+cli_bad(n_branches_asymptotes_massless "--n-branches is for beams with mass (--rho-x, --rho-z)"
+        asymptotes --n-branches 3)
+cli_bad(n_branches_asymptotes_range "--n-branches (branches computed and written) must be an integer in [1, 200], got '201'"
+        asymptotes --rho-x 1 --n-branches 201)
+cli_bad(rho_asymptotes_model "solved for --model perpendicular only so far, got 'parallel'"
+        asymptotes --rho-x 1 --model parallel)
 cli_bad(rho_plate "'perpgyro plate' solves massless beams" plate --branch 1 --rho-x 1)
 cli_bad(vary_rho_negative "--vary rho-x = -1 (value 1 of 2): --rho-x (X-beam density [kg/m^3]) must be >= 0"
         map --vary rho-x --from -1 --to 1 --count 2)
 cli_bad(sensitivity_rho "--sensitivity" sweep --sensitivity rho-x)
 cli_bad(rho_model "solved for --model perpendicular only so far, got 'parallel'"
         sweep --rho-x 1 --model parallel)
-cli_bad(rho_orders "--orders is not available with beams with mass"
-        sweep --rho-x 1 --orders 1 --plot x.svg)
+cli_bad(rho_asymptotes_without_plot "--asymptotes draws on the Campbell diagram and needs --plot"
+        sweep --rho-x 1 --asymptotes -o out.csv)
+cli_bad(rho_bad_order "--orders must be a comma-separated list of numbers > 0"
+        sweep --rho-x 1 --orders 0 --plot x.svg)
 cli_bad(rho_refine "--refine is not available with beams with mass" sweep --rho-z 1 --refine)
 cli_bad(n_branches_orders "--orders needs every branch" sweep --n-branches 3 --orders 1 --plot x.svg)
 cli_bad(n_branches_refine "--refine needs every branch" sweep --n-branches 3 --refine)

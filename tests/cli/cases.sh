@@ -569,6 +569,64 @@ case_asymptotes() {  # one row per branch; the nutation slope is I1/I0
   expect_eq "$(wc -l < p.csv)" 6 "parallel rows"
 }
 
+case_asymptotes_mass() {  # beams with mass: branches 1..N, then the nutation without a number
+  local rho=(--rho-x 2700 --rho-z 2700)
+  "$bin" asymptotes -q "${rho[@]}" > a.csv
+  expect_eq "$(head -n 1 a.csv)" "branch,asymptote,coefficient,correction" "header"
+  expect_eq "$(tail -n +2 a.csv | cut -d, -f1,2 | tr '\n' ' ')" \
+    "1,precession 2,locked 3,locked 4,locked 5,locked 6,locked ,nutation " "rows"
+  expect_eq "$(tail -n 1 a.csv)" ",nutation,0.5,nan" "nutation row"
+  "$bin" asymptotes -q "${rho[@]}" --n-branches 3 > a3.csv
+  head -n 4 a.csv | cmp -s - <(head -n 4 a3.csv) || fail "--n-branches 3: not the first rows"
+  expect_eq "$(wc -l < a3.csv)" 5 "--n-branches 3 rows"
+  "$bin" asymptotes -q "${rho[@]}" --units hz > hz.csv
+  # against the solver at Omega = 1e5 (sweep), the massless tool as rho -> 0, and the units
+  "$bin" sweep "${rho[@]}" --omin 1e5 --omax 1e5 --n-branches 4 > s.csv
+  "$bin" asymptotes -q > m0.csv
+  "$bin" asymptotes -q --rho-x 1e-6 --rho-z 1e-6 > m6.csv
+  python3 - a.csv s.csv m0.csv m6.csv hz.csv <<'PY' || fail "asymptotes with mass"
+import csv, math, sys
+a, s, m0, m6, hz = (list(csv.reader(open(f))) for f in sys.argv[1:])
+Om = float(s[1][0])
+w = [float(x) for x in s[1][1:5]]
+lead = [float(a[1][2]) / Om] + [float(r[2]) for r in a[2:5]]
+corr = [float(r[3]) for r in a[1:5]]
+for k in range(4):
+    e = w[k] / lead[k] - 1
+    c = w[k] / (lead[k] * (1 + corr[k] / Om**2)) - 1
+    assert abs(e) < 2 * abs(corr[k]) / Om**2 + 1e-11, (k, e)
+    assert abs(c) < 1e-11, (k, c)  # the next term, (correction/Omega^2)^2, is below 1e-12
+for k in range(1, 6):  # precession and the four massless locked tilts, their corrections
+    assert abs(float(m6[k][2]) / float(m0[k][2]) - 1) < 1e-9, k
+    assert abs(float(m6[k][3]) / float(m0[k][3]) - 1) < 1e-6, k
+f = 1 / (2 * math.pi)
+for k in range(1, 8):
+    scale = f * f if k == 1 else f if k < 7 else 1
+    assert abs(float(hz[k][2]) / (scale * float(a[k][2])) - 1) < 1e-14, k
+    assert hz[k][3] == "nan" or abs(float(hz[k][3]) / (f * f * float(a[k][3])) - 1) < 1e-14, k
+assert hz[0] == ["branch", "asymptote", "coefficient_hz", "correction_hz"]
+PY
+  # the Campbell plot: the excitation line, the N + 1 asymptotes, the crossings of critical
+  local sw=(sweep "${rho[@]}" --n-branches 8 --omax 1600 --step 100)
+  "$bin" "${sw[@]}" --asymptotes --orders 1 --plot m.svg > with.csv
+  "$bin" "${sw[@]}" > without.csv
+  cmp -s with.csv without.csv || fail "--orders/--asymptotes changed the CSV with mass"
+  "$bin" critical -q --orders 1 "${rho[@]}" --n-branches 8 > c.csv
+  python3 - m.svg c.csv <<'PY' || fail "Campbell overlay with mass"
+import csv, sys, xml.dom.minidom
+doc = xml.dom.minidom.parse(sys.argv[1])
+paths = doc.getElementsByTagName("path")
+assert sum(p.getAttribute("class") == "branch" for p in paths) == 8
+overlay = [p for p in paths if p.getAttribute("class") == "overlay"]
+assert len(overlay) == 1 + 8 + 1, f"{len(overlay)} overlay paths"
+crossings = [r for r in list(csv.reader(open(sys.argv[2])))[1:] if float(r[2]) <= 1600]
+circles = doc.getElementsByTagName("circle")
+assert len(circles) == len(crossings) > 0, (len(circles), len(crossings))
+texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+assert "\u03c9 = 1\u03a9" in texts and "asymptotes" in texts
+PY
+}
+
 case_sweep_campbell() {  # --orders and --asymptotes draw on the plot, the CSV is unchanged
   "$bin" sweep --orders 1 --asymptotes --plot campbell.svg > a.csv
   "$bin" sweep > b.csv

@@ -15,6 +15,7 @@
 #include <limits>
 #include <optional>
 #include <perpgyro/analysis/asymptotes.hpp>
+#include <perpgyro/analysis/massive_asymptotes.hpp>
 #include <perpgyro/analysis/critical.hpp>
 #include <perpgyro/analysis/crossings.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
@@ -229,7 +230,8 @@ void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, in
 std::string mass_message(const Parameters<double>& p, const std::string& function) {
   const bool x = p.rho_x != 0;
   return std::string(x ? "rho_x = " : "rho_z = ") + cli::shortest(x ? p.rho_x : p.rho_z) +
-         ": beams with mass are solved by perpgyro.sweep, critical and modes only so far; "
+         ": beams with mass are solved by perpgyro.sweep, critical, modes and asymptotes only "
+         "so far; "
          "perpgyro." + function +
          " solves massless beams (rho_x and rho_z 0)";
 }
@@ -494,33 +496,60 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw, int n_b
   return d;
 }
 
-// The high-spin asymptotes as the `asymptotes` command gives them, per branch.
-py::dict asymptotes_of(const py::dict& kw) {
+// The high-spin asymptotes as the `asymptotes` command gives them, per row: with beams with
+// mass branches 1..N, then the nutation, branch 0 (it has no one branch, docs/equations.md
+// §26.10), its correction NaN.
+py::dict asymptotes_of(const py::dict& kw, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  require_massless(s, "asymptotes");
+  const bool massive = check_branches_with_mass(s, n_branches, "the asymptotes of every branch");
   py::dict d;
-  visit_model(s.model, [&](auto model) {
-    using SolverT = ModelSolver<double, decltype(model)::value>;
-    constexpr int N = SolverT::branches;
-    std::optional<SolverT> solver;
+  std::vector<std::string> kind;
+  std::vector<int> branch;
+  std::vector<double> coefficient, correction;
+  if (massive) {
+    const int n = n_branches > 0 ? n_branches : default_massive_branches;
+    std::optional<MassiveAsymptotes<double>> a;
     {
       py::gil_scoped_release free;
-      solver.emplace(s.params);
+      a.emplace(massive_asymptotes(MassiveSolver<double>(s.params), n));
     }
-    const auto a = asymptotes(*solver);
-    std::vector<std::string> kind;
-    std::vector<double> coefficient, correction;
-    for (int k = 0; k < N; ++k) {
-      kind.emplace_back(k == 0 ? "precession" : k == N - 1 ? "nutation" : "locked");
-      coefficient.push_back(k == 0 ? a.precession : k == N - 1 ? a.nutation_slope : a.locked[k - 1]);
-      correction.push_back(a.correction[k]);
+    for (int k = 0; k < n; ++k) {
+      const bool good = usable(a->status[k]);
+      kind.emplace_back(k == 0 ? "precession" : "locked");
+      branch.push_back(k + 1);
+      coefficient.push_back(!good ? nan : k == 0 ? a->precession : a->locked[k - 1]);
+      correction.push_back(good ? a->correction[k] : nan);
     }
-    d["kind"] = kind;
-    d["coefficient"] = py::array_t<double>(N, coefficient.data());
-    d["correction"] = py::array_t<double>(N, correction.data());
-    d["nutation_offset"] = a.nutation_offset;
-  });
+    kind.emplace_back("nutation");
+    branch.push_back(0);
+    coefficient.push_back(a->nutation_slope);
+    correction.push_back(a->nutation_correction);
+    d["nutation_offset"] = nan;
+  } else {
+    visit_model(s.model, [&](auto model) {
+      using SolverT = ModelSolver<double, decltype(model)::value>;
+      constexpr int N = SolverT::branches;
+      std::optional<SolverT> solver;
+      {
+        py::gil_scoped_release free;
+        solver.emplace(s.params);
+      }
+      const auto a = asymptotes(*solver);
+      for (int k = 0; k < N; ++k) {
+        kind.emplace_back(k == 0 ? "precession" : k == N - 1 ? "nutation" : "locked");
+        branch.push_back(k + 1);
+        coefficient.push_back(k == 0 ? a.precession : k == N - 1 ? a.nutation_slope : a.locked[k - 1]);
+        correction.push_back(a.correction[k]);
+      }
+      d["nutation_offset"] = a.nutation_offset;
+    });
+  }
+  const auto rows = static_cast<py::ssize_t>(kind.size());
+  d["kind"] = kind;
+  d["branch"] = py::array_t<int>(rows, branch.data());
+  d["coefficient"] = py::array_t<double>(rows, coefficient.data());
+  d["correction"] = py::array_t<double>(rows, correction.data());
   return d;
 }
 

@@ -43,10 +43,9 @@ def test_value_error_with_the_tools_message(cli, args, params):
 
 def test_beams_with_mass_outside_sweep_and_branch_counts():
     # the massless routes refuse a density rather than drop it; sweep checks n_branches
-    for f in (perpgyro.asymptotes, lambda **k: perpgyro.sensitivity([0.0], "L", **k)):
-        with pytest.raises(ValueError, match=r"^rho_x = 2700: beams with mass are solved by "
-                                             r"perpgyro.sweep, critical and modes only so far"):
-            f(rho_x=2700)
+    with pytest.raises(ValueError, match=r"^rho_x = 2700: beams with mass are solved by "
+                                         r"perpgyro.sweep, critical, modes and asymptotes only so far"):
+        perpgyro.sensitivity([0.0], "L", rho_x=2700)
     with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):
         perpgyro.modes(10.0, n_branches=3)
     with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):

@@ -212,6 +212,25 @@ def test_asymptotes_equal_the_tool(cli):
     assert same(a["correction"], table["correction"])
 
 
+def test_asymptotes_with_mass_equal_the_tool(cli):
+    # the tool's rows: branches 1..N, then the nutation without a branch number
+    table = read_csv(cli("asymptotes", "-q", "--rho-x", "2700", "--rho-z", "7800",
+                         "--n-branches", "8").stdout)
+    a = perpgyro.asymptotes(rho_x=2700, rho_z=7800, n_branches=8)
+    assert list(a["kind"]) == list(table["asymptote"])
+    assert list(a["branch"]) == list(range(1, 9)) + [0]
+    assert same(a["coefficient"], table["coefficient"])
+    assert same(a["correction"], table["correction"])
+    assert np.isnan(a["nutation_offset"]) and np.isnan(a["correction"][-1])
+    # the lowest branch at high spin: omega_1 Omega -> P with the correction
+    Om = 1e5
+    w = perpgyro.sweep([Om], rho_x=2700, rho_z=7800, n_branches=1).omega[0, 0]
+    P, c = a["coefficient"][0], a["correction"][0]
+    assert w * Om == pytest.approx(P * (1 + c / Om**2), rel=1e-11)
+    with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):
+        perpgyro.asymptotes(n_branches=3)
+
+
 def test_base_springs():
     assert perpgyro.base_springs()["clamped"]
     s = perpgyro.base_springs(base="circular-plate")

@@ -173,11 +173,15 @@ def critical(orders, *, n_branches=None, **params):
     return _core.critical(orders, params, _n_branches(n_branches))
 
 
-def asymptotes(**params):
-    """The high-spin asymptotes per branch: kind (precession, locked, nutation), coefficient
-    (omega_1 ~ c/|Omega|, the middle branches ~ c, omega_N ~ c*|Omega|), correction
-    (omega = asymptote*(1 + correction/Omega^2 + ...)), and nutation_offset."""
-    return _core.asymptotes(params)
+def asymptotes(*, n_branches=None, **params):
+    """The high-spin asymptotes per branch: kind (precession, locked, nutation), branch,
+    coefficient (omega_1 ~ c/|Omega|, the middle branches ~ c, the nutation ~ c*|Omega|),
+    correction (omega = asymptote*(1 + correction/Omega^2 + ...)), and nutation_offset.
+    With beams with mass (rho_x, rho_z) the rows are branches 1..``n_branches`` (1..200,
+    default 6; the tool's asymptotes --n-branches), the precession and the frequencies with
+    the tip's tilts held, then the nutation with branch 0: it rises through the others, and
+    its correction and nutation_offset are NaN."""
+    return _core.asymptotes(params, _n_branches(n_branches))
 
 
 def base_springs(**params):

@@ -174,15 +174,17 @@ TEST_CASE("densities -> 0: the massless asymptotes and their corrections", "[mas
     REQUIRE(z.nutation_branch == 5);
     REQUIRE(z.locked.size() == 4);
     CHECK(z.nutation_slope == m.nutation_slope);
-    CHECK(z.precession == Approx(m.precession).epsilon(1e-11));
-    for (int j = 0; j < 4; ++j) CHECK(z.locked[j] == Approx(m.locked[j]).epsilon(1e-11));
+    // measured: values to 7e-16, corrections to 4e-14
+    CHECK(z.precession == Approx(m.precession).epsilon(1e-13));
+    for (int j = 0; j < 4; ++j) CHECK(z.locked[j] == Approx(m.locked[j]).epsilon(1e-13));
     for (int k = 0; k < 6; ++k) {
       INFO("branch " << k + 1);
       CHECK(z.status[k] == Status::ok);
       CHECK(z.error_order[k] == 2);
-      CHECK(z.correction[k] == Approx(m.correction[k]).epsilon(1e-9));
+      CHECK(z.correction[k] == Approx(m.correction[k]).epsilon(1e-12));
     }
-    // ρ = 1e-6: the locked frame gains beam modes, far above (the fifth locked frequency)
+    // ρ = 1e-6: the locked frame gains beam modes, far above (the fifth locked frequency);
+    // the beams' mass moves the others by up to 7e-10, their corrections by 1.5e-8
     const MassiveAsymptotes<double> t =
         massive_asymptotes(MassiveSolver<double>(with_mass(p, 1e-6, 1e-6)), 6);
     REQUIRE(t.nutation_branch == -1);

@@ -355,7 +355,7 @@ MassiveAsymptotes<T> massive_asymptotes(const MassiveSolver<T>& solver, int bran
   // Locked tilts: the certified roots of the frame with the tip's tilts held, and theirs
   const auto roots = detail::locked_roots(f, want_locked, W(rel_tol));
   for (int j = 0; j < want_locked; ++j) {
-    const std::size_t k = static_cast<std::size_t>(j + 1);
+    const std::size_t k = static_cast<std::size_t>(j) + 1;
     if (j >= static_cast<int>(roots.size())) {  // the count never reached it
       a.locked.push_back(std::numeric_limits<T>::quiet_NaN());
       a.correction[k] = std::numeric_limits<T>::quiet_NaN();

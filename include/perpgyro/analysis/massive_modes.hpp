@@ -17,6 +17,9 @@ TipMode<T, 6> massive_tip_mode(const MassiveSolver<T>& solver, T omega, T gyrici
                                int branch = 0, Status root_status = Status::ok) {
   using Tr = ModelTraits<Model::perpendicular>;
   const auto& frame = solver.frame();
+  if (frame.model() != Model::perpendicular)
+    throw ParameterError("model", "the tip modes with beams with mass are the perpendicular "
+                                  "model's only so far");
   Eigen::Matrix<T, 6, 6> K = Eigen::Matrix<T, 6, 6>::Zero();
   if (usable(root_status) && std::isfinite(static_cast<double>(omega)))
     K = frame.state(typename MassiveSolver<T>::work_type(omega)).D_tip.template cast<T>();

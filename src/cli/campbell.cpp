@@ -43,25 +43,32 @@ std::string sensitivity_name(Sensitivity s) {
   return p ? p->option : "Omega";
 }
 
-std::string sensitivity_names() {
+namespace {
+bool available(Sensitivity s, bool with_mass) {
+  return with_mass ? has_massive_sensitivity(s) : has_sensitivity(s);
+}
+}  // namespace
+
+std::string sensitivity_names(bool with_mass) {
   std::string list;
   for (int i = 0; i < sensitivity_count; ++i)
-    if (has_sensitivity(static_cast<Sensitivity>(i)))
+    if (available(static_cast<Sensitivity>(i), with_mass))
       list += (list.empty() ? "" : "|") + sensitivity_name(static_cast<Sensitivity>(i));
   return list;
 }
 
-std::vector<Sensitivity> parse_sensitivities(const std::string& text) {
+std::vector<Sensitivity> parse_sensitivities(const std::string& text, bool with_mass) {
   std::vector<Sensitivity> out;
   for (const std::string& item : split_list(text)) {
     std::optional<Sensitivity> s;  // by the option's name, as everywhere on the command line
     for (int i = 0; i < sensitivity_count; ++i)
-      if (has_sensitivity(static_cast<Sensitivity>(i)) &&
+      if (available(static_cast<Sensitivity>(i), with_mass) &&
           item == sensitivity_name(static_cast<Sensitivity>(i)))
         s = static_cast<Sensitivity>(i);
     if (!s)
-      throw UsageError("--sensitivity must be a comma-separated list of " + sensitivity_names() +
-                       ", got '" + item + "'");
+      throw UsageError("--sensitivity must be a comma-separated list of " +
+                       sensitivity_names(with_mass) +
+                       (with_mass ? " with beams with mass" : "") + ", got '" + item + "'");
     out.push_back(*s);
   }
   return out;

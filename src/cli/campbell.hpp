@@ -8,6 +8,7 @@
 #include <perpgyro/analysis/asymptotes.hpp>
 #include <perpgyro/analysis/critical.hpp>
 #include <perpgyro/analysis/massive_asymptotes.hpp>
+#include <perpgyro/analysis/massive_sensitivity.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
 #include <string>
 #include <vector>
@@ -22,14 +23,15 @@ namespace perpgyro::cli {
 std::vector<double> parse_orders(const std::string& text);
 
 /// "--sensitivity P1,P2,..." as parameters; throws UsageError listing the valid names.
-std::vector<Sensitivity> parse_sensitivities(const std::string& text);
+/// With beams with mass (`with_mass`), the names of has_massive_sensitivity.
+std::vector<Sensitivity> parse_sensitivities(const std::string& text, bool with_mass = false);
 
 /// A sensitivity's name on the command line and in CSV headers: "Omega", else the parameter's
 /// option name ("thickness").
 std::string sensitivity_name(Sensitivity s);
 
 /// The valid --sensitivity names, "|"-separated.
-std::string sensitivity_names();
+std::string sensitivity_names(bool with_mass = false);
 
 /// A note for a branch without a crossing: which, and why.
 std::string no_crossing_note(NoCrossing why, int branch, double order, double slope);

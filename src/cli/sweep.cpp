@@ -163,7 +163,8 @@ po::options_description campbell_options() {
       "sensitivity", po::value<std::string>()->value_name("P1,P2,..."),
       ("extra CSV columns d omega_k / d P for each P of " + sensitivity_names() +
        " (Omega: the branch slope), in rad/s per unit of P as its option states it (per degree "
-       "for junction-angle); wide: domega_<k>_d<P> after status, long: domega_d<P>; "
+       "for junction-angle); with beams with mass (--model perpendicular) also rho-x and "
+       "rho-z, not junction-angle; wide: domega_<k>_d<P> after status, long: domega_d<P>; "
        "nan where a root is multiple or unusable")
           .c_str())(
       "whirl", po::bool_switch(),
@@ -302,12 +303,12 @@ const char* first_given(const po::variables_map& vm, std::initializer_list<const
 // the massless models' and are refused.
 int sweep_massive(const Settings& s, int branches) {
   check_massive_model(s);
-  if (const char* o = first_given(s.values, {"sensitivity", "crossings", "refine"}))
+  if (const char* o = first_given(s.values, {"crossings", "refine"}))
     throw UsageError(std::string("--") + o +
                      " is not available with beams with mass (--rho-x, --rho-z) yet");
   if (*s.model != Model::perpendicular)  // the tip modes and locked frame: §26.8, §26.10
-    for (const char* o : {"asymptotes", "whirl"})
-      if (s.values[o].as<bool>())
+    for (const char* o : {"asymptotes", "whirl", "sensitivity"})
+      if (std::string(o) == "sensitivity" ? s.values.count(o) > 0 : s.values[o].as<bool>())
         throw UsageError(std::string("--") + o + " with beams with mass (--rho-x) is the "
                          "perpendicular model's only so far, got '" +
                          to_string(*s.model) + "'");
@@ -324,6 +325,23 @@ int sweep_massive(const Settings& s, int branches) {
                     [&](double k) { return massive_critical_speeds(massive, k, branches).crossings; });
   if (s.values["asymptotes"].as<bool>())
     add_asymptotes(extras.overlay, massive_asymptotes(massive, branches), s.grid);
+  if (s.values.count("sensitivity")) {  // docs/equations.md §26.12
+    const std::vector<Sensitivity> list =
+        parse_sensitivities(s.values["sensitivity"].as<std::string>(), true);
+    for (Sensitivity p : list) extras.row.columns.push_back(sensitivity_name(p));
+    const MassiveSolver<double>* m = &massive;
+    extras.row.compute = [m, list](double gyricity, const RootsView& v, std::vector<double>& out) {
+      out.resize(static_cast<std::size_t>(v.branches) * list.size());
+      for (int k = 0; k < v.branches; ++k) {
+        const Root<double>& r = v.roots[k];
+        const RootSensitivity<double> d =
+            massive_sensitivity(*m, r.omega, gyricity, r.status, r.multiplicity);
+        for (std::size_t p = 0; p < list.size(); ++p)
+          out[k * list.size() + p] =
+              usable(d.status) ? d[list[p]] : std::numeric_limits<double>::quiet_NaN();
+      }
+    };
+  }
   if (s.values["whirl"].as<bool>()) {  // the tip pencil's null vector (docs/equations.md §26.8)
     extras.row.labels = {"whirl"};
     const MassiveSolver<double>* m = &solver->solver();
@@ -353,7 +371,7 @@ int run_sweep(const Settings& s) {
                      " draws on the Campbell diagram and needs --plot FILE");
   if (s.values.count("orders")) parse_orders(s.values["orders"].as<std::string>());
   if (s.values.count("sensitivity")) {
-    parse_sensitivities(s.values["sensitivity"].as<std::string>());
+    parse_sensitivities(s.values["sensitivity"].as<std::string>(), !s.params.massless_beams());
     if (is_polygon_plate(s.params.base))
       throw UsageError("--sensitivity is available on the clamped, log-plate and circular-plate "
                        "bases, not on " + std::string(to_string(s.params.base)));

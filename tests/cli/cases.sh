@@ -1444,6 +1444,26 @@ bad = [(k + 1, g, e) for k, (g, e) in enumerate(zip(got, exact)) if abs(g / e - 
 print(bad)
 sys.exit(1 if bad or row[10] != "multiple" else 0)
 PY
+  # --sensitivity with mass (docs/equations.md §26.12): the Omega column against the branch's
+  # slope from Omega +- 0.1, rho-x against sweeps at rho-x +- 1 (the roots' 1e-12 and the steps'
+  # truncation set the tolerances)
+  "$bin" sweep --omin 100 --omax 100 --rho-x 2700 --rho-z 2700 --n-branches 8 \
+    --sensitivity Omega,rho-x,m > sd.csv
+  "$bin" sweep --omin 99.9 --omax 100.1 --step 0.2 --rho-x 2700 --rho-z 2700 --n-branches 8 > sw.csv
+  "$bin" sweep --omin 100 --omax 100 --rho-x 2701 --rho-z 2700 --n-branches 8 > r1.csv
+  "$bin" sweep --omin 100 --omax 100 --rho-x 2699 --rho-z 2700 --n-branches 8 > r0.csv
+  python3 - sd.csv sw.csv r0.csv r1.csv <<'PY' || fail "sensitivities with mass"
+import csv, sys
+d, w, r0, r1 = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
+for k in range(1, 9):
+    wk = float(d[0][f"omega_{k}"])
+    slope = (float(w[1][f"omega_{k}"]) - float(w[0][f"omega_{k}"])) / 0.2
+    got = float(d[0][f"domega_{k}_dOmega"])
+    assert abs(got - slope) <= 1e-4 * abs(slope) + 1e-8 * wk, (k, got, slope)
+    drho = (float(r1[0][f"omega_{k}"]) - float(r0[0][f"omega_{k}"])) / 2
+    got = float(d[0][f"domega_{k}_drho-x"])
+    assert abs(got - drho) <= 1e-5 * abs(drho) + 1e-9 * wk, (k, got, drho)
+PY
   # Omega = 0, Table 1: mass lowers every frequency (Rayleigh's quotient); a vanishing density
   # gives the massless branches back
   "$bin" sweep --omax 400 --step 100 > m0.csv

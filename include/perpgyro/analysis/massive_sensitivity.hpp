@@ -1,0 +1,127 @@
+// Parameter sensitivities dω_k/dp of the branches of the perpendicular gyroscope on beams with
+// mass (docs/equations.md §26.12). At a simple root ω of the condensed tip pencil
+// P(ω) = D_tip(ω) − ω²M + iωΩG with null vector d, differentiating dᴴP d = 0 gives
+//   dω/dp = −dᴴ(∂P/∂p)d / dᴴ(∂P/∂ω)d,   ∂P/∂ω = D_tip′(ω) − 2ωM + iΩG,
+// as for the massless models (§20), with the beams' dynamic stiffness in place of K. A beam
+// constant p enters through D_tip = Tᵀ K T: at a fixed tip motion the interior is at
+// equilibrium, so ∂D_tip/∂p = Tᵀ (∂K/∂p) T, the terms in ∂T cancelling (§26.10); ∂K/∂p and
+// K′(ω) are exact, by dual numbers through the members' dynamic stiffness.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
+
+#include <perpgyro/analysis/massive_asymptotes.hpp>
+#include <perpgyro/analysis/massive_modes.hpp>
+#include <perpgyro/analysis/sensitivity.hpp>
+
+namespace perpgyro {
+
+/// Whether dω/dp is available with beams with mass: the gyricity, the spinner's m, I0, I1,
+/// every constant of the two beams, densities included, and the plate's; not yet the junction
+/// angle (nor I_z, which follows I1 when unset).
+inline bool has_massive_sensitivity(Sensitivity s) noexcept {
+  const ParameterSpec<double>* p = sensitivity_parameter(s);
+  return s == Sensitivity::gyricity ||
+         (p && p->field && s != Sensitivity::junction_angle);
+}
+
+namespace detail {
+
+// ∂D/∂p of a member (local axes) whose constants carry the derivative of p (dual numbers):
+// exact; a massless member's is its static element's plus, for its density, −ω² times the
+// consistent mass (D = K − ω²M_c + O(ρ²) in the density, §26.2).
+template <class W>
+Matrix12<W> member_parameter_derivative(const Member<Dual<W>>& m, const Member<W>& unit_density,
+                                        W rho_dot, W omega) {
+  using D = Dual<W>;
+  Matrix12<W> out;
+  const Matrix12<D> k = m.rhoA.v > 0 ? member_dynamic_stiffness(m, D(omega))
+                                     : frame_element_stiffness(m.section, m.length);
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) out(i, j) = k(i, j).d;
+  if (!(m.rhoA.v > 0) && rho_dot != 0)
+    out -= rho_dot * omega * omega * member_consistent_mass(unit_density);
+  return out;
+}
+
+}  // namespace detail
+
+/// dω/dp of root k of `spectrum` (from `solver`, the perpendicular model), per SI unit of p,
+/// for every p with has_massive_sensitivity; NaN elsewhere and where the root is not usable.
+/// Status `multiple` for a root that is not simple (no derivative exists).
+template <class T>
+RootSensitivity<T> massive_sensitivity(const MassiveSolver<T>& solver, T omega, T gyricity,
+                                       Status root_status = Status::ok, int multiplicity = 1) {
+  using W = typename MassiveSolver<T>::work_type;
+  using C = std::complex<W>;
+  RootSensitivity<T> out;
+  out.d.fill(std::numeric_limits<T>::quiet_NaN());
+  if (!usable(root_status) || !(omega > 0)) return out;
+  if (multiplicity > 1 || root_status == Status::multiple) {
+    out.status = Status::multiple;
+    return out;
+  }
+  const MassiveFrame<W>& f = solver.frame();
+  const Parameters<W>& p = f.parameters();
+  const TipMode<T, 6> mode = massive_tip_mode(solver, omega, gyricity, 1, root_status);
+  if (!usable(mode.status)) {
+    out.status = mode.status;
+    return out;
+  }
+  const Eigen::Matrix<C, 6, 1> d = mode.tip.template cast<C>();
+  const W w = W(omega), g = W(gyricity);
+  const detail::TipCondensation<W> tc = detail::condense_tip(f, f.assembled(w));
+  const auto quad = [&](const Matrix6<W>& X) { return std::real(d.dot(X.template cast<C>() * d)); };
+  const auto norm2 = [&](int i) { return std::norm(d(i)); };
+  using Tr = ModelTraits<Model::perpendicular>;
+  const Vector6<W> M = Tr::mass(p);
+  // dᴴ(iG)d with G(a, b) = I1 = −G(b, a)
+  const W dGd = -2 * p.I1 * std::imag(std::conj(d(Tr::gyro_a)) * d(Tr::gyro_b));
+  W den = quad(tc.reduce(detail::assemble_members(
+              f, detail::member_stiffness_derivative(f.x_member(), w),
+              detail::member_stiffness_derivative(f.z_member(), w)))) +
+          g * dGd;
+  for (int i = 0; i < 6; ++i) den -= 2 * w * M(i) * norm2(i);
+  if (!(den != 0) || !std::isfinite(static_cast<double>(den))) return out;
+  auto set = [&](Sensitivity s, W numerator) {
+    out.d[static_cast<int>(s)] = static_cast<T>(-numerator / den);
+  };
+  set(Sensitivity::gyricity, w * dGd);
+  set(Sensitivity::m, -w * w * (norm2(0) + norm2(1) + norm2(2)));
+  set(Sensitivity::I0, -w * w * (norm2(Tr::gyro_a) + norm2(Tr::gyro_b)));
+  set(Sensitivity::I1, w * g * dGd / p.I1 - (p.I_z ? W(0) : w * w * norm2(dof::theta_z)));
+  // the beams' and the base's constants: ∂K/∂p on the frame's DOFs (both members and the base
+  // springs, run on dual numbers), condensed
+  using D = detail::Dual<W>;
+  const bool springs = !std::all_of(f.layout().held, f.layout().held + 6, [](bool h) { return h; });
+  for (int i = 1; i < sensitivity_count; ++i) {
+    const Sensitivity which = static_cast<Sensitivity>(i);
+    if (!has_massive_sensitivity(which) || which == Sensitivity::m || which == Sensitivity::I0 ||
+        which == Sensitivity::I1)
+      continue;
+    Parameters<D> q = detail::cast_parameters<D>(p);
+    (q.*parameter_row<D>(i - 1).field).d = 1;
+    const detail::Matrix12<W> dx = detail::member_parameter_derivative(
+        circular_member(q.a_x, q.E_x, q.G_x, q.rho_x, q.H),
+        circular_member(p.a_x, p.E_x, p.G_x, W(1), p.H), q.rho_x.d, w);
+    const detail::Matrix12<W> dz = detail::member_parameter_derivative(
+        circular_member(q.a_z, q.E_z, q.G_z, q.rho_z, q.L),
+        circular_member(p.a_z, p.E_z, p.G_z, W(1), p.L), q.rho_z.d, w);
+    detail::Matrix18<W> dK = detail::assemble_members(f, dx, dz);
+    if (springs) {
+      const BaseSprings<D> sd = base_springs(q);
+      dK(dof::u, dof::u) += sd.k_axial.d;
+      dK(dof::theta_y, dof::theta_y) += sd.k_tilt_y.d;
+      dK(dof::theta_z, dof::theta_z) += sd.k_tilt_z.d;
+    }
+    set(which, quad(tc.reduce(dK)));
+  }
+  out.status = root_status == Status::ill_conditioned ? Status::ill_conditioned : Status::ok;
+  return out;
+}
+
+}  // namespace perpgyro

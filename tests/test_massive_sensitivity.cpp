@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include <perpgyro/analysis/crossings.hpp>
 #include <perpgyro/analysis/massive_sensitivity.hpp>
 #include <perpgyro/solve/model_solver.hpp>
 
@@ -105,4 +106,41 @@ TEST_CASE("sensitivities with mass: massless beams give the massless sensitiviti
   q.rho_x = 2700;
   const MassiveSolver<double> parallel(q, Model::parallel);
   REQUIRE_THROWS_AS(massive_sensitivity(parallel, 10.0, 0.0), ParameterError);
+}
+
+TEST_CASE("avoided crossings with mass: the massless ones as rho -> 0, true minima of the gap",
+          "[massive]") {
+  // gap_minima (analysis/crossings.hpp) on a sweep with mass takes the slopes of §26.12.
+  Grid<double> grid;
+  grid.omin = 0, grid.omax = 200, grid.step = 2;
+  const std::vector<GapMinimum<double>> massless = gap_minima(Solver<double>(Parameters<double>{}), grid);
+  Parameters<double> light;
+  light.rho_x = light.rho_z = 1e-6;
+  const std::vector<GapMinimum<double>> near = gap_minima(MassiveBranches<double>(light, 6, tight()), grid);
+  REQUIRE(near.size() == massless.size());
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    CHECK(near[i].lower == massless[i].lower);
+    CHECK(near[i].kind == massless[i].kind);
+    CHECK(std::abs(near[i].gyricity - massless[i].gyricity) < 1e-6);
+  }
+  // heavy beams: each located avoided crossing is a minimum of the gap by the roots alone
+  Parameters<double> heavy;
+  heavy.rho_x = 2700, heavy.rho_z = 7800;
+  const MassiveBranches<double> b(heavy, 8, tight());
+  int avoided = 0;
+  for (const GapMinimum<double>& m : gap_minima(b, grid)) {
+    if (m.kind != CrossingKind::avoided || m.gyricity == 0) continue;
+    ++avoided;
+    const auto gap = [&](double Om) {
+      const MassiveSpectrum<double> s = b.solve(Om);
+      return s.roots[m.lower].omega - s.roots[m.lower - 1].omega;
+    };
+    INFO("branches " << m.lower << "-" << m.lower + 1 << " at Omega " << m.gyricity);
+    CHECK(gap(m.gyricity) == Approx(m.gap).epsilon(1e-12));
+    for (double d : {1e-2, 1e-3}) {
+      CHECK(gap(m.gyricity - d) > m.gap);
+      CHECK(gap(m.gyricity + d) > m.gap);
+    }
+  }
+  CHECK(avoided > 0);
 }

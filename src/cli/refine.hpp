@@ -28,7 +28,8 @@ template <class SolverT>
 class Refiner {
  public:
   /// nullopt-like: `active()` is false when neither --refine nor --crossings was given.
-  explicit Refiner(const Settings& s) {
+  /// `branches`: how many the sweep's rows carry (the solver's).
+  Refiner(const Settings& s, int branches) {
     const auto& vm = s.values;
     units_ = s.units;
     const bool to_file = vm.count("crossings") > 0;
@@ -42,7 +43,7 @@ class Refiner {
       check_distinct(path, "--crossings", s.plot, "--plot");
       file_.emplace(path, "--crossings");
     }
-    scanner_.emplace(s.grid);
+    scanner_.emplace(s.grid, CrossingOptions{}, branches);
   }
 
   bool active() const { return scanner_.has_value(); }
@@ -75,7 +76,7 @@ class Refiner {
 
  private:
   std::optional<OutputFile> file_;
-  std::optional<GapScanner<double, SolverT::branches>> scanner_;
+  std::optional<GapScanner<double>> scanner_;
   Units units_ = Units::rad_s;
 };
 

@@ -244,7 +244,7 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
 // its `shown` lowest branches (--n-branches), all when 0.
 template <class SolverT>
 int sweep_model(const Settings& s, const std::string& title, const SolverT& solver, int shown) {
-  Refiner<SolverT> refine(s);  // opens --crossings FILE before anything is computed
+  Refiner<SolverT> refine(s, SolverT::branches);  // opens --crossings FILE at once
   const SweepExtras x = sweep_extras(s, solver);
   const std::vector<Family> families = {{"", shown > 0 ? shown : SolverT::branches}};
   if (!refine.active()) {
@@ -299,19 +299,19 @@ const char* first_given(const po::variables_map& vm, std::initializer_list<const
 
 // Beams with mass (--rho-x, --rho-z): the N lowest branches of the perpendicular gyroscope,
 // each certified by the Wittrick–Williams count (MassiveBranches). --orders marks the crossings
-// of docs/equations.md §26.7, --asymptotes draws those of §26.10; the other Campbell extras are
-// the massless models' and are refused.
+// of docs/equations.md §26.7, --asymptotes draws those of §26.10, --sensitivity and --refine
+// take the slopes of §26.12.
 int sweep_massive(const Settings& s, int branches) {
   check_massive_model(s);
-  if (const char* o = first_given(s.values, {"crossings", "refine"}))
-    throw UsageError(std::string("--") + o +
-                     " is not available with beams with mass (--rho-x, --rho-z) yet");
   if (*s.model != Model::perpendicular)  // the tip modes and locked frame: §26.8, §26.10
-    for (const char* o : {"asymptotes", "whirl", "sensitivity"})
-      if (std::string(o) == "sensitivity" ? s.values.count(o) > 0 : s.values[o].as<bool>())
+    for (const char* o : {"asymptotes", "whirl", "sensitivity", "refine", "crossings"})
+      if (std::string(o) == "sensitivity" || std::string(o) == "crossings"
+              ? s.values.count(o) > 0
+              : s.values[o].as<bool>())
         throw UsageError(std::string("--") + o + " with beams with mass (--rho-x) is the "
                          "perpendicular model's only so far, got '" +
                          to_string(*s.model) + "'");
+  Refiner<MassiveBranches<double>> refine(s, branches);  // opens --crossings FILE at once
   std::optional<MassiveBranches<double>> solver;
   try {
     solver.emplace(s.params, branches, SolverOptions{}, *s.model);
@@ -357,9 +357,21 @@ int sweep_massive(const Settings& s, int branches) {
                                    : "beams of " + shortest(s.params.rho_x) + " and " +
                                          shortest(s.params.rho_z)) +
       " kg/m³, " + base_text(s) + ", " + length_text(s);
-  return run_observed(s, "sweep", {{"", branches}}, title, &extras,
-                      [](double, const RootsView*) {},
-                      SolverTuple<MassiveBranches<double>>(*solver));
+  if (!refine.active())
+    return run_observed(s, "sweep", {{"", branches}}, title, &extras,
+                        [](double, const RootsView*) {},
+                        SolverTuple<MassiveBranches<double>>(*solver));
+  // the minima located with roots to 1e-15: the slopes come from their null vectors, which
+  // near a narrow avoided crossing move by the root's error over the gap (§26.12)
+  SolverOptions fine;
+  fine.rel_tol = 1e-15;
+  const MassiveBranches<double> locate(s.params, branches, fine, *s.model);
+  const int code = run_observed(s, "sweep", {{"", branches}}, title, &extras,
+                                [&](double, const RootsView* v) { refine.add(v); },
+                                SolverTuple<MassiveBranches<double>>(*solver),
+                                [&] { refine.finish(locate); });
+  refine.commit();
+  return code;
 }
 
 }  // namespace

@@ -286,7 +286,12 @@ cli_bad(rho_asymptotes_without_plot "--asymptotes draws on the Campbell diagram 
         sweep --rho-x 1 --asymptotes -o out.csv)
 cli_bad(rho_bad_order "--orders must be a comma-separated list of numbers > 0"
         sweep --rho-x 1 --orders 0 --plot x.svg)
-cli_bad(rho_refine "--refine is not available with beams with mass" sweep --rho-z 1 --refine)
+cli_bad(rho_refine_parallel "--refine with beams with mass (--rho-x) is the perpendicular model's only so far"
+        sweep --rho-x 1 --model parallel --refine)
+cli_bad(rho_sensitivity_parallel "--sensitivity with beams with mass (--rho-x) is the perpendicular model's only so far"
+        sweep --rho-x 1 --model parallel --sensitivity Omega)
+cli_bad(rho_sensitivity_angle "--sensitivity must be a comma-separated list of Omega|H|ax|Ex|Gx|L|az|Ez|Gz|m|I0|I1|R|thickness|Ep|nu|rho-x|rho-z with beams with mass, got 'junction-angle'"
+        sweep --rho-x 1 --sensitivity junction-angle)
 cli_bad(n_branches_orders "--orders needs every branch" sweep --n-branches 3 --orders 1 --plot x.svg)
 cli_bad(n_branches_refine "--refine needs every branch" sweep --n-branches 3 --refine)
 

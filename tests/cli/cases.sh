@@ -1464,6 +1464,19 @@ for k in range(1, 9):
     got = float(d[0][f"domega_{k}_drho-x"])
     assert abs(got - drho) <= 1e-5 * abs(drho) + 1e-9 * wk, (k, got, drho)
 PY
+  # --refine with mass: the located 2-3 avoided crossing is a minimum of the gap written by sweep
+  "$bin" sweep --omax 200 --rho-x 2700 --rho-z 2700 --refine -o /dev/null 2> cr.csv
+  W=$(awk -F, '$1 == 2 && $8 == "avoided" {print $3}' cr.csv)
+  [ -n "$W" ] || fail "no 2-3 avoided crossing with mass"
+  for d in -0.01 0 0.01; do
+    "$bin" sweep --omin "$(python3 -c "print($W + $d)")" --omax 1000 --step 1000 --rho-x 2700 \
+      --rho-z 2700 | awk -F, 'NR == 2 {printf "%.17g\n", $4 - $3}'
+  done > gaps.txt
+  python3 - gaps.txt <<'PY' || fail "--refine with mass: not a minimum"
+import sys
+lo, mid, hi = (float(x) for x in open(sys.argv[1]))
+assert mid < lo and mid < hi, (lo, mid, hi)
+PY
   # Omega = 0, Table 1: mass lowers every frequency (Rayleigh's quotient); a vanishing density
   # gives the massless branches back
   "$bin" sweep --omax 400 --step 100 > m0.csv

@@ -102,9 +102,23 @@ std::array<T, N> branch_slopes(const GyroscopicSolver<T, N>& solver, const Spect
   return out;
 }
 
+namespace detail {
+// The number of branches of a solver: its `branches` constant, or branches() when it is set at
+// run time (MassiveBranches).
+template <class S>
+auto branch_count(const S& s, int) -> decltype(s.branches(), int()) {
+  return s.branches();
+}
+template <class S>
+int branch_count(const S&, long) {
+  return S::branches;
+}
+}  // namespace detail
+
 /// The grid points where a gap has a local minimum, found from the sweep one point at a time
 /// (memory independent of the grid size). Feed every grid point in order, then `finish()`.
-template <class T, int N>
+/// `branches` is N unless given (a solver whose count is set at run time: N = 0).
+template <class T, int N = 0>
 class GapScanner {
  public:
   /// A local minimum on the grid: the gap between branches `lower`, `lower + 1` is lowest at
@@ -116,13 +130,16 @@ class GapScanner {
     bool at_end;  ///< the grid's first or last point, with the gap still falling towards it
   };
 
-  explicit GapScanner(const Grid<T>& grid, const CrossingOptions& options = {})
-      : grid_(grid), options_(options), points_(grid.size()) {}
+  explicit GapScanner(const Grid<T>& grid, const CrossingOptions& options = {},
+                      int branches = N)
+      : grid_(grid), options_(options), points_(grid.size()),
+        tracks_(static_cast<std::size_t>(std::max(branches, 0))) {}
 
   /// The roots at the next grid point.
   void add(const Root<T>* roots) {
     const std::size_t i = seen_++;
-    for (int k = 0; k + 1 < N; ++k) {
+    const int n = static_cast<int>(tracks_.size());
+    for (int k = 0; k + 1 < n; ++k) {
       Track& t = tracks_[k];
       const Root<T>& a = roots[k];
       const Root<T>& b = roots[k + 1];
@@ -157,7 +174,7 @@ class GapScanner {
   std::vector<Candidate> finish() {
     std::vector<Candidate> out = found_;
     if (seen_ == points_ && points_ > 1)
-      for (int k = 0; k + 1 < N; ++k) {
+      for (int k = 0; k + 1 < static_cast<int>(tracks_.size()); ++k) {
         const Track& t = tracks_[k];
         if (t.started && t.dir < 0 && t.low_at == points_ - 1)
           out.push_back({k + 1, t.low_at, t.low, true});
@@ -186,7 +203,7 @@ class GapScanner {
   Grid<T> grid_;
   CrossingOptions options_;
   std::size_t points_, seen_ = 0;
-  std::array<Track, N> tracks_{};
+  std::vector<Track> tracks_;
   std::vector<Candidate> found_;
 };
 
@@ -209,7 +226,7 @@ GapMinimum<T> locate_gap_minimum(const SolverT& solver, const Grid<T>& grid,
                                  const Candidate& c, CrossingOptions options = {}) {
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
     throw ParameterError("tolerance", "tolerance must be finite and > 0");
-  if (c.lower < 1 || c.lower >= SolverT::branches)
+  if (c.lower < 1 || c.lower >= detail::branch_count(solver, 0))
     throw ParameterError("lower", "lower must be in [1, branches - 1]");
   GapMinimum<T> m;
   m.lower = c.lower;
@@ -293,7 +310,7 @@ GapMinimum<T> locate_gap_minimum(const SolverT& solver, const Grid<T>& grid,
 template <class SolverT, class T = typename SolverT::real_type>
 std::vector<GapMinimum<T>> gap_minima(const SolverT& solver, const Grid<T>& grid,
                                       CrossingOptions options = {}, int threads = 0) {
-  GapScanner<T, SolverT::branches> scan(grid, options);
+  GapScanner<T> scan(grid, options, detail::branch_count(solver, 0));
   sweep_blocks(
       solver, grid,
       [&](const typename SolverT::spectrum_type* s, std::size_t n) {

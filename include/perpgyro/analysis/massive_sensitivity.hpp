@@ -13,6 +13,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <vector>
 
 #include <perpgyro/analysis/massive_asymptotes.hpp>
 #include <perpgyro/analysis/massive_modes.hpp>
@@ -121,6 +122,20 @@ RootSensitivity<T> massive_sensitivity(const MassiveSolver<T>& solver, T omega, 
     set(which, quad(tc.reduce(dK)));
   }
   out.status = root_status == Status::ill_conditioned ? Status::ill_conditioned : Status::ok;
+  return out;
+}
+
+/// dω_k/dΩ of every root of `s` (NaN where a root is not usable or not simple): what the gap
+/// minima of analysis/crossings.hpp take from a sweep with mass (docs/equations.md §26.12).
+template <class T>
+std::vector<T> branch_slopes(const MassiveBranches<T>& solver, const MassiveSpectrum<T>& s) {
+  std::vector<T> out(s.roots.size(), std::numeric_limits<T>::quiet_NaN());
+  for (std::size_t k = 0; k < s.roots.size(); ++k) {
+    const Root<T>& r = s.roots[k];
+    const RootSensitivity<T> d =
+        massive_sensitivity(solver.solver(), r.omega, s.gyricity, r.status, r.multiplicity);
+    if (usable(d.status)) out[k] = d[Sensitivity::gyricity];
+  }
   return out;
 }
 

@@ -65,6 +65,7 @@ class MassiveSolver {
   }
 
   const MassiveFrame<work_type>& frame() const noexcept { return frame_; }
+  const SolverOptions& options() const noexcept { return options_; }
 
   /// ParameterError unless 1 ≤ branches ≤ 200, and on massless beams ≤ the model's DOFs
   /// (only 6, or 5 for the parallel model, exist).
@@ -334,6 +335,7 @@ class MassiveBranches {
 
   int branches() const noexcept { return branches_; }
   const MassiveSolver<T>& solver() const noexcept { return solver_; }
+  const SolverOptions& options() const noexcept { return solver_.options(); }
 
   using continuation_type = MassiveContinuation<T>;
 

@@ -18,6 +18,7 @@
 #include <perpgyro/analysis/massive_asymptotes.hpp>
 #include <perpgyro/analysis/critical.hpp>
 #include <perpgyro/analysis/crossings.hpp>
+#include <perpgyro/analysis/massive_sensitivity.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
 #include <perpgyro/analysis/massive_critical.hpp>
 #include <perpgyro/analysis/massive_modes.hpp>
@@ -230,8 +231,8 @@ void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, in
 std::string mass_message(const Parameters<double>& p, const std::string& function) {
   const bool x = p.rho_x != 0;
   return std::string(x ? "rho_x = " : "rho_z = ") + cli::shortest(x ? p.rho_x : p.rho_z) +
-         ": beams with mass are solved by perpgyro.sweep, critical, modes and asymptotes only "
-         "so far; "
+         ": beams with mass are solved by perpgyro.sweep, critical, modes, asymptotes, "
+         "sensitivity and crossings only so far; "
          "perpgyro." + function +
          " solves massless beams (rho_x and rho_z 0)";
 }
@@ -266,10 +267,6 @@ bool check_branches_with_mass(const Setup& s, int n_branches, const char* massle
     throw py::value_error("n_branches must be an integer in [1, 200], got " +
                           std::to_string(n_branches));
   return massive;
-}
-
-void require_massless(const Setup& s, const char* function) {
-  if (!s.params.massless_beams()) throw py::value_error(mass_message(s.params, function));
 }
 
 using Status8 = py::array_t<std::int8_t>;
@@ -399,10 +396,11 @@ py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& com
 
 // dω_k/dp at every point of a sweep, (n, N, names): NaN where the root is multiple or unusable.
 py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::string>& names,
-                                const py::dict& kw, int threads) {
+                                const py::dict& kw, int threads, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  require_massless(s, "sensitivity");
+  // with mass: the perpendicular model, docs/equations.md §26.12
+  const bool massive = check_branches_with_mass(s, n_branches, "every branch", false);
   if (is_polygon_plate(s.params.base))
     throw py::value_error(std::string("sensitivity is available on the clamped, log-plate and "
                                       "circular-plate bases, not on ") + to_string(s.params.base));
@@ -412,7 +410,7 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
   for (int i = 0; i < sensitivity_count; ++i) {
     const auto x = static_cast<Sensitivity>(i);
     const ParameterSpec<double>* p = sensitivity_parameter(x);
-    if (!has_sensitivity(x)) continue;
+    if (!(massive ? has_massive_sensitivity(x) : has_sensitivity(x))) continue;
     known.push_back(p ? keyword(p->option) : "Omega");
     all.push_back(x);
   }
@@ -426,11 +424,34 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
   }
   const Array omega = gyricities(omega_in);
   const auto n = static_cast<std::size_t>(omega.size());
-  const int N = branches(s.model);
+  const int N = massive ? (n_branches > 0 ? n_branches : default_massive_branches)
+                        : branches(s.model);
   py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N),
                            static_cast<py::ssize_t>(list.size())});
   double* o = out.mutable_data();
   const double* g = omega.data();
+  if (massive) {
+    py::gil_scoped_release free;
+    const MassiveBranches<double> solver(s.params, N);
+    std::vector<MassiveSpectrum<double>> sp(n);
+    solve_points(solver, g, n, sp.data(), threads);
+    const long long nn = static_cast<long long>(n);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic) num_threads(thread_count(threads))
+#endif
+    for (long long i = 0; i < nn; ++i) {
+      const MassiveSpectrum<double>& x = sp[static_cast<std::size_t>(i)];
+      for (int k = 0; k < N; ++k) {
+        const Root<double>& r = x.roots[static_cast<std::size_t>(k)];
+        const RootSensitivity<double> d =
+            massive_sensitivity(solver.solver(), r.omega, x.gyricity, r.status, r.multiplicity);
+        for (std::size_t p = 0; p < list.size(); ++p)
+          o[(static_cast<std::size_t>(i) * N + k) * list.size() + p] =
+              usable(d.status) ? d[list[p]] : nan;
+      }
+    }
+    return out;
+  }
   {
     py::gil_scoped_release free;
     visit_model(s.model, [&](auto model) {
@@ -693,10 +714,11 @@ py::dict modes(double gyricity, const py::dict& kw, int n_branches) {
 
 // Every local minimum of each gap between neighbouring branches over the grid, located to
 // 1e-9 rad/s, as `perpgyro sweep --crossings`: avoided crossings and true ones told apart.
-py::dict crossings(double omin, double omax, double step, const py::dict& kw, int threads) {
+py::dict crossings(double omin, double omax, double step, const py::dict& kw, int threads,
+                   int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  require_massless(s, "crossings");
+  const bool massive = check_branches_with_mass(s, n_branches, "every branch", false);
   const Grid<double> g{omin, omax, step};
   try {
     g.validate();
@@ -706,9 +728,16 @@ py::dict crossings(double omin, double omax, double step, const py::dict& kw, in
   std::vector<GapMinimum<double>> found;
   {
     py::gil_scoped_release free;
-    visit_model(s.model, [&](auto model) {
-      found = gap_minima(ModelSolver<double, decltype(model)::value>(s.params), g, {}, threads);
-    });
+    if (massive) {  // located with roots to 1e-15, as the tool does (docs/equations.md §26.12)
+      SolverOptions fine;
+      fine.rel_tol = 1e-15;
+      const int N = n_branches > 0 ? n_branches : default_massive_branches;
+      found = gap_minima(MassiveBranches<double>(s.params, N, fine), g, {}, threads);
+    } else {
+      visit_model(s.model, [&](auto model) {
+        found = gap_minima(ModelSolver<double, decltype(model)::value>(s.params), g, {}, threads);
+      });
+    }
   }
   const auto n = static_cast<py::ssize_t>(found.size());
   py::array_t<int> lower(n), upper(n), status(n);

@@ -207,6 +207,18 @@ def test_critical_with_mass_equals_the_tool(cli):
     assert same(c["Omega"], table["Omega"]) and same(c["omega"], table["omega"])
 
 
+def test_sensitivity_with_mass_equals_the_tool(cli):
+    args = ["--omax", "60", "--step", "20", "--rho-x", "2700", "--rho-z", "1200",
+            "--n-branches", "7", "--sensitivity", "Omega,L,rho-z"]
+    table = read_csv(cli("sweep", *args).stdout)
+    d = perpgyro.sensitivity(perpgyro.grid(0, 60, 20), ["Omega", "L", "rho_z"], rho_x=2700,
+                             rho_z=1200, n_branches=7)
+    for name, column in (("Omega", "dOmega"), ("L", "dL"), ("rho_z", "drho-z")):
+        assert d[name].shape == (4, 7)
+        for k in range(7):
+            assert same(d[name][:, k], table[f"domega_{k + 1}_{column}"]), (name, k)
+
+
 def test_critical_lies_on_its_line_and_on_a_branch():
     c = perpgyro.critical([2])
     assert np.allclose(c["omega"], 2 * c["Omega"], rtol=1e-14)
@@ -317,6 +329,8 @@ def test_modes_whirl_as_rotordynamics_says():
     (["--omin", "-100", "--omax", "100", "--step", "0.5", "--base", "circular-plate"],
      {"base": "circular-plate"}),
     (["--omax", "900", "--step", "3", "--model", "parallel"], {"model": "parallel"}),
+    (["--omax", "200", "--step", "2", "--rho-x", "2700", "--rho-z", "2700"],
+     {"rho_x": 2700, "rho_z": 2700}),
 ])
 def test_crossings_equal_the_tools_report(cli, tmp_path, args, params):
     report = tmp_path / "crossings.csv"

@@ -110,15 +110,17 @@ def map(name, values, Omega=None, *, threads=0, client=None, chunk=1000, **param
     return result
 
 
-def sensitivity(Omega, names, *, threads=0, **params):
+def sensitivity(Omega, names, *, threads=0, n_branches=None, **params):
     """d omega_k / d p at every gyricity of ``Omega`` for each p of ``names`` (keywords, or
     "Omega" for the branch slope), in rad/s per unit of p (per degree for junction_angle):
-    {name: array (n, N)}, NaN where a root is multiple or unusable."""
+    {name: array (n, N)}, NaN where a root is multiple or unusable. With beams with mass
+    (rho_x, rho_z; the perpendicular model) the ``n_branches`` lowest (default 6), every
+    parameter but junction_angle, the densities included, as ``perpgyro sweep --sensitivity``."""
     if isinstance(names, str):
         names = [names]
     names = list(names)
     Omega = _gyricities(Omega)
-    d = _core.sensitivity(Omega, names, params, _threads(threads))
+    d = _core.sensitivity(Omega, names, params, _threads(threads), _n_branches(n_branches))
     return {n: d[:, :, i] for i, n in enumerate(names)}
 
 
@@ -144,19 +146,21 @@ def modes(Omega, *, n_branches=None, **params):
     return d
 
 
-def crossings(Omega=None, *, threads=0, **params):
+def crossings(Omega=None, *, threads=0, n_branches=None, **params):
     """Every local minimum of each gap omega_{k+1} - omega_k over the grid ``Omega`` (the
     points of ``grid(omin, omax, step)``; default ``grid()``), located to 1e-9 rad/s in Omega,
     as ``perpgyro sweep --crossings``: a dict of arrays lower_branch, upper_branch, Omega,
     Omega_error, gap, omega_lower, omega_upper, kind (avoided, crossing, at_end, not_located)
-    and status, one entry per minimum, in order of Omega."""
+    and status, one entry per minimum, in order of Omega. With beams with mass (rho_x, rho_z;
+    the perpendicular model) those of the ``n_branches`` lowest branches (default 6)."""
     Omega = _gyricities(Omega)
     n = len(Omega)
     step = float(f"{(Omega[-1] - Omega[0]) / (n - 1):.12g}") if n > 1 else 1.0
     if n == 0 or not _np.array_equal(grid(Omega[0], Omega[-1], step), Omega):
         raise ValueError("crossings: Omega must be the points of a grid: "
                          "perpgyro.grid(omin, omax, step)")
-    d = _core.crossings(float(Omega[0]), float(Omega[-1]), step, params, _threads(threads))
+    d = _core.crossings(float(Omega[0]), float(Omega[-1]), step, params, _threads(threads),
+                        _n_branches(n_branches))
     d["kind"] = _np.asarray(d["kind"], dtype=object)
     return d
 

@@ -29,9 +29,8 @@ class Refiner {
  public:
   /// nullopt-like: `active()` is false when neither --refine nor --crossings was given.
   /// `branches`: how many the sweep's rows carry (the solver's).
-  Refiner(const Settings& s, int branches) {
+  Refiner(const Settings& s, int branches) : units_(s.units) {
     const auto& vm = s.values;
-    units_ = s.units;
     const bool to_file = vm.count("crossings") > 0;
     if (!to_file && !(vm.count("refine") && vm["refine"].as<bool>())) return;
     if (to_file) {

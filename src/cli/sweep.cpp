@@ -407,10 +407,28 @@ int run_sweep(const Settings& s) {
 
 int run_compare(const Settings& s) {
   if (s.values.count("bases")) return run_compare_bases(s, s.values["bases"].as<std::string>());
-  if (!s.params.massless_beams())
-    throw UsageError("--rho-x and --rho-z: compare's parallel gyroscope has massless beams only "
-                     "so far; with beams with mass give --bases (the perpendicular gyroscope on "
-                     "several bases)");
+  if (!s.params.massless_beams()) {
+    // docs/equations.md §26.11: the parallel gyroscope has no Z-beam, so no Z-beam density
+    Parameters<double> x_beam = s.params;
+    x_beam.rho_z = 0;
+    std::optional<MassiveBranches<double>> perpendicular, parallel;
+    try {
+      perpendicular.emplace(s.params, default_massive_branches, SolverOptions{},
+                            Model::perpendicular);
+      parallel.emplace(x_beam, default_massive_branches_of(Model::parallel), SolverOptions{},
+                       Model::parallel);
+    } catch (const ParameterError& e) {
+      throw UsageError(option_message(e));
+    }
+    const std::vector<Family> families = {
+        {"perpendicular", perpendicular->branches(), true},
+        {"parallel", parallel->branches(), false}};
+    const std::string title = "Perpendicular (dashed, " + length_text(s) +
+                              ") and parallel (solid) gyroscopes, beams of " +
+                              shortest(s.params.rho_x) + " and " + shortest(s.params.rho_z) +
+                              " kg/m³, " + base_text(s);
+    return run_families(s, "compare", families, title, nullptr, *perpendicular, *parallel);
+  }
   const std::vector<Family> families = {{"perpendicular", Solver<double>::branches, true},
                                         {"parallel", ParallelSolver<double>::branches, false}};
   const std::string title = "Perpendicular (dashed, " + length_text(s) +

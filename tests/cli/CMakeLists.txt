@@ -250,7 +250,7 @@ cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams 
         map --vary rho-x --from 0 --to 2700 --count 2 --n-branches 8 --omax 0)
 cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
         map --vary L --from 0.1 --to 0.5 --n-branches 7)
-cli_bad(rho_compare "compare's parallel gyroscope has massless beams only so far" compare --rho-z 1)
+cli_bad(rho_compare_negative "--rho-z (Z-beam density [kg/m^3]) must be >= 0" compare --rho-z -1)
 cli_bad(rho_plate_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes', 'asymptotes' and 'compare --bases' only so far"
         plate --branch 1 --rho-z 1)
 cli_bad(rho_modes_plot "with beams with mass (--rho-x, --rho-z) modes gives the tip's motion only"

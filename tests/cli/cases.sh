@@ -1477,6 +1477,13 @@ import sys
 lo, mid, hi = (float(x) for x in open(sys.argv[1]))
 assert mid < lo and mid < hi, (lo, mid, hi)
 PY
+  # compare with mass: the perpendicular and parallel gyroscopes' columns are their sweeps',
+  # byte for byte (the parallel one without a Z-beam, so without its density)
+  "$bin" compare --omax 300 --step 3 --rho-x 2700 --rho-z 7800 > cm.csv
+  "$bin" sweep --omax 300 --step 3 --rho-x 2700 --rho-z 7800 | cut -d, -f2-7 > cm_perp.csv
+  "$bin" sweep --omax 300 --step 3 --rho-x 2700 --model parallel | cut -d, -f2-6 > cm_par.csv
+  cut -d, -f2-7 cm.csv | tail -n +2 | cmp -s - <(tail -n +2 cm_perp.csv) || fail "compare with mass: perpendicular"
+  cut -d, -f8-12 cm.csv | tail -n +2 | cmp -s - <(tail -n +2 cm_par.csv) || fail "compare with mass: parallel"
   # Omega = 0, Table 1: mass lowers every frequency (Rayleigh's quotient); a vanishing density
   # gives the massless branches back
   "$bin" sweep --omax 400 --step 100 > m0.csv

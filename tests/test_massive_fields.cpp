@@ -129,7 +129,8 @@ TEST_CASE("member field: end values, end forces by the dynamic stiffness, the me
       for (const Check& c : checks) {
         INFO("relation " << i++);
         const double size = std::max(std::abs(c.lhs.value), std::abs(c.rhs));
-        if (size > 0) worst_ode = std::max(worst_ode, std::abs(c.lhs.value - c.rhs) / size);
+        if (size > 1e9 * c.lhs.floor)  // far above the rounding floor: the truncation error
+          worst_ode = std::max(worst_ode, std::abs(c.lhs.value - c.rhs) / size);
         REQUIRE(std::abs(c.lhs.value - c.rhs) <= 1e-7 * size + c.lhs.floor);
       }
     }
@@ -189,7 +190,10 @@ TEST_CASE("massive modes: the massless mode shapes return as rho -> 0", "[massiv
           // largest value along the massless frame, so that the components a plane's
           // decoupling makes zero are measured against the mode's size, not their own
           std::vector<double> xs, zs;
-          for (int j = 0; j <= 8; ++j) xs.push_back(-p.H * (1 - j / 8.0)), zs.push_back(p.L * j / 8.0);
+          for (int j = 0; j <= 8; ++j) {
+            xs.push_back(-p.H * (1 - j / 8.0));
+            zs.push_back(p.L * j / 8.0);
+          }
           double scale[4] = {0, 0, 0, 0};  // translation, rotation, force, moment
           for (int j = 0; j <= 8; ++j) {
             const CVector6<double> qx = x_beam_kinematics(e.x_beam, xs[j]);
@@ -297,7 +301,8 @@ TEST_CASE("massive modes: loads balance at the junction, the base and the spinne
       // the size of the forces and moments along the frame: the scale of each balance
       double Fs = 0, Ms = 0;
       for (int j = 0; j <= 16; ++j) {
-        const CVector6<double> a = m.x_resultants(-p.H * j / 16.0), b = m.z_resultants(p.L * j / 16.0);
+        const CVector6<double> a = m.x_resultants(-p.H * j / 16.0);
+        const CVector6<double> b = m.z_resultants(p.L * j / 16.0);
         Fs = std::max({Fs, max_abs(a, 0, 3), max_abs(b, 0, 3)});
         Ms = std::max({Ms, max_abs(a, 3, 3), max_abs(b, 3, 3)});
       }

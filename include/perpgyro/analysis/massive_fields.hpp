@@ -198,7 +198,8 @@ struct MassiveMode {
 
  private:
   static CVector6<T> turn(const Eigen::Matrix<T, 3, 3>& R, const CVector6<W>& q) {
-    const Eigen::Matrix<std::complex<W>, 3, 3> Rc = R.template cast<W>().template cast<std::complex<W>>();
+    using CW = std::complex<W>;
+    const Eigen::Matrix<CW, 3, 3> Rc = R.template cast<W>().template cast<CW>();
     CVector6<W> out;
     out << Rc * q.template head<3>(), Rc * q.template tail<3>();
     return out.template cast<C>();
@@ -239,7 +240,8 @@ MassiveMode<T> massive_mode(const MassiveSolver<T>& solver, T omega, T gyricity,
   Eigen::Matrix<CW, 6, 1> d = t.tip.template cast<CW>();
   {
     // One step of inverse iteration on P(ω) in the work precision: the double null vector's
-    // rounding, relative to ‖P‖, is large against the loads of a slow mode (docs §26.9).
+    // rounding, relative to ‖P‖, is large against the loads of a slow mode
+    // (docs/equations.md §26.9).
     const Matrix6<CW> P =
         dynamic_stiffness(frame.state(w).D_tip, frame.parameters(), w, W(gyricity));
     // (partial pivoting: a full-pivoting LU would drop the near-null pivot as rank loss)
@@ -248,8 +250,9 @@ MassiveMode<T> massive_mode(const MassiveSolver<T>& solver, T omega, T gyricity,
     y.cwiseAbs().maxCoeff(&j);
     if (y.allFinite() && std::abs(y(j)) > 0) d = y * (d(j) / y(j));
   }
-  // The tip in global components, then the interior: D_ii x_i = −D_it x_t (docs §26.9), the
-  // real matrix applied to the real and imaginary parts, with one refinement step.
+  // The tip in global components, then the interior: D_ii x_i = −D_it x_t
+  // (docs/equations.md §26.9), the real matrix applied to the real and imaginary parts, with
+  // one refinement step.
   const Eigen::Matrix<W, 18, 18> K = frame.assembled(w);
   const Eigen::Matrix<CW, 3, 3> Tn = lay.turned.template cast<CW>();
   Eigen::Matrix<CW, 18, 1> x;

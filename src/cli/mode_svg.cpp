@@ -39,8 +39,21 @@ std::array<double, 2> project(double x, double y, double z) {
 
 }  // namespace
 
-std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double>>& modes,
-                      const std::string& title, const std::string& desc, Units units) {
+namespace {
+
+// The beams' kinematics at x (X-beam, global) and ζ (Z-beam, tip frame), for either kind of mode.
+CVector6<double> x_beam_at(const Mode<double>& m, double x) {
+  return x_beam_kinematics(m.x_beam, x);
+}
+CVector6<double> z_beam_at(const Mode<double>& m, double z) { return m.z_beam.kinematics(z); }
+CVector6<double> x_beam_at(const MassiveMode<double>& m, double x) { return m.x_kinematics(x); }
+CVector6<double> z_beam_at(const MassiveMode<double>& m, double z) { return m.z_kinematics(z); }
+
+// `n` + 1 points along each beam: the massless fields are cubics, a massive mode may have
+// several half-waves along a beam.
+template <class ModeT>
+std::string draw_modes(const Parameters<double>& p, const std::vector<ModeT>& modes,
+                       const std::string& title, const std::string& desc, Units units, int n) {
   const int cols = std::min<int>(3, static_cast<int>(modes.size()));
   const int rows = (static_cast<int>(modes.size()) + cols - 1) / cols;
   // the key's lines (11 units high) and the title (15) must fit: a conservative 0.62 em per
@@ -66,9 +79,8 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
   };
   const double top = std::max(0.0, p.L * e3[0]), right = p.L * e3[2];
   const double size = std::max(p.H + top, right);
-  const int n = 24;
   for (std::size_t k = 0; k < modes.size(); ++k) {
-    const Mode<double>& m = modes[k];
+    const ModeT& m = modes[k];
     const std::size_t row = k / cols, column = k % cols;
     const double ox = x0 + static_cast<double>(column) * pw;
     const double oy = 40 + static_cast<double>(row) * ph;
@@ -99,8 +111,8 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
       const double ph = 2 * pi * j / 36;
       double big = 0;
       for (int i = 0; i <= n; ++i) {
-        const auto qx = x_beam_kinematics(m.x_beam, -p.H * (1 - double(i) / n));
-        const auto qz = m.z_beam.kinematics(p.L * i / n);
+        const auto qx = x_beam_at(m, -p.H * (1 - double(i) / n));
+        const auto qz = z_beam_at(m, p.L * i / n);
         for (int d = 0; d < 3; ++d)
           big = std::max({big, std::abs(std::real(qx(d) * std::polar(1.0, ph))),
                           std::abs(std::real(qz(d) * std::polar(1.0, ph)))});
@@ -113,8 +125,8 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
     std::vector<std::array<double, 2>> xb, zb, orbit;
     for (int i = 0; i <= n; ++i) {
       const double x = -p.H * (1 - double(i) / n), z = p.L * i / n;
-      const auto qx = x_beam_kinematics(m.x_beam, x);
-      const auto qz = m.z_beam.kinematics(z);
+      const auto qx = x_beam_at(m, x);
+      const auto qz = z_beam_at(m, z);
       xb.push_back(page(x + g * std::real(qx(0) * e), g * std::real(qx(1) * e), g * std::real(qx(2) * e)));
       zb.push_back(page(z * e3[0] + g * global(qz.data(), e, 0), g * global(qz.data(), e, 1),
                         z * e3[2] + g * global(qz.data(), e, 2)));
@@ -148,6 +160,18 @@ std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double
   s += text(12, ly, key[0], " font-size=\"11\"");
   s += text(12, ly + 14, key[1], " font-size=\"11\"");
   return s + svg::close_document();
+}
+
+}  // namespace
+
+std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double>>& modes,
+                      const std::string& title, const std::string& desc, Units units) {
+  return draw_modes(p, modes, title, desc, units, 24);
+}
+
+std::string modes_svg(const Parameters<double>& p, const std::vector<MassiveMode<double>>& modes,
+                      const std::string& title, const std::string& desc, Units units) {
+  return draw_modes(p, modes, title, desc, units, 96);
 }
 
 namespace {

@@ -2,6 +2,7 @@
 // the plate's deflection as colour maps over a sequence of phases.
 #pragma once
 
+#include <perpgyro/analysis/massive_fields.hpp>
 #include <perpgyro/plate/field.hpp>
 #include <string>
 #include <vector>
@@ -14,6 +15,10 @@ namespace perpgyro::cli {
 /// orbit with an arrow for its sense, and a caption with ω and the whirl.
 /// `units`: the unit of ω in the captions.
 std::string modes_svg(const Parameters<double>& p, const std::vector<Mode<double>>& modes,
+                      const std::string& title, const std::string& desc,
+                      Units units = Units::rad_s);
+/// The same for beams with mass, from their exact fields (docs/equations.md §26.9).
+std::string modes_svg(const Parameters<double>& p, const std::vector<MassiveMode<double>>& modes,
                       const std::string& title, const std::string& desc,
                       Units units = Units::rad_s);
 

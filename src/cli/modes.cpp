@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 #include <perpgyro/plate/field.hpp>
-#include <perpgyro/analysis/massive_modes.hpp>
+#include <perpgyro/analysis/massive_fields.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 
 #include "commands.hpp"
@@ -20,6 +20,8 @@ namespace perpgyro::cli {
 
 namespace po = boost::program_options;
 
+std::string angle_text(const Parameters<double>& p);
+
 namespace {
 
 po::options_description mode_options(bool plate) {
@@ -27,13 +29,13 @@ po::options_description mode_options(bool plate) {
   o.add_options()("Omega", po::value<std::string>()->value_name("N"),
                   "gyricity Omega [rad/s], any finite value (required)")(
       "branch", po::value<std::string>()->value_name("K"),
-      plate ? "branch 1..6 whose plate field to draw (required)"
+      plate ? "branch whose plate field to draw, 1..6 (1..200 with beams with mass) (required)"
             : "only branch K, 1..6 (1..5 for --model parallel, 1..N with --n-branches N; "
               "default: all)");
   if (!plate)
     o.add_options()("n-branches", po::value<std::string>()->value_name("N"),
                     "with beams with mass (--rho-x, --rho-z): the modes of the N lowest "
-                    "branches, 1..200 (default 6), the tip's motion only");
+                    "branches, 1..200 (default 6)");
   if (plate)
     o.add_options()("frames", po::value<std::string>()->value_name("F")->default_value("12"),
                     "phases drawn over one period, 1..48")(
@@ -114,26 +116,89 @@ int run_tip_modes(const Settings& s, double Om, int only, const SolverT& solver,
   return write_tip_modes(s, only, tip_modes(solver).modes(solver.solve(Om)), dofs);
 }
 
-// Beams with mass: the N lowest roots' tip modes (docs/equations.md §26.8), tip columns only.
+// --show-branches against --branch and the number of branches there are.
+void check_shown(const Settings& s, int only, int branches) {
+  if (s.style.branches.empty()) return;
+  if (only != 0) throw UsageError("--show-branches and --branch exclude each other");
+  if (s.style.branches.back() > branches)
+    throw UsageError("--show-branches: there is no branch " +
+                     std::to_string(s.style.branches.back()) + " (the modes are 1-" +
+                     std::to_string(branches) + ")");
+}
+
+// The perpendicular model's modes, massless or with mass: one row each with the tip, the
+// junction and the base, and the drawing of the chosen ones.
+template <class ModeT>
+int write_frame_modes(const Settings& s, double Om, int only, const std::vector<ModeT>& all,
+                      CommandOutputs& files, const std::string& beams) {
+  std::vector<ModeT> chosen;
+  for (const ModeT& m : all)
+    if (only == 0 || m.branch == only) chosen.push_back(m);
+
+  static const char* dofs[] = {"u", "v", "w", "thx", "thy", "thz"};
+  std::string out = "branch,omega" + std::string(units_suffix(s.units)) +
+                    ",whirl,ellipticity,residual,status,sense,junction_whirl,"
+                    "junction_ellipticity,axis_whirl,axis_ellipticity";
+  for (const char* d : dofs) out += std::string(",tip_") + d + "_re,tip_" + d + "_im";
+  for (const char* d : dofs) out += std::string(",junction_") + d + "_re,junction_" + d + "_im";
+  out += ",base_Up_re,base_Up_im,base_phiy_re,base_phiy_im,base_phiz_re,base_phiz_im\n";
+  bool bad = false;
+  for (const ModeT& m : chosen) {
+    const bool has = std::isfinite(std::abs(m.junction(0)));
+    bad |= !usable(m.status) || !has;
+    append_head(out, m, has, s.units);
+    out += std::string(to_string(has ? m.junction_whirl : Whirl::undetermined)) + ',';
+    append_number(out, has ? m.junction_orbit.ellipticity : NAN);
+    out += std::string(",") + to_string(has ? m.axis_whirl : Whirl::undetermined) + ',';
+    append_number(out, has ? m.axis_orbit.ellipticity : NAN);
+    for (int i = 0; i < 6; ++i) add_complex(out, m.tip(i));
+    for (int i = 0; i < 6; ++i) add_complex(out, m.junction(i));
+    add_complex(out, m.U_p);
+    add_complex(out, m.phi_y);
+    add_complex(out, m.phi_z);
+    out += '\n';
+  }
+  files.table->write(out);
+  std::string drawing;
+  if (files.plot) {
+    char t[240];
+    std::snprintf(t, sizeof t,
+                  "Modes of the perpendicular gyroscope, \u03a9 = %g %s, %s base%s%s%s",
+                  in_units(Om, s.units), units_label(s.units), to_string(s.params.base),
+                  plate_outline(s.params).c_str(), angle_text(s.params).c_str(), beams.c_str());
+    std::vector<ModeT> drawn;  // --show-branches: some of them
+    for (const ModeT& m : chosen)
+      if (s.style.branches.empty() ||
+          std::binary_search(s.style.branches.begin(), s.style.branches.end(), m.branch))
+        drawn.push_back(m);
+    drawing = modes_svg(s.params, drawn, s.style.title.value_or(t), provenance(s, "modes"),
+                        s.units);
+  }
+  files.commit(drawing);
+  return bad ? exit_incomplete : exit_ok;
+}
+
+// ", ρx = 2700, ρz = 900 kg/m³" in a title: the beams' densities.
+std::string beams_text(const Parameters<double>& p) {
+  return ", \u03c1x = " + shortest(p.rho_x) + ", \u03c1z = " + shortest(p.rho_z) + " kg/m\u00b3";
+}
+
+// Beams with mass: the N lowest roots' modes along the beams (docs/equations.md §26.9).
 int run_massive_modes(const Settings& s, double Om) {
   check_massive_model(s);
-  if (!s.plot.empty())
-    throw UsageError("--plot draws the massless beams' fields; with beams with mass (--rho-x, "
-                     "--rho-z) modes gives the tip's motion only: give -o FILE or nothing");
   const int shown = branch_request(s);
   const int n = shown > 0 ? shown : default_massive_branches;
   const int only = s.values.count("branch") ? integer_of(s, "branch", 1, n, "branch") : 0;
-  std::vector<TipMode<double, 6>> all;
+  check_shown(s, only, n);
+  CommandOutputs files(s.output, s.plot);
+  std::vector<MassiveMode<double>> all;
   try {
     const MassiveSolver<double> solver(s.params);
-    const MassiveSpectrum<double> sp = solver.solve(Om, n);
-    for (int k = 0; k < n; ++k)
-      all.push_back(massive_tip_mode(solver, sp.roots[k].omega, Om, k + 1, sp.roots[k].status));
+    all = massive_modes(solver, solver.solve(Om, n));
   } catch (const ParameterError& e) {
     throw UsageError(option_message(e));
   }
-  static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
-  return write_tip_modes(s, only, all, dofs);
+  return write_frame_modes(s, Om, only, all, files, beams_text(s.params));
 }
 
 }  // namespace
@@ -167,69 +232,23 @@ int run_modes(const Settings& s) {
     static const char* const dofs[6] = {"u", "v", "w", "thx", "thy", "thz"};
     return run_tip_modes(s, Om, only, ExCtbcSolver<double>(s.params), dofs);
   }
-  if (!s.style.branches.empty()) {
-    if (only != 0) throw UsageError("--show-branches and --branch exclude each other");
-    if (s.style.branches.back() > branches)
-      throw UsageError("--show-branches: there is no branch " +
-                       std::to_string(s.style.branches.back()) + " (the modes are 1-" +
-                       std::to_string(branches) + ")");
-  }
+  check_shown(s, only, branches);
   CommandOutputs files(s.output, s.plot);
 
   const Solver<double> solver(s.params);
   const ModeShapes<double> shapes(solver);
-  const auto all = shapes.modes(solver.solve(Om));
-  std::vector<Mode<double>> chosen;
-  for (const Mode<double>& m : all)
-    if (only == 0 || m.branch == only) chosen.push_back(m);
-
-  static const char* dofs[] = {"u", "v", "w", "thx", "thy", "thz"};
-  std::string out = "branch,omega" + std::string(units_suffix(s.units)) +
-                    ",whirl,ellipticity,residual,status,sense,junction_whirl,"
-                    "junction_ellipticity,axis_whirl,axis_ellipticity";
-  for (const char* d : dofs) out += std::string(",tip_") + d + "_re,tip_" + d + "_im";
-  for (const char* d : dofs) out += std::string(",junction_") + d + "_re,junction_" + d + "_im";
-  out += ",base_Up_re,base_Up_im,base_phiy_re,base_phiy_im,base_phiz_re,base_phiz_im\n";
-  bool bad = false;
-  for (const Mode<double>& m : chosen) {
-    const bool has = std::isfinite(std::abs(m.junction(0)));
-    bad |= !usable(m.status) || !has;
-    append_head(out, m, has, s.units);
-    out += std::string(to_string(has ? m.junction_whirl : Whirl::undetermined)) + ',';
-    append_number(out, has ? m.junction_orbit.ellipticity : NAN);
-    out += std::string(",") + to_string(has ? m.axis_whirl : Whirl::undetermined) + ',';
-    append_number(out, has ? m.axis_orbit.ellipticity : NAN);
-    for (int i = 0; i < 6; ++i) add_complex(out, m.tip(i));
-    for (int i = 0; i < 6; ++i) add_complex(out, m.junction(i));
-    add_complex(out, m.U_p);
-    add_complex(out, m.phi_y);
-    add_complex(out, m.phi_z);
-    out += '\n';
-  }
-  files.table->write(out);
-  std::string drawing;
-  if (files.plot) {
-    char t[160];
-    std::snprintf(t, sizeof t, "Modes of the perpendicular gyroscope, \u03a9 = %g %s, %s base%s%s",
-                  in_units(Om, s.units), units_label(s.units), to_string(s.params.base),
-                  plate_outline(s.params).c_str(), angle_text(s.params).c_str());
-    std::vector<Mode<double>> drawn;  // --show-branches: some of them
-    for (const Mode<double>& m : chosen)
-      if (s.style.branches.empty() ||
-          std::binary_search(s.style.branches.begin(), s.style.branches.end(), m.branch))
-        drawn.push_back(m);
-    drawing = modes_svg(s.params, drawn, s.style.title.value_or(t), provenance(s, "modes"),
-                        s.units);
-  }
-  files.commit(drawing);
-  return bad ? exit_incomplete : exit_ok;
+  const auto modes = shapes.modes(solver.solve(Om));
+  const std::vector<Mode<double>> all(modes.begin(), modes.end());
+  return write_frame_modes(s, Om, only, all, files, "");
 }
 
 int run_plate(const Settings& s) {
   check_plate_model(s);
   const double Om = gyricity_of(s);
   if (!s.values.count("branch")) throw UsageError("--branch (1..6) is required");
-  const int branch = integer_of(s, "branch", 1, 6, "branch");
+  const bool massive = !s.params.massless_beams();
+  if (massive) check_massive_model(s);
+  const int branch = integer_of(s, "branch", 1, massive ? max_massive_branches : 6, "branch");
   const int frames = integer_of(s, "frames", 1, 48, "phases drawn");
   if (s.params.base != BaseKind::circular_plate && s.params.base != BaseKind::log_plate)
     throw UsageError("--base " + std::string(to_string(s.params.base)) +
@@ -242,15 +261,36 @@ int run_plate(const Settings& s) {
     throw UsageError("nothing to do: give --plot FILE.svg and/or -o FILE.csv");
   CommandOutputs files(s.output, s.plot, true);  // no CSV without -o
 
-  const Solver<double> solver(s.params);
-  const ModeShapes<double> shapes(solver);
-  const Mode<double> m = shapes.modes(solver.solve(Om))[branch - 1];
-  if (!std::isfinite(std::abs(m.junction(0)))) {
+  // the plate is driven by the mode's base motion; with mass, the base node's of the frame
+  // (docs/equations.md §26.9)
+  Status status = Status::failed;
+  PlateField<double> f;
+  bool has = false;
+  if (massive) {
+    try {
+      const MassiveSolver<double> solver(s.params);
+      const MassiveSpectrum<double> sp = solver.solve(Om, branch);
+      const Root<double>& r = sp.roots[static_cast<std::size_t>(branch - 1)];
+      const MassiveMode<double> m = massive_mode(solver, r.omega, Om, branch, r.status);
+      status = m.status;
+      has = m.has_vector();
+      if (has) f = plate_field(s.params, m);
+    } catch (const ParameterError& e) {
+      throw UsageError(option_message(e));
+    }
+  } else {
+    const Solver<double> solver(s.params);
+    const ModeShapes<double> shapes(solver);
+    const Mode<double> m = shapes.modes(solver.solve(Om))[branch - 1];
+    status = m.status;
+    has = std::isfinite(std::abs(m.junction(0)));
+    if (has) f = plate_field(s.params, m);
+  }
+  if (!has) {
     std::cerr << "error: branch " << branch << " at Omega = " << shortest(Om)
-              << " has no single mode (status " << to_string(m.status) << ")\n";
+              << " has no single mode (status " << to_string(status) << ")\n";
     return exit_incomplete;
   }
-  const PlateField<double> f = plate_field(s.params, m);
   if (files.table) {
     std::string out = "r,theta,y,z,u_re,u_im\n";
     const int nr = 40, nt = 72;
@@ -269,9 +309,10 @@ int run_plate(const Settings& s) {
   }
   std::string drawing;
   if (files.plot) {
-    char t[200];
-    std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), \u03a9 = %g rad/s, %s base%s",
-                  branch, m.omega, Om, to_string(s.params.base), angle_text(s.params).c_str());
+    char t[260];
+    std::snprintf(t, sizeof t, "Plate under branch %d (%.5g rad/s), \u03a9 = %g rad/s, %s base%s%s",
+                  branch, f.omega, Om, to_string(s.params.base), angle_text(s.params).c_str(),
+                  massive ? beams_text(s.params).c_str() : "");
     const std::string title = s.style.title.value_or(t);
     const double angle = s.params.junction_angle;
     drawing = animate ? plate_animation_svg(f, frames, title, provenance(s, "plate"), angle)

@@ -915,12 +915,12 @@ std::optional<Settings> parse(Command command, const std::vector<std::string>& a
   // the density deep inside (model_system), so say so here, before anything is written
   if (!s.params.massless_beams() && command != Command::sweep && command != Command::map &&
       command != Command::compare && command != Command::critical && command != Command::modes &&
-      command != Command::params) {
+      command != Command::plate && command != Command::params) {
     const bool x = s.params.rho_x != 0;
     throw UsageError(std::string(x ? "--rho-x " : "--rho-z ") +
                      shortest(x ? s.params.rho_x : s.params.rho_z) +
-                     ": beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes' "
-                     "and 'compare --bases' only so far; '" + command_name(command) +
+                     ": beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes', "
+                     "'plate' and 'compare --bases' only so far; '" + command_name(command) +
                      "' solves massless beams (--rho-x and --rho-z 0)");
   }
   s.values = std::move(vm);

@@ -19,6 +19,7 @@
 #include <perpgyro/analysis/crossings.hpp>
 #include <perpgyro/analysis/sensitivity.hpp>
 #include <perpgyro/analysis/massive_critical.hpp>
+#include <perpgyro/analysis/massive_fields.hpp>
 #include <perpgyro/analysis/massive_modes.hpp>
 #include <perpgyro/analysis/tip_modes.hpp>
 #include <perpgyro/sweep.hpp>
@@ -594,32 +595,29 @@ py::dict modes(double gyricity, const py::dict& kw, int n_branches) {
   std::vector<std::complex<double>> junction, base;
   std::vector<double> junction_ellipticity;
   std::vector<std::string> junction_whirl;
-  const bool frame = s.model == Model::perpendicular && !massive;  // beam fields, any angle
+  const bool frame = s.model == Model::perpendicular;  // beam fields, any angle, any density
   int dofs = 0;
+  const auto add_frame = [&](const auto& m) {
+    const bool has = std::isfinite(std::abs(m.junction(0)));
+    c.add(m, has, 6);
+    junction_whirl.emplace_back(to_string(has ? m.junction_whirl : Whirl::undetermined));
+    junction_ellipticity.push_back(has ? m.junction_orbit.ellipticity : nan);
+    for (int i = 0; i < 6; ++i) junction.push_back(m.junction(i));
+    base.insert(base.end(), {m.U_p, m.phi_y, m.phi_z});
+  };
   {
     py::gil_scoped_release free;
-    if (massive) {  // the tip's motion (docs/equations.md §26.8)
+    if (massive) {  // along the beams with mass (docs/equations.md §26.9)
       const MassiveSolver<double> solver(s.params);
       const int n = n_branches > 0 ? n_branches : default_massive_branches;
-      const MassiveSpectrum<double> sp = solver.solve(gyricity, n);
       dofs = 6;
-      for (int k = 0; k < n; ++k) {
-        const TipMode<double, 6> m =
-            massive_tip_mode(solver, sp.roots[k].omega, gyricity, k + 1, sp.roots[k].status);
-        c.add(m, std::isfinite(std::abs(m.tip(0))), 6);
-      }
+      for (const MassiveMode<double>& m : massive_modes(solver, solver.solve(gyricity, n)))
+        add_frame(m);
     } else if (frame) {
       const Solver<double> solver(s.params);
       const ModeShapes<double> shapes(solver);
       dofs = 6;
-      for (const Mode<double>& m : shapes.modes(solver.solve(gyricity))) {
-        const bool has = std::isfinite(std::abs(m.junction(0)));
-        c.add(m, has, 6);
-        junction_whirl.emplace_back(to_string(has ? m.junction_whirl : Whirl::undetermined));
-        junction_ellipticity.push_back(has ? m.junction_orbit.ellipticity : nan);
-        for (int i = 0; i < 6; ++i) junction.push_back(m.junction(i));
-        base.insert(base.end(), {m.U_p, m.phi_y, m.phi_z});
-      }
+      for (const Mode<double>& m : shapes.modes(solver.solve(gyricity))) add_frame(m);
     } else {
       visit_model(s.model, [&](auto model) {
         using SolverT = ModelSolver<double, decltype(model)::value>;

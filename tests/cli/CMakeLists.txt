@@ -249,10 +249,12 @@ cli_bad(rho_map_massless_value "--vary rho-x = 0 (value 1 of 2): massless beams 
 cli_bad(n_branches_map_massless "--n-branches 7: massless beams have 6 branches"
         map --vary L --from 0.1 --to 0.5 --n-branches 7)
 cli_bad(rho_compare "compare's parallel gyroscope has massless beams only so far" compare --rho-z 1)
-cli_bad(rho_asymptotes_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes' and 'compare --bases' only so far"
+cli_bad(rho_asymptotes_text "beams with mass are solved by 'perpgyro sweep', 'map', 'critical', 'modes', 'plate' and 'compare --bases' only so far"
         asymptotes --rho-z 1)
-cli_bad(rho_modes_plot "with beams with mass (--rho-x, --rho-z) modes gives the tip's motion only"
-        modes --Omega 1 --rho-z 1 --plot m.svg)
+cli_bad(rho_modes_shown "--show-branches: there is no branch 7 (the modes are 1-6)"
+        modes --Omega 1 --rho-z 1 --show-branches 7 --plot m.svg)
+cli_bad(rho_modes_shown_branch "--show-branches and --branch exclude each other"
+        modes --Omega 1 --rho-z 1 --n-branches 8 --show-branches 7 --branch 2 --plot m.svg)
 cli_bad(n_branches_modes_massless "--n-branches is for beams with mass" modes --Omega 1 --n-branches 3)
 cli_bad(rho_critical_model "solved for --model perpendicular only so far, got 'ex-ctbc'"
         critical --orders 1 --rho-x 1 --model ex-ctbc)
@@ -261,7 +263,10 @@ cli_bad(n_branches_critical_massless "--n-branches is for beams with mass (--rho
 cli_bad(n_branches_critical_range "--n-branches (branches computed and written) must be an integer in [1, 200]"
         critical --orders 1 --rho-x 1 --n-branches 201)
 cli_bad(rho_asymptotes "'perpgyro asymptotes' solves massless beams" asymptotes --rho-x 1)
-cli_bad(rho_plate "'perpgyro plate' solves massless beams" plate --branch 1 --rho-x 1)
+cli_bad(rho_plate_branch "--branch (branch) must be an integer in [1, 200], got '201'"
+        plate --branch 201 --rho-x 1 --base circular-plate --Omega 1 -o p.csv)
+cli_bad(rho_plate_model "--model"
+        plate --branch 1 --rho-x 1 --base circular-plate --Omega 1 --model parallel -o p.csv)
 cli_bad(vary_rho_negative "--vary rho-x = -1 (value 1 of 2): --rho-x (X-beam density [kg/m^3]) must be >= 0"
         map --vary rho-x --from -1 --to 1 --count 2)
 cli_bad(sensitivity_rho "--sensitivity" sweep --sensitivity rho-x)
@@ -345,7 +350,7 @@ foreach(case sigint sigterm sigkill dev_full dev_full_stdout dev_full_all closed
 endforeach()
 
 # modes and plate; the command table; the same-file check
-foreach(case modes_csv plate_outputs sweep_whirl modes_models plate_animate help_command
+foreach(case modes_csv modes_mass plate_outputs sweep_whirl modes_models plate_animate help_command
              unknown_command same_file config_errors decimal_grid failed_roots_nan
              modes_match_sweep plot_formats inset)
   add_test(NAME cli.${case}

@@ -778,6 +778,81 @@ for c in caps:
 PY
 }
 
+case_modes_mass() {  # beams with mass: the massless modes as rho -> 0, the plot, the plate
+  # rho = 1e-6: every column of the massless modes (docs/equations.md §26.9); the library's
+  # tests measure 1e-8 of the mode's size, here 1e-6 of the row's largest entry (1)
+  "$bin" modes --Omega 300 --rho-x 1e-6 --rho-z 1e-6 --junction-angle 70 --base log-plate > ml.csv
+  "$bin" modes --Omega 300 --junction-angle 70 --base log-plate > m0.csv
+  python3 - ml.csv m0.csv <<'PY' || fail "modes with rho 1e-6 differ from the massless modes"
+import csv, sys
+a, b = (list(csv.DictReader(open(n))) for n in sys.argv[1:3])
+assert len(a) == len(b) == 6 and list(a[0]) == list(b[0])
+for ra, rb in zip(a, b):
+    for k in ra:
+        if k in ("branch", "status", "sense") or k.endswith("whirl"):
+            assert ra[k] == rb[k], (ra["branch"], k, ra[k], rb[k])
+        elif k != "residual":  # each route's own
+            assert abs(float(ra[k]) - float(rb[k])) < 1e-6, (ra["branch"], k, ra[k], rb[k])
+PY
+  # the plot: one panel per branch, captions the CSV's frequencies, the densities in the title
+  "$bin" modes --Omega 300 --rho-x 7800 --rho-z 7800 --n-branches 9 --plot mm.svg > mm.csv
+  "$bin" modes --Omega 300 --rho-x 7800 --rho-z 7800 --n-branches 9 --show-branches 2,8 \
+    --plot ms.svg -o ms.csv
+  cmp -s mm.csv ms.csv || fail "--show-branches changed the CSV"
+  python3 - mm.svg ms.svg mm.csv <<'PY' || fail "modes --plot with mass"
+import csv, re, sys, xml.dom.minidom
+rows = {r["branch"]: float(r["omega"]) for r in csv.DictReader(open(sys.argv[3]))}
+for name, want in ((sys.argv[1], [str(k) for k in range(1, 10)]), (sys.argv[2], ["2", "8"])):
+    doc = xml.dom.minidom.parse(name)
+    title = doc.getElementsByTagName("title")[0].firstChild.data
+    assert title.endswith("clamped base, \u03c1x = 7800, \u03c1z = 7800 kg/m\u00b3"), title
+    texts = [t.firstChild.data for t in doc.getElementsByTagName("text") if t.firstChild]
+    caps = [re.match(r"branch (\d+): (\S+) rad/s", t).groups() for t in texts
+            if re.match(r"branch \d+: ", t)]
+    assert [k for k, _ in caps] == want, caps
+    for k, w in caps:
+        assert abs(float(w) / rows[k] - 1) < 1e-5, (k, w, rows[k])
+    # the X-beam (blue) and the Z-beam (red) drawn from the fields: 97 points each
+    lines = [p for p in doc.getElementsByTagName("polyline")
+             if p.getAttribute("stroke") in ("#0072B2", "#D55E00")]
+    assert len(lines) == 2 * len(want), len(lines)
+    assert all(len(p.getAttribute("points").split()) == 97 for p in lines)
+PY
+  render mm.svg
+  # plate with mass: its field at the inclusion's rim is the rigid motion of the base that
+  # modes writes, u = U_p - a (phi_z cos t + phi_y sin t); and rho -> 0 gives the massless plate
+  "$bin" modes --Omega 300 --rho-x 7800 --rho-z 2000 --base circular-plate --branch 4 > pm.csv
+  "$bin" plate --Omega 300 --rho-x 7800 --rho-z 2000 --base circular-plate --branch 4 \
+    --plot pm.svg -o pf.csv
+  python3 - pm.csv pf.csv <<'PY' || fail "plate with mass against the modes' base motion"
+import cmath, csv, math, sys
+m = next(csv.DictReader(open(sys.argv[1])))
+z = lambda k: complex(float(m[k + "_re"]), float(m[k + "_im"]))
+Up, py, pz = z("base_Up"), z("base_phiy"), z("base_phiz")
+rim = [r for r in csv.DictReader(open(sys.argv[2])) if r["r"] == "0.02"]  # a_x = 0.02 m
+assert len(rim) == 72
+big = max(abs(Up), 0.02 * abs(py), 0.02 * abs(pz))
+for r in rim:
+    t = float(r["theta"])
+    want = Up - 0.02 * (pz * math.cos(t) + py * math.sin(t))
+    got = complex(float(r["u_re"]), float(r["u_im"]))
+    assert abs(got - want) < 1e-9 * big, (t, got, want)
+PY
+  grep -q "<title>Plate under branch 4 ([0-9.]* rad/s), Ω = 300 rad/s, circular-plate base, ρx = 7800, ρz = 2000 kg/m³</title>" pm.svg ||
+    fail "the plate plot's title with mass: $(grep -o '<title>[^<]*' pm.svg)"
+  "$bin" plate --Omega 300 --rho-x 1e-9 --rho-z 1e-9 --base circular-plate --branch 3 -o p1.csv
+  "$bin" plate --Omega 300 --base circular-plate --branch 3 -o p0.csv
+  python3 - p1.csv p0.csv <<'PY' || fail "plate with rho 1e-9 differs from the massless plate"
+import csv, sys
+a, b = (list(csv.DictReader(open(n))) for n in sys.argv[1:3])
+big = max(abs(float(r[k])) for r in b for k in ("u_re", "u_im"))
+assert len(a) == len(b)
+for ra, rb in zip(a, b):
+    for k in ("u_re", "u_im"):
+        assert abs(float(ra[k]) - float(rb[k])) < 1e-7 * big, (ra, rb)
+PY
+}
+
 case_plate_outputs() {  # the polar-grid CSV and the SVG, written atomically
   "$bin" plate --base circular-plate --Omega 400 --branch 3 --frames 6 --plot c.svg -o f.csv
   expect_eq "$(head -n 1 f.csv)" "r,theta,y,z,u_re,u_im" "header"
@@ -1443,11 +1518,10 @@ PY
   expect_eq "$(head -n 1 wh.csv | cut -d, -f11-)" \
     "whirl_1,whirl_2,whirl_3,whirl_4,whirl_5,whirl_6,whirl_7,whirl_8" "whirl columns with mass"
   expect_eq "$(tail -n 1 wh.csv | cut -d, -f11- | tr ',' '\n' | sort -u)" linear "whirl at rest"
-  # modes with mass: the tip's motion of the N lowest roots, on the sweep's roots, and the
-  # massless tip modes as rho -> 0
+  # modes with mass: the N lowest roots' modes, on the sweep's roots, and the massless modes'
+  # labels as rho -> 0 (modes_mass: their values and the fields' plot)
   "$bin" modes --Omega 300 --rho-x 2700 --rho-z 2700 --n-branches 8 > mm.csv
-  expect_eq "$(head -n 1 mm.csv | cut -d, -f1-9)" \
-    "branch,omega,whirl,ellipticity,residual,status,sense,axis_whirl,axis_ellipticity" "modes header"
+  expect_eq "$(head -n 1 mm.csv)" "$("$bin" modes --Omega 300 | head -n 1)" "modes header"
   expect_eq "$(tail -n +2 mm.csv | wc -l)" 8 "modes rows with mass"
   "$bin" sweep --rho-x 2700 --rho-z 2700 --n-branches 8 --omin 300 --omax 300 --whirl > ms.csv
   expect_eq "$(tail -n +2 mm.csv | cut -d, -f2 | tr '\n' ,)" "$(tail -n 1 ms.csv | cut -d, -f2-9)," \

@@ -258,11 +258,17 @@ def test_modes_with_mass_equal_the_tools_columns(cli):
     table = read_csv(cli("modes", "--Omega", "250", "--rho-x", "2700", "--rho-z", "900",
                          "--n-branches", "9").stdout)
     m = perpgyro.modes(250.0, rho_x=2700, rho_z=900, n_branches=9)
-    assert len(m["branch"]) == 9 and "junction" not in m
-    for key in ("branch", "omega", "ellipticity", "residual", "sense", "axis_ellipticity"):
+    assert len(m["branch"]) == 9
+    for key in ("branch", "omega", "ellipticity", "residual", "sense", "axis_ellipticity",
+                "junction_ellipticity"):
         assert same(m[key], table[key]), key
     assert list(m["whirl"]) == list(table["whirl"])
+    assert list(m["junction_whirl"]) == list(table["junction_whirl"])
     assert same(m["tip"][:, 0].real, table["tip_u_re"])
+    assert same(m["junction"][:, 4].imag, table["junction_thy_im"])
+    assert same(m["base"][:, 0].real, table["base_Up_re"])
+    # scaled as the massless modes: the largest junction amplitude is 1
+    assert np.allclose(np.abs(m["junction"]).max(axis=1), 1, rtol=1e-14)
 
 
 def test_modes_whirl_as_rotordynamics_says():

@@ -127,10 +127,11 @@ def modes(Omega, *, n_branches=None, **params):
     a dict of per-branch arrays: branch, omega, whirl (forward, backward, linear, undetermined:
     the tip orbit's sense relative to the spin), ellipticity, residual, status, sense,
     axis_whirl, axis_ellipticity, and tip (branches, dofs) complex amplitudes of the tip DOFs
-    named by ``dofs`` (the largest real and 1). On the perpendicular model (massless beams, any
-    junction angle) also junction_whirl, junction_ellipticity, junction (branches, 6) and base
-    (branches, 3: U_p, phi_y, phi_z). With beams with mass (rho_x, rho_z) the tip's motion of
-    the ``n_branches`` lowest branches (1..200, default 6), as ``perpgyro modes --n-branches``.
+    named by ``dofs`` (the largest real and 1). On the perpendicular model (any junction angle,
+    massless or with mass) also junction_whirl, junction_ellipticity, junction (branches, 6;
+    then the largest junction amplitude is 1) and base (branches, 3: U_p, phi_y, phi_z). With
+    beams with mass (rho_x, rho_z) the ``n_branches`` lowest branches (1..200, default 6), as
+    ``perpgyro modes --n-branches``.
     A branch without a single mode (a multiple or unusable root) has NaN amplitudes and whirl
     undetermined."""
     if isinstance(Omega, bool) or _np.ndim(Omega) != 0:

@@ -31,16 +31,14 @@ class MemberField {
   using Ends = Eigen::Matrix<C, 12, 1>;
 
   MemberField() = default;
-  MemberField(const Member<T>& m, T omega, const Ends& ends) : m_(m) {
-    using std::sqrt;
-    const T l = m.length;
-    axial_ = Rod{omega * sqrt(m.rhoA / m.section.EA), l, ends(0), ends(6)};
-    torsion_ = Rod{omega * sqrt(m.rhoJ / m.section.GJ), l, ends(3), ends(9)};
-    const T lambda = detail::bending_lambda(m, omega);
-    // x'-y': rotation θz' = +v'; x'-z': rotation θy' = −w' (model/member.hpp)
-    bend_y_ = Bending(lambda, l, ends(1), ends(5), ends(7), ends(11));
-    bend_z_ = Bending(lambda, l, ends(2), -ends(4), ends(8), -ends(10));
-  }
+  // x'-y': rotation θz' = +v'; x'-z': rotation θy' = −w' (model/member.hpp)
+  MemberField(const Member<T>& m, T omega, const Ends& ends)
+      : m_(m),
+        axial_{omega * root(m.rhoA / m.section.EA), m.length, ends(0), ends(6)},
+        torsion_{omega * root(m.rhoJ / m.section.GJ), m.length, ends(3), ends(9)},
+        bend_y_(detail::bending_lambda(m, omega), m.length, ends(1), ends(5), ends(7), ends(11)),
+        bend_z_(detail::bending_lambda(m, omega), m.length, ends(2), -ends(4), ends(8),
+                -ends(10)) {}
 
   const Member<T>& member() const noexcept { return m_; }
 
@@ -144,6 +142,11 @@ class MemberField {
     T lambda_ = 0, l_ = 1;
     Eigen::Matrix<C, 4, 1> c_ = Eigen::Matrix<C, 4, 1>::Zero();
   };
+
+  static T root(T x) {
+    using std::sqrt;
+    return sqrt(x);
+  }
 
   Member<T> m_;
   Rod axial_, torsion_;

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include <perpgyro/analysis/massive_fields.hpp>
 #include <perpgyro/analysis/modes.hpp>
@@ -261,10 +263,10 @@ TEST_CASE("massive modes: the massless mode shapes return as rho -> 0", "[massiv
 
 TEST_CASE("massive modes: loads balance at the junction, the base and the spinner",
           "[massive_fields]") {
-  // random sets, densities and junction angles on clamped and plate bases; the first ten
+  // random sets, densities and junction angles on clamped and plate bases; the first 30
   // branches, beams' own modes among them
   std::mt19937_64 g(26);
-  double worst = 0;
+  double worst = 0, worst_tip = 0;
   int sets = 0;
   while (sets < 9) {
     const BaseKind base = perpgyro_test::closed_form_bases[sets % 3];
@@ -281,7 +283,7 @@ TEST_CASE("massive modes: loads balance at the junction, the base and the spinne
     const MassiveSolver<double> solver(p);
     const BaseSprings<double> springs = base_springs(p);
     const double Om = log_uniform(g, 1, 3000);
-    const auto modes = massive_modes(solver, solver.solve(Om, 10));
+    const auto modes = massive_modes(solver, solver.solve(Om, 30));
     for (const MassiveMode<double>& m : modes) {
       INFO(to_string(base) << " set " << sets << " angle " << p.junction_angle << " branch "
                            << m.branch << " omega " << m.omega);
@@ -306,17 +308,36 @@ TEST_CASE("massive modes: loads balance at the junction, the base and the spinne
         Fs = std::max({Fs, max_abs(a, 0, 3), max_abs(b, 0, 3)});
         Ms = std::max({Ms, max_abs(a, 3, 3), max_abs(b, 3, 3)});
       }
-      const auto balance = [&](const CVector6<double>& r) {
-        const double e = std::max(max_abs(r, 0, 3) / Fs, max_abs(r, 3, 3) / Ms);
+      const auto relative = [&](const CVector6<double>& r) {
+        return std::max(max_abs(r, 0, 3) / Fs, max_abs(r, 3, 3) / Ms);
+      };
+      const auto balance = [&](const CVector6<double>& r) {  // junction and base
+        const double e = relative(r);
         worst = std::max(worst, e);
         return e;
       };
       // (d) junction: the X-beam's end load equals the Z-beam's, both in the tip frame
       REQUIRE(balance(tipframe(m.x_resultants(0)) - m.z_resultants(0)) < 1e-8);
-      // the spinner: the Z-beam's tip load is the spinner's inertia, (ω²M − iωΩG) d
+      // the spinner: the Z-beam's tip load is the spinner's inertia, (ω²M − iωΩG) d, up to
+      // P(ω)d = λ d, λ the condensed pencil's eigenvalue nearest 0 (D_tip from the frame's
+      // condensation, §26.4): ω is a root only to rel_tol, and near a pole of D_tip (a high
+      // branch whose tip hardly moves) P changes fast with ω
       const Matrix6<std::complex<double>> inertia =
           dynamic_stiffness(Matrix6<double>::Zero().eval(), p, m.omega, Om);
-      REQUIRE(balance(m.z_resultants(p.L) + inertia * m.tip) < 1e-8);
+      using LD = long double;
+      const auto& frame = solver.frame();
+      const Matrix6<std::complex<LD>> P = dynamic_stiffness(
+          frame.state(LD(m.omega)).D_tip, frame.parameters(), LD(m.omega), LD(Om));
+      const double lambda = static_cast<double>(
+          Eigen::SelfAdjointEigenSolver<Matrix6<std::complex<LD>>>(P, Eigen::EigenvaluesOnly)
+              .eigenvalues()
+              .cwiseAbs()
+              .minCoeff());
+      const double allowed = 1e-8 + 2 * lambda * std::max(max_abs(m.tip, 0, 3) / Fs,
+                                                          max_abs(m.tip, 3, 3) / Ms);
+      const double tip_error = relative(m.z_resultants(p.L) + inertia * m.tip);
+      worst_tip = std::max(worst_tip, tip_error / allowed);
+      REQUIRE(tip_error < allowed);
       // the base: held DOFs do not move, the springs carry the rest (F_x = k_a U_p,
       // M_y = k_y θy, M_z = k_z θz on the beam's face at the base)
       const CVector6<double> rb = m.x_resultants(-p.H);
@@ -339,7 +360,9 @@ TEST_CASE("massive modes: loads balance at the junction, the base and the spinne
       }
     }
   }
-  WARN("largest relative imbalance: " << worst);
+  WARN("largest imbalance at the junction and base: " << worst
+                                       << "; the spinner's, relative to its bound: "
+                                       << worst_tip << " (bound 1e-8 + 2|lambda| |d|)");
 }
 
 TEST_CASE("massive modes: no usable root, no vector", "[massive_fields]") {

@@ -374,4 +374,9 @@ TEST_CASE("massive modes: no usable root, no vector", "[massive_fields]") {
   REQUIRE(std::isnan(m.U_p.real()));
   p.base = BaseKind::log_plate;
   REQUIRE_THROWS_AS(plate_field(p, m), ParameterError);
+  // the parallel gyroscope's frame has no Z-beam to carry the fields
+  Parameters<double> q;
+  q.rho_x = 2700;
+  const MassiveSolver<double> parallel(q, {}, Model::parallel);
+  REQUIRE_THROWS_AS(massive_mode(parallel, 100.0, 0.0), ParameterError);
 }

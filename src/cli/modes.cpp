@@ -185,7 +185,7 @@ std::string beams_text(const Parameters<double>& p) {
 
 // Beams with mass: the N lowest roots' modes along the beams (docs/equations.md §26.9).
 int run_massive_modes(const Settings& s, double Om) {
-  check_massive_model(s);
+  check_massive_model(s, false);
   const int shown = branch_request(s);
   const int n = shown > 0 ? shown : default_massive_branches;
   const int only = s.values.count("branch") ? integer_of(s, "branch", 1, n, "branch") : 0;
@@ -247,7 +247,7 @@ int run_plate(const Settings& s) {
   const double Om = gyricity_of(s);
   if (!s.values.count("branch")) throw UsageError("--branch (1..6) is required");
   const bool massive = !s.params.massless_beams();
-  if (massive) check_massive_model(s);
+  if (massive) check_massive_model(s, false);
   const int branch = integer_of(s, "branch", 1, massive ? max_massive_branches : 6, "branch");
   const int frames = integer_of(s, "frames", 1, 48, "phases drawn");
   if (s.params.base != BaseKind::circular_plate && s.params.base != BaseKind::log_plate)

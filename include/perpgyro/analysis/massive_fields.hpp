@@ -210,15 +210,18 @@ struct MassiveMode {
 };
 
 /// The mode at the root ω of gyricity Ω with its fields (docs/equations.md §26.9). A root not
-/// usable or multiple, or a tip without a vector, gives NaN amplitudes as Mode does.
+/// usable or multiple, or a tip without a vector, gives NaN amplitudes as Mode does. The
+/// perpendicular gyroscope's frame only (ParameterError for the parallel one's).
 template <class T>
 MassiveMode<T> massive_mode(const MassiveSolver<T>& solver, T omega, T gyricity, int branch = 0,
                             Status root_status = Status::ok) {
   using W = typename MassiveSolver<T>::work_type;
   using CW = std::complex<W>;
   using C = std::complex<T>;
-  const TipMode<T, 6> t = massive_tip_mode(solver, omega, gyricity, branch, root_status);
   const MassiveFrame<W>& frame = solver.frame();
+  if (frame.model() != Model::perpendicular)
+    throw ParameterError("model", "mode shapes with mass: the perpendicular gyroscope only");
+  const TipMode<T, 6> t = massive_tip_mode(solver, omega, gyricity, branch, root_status);
   const detail::FrameLayout<W>& lay = frame.layout();
   MassiveMode<T> m;
   m.branch = branch;

@@ -141,21 +141,16 @@ inline constexpr int tip_tilt[2] = {dof::theta_x, dof::theta_y};
 /// determinant changing sign at its simple roots.
 template <class W>
 FrameCount<W> locked_count(const MassiveFrame<W>& f, W omega) {
-  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
   const MassiveFrameState<W> st = f.state(omega);
   const Vector6<W> M = spinner_mass(f.parameters());
-  MatX A(4, 4);
+  Eigen::Matrix<W, 4, 4> A;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) A(i, j) = st.D_tip(tip_free[i], tip_free[j]);
   for (int i = 0; i < 4; ++i) A(i, i) -= omega * omega * M(tip_free[i]);
-  const auto es = linalg::self_adjoint<MatX>(A, Eigen::EigenvaluesOnly);
+  const HermitianLdl<W, 4> ldl(A);  // the inertia and determinant, as frame_count's (§26.5)
   FrameCount<W> r;
-  r.count = st.members + st.interior;
-  r.det = st.interior_det;
-  for (int i = 0; i < 4; ++i) {
-    r.count += es.eigenvalues()(i) < 0 ? 1 : 0;
-    r.det *= es.eigenvalues()(i);
-  }
+  r.count = st.members + st.interior + ldl.negatives();
+  r.det = st.interior_det * ldl.determinant();
   return r;
 }
 
@@ -201,27 +196,9 @@ std::vector<std::pair<W, Status>> locked_roots(const MassiveFrame<W>& f, int n, 
       k = static_cast<int>(out.size()) - 1;
       continue;
     }
-    W fa = locked_count(f, lo).det, fb = locked_count(f, hi).det;
-    int side = 0;
-    for (int it = 0; it < 200 && hi - lo > tol * hi; ++it) {
-      W x = (lo + hi) / 2;
-      if (it % 4 != 3 && std::isfinite(fa) && std::isfinite(fb) && (fa < 0) != (fb < 0)) {
-        const W s = hi - fb * (hi - lo) / (fb - fa);
-        if (s > lo && s < hi) x = s;
-      }
-      if (!(x > lo && x < hi)) break;
-      const FrameCount<W> e = locked_count(f, x);
-      seen[x] = e.count;
-      if (e.count >= k + 1) {
-        hi = x, fb = e.det;
-        if (side == 1) fa /= 2;
-        side = 1;
-      } else {
-        lo = x, fa = e.det;
-        if (side == -1) fb /= 2;
-        side = -1;
-      }
-    }
+    detail::certified_regula_falsi(
+        [&](W w) { return locked_count(f, w); }, [&](W w, int c) { seen[w] = c; }, k, lo, hi,
+        locked_count(f, lo).det, locked_count(f, hi).det, tol, 200);
     out.emplace_back((lo + hi) / 2, hi - lo <= tol * hi ? Status::ok : Status::not_converged);
   }
   return out;

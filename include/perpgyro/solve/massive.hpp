@@ -24,6 +24,49 @@ struct MassiveSpectrum {
   Status status = Status::failed;  ///< the worst status of the roots
 };
 
+namespace detail {
+
+/// Regula falsi (Illinois) on the determinant between (a, b], which holds the root numbered
+/// want + 1 alone, each new point placed by the count, so the bracket stays certified whatever
+/// the determinant does near a member's pole (docs/equations.md §26.6); every fourth step
+/// bisects unless the last four halved the bracket. Stops at b − a ≤ tol·b, adjacent numbers
+/// or max_iterations; returns the steps taken. `eval(ω)` returns a FrameCount; `seen(ω, count)`
+/// is told every count taken.
+template <class W, class Eval, class Seen>
+int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W& b, W fa, W fb,
+                           W tol, int max_iterations) {
+  int side = 0;
+  int it = 0;
+  W checkpoint = b - a;
+  for (; it < max_iterations && b - a > tol * b; ++it) {
+    bool bisect = false;
+    if (it > 0 && it % 4 == 0) {
+      bisect = b - a > checkpoint / 2;
+      checkpoint = b - a;
+    }
+    W x = (a + b) / 2;
+    if (!bisect && std::isfinite(fa) && std::isfinite(fb) && (fa < 0) != (fb < 0)) {
+      const W s = b - fb * (b - a) / (fb - fa);
+      if (s > a && s < b) x = s;
+    }
+    if (!(x > a && x < b)) break;  // adjacent numbers
+    const auto e = eval(x);
+    seen(x, e.count);
+    if (e.count >= want + 1) {
+      b = x, fb = e.det;
+      if (side == 1) fa /= 2;
+      side = 1;
+    } else {
+      a = x, fa = e.det;
+      if (side == -1) fb /= 2;
+      side = -1;
+    }
+  }
+  return it;
+}
+
+}  // namespace detail
+
 /// The roots at the last points of a sweep, for MassiveBranches::solve(Ω, c).
 template <class T>
 struct MassiveContinuation {
@@ -267,41 +310,12 @@ class MassiveSolver {
     return std::isfinite(static_cast<double>(s)) && s > 0 ? std::sqrt(s) / 4 : work_type(1);
   }
 
-  // Regula falsi (Illinois) on the determinant between (a, b], each new point placed by the
-  // count, so the bracket stays certified whatever the determinant does near a member's pole.
+  // The certified regula falsi in (a, b] (detail::certified_regula_falsi), then the root.
   template <class Eval>
   void polish(const Eval& eval, std::size_t k, W& a, W& b, W fa, W fb, W tol, Root<T>& r,
               int& evals) const {
-    const int want = static_cast<int>(k);
-    int side = 0;
-    int it = 0;
-    W checkpoint = b - a;
-    for (; it < options_.max_iterations && b - a > tol * b; ++it) {
-      // every fourth step: bisect unless the last four halved the bracket
-      bool bisect = false;
-      if (it > 0 && it % 4 == 0) {
-        bisect = b - a > checkpoint / 2;
-        checkpoint = b - a;
-      }
-      W x = (a + b) / 2;
-      if (!bisect && std::isfinite(fa) &&
-          std::isfinite(fb) && (fa < 0) != (fb < 0)) {
-        const W s = b - fb * (b - a) / (fb - fa);
-        if (s > a && s < b) x = s;
-      }
-      if (!(x > a && x < b)) break;  // adjacent numbers
-      const FrameCount<W> e = eval(x);
-      if (e.count >= want + 1) {
-        b = x, fb = e.det;
-        if (side == 1) fa /= 2;
-        side = 1;
-      } else {
-        a = x, fa = e.det;
-        if (side == -1) fb /= 2;
-        side = -1;
-      }
-    }
-    evals += it;
+    evals += detail::certified_regula_falsi(
+        eval, [](W, int) {}, static_cast<int>(k), a, b, fa, fb, tol, options_.max_iterations);
     r.omega = T((a + b) / 2);
     r.iterations = evals;
     r.multiplicity = 1;

@@ -1,11 +1,18 @@
 // The plate-stiffness solver (Trefftz/Michell series): appendix B's exact circle, convergence,
 // the published point-load coefficient of a clamped square, the 1/|ln a| tilt asymptote, the
-// mirror symmetries, and which tilt is stiffer on an elongated plate.
+// mirror symmetries, and which tilt is stiffer on an elongated plate; and what the springs'
+// error does to the roots (docs/equations.md §6.7).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <perpgyro/plate/stiffness.hpp>
+#include <perpgyro/solve/massive.hpp>
+#include <perpgyro/solve/model_solver.hpp>
+
+#include "random_parameters.hpp"
 
 using namespace perpgyro;
 
@@ -15,6 +22,13 @@ const double pi = 3.14159265358979323846;
 const double D = 70e9 * 0.01 * 0.01 * 0.01 / (12 * (1 - 0.3 * 0.3));  // Table 1
 
 double rel(double a, double b) { return std::abs(a / b - 1); }
+
+// The order at which the automatic plate solve of `p` settled.
+int plate_order(const Parameters<double>& p) {
+  return rectangular_plate_stiffness(p.plate_side_y(), p.plate_side_z(), p.a_x,
+                                     p.plate_rigidity())
+      .max_order;
+}
 
 }  // namespace
 
@@ -156,23 +170,124 @@ TEST_CASE("plate solver refuses an inclusion that does not fit", "[plate_stiffne
 
 TEST_CASE("an inclusion near the plate's edge: the status degrades, an ok spring stays right",
           "[plate_stiffness]") {
-  // the reference: the same series at order 200 (the default is 64), a second discretisation.
-  // Where the default solve says ok, it agrees to 1e-8; everywhere its error estimate covers
-  // the gap to the finer solve, so a flagged spring is never passed off as accurate.
-  for (double a : {0.9, 0.95, 0.98}) {
+  // the reference: the same series at 1.5 times the order the automatic solve settled on
+  // (64 at first, raised while the estimate exceeds 1e-8 and keeps falling), a second
+  // discretisation. Where the solve says ok, it agrees to 1e-8; everywhere ten times its error
+  // estimate covers the gap to the finer solve (down to 1e-9, where near the edge both solves
+  // stall), the margin the roots' statuses assume (docs/equations.md §6.7).
+  for (double a : {0.9, 0.95, 0.98, 0.995}) {
     const PlateStiffness<double> k = rectangular_plate_stiffness(2.0, 2.0, a, D);
     PlateStiffnessOptions fine;
-    fine.max_order = 200;
+    fine.max_order = std::min(400, 3 * k.max_order / 2);
     const PlateStiffness<double> f = rectangular_plate_stiffness(2.0, 2.0, a, D, fine);
-    INFO("a = " << a << " of the half-side 1, status " << to_string(k.status));
+    INFO("a = " << a << " of the half-side 1, order " << k.max_order << ", status "
+                << to_string(k.status));
     const double pairs[3][3] = {{k.k_axial, k.error_axial, f.k_axial},
                                 {k.k_tilt_y, k.error_tilt_y, f.k_tilt_y},
                                 {k.k_tilt_z, k.error_tilt_z, f.k_tilt_z}};
     for (const auto& p : pairs) {
       const double gap = std::abs(p[0] - p[2]);
-      CHECK(gap <= p[1]);
+      CHECK(gap <= std::max(10 * p[1], 1e-9 * p[2]));  // below 1e-9 both solves stall
       if (k.status == Status::ok) CHECK(gap <= 1e-8 * p[2]);
     }
-    if (a >= 0.95) CHECK(k.status != Status::ok);
+    if (a >= 0.95 && a <= 0.98) CHECK(k.max_order > 64);  // the order rose, and reached ok
+    if (a <= 0.98) CHECK(k.status == Status::ok);
+    if (a > 0.99) CHECK(k.status != Status::ok);
   }
+}
+
+namespace {
+
+// The springs of `p`'s plate from a solve at `order`: the reference of the tests below.
+BaseSprings<long double> springs_at_order(const Parameters<double>& p, int order) {
+  PlateStiffnessOptions fine;
+  fine.max_order = order;
+  const PlateStiffness<long double> k = rectangular_plate_stiffness<long double>(
+      p.plate_side_y(), p.plate_side_z(), p.a_x, p.plate_rigidity(), fine);
+  BaseSprings<long double> s;
+  s.clamped = false;
+  s.k_axial = k.k_axial, s.k_tilt_y = k.k_tilt_y, s.k_tilt_z = k.k_tilt_z;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("roots stand no better than their springs: a flagged plate flags every root",
+          "[plate_stiffness]") {
+  // Thin plates (h = 0.2 mm), so that the springs dominate the low branches: a square with the
+  // inclusion at 0.9 of the half-side (springs ok), the same springs with a tilt estimate set
+  // to 5e-8 by hand (ill_conditioned), a 1 x 2.5 rectangle at 0.9 of the short half-side (the
+  // centred series stalls near 1e-6 on it: failed) and a square at 0.995 (failed). Reference:
+  // the roots on springs solved at 1.5 times the order. An ok root must be within 1e-8 of it,
+  // an ill_conditioned one within 1e-6, and none better than the floor.
+  struct Case {
+    BaseKind base;
+    double frac, aspect, estimate;  // estimate: 0, or the tilt's relative estimate to set
+    Status floor;
+  };
+  for (const Case& c : {Case{BaseKind::square_plate, 0.9, 1, 0, Status::ok},
+                        Case{BaseKind::square_plate, 0.9, 1, 5e-8, Status::ill_conditioned},
+                        Case{BaseKind::rectangular_plate, 0.9, 2.5, 0, Status::failed},
+                        Case{BaseKind::square_plate, 0.995, 1, 0, Status::failed}}) {
+    Parameters<double> p;
+    p.base = c.base;
+    p.side_y = 2 * p.a_x / c.frac;
+    p.side_z = *p.side_y * c.aspect;
+    p.h = 2e-4;
+    BaseSprings<long double> springs = base_springs(detail::cast_parameters<long double>(p));
+    if (c.estimate > 0) springs.error_tilt_y = c.estimate * springs.k_tilt_y;
+    const Solver<double> solver(p, springs);
+    const Status floor = root_status_floor(springs);
+    INFO(to_string(c.base) << ", inclusion at " << c.frac << " of the half-side, springs "
+                           << to_string(springs.status) << ", floor " << to_string(floor));
+    CHECK(floor == c.floor);
+    const int order = std::min(400, 3 * plate_order(p) / 2);
+    const Solver<double> reference(p, springs_at_order(p, order));
+    for (double Om : {0.0, 100.0, 1e4}) {
+      const auto s = solver.solve(Om), r = reference.solve(Om);
+      for (int k = 0; k < 6; ++k) {
+        INFO("Omega " << Om << " branch " << k + 1 << " " << to_string(s.roots[k].status));
+        CHECK(worst(s.roots[k].status, floor) == s.roots[k].status);
+        if (usable(s.roots[k].status))
+          CHECK(rel(s.roots[k].omega, r.roots[k].omega) <=
+                (s.roots[k].status == Status::ok ? 1e-8 : 1e-6));
+      }
+      CHECK(worst(s.status, floor) == s.status);
+    }
+    if (c.estimate > 0) continue;  // the massive solver computes its own springs
+    // the massive solver stands on the same springs
+    Parameters<double> q = p;
+    q.rho_x = q.rho_z = 2700;
+    const auto m = MassiveSolver<double>(q).solve(100.0, 8);
+    CHECK(worst(m.status, floor) == m.status);
+    for (const Root<double>& root : m.roots) CHECK(worst(root.status, floor) == root.status);
+  }
+}
+TEST_CASE("a root moves by at most the springs' largest relative change (first order)",
+          "[plate_stiffness]") {
+  // docs/equations.md §6.7: |Δω|/ω ≤ r when every spring changes by at most the fraction r.
+  // Random sets on the circular plate, each spring scaled by its own factor in [1 − r, 1 + r].
+  std::mt19937_64 g(617);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double r = 1e-6;
+  double worst_ratio = 0;
+  for (int n = 0; n < 60; ++n) {
+    const Parameters<double> p = perpgyro_test::random_parameters(g, BaseKind::circular_plate);
+    const Solver<double> a(p);
+    BaseSprings<long double> s = a.springs();
+    s.k_axial *= 1 + r * u(g), s.k_tilt_y *= 1 + r * u(g), s.k_tilt_z *= 1 + r * u(g);
+    const Solver<double> b(p, s);
+    for (double Om : {0.0, 50.0, 5000.0}) {
+      const auto x = a.solve(Om), y = b.solve(Om);
+      for (int k = 0; k < 6; ++k) {
+        REQUIRE(x.roots[k].status == Status::ok);
+        REQUIRE(y.roots[k].status == Status::ok);
+        const double moved = rel(y.roots[k].omega, x.roots[k].omega);
+        worst_ratio = std::max(worst_ratio, moved / r);
+        CHECK(moved <= r * (1 + 1e-3) + 1e-11);
+      }
+    }
+  }
+  WARN("largest root change over the springs' largest relative change: " << worst_ratio);
+  CHECK(worst_ratio > 0.05);  // the springs do reach the roots: the bound is not vacuous
 }

@@ -41,6 +41,29 @@ BaseSprings<W> cast_springs(const BaseSprings<T>& s) {
 }
 }  // namespace detail
 
+/// The best status a root computed from springs `s` can carry (docs/equations.md §6.7): to
+/// first order a root moves by at most the springs' largest relative error. So springs
+/// estimated within 1e-8 (the plate solver's `ok`) leave the roots' statuses as they are,
+/// within 1e-7 make them at best ill_conditioned (ten times the estimate within its 1e-6, as
+/// a flagged estimate can fall short by a few times), and anything less (or a failed plate
+/// solve) failed. The closed-form springs are exact to
+/// rounding: ok.
+template <class T>
+Status root_status_floor(const BaseSprings<T>& s) {
+  if (s.clamped) return Status::ok;
+  if (s.status == Status::failed) return Status::failed;
+  using std::abs;
+  const T r[] = {s.error_axial / abs(s.k_axial), s.error_tilt_y / abs(s.k_tilt_y),
+                 s.error_tilt_z / abs(s.k_tilt_z)};
+  T worst_r = 0;
+  for (const T& x : r) {
+    if (!(x >= 0)) return Status::failed;  // NaN: no estimate
+    worst_r = x > worst_r ? x : worst_r;
+  }
+  if (worst_r < T(1e-8)) return Status::ok;
+  return worst_r <= T(1e-7) ? Status::ill_conditioned : Status::failed;
+}
+
 namespace detail {
 /// u = ln(R / a_x) > 0 to full relative accuracy (docs/equations.md §5.4): near a_x = R through
 /// the exact difference a_x − R, elsewhere through the ratio, whose logarithm is at least ln 2.

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -40,13 +41,14 @@ struct PlateStiffness {
   T k_tilt_y = 0;  ///< on the tilt about y, deflection ∝ z [N m/rad]
   T k_tilt_z = 0;  ///< on the tilt about z, deflection ∝ y [N m/rad]
   T error_axial = 0, error_tilt_y = 0, error_tilt_z = 0;  ///< |fine − coarse solve|, same units
-  Status status = Status::ok;  ///< ill_conditioned beyond 1e-8 relative, failed beyond 1e-3
+  Status status = Status::ok;  ///< estimates: ill_conditioned beyond 1e-8 relative, failed beyond 1e-3
   int max_order = 0;           ///< highest harmonic order of the (finer) solve
 };
 
 /// The discretisation: the highest harmonic order of the Michell series (0: automatic, 64 for a
-/// square, more for an elongated rectangle, 64 + 16 per unit of aspect ratio above 1). The
-/// coarser solve that gives the error estimate uses three quarters of it.
+/// square, more for an elongated rectangle, 64 + 16 per unit of aspect ratio above 1, raised by
+/// half until the estimate is within 1e-8, up to 400). The coarser solve that gives the error
+/// estimate uses three quarters of it.
 struct PlateStiffnessOptions {
   int max_order = 0;
 };
@@ -205,6 +207,13 @@ R trefftz_stiffness(const std::vector<EdgePoint>& edge, R a, R D, PlateProblem p
   return axial ? 8 * pi * D * std::abs(c1) / (a * a) : 4 * pi * D * std::abs(c1) / a;
 }
 
+// The status of a spring from its relative error estimate (docs/equations.md §6.5).
+inline Status spring_status(plate_real value, plate_real error) {
+  if (!(std::isfinite(static_cast<double>(value)) && value > 0 && error >= 0)) return Status::failed;
+  const plate_real rel = error / value;
+  return rel < 1e-8L ? Status::ok : rel < 1e-3L ? Status::ill_conditioned : Status::failed;
+}
+
 template <class T>
 PlateStiffness<T> plate_stiffness_from(const std::vector<EdgePoint>& fine_edge,
                                        const std::vector<EdgePoint>& coarse_edge, T a, T D,
@@ -226,18 +235,41 @@ PlateStiffness<T> plate_stiffness_from(const std::vector<EdgePoint>& fine_edge,
         trefftz_stiffness<plate_real>(coarse_edge, a, D, problems[i], coarse_order, axial_step);
     *value[i] = T(fine);
     *error[i] = T(std::abs(fine - coarse));
-    Status s = Status::failed;
-    if (std::isfinite(static_cast<double>(fine)) && fine > 0) {
-      const plate_real rel = std::abs(fine - coarse) / fine;
-      s = rel < 1e-8L ? Status::ok : rel < 1e-3L ? Status::ill_conditioned : Status::failed;
-    }
-    out.status = worst(out.status, s);
+    out.status = worst(out.status, spring_status(fine, std::abs(fine - coarse)));
   }
   if (mirrored) out.k_tilt_z = out.k_tilt_y, out.error_tilt_z = out.error_tilt_y;
   return out;
 }
 
 inline int edge_points_for(int max_order) { return max_order + 24; }
+
+// `k` with each spring's estimate raised to at least its change from `other`, another order's.
+template <class T>
+PlateStiffness<T> widened(PlateStiffness<T> k, const PlateStiffness<T>& other) {
+  T* value[3] = {&k.k_axial, &k.k_tilt_y, &k.k_tilt_z};
+  T* error[3] = {&k.error_axial, &k.error_tilt_y, &k.error_tilt_z};
+  const T theirs[3] = {other.k_axial, other.k_tilt_y, other.k_tilt_z};
+  k.status = Status::ok;
+  for (int i = 0; i < 3; ++i) {
+    *error[i] = std::max(*error[i], T(std::abs(*value[i] - theirs[i])));
+    k.status = worst(k.status, spring_status(*value[i], *error[i]));
+  }
+  return k;
+}
+
+// The largest estimated relative error of the three springs (NaN when one is not positive).
+template <class T>
+plate_real worst_relative_error(const PlateStiffness<T>& k) {
+  const plate_real r[] = {plate_real(k.error_axial) / plate_real(k.k_axial),
+                          plate_real(k.error_tilt_y) / plate_real(k.k_tilt_y),
+                          plate_real(k.error_tilt_z) / plate_real(k.k_tilt_z)};
+  plate_real w = 0;
+  for (const plate_real x : r) {
+    if (!(x >= 0) || !(k.k_axial > 0)) return std::numeric_limits<plate_real>::quiet_NaN();
+    w = std::max(w, x);
+  }
+  return w;
+}
 
 }  // namespace detail
 
@@ -259,15 +291,30 @@ PlateStiffness<T> rectangular_plate_stiffness(T side_y, T side_z, T a, T D,
     throw ParameterError("max_order", "rectangular_plate_stiffness: max_order must be 0 or in [8, 400]");
   const plate_real hy = plate_real(side_y) / 2, hz = plate_real(side_z) / 2;
   const plate_real aspect = std::max(hy, hz) / std::min(hy, hz);
-  const int order =
-      options.max_order != 0
-          ? options.max_order
-          : std::min(400, 64 + 16 * static_cast<int>(std::ceil(aspect - 1 - 1e-9L)));
-  const int coarse = std::max(4, 3 * order / 4);
+  int order = options.max_order != 0
+                  ? options.max_order
+                  : std::min(400, 64 + 16 * static_cast<int>(std::ceil(aspect - 1 - 1e-9L)));
   const int step = side_y == side_z ? 4 : 2;
-  return detail::plate_stiffness_from<T>(
-      detail::rectangle_edge(hy, hz, detail::edge_points_for(order)),
-      detail::rectangle_edge(hy, hz, detail::edge_points_for(coarse)), a, D, step, order);
+  // The automatic order rises by half while the estimate exceeds 1e-8 and each rise cuts it
+  // tenfold: near the edge the series converges slowly, but it does converge on squares. A
+  // result still flagged takes the larger of its estimate and its change from the other order
+  // tried, since there the solves stall in rounding (docs/equations.md §6.5).
+  PlateStiffness<T> previous;
+  for (plate_real before = std::numeric_limits<plate_real>::infinity();;) {
+    const int coarse = std::max(4, 3 * order / 4);
+    const PlateStiffness<T> k = detail::plate_stiffness_from<T>(
+        detail::rectangle_edge(hy, hz, detail::edge_points_for(order)),
+        detail::rectangle_edge(hy, hz, detail::edge_points_for(coarse)), a, D, step, order);
+    if (options.max_order != 0 || k.status == Status::ok) return k;
+    const plate_real now = detail::worst_relative_error(k);
+    const bool first = std::isinf(before);
+    if (!first && !(now * 10 <= before))  // no longer converging: the better of the two
+      return before < now ? detail::widened(previous, k) : detail::widened(k, previous);
+    if (order >= 400 || !std::isfinite(static_cast<double>(now)))
+      return first ? k : detail::widened(k, previous);
+    previous = k, before = now;
+    order = std::min(400, order * 3 / 2);
+  }
 }
 
 /// The same solver on a plate clamped along a circle of radius `R` (appendix B's case, where

@@ -537,6 +537,10 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
     st = worst(st, flag);
     for (Root<T>& r : out.roots) r.status = worst(r.status, flag);
   }
+  if (d_.floor != Status::ok) {
+    st = worst(st, d_.floor);
+    for (Root<T>& r : out.roots) r.status = worst(r.status, d_.floor);
+  }
   out.status = st;
   return out;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <perpgyro/model/massive_frame.hpp>
@@ -97,9 +98,7 @@ class MassiveSolver {
   /// ("model") for the Ex-CTBC model.
   explicit MassiveSolver(const Parameters<T>& p, SolverOptions options = {},
                          Model model = Model::perpendicular)
-      : frame_(make_frame(p, options, model)),
-        massless_branches_(p.massless_beams() ? default_massive_branches_of(model) : 0),
-        options_(options) {}
+      : MassiveSolver(p, springs_of(p, options), options, model) {}
   MassiveSolver(const Parameters<T>& p, Model model) : MassiveSolver(p, SolverOptions{}, model) {}
 
   /// The count of eigenfrequencies in (0, ω) at gyricity Ω, docs/equations.md §26.5.
@@ -126,7 +125,7 @@ class MassiveSolver {
   /// 1 ≤ branches ≤ 200, and ≤ 6 on massless beams (only six exist there).
   MassiveSpectrum<T> solve(T gyricity, int branches) const {
     check_branches(branches);
-    return cold(gyricity, branches);
+    return floored(cold(gyricity, branches));
   }
 
   /// The same, started from the roots at the previous points of a sweep held in `c` (and
@@ -139,10 +138,31 @@ class MassiveSolver {
     MassiveSpectrum<T> out;
     if (!continued(gyricity, branches, c, out)) out = cold(gyricity, branches);
     record(c, out);
-    return out;
+    return floored(std::move(out));
   }
 
  private:
+  MassiveSolver(const Parameters<T>& p, const BaseSprings<work_type>& springs,
+                SolverOptions options, Model model)
+      : frame_(detail::cast_parameters<work_type>(p), springs, model),
+        massless_branches_(p.massless_beams() ? default_massive_branches_of(model) : 0),
+        options_(options),
+        floor_(root_status_floor(springs)) {}
+
+  static BaseSprings<work_type> springs_of(const Parameters<T>& p, const SolverOptions& o) {
+    p.validate();
+    o.validate();
+    return base_springs(detail::cast_parameters<work_type>(p));
+  }
+
+  // No root is better than the springs it stands on (docs/equations.md §6.7).
+  MassiveSpectrum<T> floored(MassiveSpectrum<T> s) const {
+    if (floor_ == Status::ok) return s;
+    s.status = worst(s.status, floor_);
+    for (Root<T>& r : s.roots) r.status = worst(r.status, floor_);
+    return s;
+  }
+
   MassiveSpectrum<T> cold(T gyricity, int branches) const {
     if (!std::isfinite(static_cast<double>(gyricity)))
       throw ParameterError("gyricity", "gyricity must be finite");
@@ -219,14 +239,6 @@ class MassiveSolver {
   }
 
  private:
-  static MassiveFrame<work_type> make_frame(const Parameters<T>& p, const SolverOptions& o,
-                                            Model model) {
-    p.validate();
-    o.validate();
-    const Parameters<work_type> pw = detail::cast_parameters<work_type>(p);
-    return MassiveFrame<work_type>(pw, base_springs(pw), model);
-  }
-
   // Every root with status ok is kept for the extrapolation; anything else starts afresh.
   static void record(MassiveContinuation<T>& c, const MassiveSpectrum<T>& s) {
     if (s.status != Status::ok) {
@@ -329,6 +341,7 @@ class MassiveSolver {
   MassiveFrame<work_type> frame_;
   int massless_branches_;  // the model's DOFs on massless beams, else 0 (no limit)
   SolverOptions options_;
+  Status floor_;  // the base springs' (docs/equations.md §6.7)
 };
 
 /// A MassiveSolver fixed to its `branches` lowest roots: what the sweeps take (solve_range,

@@ -66,17 +66,18 @@ SpectralData<T, ModelTraits<M>::dofs> ModelSolver<T, M>::data(
   using W = work_type;
   const Parameters<W> pw = detail::cast_parameters<W>(p);
   const GyroscopicSystem<W, traits::dofs> sys = model_system<M>(pw, springs);
+  SpectralData<T, traits::dofs> d;
   if constexpr (M == Model::perpendicular) {
     // the same flexibility formed in double measures the rounding of its formation
     const Matrix6<double> F_double =
         traits::tip_flexibility(detail::cast_parameters<double>(p),
                                 detail::cast_springs<double>(springs));
-    return gyroscopic_spectral_data<T, 6, W>(sys.F, sys.mass, sys.a, sys.b, sys.I1,
-                                                     &F_double);
+    d = gyroscopic_spectral_data<T, 6, W>(sys.F, sys.mass, sys.a, sys.b, sys.I1, &F_double);
   } else {
-    return gyroscopic_spectral_data<T, traits::dofs, W>(sys.F, sys.mass, sys.a, sys.b,
-                                                                sys.I1);
+    d = gyroscopic_spectral_data<T, traits::dofs, W>(sys.F, sys.mass, sys.a, sys.b, sys.I1);
   }
+  d.floor = root_status_floor(springs);
+  return d;
 }
 
 /// Eigenfrequencies of the perpendicular gyroscope for one parameter set, at any gyricity.

@@ -71,6 +71,9 @@ struct SpectralData {
   std::array<T, N> nu_r{};      ///< ν without them
   bool valid = true;  ///< every value finite and positive (false: the data could not be formed)
   T accuracy = 0;     ///< estimated relative error of the data, from a lower-precision rerun
+  /// The best status a root can carry: that of the data's inputs (the base springs of a plate
+  /// solve, docs/equations.md §6.7), applied to every root.
+  Status floor = Status::ok;
 };
 
 namespace detail {

@@ -100,6 +100,56 @@ P wide_parameters(std::mt19937_64& g, BaseKind base) {
   return p;
 }
 
+// Square and rectangular plates: a pool of outlines, each solved once with the inclusion's
+// radius and D equal to 1, by the automatic solve and, as the reference, at twice the order it
+// settled on (at most 400). A set takes one outline and scales it to its own a_x and D: the sides by a_x,
+// the axial spring by D/a_x², the tilt springs by D (docs/equations.md §6.6). One outline in
+// three has its inclusion near the edge, at 0.9 .. 0.995 of the shorter half-side.
+struct Outline {
+  BaseKind base = BaseKind::square_plate;
+  double side_y = 0, side_z = 0;                 // over a_x
+  BaseSprings<long double> springs, reference;  // at a_x = 1, D = 1
+  int order = 0;
+};
+
+BaseSprings<long double> as_springs(const PlateStiffness<long double>& k) {
+  BaseSprings<long double> s;
+  s.clamped = false;
+  s.k_axial = k.k_axial, s.k_tilt_y = k.k_tilt_y, s.k_tilt_z = k.k_tilt_z;
+  s.error_axial = k.error_axial, s.error_tilt_y = k.error_tilt_y;
+  s.error_tilt_z = k.error_tilt_z;
+  s.status = k.status;
+  return s;
+}
+
+Outline make_outline(std::mt19937_64& g, BaseKind base) {
+  Outline o;
+  o.base = base;
+  const bool near_edge = uniform(g, 0, 1) < 1.0 / 3;
+  const double frac = near_edge ? 1 - log_uniform(g, 5e-3, 0.1) : log_uniform(g, 1e-3, 0.9);
+  const double aspect = base == BaseKind::square_plate ? 1 : log_uniform(g, 1, max_plate_aspect);
+  o.side_y = o.side_z = 2 / frac;
+  (uniform(g, 0, 1) < 0.5 ? o.side_y : o.side_z) *= aspect;
+  const PlateStiffness<long double> k =
+      rectangular_plate_stiffness<long double>(o.side_y, o.side_z, 1, 1);
+  o.order = k.max_order;
+  PlateStiffnessOptions fine;
+  fine.max_order = std::min(400, 2 * k.max_order);
+  o.springs = as_springs(k);
+  o.reference =
+      as_springs(rectangular_plate_stiffness<long double>(o.side_y, o.side_z, 1, 1, fine));
+  return o;
+}
+
+// The outline's springs for the set `p` (its sides, a_x and D).
+BaseSprings<long double> scaled(const BaseSprings<long double>& s, const P& p) {
+  const long double D = p.plate_rigidity(), a = p.a_x;
+  BaseSprings<long double> out = s;
+  out.k_axial *= D / (a * a), out.error_axial *= D / (a * a);
+  out.k_tilt_y *= D, out.k_tilt_z *= D, out.error_tilt_y *= D, out.error_tilt_z *= D;
+  return out;
+}
+
 // The command line of the failing point; a grid (omin, omax, step) for the continued sweep.
 std::string reproducer(const P& p, double omin, double omax, double step) {
   std::ostringstream s;
@@ -108,8 +158,10 @@ std::string reproducer(const P& p, double omin, double omax, double step) {
     << " --Ex " << p.E_x << " --Gx " << p.G_x << " --L " << p.L << " --az " << p.a_z << " --Ez "
     << p.E_z << " --Gz " << p.G_z << " --m " << p.m << " --I0 " << p.I0 << " --I1 " << p.I1;
   if (p.I_z) s << " --Iz " << *p.I_z;
-  s << " --R " << p.R << " --thickness " << p.h << " --Ep " << p.E_p << " --nu " << p.nu_p
-    << " --omin " << omin << " --omax " << omax;
+  s << " --R " << p.R << " --thickness " << p.h << " --Ep " << p.E_p << " --nu " << p.nu_p;
+  if (p.side_y) s << " --side-y " << *p.side_y;
+  if (p.side_z && p.base == BaseKind::rectangular_plate) s << " --side-z " << *p.side_z;
+  s << " --omin " << omin << " --omax " << omax;
   if (step > 0) s << " --step " << step;
   return s.str();
 }
@@ -126,6 +178,10 @@ struct Tally {
   double worst_continued = 0;      // their largest relative gap where both are ok
   double worst_full_accuracy = 0;  // max gap of the ok roots that agree with a full-accuracy route
   double worst_ok_vs_reference = 0;
+  std::uint64_t outlines = 0, outlines_flagged = 0, plate_sets = 0, plate_roots = 0;
+  std::uint64_t plate_roots_floored = 0;  // usable roots flagged by their springs
+  double worst_ok_vs_finer_plate = 0;     // ok roots against the roots on the reference springs
+  double worst_ok_spring_gap = 0;         // ok springs against the reference solve
   std::vector<std::string> failures;
   std::uint64_t failure_total = 0;
 
@@ -176,18 +232,21 @@ std::string list(const std::array<double, 6>& x) {
 // One gyricity point, with the 50-digit reference computed on first use.
 class Reference {
  public:
-  Reference(const P& p, double Omega, Tally& t) : p_(p), Omega_(Omega), t_(t) {}
+  Reference(const P& p, const BaseSprings<long double>* springs, double Omega, Tally& t)
+      : p_(p), springs_(springs), Omega_(Omega), t_(t) {}
   const std::array<double, 6>* get() {
     if (!tried_) {
       tried_ = true;
       ++t_.arbitrated_points;
-      have_ = perpgyro_test::reference_eigenfrequencies(p_, Omega_, ref_);
+      have_ = springs_ ? perpgyro_test::reference_eigenfrequencies(p_, *springs_, Omega_, ref_)
+                       : perpgyro_test::reference_eigenfrequencies(p_, Omega_, ref_);
     }
     return have_ ? &ref_ : nullptr;
   }
 
  private:
   const P& p_;
+  const BaseSprings<long double>* springs_;  // the plate's, or null: p's own
   double Omega_;
   Tally& t_;
   bool tried_ = false, have_ = false;
@@ -202,7 +261,8 @@ std::string statuses(const Spec& s) {
 }
 
 void check_point(const Solver<double>& solver, const Matrix6<double>& K, const P& p,
-                 double Omega, std::mt19937_64& g, Tally& t) {
+                 const BaseSprings<long double>* springs, double Omega, std::mt19937_64& g,
+                 Tally& t) {
   ++t.points;
   const auto s = solver.solve(Omega);
   std::ostringstream where;
@@ -240,7 +300,7 @@ void check_point(const Solver<double>& solver, const Matrix6<double>& K, const P
   std::array<double, 6> w;
   for (int k = 0; k < 6; ++k) w[k] = s.roots[k].omega;
   const std::array<double, 6> h = hermitian_eigenfrequencies(K, p, Omega);
-  Reference reference(p, Omega, t);
+  Reference reference(p, springs, Omega, t);
   for (double x : h)
     if (!std::isfinite(x)) {
       // K rounded to double is not quite positive definite for the square root: only the
@@ -377,18 +437,87 @@ void check_continued(const Solver<double>& solver, double omax, const P& p,
   }
 }
 
-void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
-  const BaseKind bases[] = {BaseKind::clamped, BaseKind::log_plate, BaseKind::circular_plate};
+// Each outline's springs against its reference solve: an ok spring within 1e-8, and ten times
+// the error estimate covering the gap down to 1e-9 (where near the edge both solves stall): the
+// margin the roots' statuses assume (docs/equations.md §6.5, §6.7).
+void check_outline(const Outline& o, Tally& t) {
+  ++t.outlines;
+  if (o.springs.status != Status::ok) ++t.outlines_flagged;
+  const long double k[3] = {o.springs.k_axial, o.springs.k_tilt_y, o.springs.k_tilt_z};
+  const long double e[3] = {o.springs.error_axial, o.springs.error_tilt_y, o.springs.error_tilt_z};
+  const long double f[3] = {o.reference.k_axial, o.reference.k_tilt_y, o.reference.k_tilt_z};
+  for (int i = 0; i < 3; ++i) {
+    const double gap = double(std::abs(k[i] / f[i] - 1)), estimate = double(e[i] / k[i]);
+    if (o.springs.status == Status::ok) t.worst_ok_spring_gap = std::max(t.worst_ok_spring_gap, gap);
+    if ((o.springs.status == Status::ok && gap > 1e-8) || gap > std::max(10 * estimate, 1e-9)) {
+      std::ostringstream m;
+      m.precision(17);
+      m << to_string(o.base) << " " << o.side_y << " x " << o.side_z << " (inclusion radius 1), "
+        << "order " << o.order << ", spring " << i << " (axial, tilt y, tilt z) " << to_string(o.springs.status)
+        << ": off by " << gap << " from the solve at twice the order, estimated " << estimate;
+      t.failures.push_back(m.str());
+      ++t.failure_total;
+    }
+  }
+}
+
+// An ok root on a plate's springs is within 1e-8 of the root on the reference solve's springs,
+// a flagged one within 1e-6: the roots are no better than the springs (docs/equations.md §6.7).
+void check_on_finer_plate(const Solver<double>& solver, const Solver<double>& finer, const P& p,
+                          double Omega, Tally& t) {
+  const auto s = solver.solve(Omega), f = finer.solve(Omega);
+  for (int k = 0; k < 6; ++k) {
+    const Root<double>& r = s.roots[k];
+    if (!usable(r.status)) continue;
+    ++t.plate_roots;
+    if (r.status == Status::ill_conditioned) ++t.plate_roots_floored;
+    if (!usable(f.roots[k].status)) continue;
+    const double e = std::abs(r.omega / f.roots[k].omega - 1);
+    if (r.status == Status::ok) t.worst_ok_vs_finer_plate = std::max(t.worst_ok_vs_finer_plate, e);
+    if (e > (r.status == Status::ok ? 1e-8 : 1e-6)) {
+      std::ostringstream m;
+      m.precision(17);
+      m << to_string(p.base) << " Omega " << Omega << ": root " << k + 1 << " " << to_string(r.status)
+        << " is off by " << e << " from the root on the finer plate solve's springs";
+      t.fail(m.str(), p, Omega);
+      return;
+    }
+  }
+}
+
+void run_properties(std::uint64_t total_sets, std::uint64_t seed, std::uint64_t outline_count,
+                    Tally& t) {
+  const BaseKind bases[] = {BaseKind::clamped, BaseKind::log_plate, BaseKind::circular_plate,
+                            BaseKind::square_plate, BaseKind::rectangular_plate};
   std::mt19937_64 g(seed);
+  std::vector<Outline> outlines;
+  for (std::uint64_t i = 0; i < 2 * outline_count; ++i) {
+    outlines.push_back(make_outline(g, i % 2 ? BaseKind::rectangular_plate : BaseKind::square_plate));
+    check_outline(outlines.back(), t);
+  }
   for (std::uint64_t n = 0; n < total_sets; ++n) {
-    const BaseKind base = bases[n % 3];
-    const P p = wide_parameters(g, base);
+    const BaseKind base = bases[n % 5];
+    P p = wide_parameters(g, base);
+    const Outline* outline = nullptr;
+    BaseSprings<long double> springs, finer;
+    if (is_polygon_plate(base)) {
+      const std::uint64_t pick =
+          2 * std::uniform_int_distribution<std::uint64_t>(0, outline_count - 1)(g) +
+          (base == BaseKind::rectangular_plate);
+      outline = &outlines[pick];
+      p.side_y = p.a_x * outline->side_y;
+      p.side_z = p.a_x * outline->side_z;
+      springs = scaled(outline->springs, p);
+      finer = scaled(outline->reference, p);
+      ++t.plate_sets;
+    }
     ++t.sets;
     std::ostringstream where;
     where << "set " << n << " (" << to_string(base) << ")";
     try {
-      const Solver<double> solver(p);
-      const Matrix6<double> K = frame_tip_stiffness(p);
+      const Solver<double> solver = outline ? Solver<double>(p, springs) : Solver<double>(p);
+      const Matrix6<double> K = outline ? frame_tip_stiffness(p, springs) : frame_tip_stiffness(p);
+      const BaseSprings<long double>* own = outline ? &springs : nullptr;
       if (!K.allFinite()) {
         // The frame model's 18x18 assembly loses positive definiteness in long double for
         // extreme stiffness contrasts: only the 50-digit reference can check the solver here.
@@ -396,7 +525,7 @@ void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
         for (double Om : {0.0, 1.0, 1e3}) {
           const auto s = solver.solve(Om);
           ++t.points;
-          Reference reference(p, Om, t);
+          Reference reference(p, own, Om, t);
           const std::array<double, 6>* ref = reference.get();
           std::array<double, 6> w;
           bool right = ref != nullptr;
@@ -421,8 +550,12 @@ void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
       const double sign = (n / 3) % 2 ? 1 : -1;
       const double gyricities[] = {
           0.0, sign * std::min(1e7, top * log_uniform(g, 1e-3, 1e3)), log_uniform(g, 1, 1e10)};
-      for (double Om : gyricities) check_point(solver, K, p, Om, g, t);
+      for (double Om : gyricities) check_point(solver, K, p, own, Om, g, t);
       if (formed) check_continued(solver, std::abs(gyricities[1]) + top, p, where.str(), t);
+      if (outline) {
+        const Solver<double> on_finer(p, finer);
+        for (double Om : gyricities) check_on_finer_plate(solver, on_finer, p, Om, t);
+      }
     } catch (const std::exception& e) {
       t.fail(where.str() + ": threw " + e.what(), p, 0);
     }
@@ -434,8 +567,9 @@ void run_properties(std::uint64_t total_sets, std::uint64_t seed, Tally& t) {
 TEST_CASE("properties over wide random parameter sets", "[properties]") {
   const std::uint64_t sets = env_count("PERPGYRO_PROPERTY_SETS", 3000);
   const std::uint64_t seed = 20240358 + env_count("PERPGYRO_PROPERTY_SEED", 0);
+  const std::uint64_t outlines = std::max<std::uint64_t>(1, env_count("PERPGYRO_PROPERTY_OUTLINES", 4));
   Tally t;
-  run_properties(sets, seed, t);
+  run_properties(sets, seed, outlines, t);
   for (const std::string& f : t.failures) FAIL_CHECK(f);
   WARN("property run (seed " << seed << "): " << t.sets << " parameter sets, " << t.points
        << " gyricity points, " << t.roots << " roots in usable spectra; " << t.compared
@@ -451,7 +585,12 @@ TEST_CASE("properties over wide random parameter sets", "[properties]") {
        << " ok roots off by 1e-12..1e-9, worst ok root off by " << t.worst_ok_vs_reference
        << "; frame model unavailable for " << t.frame_failed << " sets; spectra flagged "
        << "ill_conditioned " << t.flagged_ill << ", multiple " << t.flagged_multiple
-       << ", unusable " << t.unusable << "; failures " << t.failure_total);
+       << ", unusable " << t.unusable << "; plates: " << t.outlines << " outlines ("
+       << t.outlines_flagged << " flagged), ok springs off by at most " << t.worst_ok_spring_gap
+       << " from the finer solve; " << t.plate_sets << " sets on them, " << t.plate_roots
+       << " usable roots (" << t.plate_roots_floored << " ill_conditioned), ok roots off by at "
+       << "most " << t.worst_ok_vs_finer_plate << " from the roots on the finer solve's springs"
+       << "; failures " << t.failure_total);
   REQUIRE(t.failure_total == 0);
   REQUIRE(t.sets == sets);
 }

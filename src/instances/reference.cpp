@@ -8,6 +8,8 @@ namespace perpgyro {
 
 template Matrix6<double> frame_tip_flexibility<double>(const Parameters<double>&);
 template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&);
+template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&,
+                                                     const BaseSprings<long double>&);
 template std::array<double, 6> hermitian_eigenfrequencies<double>(const Matrix6<double>&,
                                                                   const Parameters<double>&,
                                                                   double);

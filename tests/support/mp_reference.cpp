@@ -23,13 +23,15 @@ struct hypot_impl<mp> {
 
 namespace perpgyro_test {
 
-bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Omega,
-                                std::array<double, 6>& omega) {
+namespace {
+
+bool from_springs(const perpgyro::Parameters<double>& p, const perpgyro::BaseSprings<mp>& springs,
+                  double Omega, std::array<double, 6>& omega) {
   using namespace perpgyro;
   using M6 = Eigen::Matrix<mp, 6, 6>;
   using M24 = Eigen::Matrix<mp, 24, 24>;
   const Parameters<mp> q = detail::cast_parameters<mp>(p);
-  const M6 F = detail::frame_tip_flexibility_work(q);
+  const M6 F = detail::frame_tip_flexibility_work(q, springs);
   if (!F.allFinite()) return false;
   // dynamic sizes: one Cholesky and one eigensolver for the frame route and this (compile time)
   using MX = Eigen::Matrix<mp, Eigen::Dynamic, Eigen::Dynamic>;
@@ -57,6 +59,20 @@ bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Om
   if (es.info() != Eigen::Success) return false;
   for (int i = 0; i < 6; ++i) omega[i] = static_cast<double>(es.eigenvalues()(12 + 2 * i));
   return true;
+}
+
+}  // namespace
+
+bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Omega,
+                                std::array<double, 6>& omega) {
+  using namespace perpgyro;
+  return from_springs(p, base_springs(detail::cast_parameters<mp>(p)), Omega, omega);
+}
+
+bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p,
+                                const perpgyro::BaseSprings<long double>& springs, double Omega,
+                                std::array<double, 6>& omega) {
+  return from_springs(p, perpgyro::detail::cast_springs<mp>(springs), Omega, omega);
 }
 
 }  // namespace perpgyro_test

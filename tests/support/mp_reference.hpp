@@ -6,12 +6,18 @@
 
 #include <array>
 
+#include <perpgyro/model/base.hpp>
 #include <perpgyro/model/parameters.hpp>
 
 namespace perpgyro_test {
 
 /// The six eigenfrequencies of `p` at gyricity Ω, ascending; false if the frame assembly failed.
 bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p, double Omega,
+                                std::array<double, 6>& omega);
+
+/// The same on given base springs (a square or rectangular plate solved once).
+bool reference_eigenfrequencies(const perpgyro::Parameters<double>& p,
+                                const perpgyro::BaseSprings<long double>& springs, double Omega,
                                 std::array<double, 6>& omega);
 
 }  // namespace perpgyro_test

@@ -227,12 +227,12 @@ Eigen::Matrix<W, 12, 1> frame_element_forces(const Section<W>& s, W l, const Mat
 /// Tip flexibility at the working precision W; NaN if the assembled system is not positive
 /// definite (non-physical parameters).
 template <class W>
-Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
+Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p, const BaseSprings<W>& springs) {
   using Matrix18 = Eigen::Matrix<W, 18, 18>;
   using Vector18 = Eigen::Matrix<W, 18, 1>;
   constexpr int base = 0, junction = 6, tip = 12;  // first DOF of each node
   require_massless(p);  // the static frame: massless beams (model/massive_frame.hpp has mass)
-  const FrameLayout<W> lay = frame_layout(p, base_springs(p));
+  const FrameLayout<W> lay = frame_layout(p, springs);
   const Matrix3<W>&R_x = lay.R_x, &R_z = lay.R_z, &turned = lay.turned;
   const Section<W> X = p.x_section(), Z = p.z_section();
   const Vector18& spring = lay.spring;
@@ -297,6 +297,21 @@ Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
   return (F + F.transpose()) / 2;
 }
 
+template <class W>
+Matrix6<W> frame_tip_flexibility_work(const Parameters<W>& p) {
+  return frame_tip_flexibility_work(p, base_springs(p));
+}
+
+// K = F⁻¹ in W, rounded to T; NaN when F is not positive definite.
+template <class T, class W>
+Matrix6<T> frame_stiffness_of(const Matrix6<W>& F) {
+  const Eigen::LLT<Matrix6<W>> llt = linalg::cholesky(F);
+  if (llt.info() != Eigen::Success)
+    return Matrix6<T>::Constant(std::numeric_limits<T>::quiet_NaN());
+  const Matrix6<W> K = llt.solve(Matrix6<W>::Identity());
+  return ((K + K.transpose()) / 2).template cast<T>();
+}
+
 }  // namespace detail
 
 /// Tip flexibility F = K⁻¹ (tip displacements per unit tip load) of the frame model,
@@ -314,17 +329,25 @@ Matrix6<T> frame_tip_flexibility(const Parameters<T>& p) {
 template <class T>
 Matrix6<T> frame_tip_stiffness(const Parameters<T>& p) {
   using W = detail::frame_work_t<T>;
-  const Matrix6<W> F = detail::frame_tip_flexibility_work(detail::cast_parameters<W>(p));
-  const Eigen::LLT<Matrix6<W>> llt = linalg::cholesky(F);
-  if (llt.info() != Eigen::Success)
-    return Matrix6<T>::Constant(std::numeric_limits<T>::quiet_NaN());
-  const Matrix6<W> K = llt.solve(Matrix6<W>::Identity());
-  return ((K + K.transpose()) / 2).template cast<T>();
+  return detail::frame_stiffness_of<T>(
+      detail::frame_tip_flexibility_work(detail::cast_parameters<W>(p)));
+}
+
+/// The same on given base springs (in the work precision), e.g. a plate solved once and
+/// rescaled (docs/equations.md §6.6).
+template <class T>
+Matrix6<T> frame_tip_stiffness(const Parameters<T>& p,
+                               const BaseSprings<detail::frame_work_t<T>>& springs) {
+  using W = detail::frame_work_t<T>;
+  return detail::frame_stiffness_of<T>(
+      detail::frame_tip_flexibility_work(detail::cast_parameters<W>(p), springs));
 }
 
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template Matrix6<double> frame_tip_flexibility<double>(const Parameters<double>&);
 extern template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&);
+extern template Matrix6<double> frame_tip_stiffness<double>(const Parameters<double>&,
+                                                            const BaseSprings<long double>&);
 extern template Matrix6<long double> frame_tip_flexibility<long double>(
     const Parameters<long double>&);
 extern template Matrix6<long double> frame_tip_stiffness<long double>(

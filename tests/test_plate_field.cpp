@@ -1,11 +1,18 @@
 // The plate's field: its edge conditions evaluated at r = R and at the inclusion against the
-// X-beam's own base motion, biharmonicity by finite differences on a polar grid, and the
-// plate's stiffness from its strain energy against the closed-form springs (paper B5, B6, B8).
+// X-beam's own base motion, biharmonicity by finite differences on a polar grid, the
+// plate's stiffness from its strain energy against the closed-form springs (paper B5, B6, B8),
+// and the radial shapes against a 100-digit evaluation of the closed form of §22 from a thin
+// ring (a/R = 1 − 1e-12) to a tiny inclusion (a/R = 1e-8).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <random>
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <boost/multiprecision/eigen.hpp>
+#include <Eigen/LU>
 
 #include <perpgyro/plate/field.hpp>
 
@@ -38,6 +45,42 @@ cd laplacian(const F& f, double r, double t, double h, double k) {
   const cd fr = (f(r + h, t) - f(r - h, t)) / (2 * h);
   const cd ftt = (f(r, t + k) - 2. * c + f(r, t - k)) / (k * k);
   return frr + fr / r + ftt / (r * r);
+}
+
+// The closed form of docs/equations.md §22 as written (A + B ρ² + C ln ρ + D ρ² ln ρ and
+// E ρ + F ρ³ + G/ρ + K ρ ln ρ), solved and summed in 100 digits at the exact double inputs. It
+// cancels: its coefficients grow as (1 − a/R)^−3 on a thin ring and as (a/R)^−2 for a tiny
+// inclusion, so it keeps at least 60 of its 100 digits over the ranges tested.
+using mp = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<100>,
+                                         boost::multiprecision::et_off>;
+
+struct ReferenceShapes {
+  mp a, R;
+  Eigen::Matrix<mp, 4, 1> axi, tilt;
+  ReferenceShapes(double a_, double R_) : a(a_), R(R_) {
+    const mp e = a / R, le = log(e);
+    Eigen::Matrix<mp, 4, 4> A0, A1;
+    A0 << 1, e * e, le, e * e * le, 0, 2 * e, 1 / e, 2 * e * le + e, 1, 1, 0, 0, 0, 2, 1, 1;
+    A1 << e, e * e * e, 1 / e, e * le, 1, 3 * e * e, -1 / (e * e), le + 1, 1, 1, 1, 0, 1, 3, -1, 1;
+    axi = A0.fullPivLu().solve(Eigen::Matrix<mp, 4, 1>(1, 0, 0, 0));
+    tilt = A1.fullPivLu().solve(Eigen::Matrix<mp, 4, 1>(e, 1, 0, 0));
+  }
+  // f₀, f₀′, f₁, f₁′ at r
+  std::array<mp, 4> operator()(double r_) const {
+    const mp q = mp(r_) / R, l = log(q);
+    const auto& c = axi;
+    const auto& t = tilt;
+    return {c(0) + c(1) * q * q + c(2) * l + c(3) * q * q * l,
+            (2 * c(1) * q + c(2) / q + c(3) * (2 * q * l + q)) / R,
+            R * (t(0) * q + t(1) * q * q * q + t(2) / q + t(3) * q * l),
+            t(0) + 3 * t(1) * q * q - t(2) / (q * q) + t(3) * (l + 1)};
+  }
+};
+
+// A plate of radius R round an inclusion of ratio ε, or (thin = true) of gap δ = 1 − a/R taken
+// exactly: a = R − δ R.
+std::pair<double, double> ring(double R, double value, bool thin) {
+  return {thin ? R - value * R : value * R, R};
 }
 
 }  // namespace
@@ -181,4 +224,121 @@ TEST_CASE("plate field: refused where there is no circular plate", "[plate_field
   const Mode<double> m = modes(p, 100.0)[0];
   REQUIRE_THROWS_AS(plate_field(p, m), std::invalid_argument);
   REQUIRE_THROWS_AS(annulus_shapes(0.5, 0.4), std::invalid_argument);
+}
+
+TEST_CASE("plate field: f0, f1 and their slopes against 100 digits, a/R from 1e-8 to 1 - 1e-12",
+          "[plate_field]") {
+  // ε either side of u = ln(R/a) = 2 and 1, where the forms of §22.1 switch
+  const double small[] = {1e-8, 1e-6, 1e-4, 1e-2, 0.1, 0.1353352832366126, 0.1353352832366128,
+                          0.3, 0.3678794411714423, 0.5, 0.7, 0.9};
+  const double gaps[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
+  const char* names[4] = {"f0", "f0'", "f1", "f1'"};
+  double worst = 0, worst_pointwise = 0;
+  for (double R : {1.0, 0.75})
+    for (int thin = 0; thin < 2; ++thin)
+      for (double v : thin ? std::vector<double>(std::begin(gaps), std::end(gaps))
+                           : std::vector<double>(std::begin(small), std::end(small))) {
+        const auto [a, Rr] = ring(R, v, thin);
+        const AnnulusShapes<double> sh = annulus_shapes(a, Rr);
+        const ReferenceShapes ref(a, Rr);
+        // r from a to R evenly, and evenly in ln r (a tiny inclusion's boundary layer)
+        std::vector<double> rs{a, Rr};
+        for (int i = 1; i < 100; ++i) {
+          rs.push_back(a + (Rr - a) * i / 100);
+          if (!thin) rs.push_back(a * std::pow(Rr / a, i / 100.0));
+        }
+        std::vector<std::array<mp, 4>> exact;
+        std::array<double, 4> scale{};
+        for (double r : rs) {
+          exact.push_back(ref(r));
+          for (int k = 0; k < 4; ++k)
+            scale[k] = std::max(scale[k], std::abs(static_cast<double>(exact.back()[k])));
+        }
+        for (std::size_t i = 0; i < rs.size(); ++i) {
+          const std::array<double, 2> f0 = sh.f0(rs[i]), f1 = sh.f1(rs[i]);
+          const double got[4] = {f0[0], f0[1], f1[0], f1[1]};
+          for (int k = 0; k < 4; ++k) {
+            const double x = static_cast<double>(exact[i][k]);
+            const double err = static_cast<double>(abs(mp(got[k]) - exact[i][k]));
+            INFO((thin ? "1 - a/R = " : "a/R = ") << v << ", R = " << R << ", r = " << rs[i]
+                                               << ": " << names[k] << " " << got[k] << ", exact "
+                                               << x);
+            // relative to the shape's largest value on the ring ...
+            REQUIRE(err <= 1e-12 * scale[k]);
+            worst = std::max(worst, err / scale[k]);
+            // ... and pointwise for the deflections, away from the double zero at the rim
+            if ((k == 0 || k == 2) && std::abs(x) > 1e-3 * scale[k]) {
+              REQUIRE(err <= 1e-12 * std::abs(x));
+              worst_pointwise = std::max(worst_pointwise, err / std::abs(x));
+            }
+          }
+        }
+      }
+  WARN("worst error relative to the scale " << worst << ", pointwise " << worst_pointwise);
+}
+
+TEST_CASE("plate field: exact edge values on a thin ring; finite for a/R = 1e-300",
+          "[plate_field]") {
+  for (double d : {1e-3, 1e-9, 1e-12, 0x1p-52}) {
+    const double R = 0.75, a = R - d * R;
+    const AnnulusShapes<double> sh = annulus_shapes(a, R);
+    INFO("1 - a/R = " << d);
+    // the rigid inclusion's motion and the clamped rim, to the last bit
+    REQUIRE(sh.f0(a)[0] == 1);
+    REQUIRE(sh.f0(a)[1] == 0);
+    REQUIRE(sh.f1(a)[0] == a);
+    REQUIRE(sh.f1(a)[1] == 1);
+    for (double v : {sh.f0(R)[0], sh.f0(R)[1], sh.f1(R)[0], sh.f1(R)[1]}) REQUIRE(v == 0);
+  }
+  // g(s) = f₁/r and 1 − g(u − s) (s = ln(r/a), u = ln(R/a)) solve the same problem: f₁/r = 1/2
+  // at r = √(aR), for every a/R; down to 1e-300, where no exponential may overflow. There f₀
+  // differs from 1 by O(a/R · ln(R/a)).
+  for (double e : {1e-300, 1e-100, 1e-8, 0.3}) {
+    const AnnulusShapes<double> sh = annulus_shapes(e, 1.0);
+    const double r = std::sqrt(e);
+    INFO("a/R = " << e);
+    REQUIRE(sh.f1(r)[0] / r == Approx(0.5).epsilon(1e-14));
+    if (e < 1e-50) REQUIRE(sh.f0(r)[0] == Approx(1).epsilon(1e-15));
+    REQUIRE(std::isfinite(sh.f1(r)[1]));
+    REQUIRE(std::isfinite(sh.f0(r)[1]));
+  }
+}
+
+TEST_CASE("plate field: strain energy of unit motions gives the springs, thin ring to 1e-8",
+          "[plate_field]") {
+  // k = D ∫∫ (∇²u)² dA (as above) from the analytic slopes: ∇²f₀ = f₀″ + f₀′/r and, for the
+  // tilt's cos θ f₁, f₁″ + f₁′/r − f₁/r², with f″ by a central difference of f′ and Simpson's
+  // rule in r (thin ring) or ln r.
+  struct Case {
+    double value;
+    bool thin;
+  };
+  for (const Case c : {Case{1e-8, false}, Case{1e-4, false}, Case{0.3, false}, Case{1e-3, true},
+                       Case{1e-7, true}, Case{1e-10, true}}) {
+    Parameters<double> p;
+    p.base = BaseKind::circular_plate;
+    const auto [a, R] = ring(p.R, c.value, c.thin);
+    p.a_x = a;
+    const BaseSprings<double> s = base_springs(p);
+    const AnnulusShapes<double> sh = annulus_shapes(a, R);
+    const double D = p.plate_rigidity();
+    const int n = 4000;  // Simpson's error at a/R = 1e-8 (ln r over 18.4): 1e-9
+    double axial = 0, tilt = 0;
+    for (int i = 0; i <= n; ++i) {
+      const double r = c.thin ? a + (R - a) * i / n : a * std::pow(R / a, double(i) / n);
+      const double h = 2e-5 * std::min(r, R - a), rp = r + h, rm = r - h;
+      const double d2f0 = (sh.f0(rp)[1] - sh.f0(rm)[1]) / (rp - rm);
+      const double d2f1 = (sh.f1(rp)[1] - sh.f1(rm)[1]) / (rp - rm);
+      const double l0 = d2f0 + sh.f0(r)[1] / r, l1 = d2f1 + sh.f1(r)[1] / r - sh.f1(r)[0] / (r * r);
+      const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+      const double jac = c.thin ? r : r * r;  // dA / (dθ dx): x = r or ln r
+      axial += w * 2 * pi * l0 * l0 * jac;
+      tilt += w * pi * l1 * l1 * jac;
+    }
+    const double dx = c.thin ? (R - a) / n : std::log(R / a) / n;
+    INFO((c.thin ? "1 - a/R = " : "a/R = ") << c.value << ": axial " << D * axial * dx / 3 / s.k_axial - 1
+                                            << ", tilt " << D * tilt * dx / 3 / s.k_tilt_y - 1);
+    REQUIRE(D * axial * dx / 3 == Approx(s.k_axial).epsilon(1e-7));
+    REQUIRE(D * tilt * dx / 3 == Approx(s.k_tilt_y).epsilon(1e-7));
+  }
 }

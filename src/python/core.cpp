@@ -227,16 +227,6 @@ void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, in
   }
 }
 
-// Beams with mass: perpgyro.sweep solves them (MassiveBranches); every other function's route
-// is massless and refuses a density rather than drop it.
-std::string mass_message(const Parameters<double>& p, const std::string& function) {
-  const bool x = p.rho_x != 0;
-  return std::string(x ? "rho_x = " : "rho_z = ") + cli::shortest(x ? p.rho_x : p.rho_z) +
-         ": beams with mass are solved by perpgyro.sweep, critical, modes, asymptotes, "
-         "sensitivity and crossings only so far; "
-         "perpgyro." + function +
-         " solves massless beams (rho_x and rho_z 0)";
-}
 // Beams with mass are solved for the perpendicular and parallel models (docs/equations.md
 // §26.11); `parallel` false: the perpendicular one only.
 void check_model_with_mass(const Setup& s, bool parallel = true) {
@@ -316,13 +306,21 @@ py::tuple sweep(const Array& omega_in, const py::dict& kw, int threads, int n_br
 }
 
 // Many parameter sets on one gyricity grid: every set's sweep on one thread (the sets are the
-// parallel work), results as sweep() gives them set by set. A set out of range gets NaN rows,
-// status failed, and its message; unknown keywords and wrong types raise at once.
-py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& common, int threads) {
+// parallel work), results as sweep() gives them set by set, the N lowest branches (n_branches,
+// 0: the model's count). A set out of range gets NaN rows, status failed, and its message;
+// unknown keywords and wrong types raise at once. Sets with beams with mass are solved as
+// sweep() solves them (MassiveBranches), the massless ones by the model's solver.
+py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& common, int threads,
+                int n_branches) {
   const Array omega = gyricities(omega_in);
   const auto n = static_cast<std::size_t>(omega.size());
   const auto count = static_cast<std::size_t>(sets.size());
   const Setup base = setup_from(common);
+  if (n_branches < 0 || n_branches > max_massive_branches)
+    throw py::value_error("n_branches must be an integer in [1, 200], got " +
+                          std::to_string(n_branches));
+  const int all = branches(base.model);
+  const int N = n_branches > 0 ? n_branches : all;
   std::vector<std::optional<Setup>> setups(count);
   std::vector<std::string> errors(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -339,15 +337,18 @@ py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& com
                             "; one model per study (its branch count shapes the arrays)");
     try {
       cli::check_parameters(s.params);
-      if (s.params.massless_beams())
-        setups[i] = s;
-      else
-        errors[i] = mass_message(s.params, "study");
+      check_model_with_mass(s);
+      if (s.params.massless_beams() && N > all)
+        throw py::value_error("n_branches = " + std::to_string(N) + ": massless beams have " +
+                              std::to_string(all) + " branches (model '" + to_string(s.model) +
+                              "'); more need beams with mass (rho_x, rho_z)");
+      setups[i] = s;
     } catch (const ParameterError& e) {
       errors[i] = keyword_message(e);
+    } catch (const py::value_error& e) {
+      errors[i] = e.what();
     }
   }
-  const int N = branches(base.model);
   const auto sn = static_cast<py::ssize_t>(count), pn = static_cast<py::ssize_t>(n);
   py::array_t<double> out({sn, pn, static_cast<py::ssize_t>(N)});
   Status8 roots({sn, pn, static_cast<py::ssize_t>(N)});
@@ -366,6 +367,7 @@ py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& com
 #endif
       {
         std::vector<typename SolverT::spectrum_type> buf;
+        std::vector<MassiveSpectrum<double>> massive_buf;
 #if defined(_OPENMP)
 #pragma omp for schedule(dynamic)
 #endif
@@ -376,8 +378,14 @@ py::tuple study(const Array& omega_in, const py::list& sets, const py::dict& com
           std::int8_t* si = st + k * n;
           if (setups[k] && n > 0) {  // no points: the sets are only checked
             try {
-              const SolverT solver(setups[k]->params);
-              sweep_into(solver, g, n, N, oi, ri, si, 1, buf);
+              const Parameters<double>& q = setups[k]->params;
+              if (q.massless_beams()) {
+                const SolverT solver(q);
+                sweep_into(solver, g, n, N, oi, ri, si, 1, buf);
+              } else {
+                const MassiveBranches<double> solver(q, N, SolverOptions{}, base.model);
+                sweep_into(solver, g, n, N, oi, ri, si, 1, massive_buf);
+              }
               continue;
             } catch (const std::exception& e) {  // validated: only an internal failure lands here
               errors[k] = e.what();

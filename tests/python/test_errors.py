@@ -68,9 +68,15 @@ def test_beams_with_mass_outside_sweep_and_branch_counts():
             perpgyro.sweep([0.0], n_branches=bad, rho_x=1)
     with pytest.raises(ValueError, match=r"^rho_z \(Z-beam density \[kg/m\^3\]\) must be >= 0"):
         perpgyro.sweep([0.0], rho_z=-1)
-    st = perpgyro.study([{"L": 0.4}, {"rho_x": 2700}], [0.0, 10.0])
-    assert st.errors[0] is None and "perpgyro.study solves massless beams" in st.errors[1]
+    # a study rejects the set, not the study: more branches than a massless set has, and the
+    # Ex-CTBC model with mass
+    st = perpgyro.study([{"rho_x": 2700}, {"L": 0.4}], [0.0, 10.0], n_branches=8)
+    assert st.errors[0] is None and st.errors[1].startswith("n_branches = 8: massless beams have 6")
     assert np.isnan(st.omega[1]).all() and not np.isnan(st.omega[0]).any()
+    st = perpgyro.study([{"rho_z": 1}, {}], [0.0], model="ex-ctbc")
+    assert "got 'ex-ctbc'" in st.errors[0] and st.errors[1] is None
+    with pytest.raises(ValueError, match=r"^n_branches must be an integer in \[1, 200\]"):
+        perpgyro.study([{}], [0.0], n_branches=0)
 
 
 def test_messages_name_keywords():

@@ -26,6 +26,24 @@ def test_each_set_is_its_sweep():
         assert same(st.sweep(i).omega, one.omega)
 
 
+def test_sets_with_mass_are_their_sweeps():
+    # beams with mass beside massless ones, eight branches each: every set its own sweep
+    grid = perpgyro.grid(0, 200, 10)
+    s = [{"rho_x": 2700, "rho_z": 2700}, {"rho_x": 2700, "L": 0.3}, {"rho_z": 7800},
+         {"rho_x": 2700, "base": "circular-plate"}]
+    st = perpgyro.study(s, grid, n_branches=8)
+    assert st.omega.shape == (4, len(grid), 8) and st.errors == [None] * 4
+    for i, kw in enumerate(s):
+        one = perpgyro.sweep(grid, n_branches=8, **kw)
+        assert same(st.omega[i], one.omega) and same(st.status[i], one.status)
+        assert same(st.point_status[i], one.point_status)
+    # the default width is the model's six, massless and with mass alike
+    both = perpgyro.study([{}, {"rho_x": 2700}], [0.0, 50.0])
+    assert both.omega.shape == (2, 2, 6)
+    assert same(both.omega[1], perpgyro.sweep([0.0, 50.0], rho_x=2700).omega)
+    assert same(both.omega[0], perpgyro.sweep([0.0, 50.0]).omega)
+
+
 def test_list_of_dicts_and_dict_of_arrays_agree():
     s = sets(5)
     as_list = [{"ax": a, "L": L} for a, L in zip(s["ax"], s["L"])]
@@ -84,8 +102,14 @@ def test_a_dask_cluster_gives_the_local_results():
         remote = perpgyro.study(s, GRID, base="circular-plate", client=client, chunk=5)
         # again on the same client, as a notebook does: the first grid is still being released
         again = perpgyro.study(s, GRID, base="circular-plate", client=client, chunk=7)
+        # beams with mass and n_branches reach the workers too
+        heavy = [{"rho_x": 2700, "L": 0.3 + 0.01 * i} for i in range(4)]
+        heavy_remote = perpgyro.study(heavy, [0.0, 100.0], client=client, chunk=3, n_branches=9)
         pids = client.run(lambda: __import__("os").getpid())
     assert len(set(pids.values())) == 2
     assert same(remote.omega, local.omega) and same(remote.status, local.status)
     assert same(remote.point_status, local.point_status) and remote.errors == local.errors
     assert same(again.omega, local.omega) and again.errors == local.errors
+    heavy_local = perpgyro.study(heavy, [0.0, 100.0], n_branches=9)
+    assert heavy_remote.omega.shape == (4, 2, 9)
+    assert same(heavy_remote.omega, heavy_local.omega) and heavy_remote.errors == [None] * 4

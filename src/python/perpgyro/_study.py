@@ -24,9 +24,9 @@ def _sets_list(param_sets):
     return list(param_sets)
 
 
-def _run(Omega, sets, common, threads):
+def _run(Omega, sets, common, threads, n_branches=0):
     """One chunk of sets (on a Dask worker, or here)."""
-    return _core.study(Omega, sets, common, threads)
+    return _core.study(Omega, sets, common, threads, n_branches)
 
 
 class Study:
@@ -66,7 +66,8 @@ class Study:
                 f"branches, {bad} sets rejected>")
 
 
-def study(param_sets, Omega=None, *, client=None, chunk=1000, threads=None, **common):
+def study(param_sets, Omega=None, *, client=None, chunk=1000, threads=None, n_branches=None,
+          **common):
     """The branches of every parameter set of ``param_sets`` on one gyricity grid ``Omega``.
 
     ``param_sets``: a list of dicts of keywords, or a dict of equal-length sequences (one set per
@@ -74,30 +75,36 @@ def study(param_sets, Omega=None, *, client=None, chunk=1000, threads=None, **co
     bit for bit, wherever it runs. A set whose values are out of range gets NaN rows and its
     message in ``errors``; the others go on. Unknown keywords and wrong types raise TypeError.
 
+    ``n_branches``: how many of the lowest branches every set gives (default: the model's six,
+    five for the parallel model). Sets with beams with mass (``rho_x``, ``rho_z``) may ask for
+    up to 200; a massless set asked for more than its model has is rejected like a bad value.
+
     ``client``: a ``dask.distributed.Client``; the sets then go to its workers in chunks of
     ``chunk`` sets. ``threads``: per chunk (default: all cores here, 1 on a cluster's worker,
     whose processes are the parallelism).
     """
-    from . import _gyricities, _threads
+    from . import _gyricities, _n_branches, _threads
 
     Omega = _gyricities(Omega)
     sets = _sets_list(param_sets)
     if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
         raise ValueError(f"chunk must be an int >= 1, got {chunk!r}")
+    n_branches = _n_branches(n_branches)
     if client is None:
         omega, status, point_status, errors = _run(Omega, sets, common,
-                                                   _threads(0 if threads is None else threads))
+                                                   _threads(0 if threads is None else threads),
+                                                   n_branches)
         return Study(Omega, omega, status, point_status, errors, sets, common)
     t = _threads(1 if threads is None else threads)
     # every set's keywords checked here (a TypeError at once, not on a worker), on no points
-    empty = _core.study(Omega[:0], sets or [{}], common, 1)
+    empty = _core.study(Omega[:0], sets or [{}], common, 1, n_branches)
     N = empty[0].shape[2]
     # sent once, not with every chunk; a key of its own (hash=False): a grid scattered by an
     # earlier study, still being released, must not be taken for this one
     grid = client.scatter(Omega, broadcast=True, hash=False)
     parts = [sets[i:i + chunk] for i in range(0, len(sets), chunk)]
     futures = client.map(_run, [grid] * len(parts), parts, [common] * len(parts),
-                         [t] * len(parts), pure=False)
+                         [t] * len(parts), [n_branches] * len(parts), pure=False)
     results = client.gather(futures)
     if not results:
         shape = (0, len(Omega))

@@ -1,7 +1,8 @@
 // High-spin asymptotes: the determinant solver's branches at Ω = 1e5 and 1e6 against the
 // expansion (leading terms and their O(Ω⁻²) coefficients), the locked-tilt frequencies and the
 // precession coefficient against the frame model's tip stiffness (an independent assembly),
-// and the O(Ω⁻¹) splitting where the parallel gyroscope's locked frequencies are double.
+// the O(Ω⁻¹) splitting where the parallel gyroscope's locked frequencies are double, and the
+// O(Ω⁻²) coefficients against their closed forms in 50 digits at extreme parameters.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,7 +11,23 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/cpp_dec_float.hpp>
+#include <boost/multiprecision/eigen.hpp>
+
+using mp50 = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50>,
+                                           boost::multiprecision::et_off>;
+
+// Eigen 3.4's hypot needs NumTraits<T>::infinity(), which Boost 1.74's Eigen traits lack.
+namespace Eigen::internal {
+template <>
+struct hypot_impl<mp50> {
+  using RealScalar = mp50;
+  static mp50 run(const mp50& x, const mp50& y) {
+    return boost::multiprecision::sqrt(x * x + y * y);
+  }
+};
+}  // namespace Eigen::internal
 
 #include <perpgyro/analysis/asymptotes.hpp>
 #include <perpgyro/reference/frame.hpp>
@@ -148,4 +165,119 @@ TEST_CASE("precession correction keeps its digits when a mode the tilts hardly m
     INFO("G scaled by " << g);
     REQUIRE(asymptotes(solver).correction[0] == Approx(want).epsilon(1e-14));
   }
+}
+
+namespace {
+
+using MX50 = Eigen::Matrix<mp50, Eigen::Dynamic, Eigen::Dynamic>;
+
+// Ascending eigenvalues of (K, M) on the DOFs `keep`, in 50 digits.
+Eigen::Matrix<mp50, Eigen::Dynamic, 1> eigenvalues50(const MX50& K, const MX50& mass,
+                                                     const std::vector<int>& keep) {
+  const int n = static_cast<int>(keep.size());
+  MX50 Kt(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      Kt(i, j) = K(keep[i], keep[j]) / boost::multiprecision::sqrt(mass(keep[i]) * mass(keep[j]));
+  return Eigen::SelfAdjointEigenSolver<MX50>(MX50((Kt + Kt.transpose()) / 2),
+                                             Eigen::EigenvaluesOnly)
+      .eigenvalues();
+}
+
+// The locked-tilt coefficients as the product formula of docs/equations.md §18.3, evaluated in
+// 50 digits from the solver's own flexibility: λ and μ from K = F⁻¹ in 50 digits, so that the
+// factors 1 − μ_j/λ_i keep their digits however close λ_i comes to μ_j.
+template <class SolverT>
+std::vector<double> locked_corrections50(const SolverT& solver) {
+  constexpr int N = SolverT::branches;
+  const auto sys = solver.system();
+  MX50 F(N, N), mass = MX50::Zero(N, 1);
+  for (int i = 0; i < N; ++i) {
+    mass(i) = mp50(sys.mass(i));
+    for (int j = 0; j < N; ++j) F(i, j) = (mp50(sys.F(i, j)) + mp50(sys.F(j, i))) / 2;
+  }
+  const MX50 K = F.fullPivLu().inverse();
+  std::vector<int> all, rest;
+  for (int i = 0; i < N; ++i) {
+    all.push_back(i);
+    if (i != sys.a && i != sys.b) rest.push_back(i);
+  }
+  const auto lambda = eigenvalues50(K, mass, all), mu = eigenvalues50(K, mass, rest);
+  const mp50 c = mp50(sys.I1) * mp50(sys.I1) *
+                 (F(sys.a, sys.a) * F(sys.b, sys.b) - F(sys.a, sys.b) * F(sys.b, sys.a));
+  std::vector<double> out;
+  for (int j = 0; j < N - 2; ++j) {
+    mp50 num = 1, den = 2 * c * mu(j);
+    for (int i = 0; i < N; ++i) num *= 1 - mu(j) / lambda(i);
+    for (int l = 0; l < N - 2; ++l)
+      if (l != j) den *= 1 - mu(j) / mu(l);
+    out.push_back(static_cast<double>(-num / den));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("locked-tilt corrections keep their digits where the tilts hardly move a mode",
+          "[asymptotes]") {
+  // docs/equations.md §18.3: the residue from the locked modes against the product formula in
+  // 50 digits. Each set brings one λ_i close to a μ_j (min |1 − μ_j/λ_i| in brackets); the
+  // product of the double-rounded λ and μ lost: soft torsion 6.3e-4 (2e-14), tilts 2.5e11
+  // times heavier 3e-4 (2e-14), a short Z-beam 2.2e-4 (5e-14), a light mass 1.4e-5, and a
+  // heavy twist 1 (4e-23 and 2e-22: a correction returned as 0), a soft circular plate 1.4e-9
+  // (1e-7). The residue keeps them to 2.2e-14; on the soft plate the stiff modes carry
+  // 1.9e-12 from K = F⁻¹ itself (the data's conditioning, shared by every route), hence its
+  // wider tolerance.
+  const auto with = [](auto change) {
+    P p;
+    change(p);
+    return p;
+  };
+  struct Set {
+    const char* name;
+    P p;
+    double tol;
+  };
+  const std::vector<Set> sets = {
+      {"torsion 1e6 times softer", with([](P& p) { p.G_x *= 1e-6, p.G_z *= 1e-6; }), 1e-12},
+      {"I0 = 1e12", with([](P& p) { p.I0 = 1e12, p.I1 = 1; }), 1e-12},
+      {"L = 1e-6", with([](P& p) { p.L = 1e-6; }), 1e-12},
+      {"m = 1e-10", with([](P& p) { p.m = 1e-10; }), 1e-12},
+      {"Iz = 1e10", with([](P& p) { p.I_z = 1e10; }), 1e-12},
+      {"circular plate, E_p 1e6 times softer",
+       with([](P& p) { p.base = BaseKind::circular_plate, p.E_p *= 1e-6; }), 1e-10}};
+  for (const Set& set : sets) {
+    INFO(set.name);
+    const Solver<double> solver(set.p);
+    const auto a = asymptotes(solver);
+    const std::vector<double> want = locked_corrections50(solver);
+    for (int j = 0; j < 4; ++j) {
+      INFO("locked frequency " << j << ": " << a.correction[j + 1] << " against " << want[j]);
+      REQUIRE(a.error_order[j + 1] == 2);
+      REQUIRE(std::abs(a.correction[j + 1] / want[j] - 1) <= set.tol);
+    }
+  }
+}
+
+TEST_CASE("locked-tilt corrections next to two nearly equal locked frequencies",
+          "[asymptotes]") {
+  // Near the straight junction the two bending planes' μ nearly coincide (1.9e-9 apart at
+  // 179.99°), and the coefficients grow as 1/(μ_l − μ_j): a gap formed from double-rounded μ
+  // lost 5e-9 of them, from the extended-precision ones 1.2e-10 (about ε μ/(μ_l − μ_j), the
+  // data's own conditioning; docs/equations.md §18.3).
+  P p;
+  p.junction_angle = 179.99;
+  const Solver<double> solver(p);
+  const auto a = asymptotes(solver);
+  const std::vector<double> want = locked_corrections50(solver);
+  for (int j = 0; j < 4; ++j) {
+    INFO("locked frequency " << j << ": " << a.correction[j + 1] << " against " << want[j]);
+    REQUIRE(a.error_order[j + 1] == 2);
+    REQUIRE(std::abs(a.correction[j + 1] / want[j] - 1) <= 1e-9);
+  }
+  // 1e-9 apart or closer they count as coincident: error order 1, no coefficient
+  p.junction_angle = 179.996;
+  const auto b = asymptotes(Solver<double>(p));
+  REQUIRE(b.error_order[2] == 1);
+  REQUIRE(std::isnan(b.correction[2]));
 }

@@ -1,13 +1,32 @@
 // Critical speeds from the Hermitian pencil (K, M − (i/k)G), checked against the determinant
 // solver (an independent route): every crossing lies on its branch, and a fine Ω scan of
 // ω_b(Ω) − kΩ finds the same crossings and no others; the disc-like spinner loses exactly the
-// nutation branch's crossing at k = 1.
+// nutation branch's crossing at k = 1; and the crossings against the pencil in 50 digits next
+// to k = I1/I0, at extreme k and at extreme stiffness and inertia contrasts.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <boost/multiprecision/eigen.hpp>
+
+using mp50 = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50>,
+                                           boost::multiprecision::et_off>;
+
+// Eigen 3.4's hypot needs NumTraits<T>::infinity(), which Boost 1.74's Eigen traits lack.
+namespace Eigen::internal {
+template <>
+struct hypot_impl<mp50> {
+  using RealScalar = mp50;
+  static mp50 run(const mp50& x, const mp50& y) {
+    return boost::multiprecision::sqrt(x * x + y * y);
+  }
+};
+}  // namespace Eigen::internal
+
+#include <Eigen/Eigenvalues>
 #include <perpgyro/analysis/critical.hpp>
 
 #include "random_parameters.hpp"
@@ -155,4 +174,98 @@ TEST_CASE("critical_speeds rejects a non-positive order", "[critical]") {
   REQUIRE_THROWS_AS(critical_speeds(solver, 0.0), std::invalid_argument);
   REQUIRE_THROWS_AS(critical_speeds(solver, -1.0), std::invalid_argument);
   REQUIRE_THROWS_AS(critical_speeds(solver, std::nan("")), std::invalid_argument);
+}
+
+namespace {
+
+// The crossings ω = 1/√σ, ascending, σ > 0 the eigenvalues of Rᵀ (M − (i/k) G) R with F = R Rᵀ,
+// in 50 digits from the solver's own flexibility (docs/equations.md §17.1): the Hermitian
+// matrix A + iB as the real symmetric [[A, −B], [B, A]], whose eigenvalues come in pairs.
+template <class SolverT>
+std::vector<double> crossings50(const SolverT& solver, double k) {
+  constexpr int N = SolverT::branches;
+  using MX = Eigen::Matrix<mp50, Eigen::Dynamic, Eigen::Dynamic>;
+  const auto sys = solver.system();
+  MX F(N, N), M = MX::Zero(N, N), G = MX::Zero(N, N);
+  for (int i = 0; i < N; ++i) {
+    M(i, i) = mp50(sys.mass(i));
+    for (int j = 0; j < N; ++j) F(i, j) = (mp50(sys.F(i, j)) + mp50(sys.F(j, i))) / 2;
+  }
+  G(sys.a, sys.b) = mp50(sys.I1);
+  G(sys.b, sys.a) = -mp50(sys.I1);
+  const MX R = Eigen::LLT<MX>(F).matrixL();
+  const MX A = R.transpose() * M * R, B = -(R.transpose() * G * R) / mp50(k);
+  MX E(2 * N, 2 * N);
+  E << A, -B, B, A;
+  const Eigen::SelfAdjointEigenSolver<MX> es(E, Eigen::EigenvaluesOnly);
+  std::vector<double> omega;
+  for (int i = 2 * N - 1; i >= 0; i -= 2)
+    if (es.eigenvalues()(i) > 0)
+      omega.push_back(static_cast<double>(1 / boost::multiprecision::sqrt(es.eigenvalues()(i))));
+  return omega;
+}
+
+// Every crossing's ω against the 50-digit pencil, to `tol` relative; `count` of them.
+template <class SolverT>
+void check_against_50_digits(const SolverT& solver, double k, int count, double tol) {
+  const auto cs = critical_speeds(solver, k);
+  const std::vector<double> want = crossings50(solver, k);
+  INFO("order k = " << k);
+  REQUIRE(cs.count == count);
+  REQUIRE(static_cast<int>(want.size()) >= count);
+  for (int i = 0; i < count; ++i) {
+    INFO("crossing " << i << ": " << cs.crossings[i].omega << " against " << want[i]);
+    REQUIRE(std::abs(cs.crossings[i].omega / want[i] - 1) <= tol);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("crossings next to k = I1/I0 keep their digits and their count", "[critical]") {
+  // docs/equations.md §17.3: the nutation crossing's s grows as 1/(1 − g), g = I1/(k I0), and
+  // 1 − g formed from the rounded g (through √I0 · √I0) lost 1.8e-11 of ω at 1 − g = 1e-9,
+  // 1.2e-4 at I0 = I1 = 3 and k one ulp above 1, and 3.9e-4 at I0 = 0.1, I1 = 0.3, k = 3
+  // (I1/I0 is 9e-17 below 3 in the doubles given); from one fused k I0 − I1 they keep 1e-16.
+  P p;
+  check_against_50_digits(Solver<double>(p), 0.5 * (1 + 1e-9), 6, 1e-15);
+  check_against_50_digits(ParallelSolver<double>(p), 0.5 * (1 + 1e-12), 5, 1e-15);
+  p.I0 = 3, p.I1 = 3;
+  check_against_50_digits(Solver<double>(p), std::nextafter(1.0, 2.0), 6, 1e-15);
+  // exactly on the edge: √3 · √3 rounded made g ≠ 1, and the old count 6 (a sixth crossing
+  // from rounding) with no missing branch
+  const auto edge = critical_speeds(Solver<double>(p), 1.0);
+  REQUIRE(edge.count == 5);
+  REQUIRE(edge.missing == NoCrossing::nutation_parallel);
+  check_against_50_digits(Solver<double>(p), std::nextafter(1.0, 0.0), 5, 1e-15);
+  p.I0 = 0.1, p.I1 = 0.3;
+  check_against_50_digits(Solver<double>(p), 3.0, 6, 1e-15);
+  // one ulp below 3 the line is below the nutation slope: no sixth crossing
+  const auto below = critical_speeds(Solver<double>(p), std::nextafter(3.0, 0.0));
+  REQUIRE(below.count == 5);
+  REQUIRE(below.missing == NoCrossing::nutation_above);
+}
+
+TEST_CASE("crossings at extreme orders and contrasts against the pencil in 50 digits",
+          "[critical]") {
+  // k → 0 and k → ∞ and a disc-like spinner (I1 > I0) cancel nothing: 2e-18 in extended
+  // precision. A wide spectrum did: the high form's K̃^{1/2}, built from F̃'s eigenvectors, lost
+  // 5.6e-8 with both beams' G 1e12 times smaller, 8.8e-8 at I0 = 1e12, 2.1e-9 at m = 1e-10; with
+  // K̃ = R⁻* R⁻¹ (a triangular solve) 3.9e-13, 4e-19 and 5e-19 (docs/equations.md §17.3).
+  P p;
+  const Solver<double> table1(p);
+  for (double k : {1e-10, 1e-3, 1e3, 1e15})
+    check_against_50_digits(table1, k, k < 0.5 ? 5 : 6, 1e-15);
+  P disc;
+  disc.I1 = 7.9;
+  check_against_50_digits(Solver<double>(disc), 0.01, 5, 1e-15);
+  check_against_50_digits(Solver<double>(disc), 1.0, 5, 1e-15);
+  P soft = p;
+  soft.G_x *= 1e-12, soft.G_z *= 1e-12;
+  check_against_50_digits(Solver<double>(soft), 1.0, 6, 2e-12);
+  P heavy = p;
+  heavy.I0 = 1e12, heavy.I1 = 1;
+  check_against_50_digits(Solver<double>(heavy), 1.0, 6, 1e-15);
+  P light = p;
+  light.m = 1e-10;
+  check_against_50_digits(Solver<double>(light), 1.0, 6, 1e-15);
 }

@@ -77,11 +77,21 @@ struct CriticalSpeeds {
 
 namespace detail {
 
+/// 1 − g, g = I1/(k √(M_aa M_bb)): from the inputs with one rounding (a fused k M_aa − I1), so
+/// that its sign, the count of crossings, is exact and a crossing next to g = 1, whose s grows
+/// as 1/(1 − g), keeps its digits (docs/equations.md §17.3).
+template <class W, int N>
+W line_gap(const GyroscopicSystem<W, N>& sys, W k) {
+  const W ma = sys.mass(sys.a), mb = sys.mass(sys.b);
+  const W root = ma == mb ? ma : std::sqrt(ma * mb);
+  return std::fma(k, root, -sys.I1) / (k * root);
+}
+
 /// ω of the positive eigenvalues s = ω² of the pencil (K, M − (i/k)G), ascending, in W; the
 /// first `count` entries are used. Each is taken from whichever of two Hermitian forms resolves
 /// it to full relative precision (absolute errors are ε times the largest eigenvalue of the
-/// form): σ = 1/s from R* B̃ R (F̃ = R R*) for the low crossings, s from K̃^{1/2} B̃⁻¹ K̃^{1/2}
-/// for the high ones (tilde: mass-scaled).
+/// form): σ = 1/s from R* B̃ R (F̃ = R R*) for the low crossings, s from R⁻¹ B̃⁻¹ R⁻* for the
+/// high ones (tilde: mass-scaled; K̃ = R⁻* R⁻¹).
 template <class W, int N>
 std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& count) {
   using C = std::complex<W>;
@@ -91,14 +101,17 @@ std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& cou
   Eigen::Matrix<W, N, 1> root_m;
   for (int i = 0; i < N; ++i) root_m(i) = sqrt(sys.mass(i));
   MatW Ft = root_m.asDiagonal() * ((sys.F + sys.F.transpose()) / 2) * root_m.asDiagonal();
-  const W g = sys.I1 / (root_m(sys.a) * root_m(sys.b) * k);  // B̃ = I − i g (e_a e_bᵀ − e_b e_aᵀ)
+  const W ma = sys.mass(sys.a), mb = sys.mass(sys.b);
+  const W g = sys.I1 / ((ma == mb ? ma : sqrt(ma * mb)) * k);  // B̃ = I − i g (e_a e_bᵀ − e_b e_aᵀ)
+  const W gap = line_gap(sys, k);                                 // 1 − g
   MatC Bt = MatC::Identity();
   Bt(sys.a, sys.b) = C(0, -g);
   Bt(sys.b, sys.a) = C(0, g);
-  count = g < 1 ? N : N - 1;  // B̃'s gyroscopic block has eigenvalues 1 ± g
+  count = gap > 0 ? N : N - 1;  // B̃'s gyroscopic block has eigenvalues 1 ± g
 
   const Eigen::LLT<MatW> llt = linalg::cholesky(Ft);
-  const MatC R = MatW(llt.matrixL()).template cast<C>();
+  const MatW Rw = llt.matrixL();
+  const MatC R = Rw.template cast<C>();
   const MatC Cm = R.adjoint() * Bt * R;
   const auto ec = linalg::self_adjoint(Cm, Eigen::EigenvaluesOnly);
   std::array<W, N> omega;
@@ -107,19 +120,20 @@ std::array<W, N> line_crossings(const GyroscopicSystem<W, N>& sys, W k, int& cou
   for (int i = 0; i < N; ++i) sigma_max = std::max(sigma_max, std::abs(ec.eigenvalues()(i)));
   // the `count` largest σ, descending, are the crossings ascending
   for (int i = 0; i < count; ++i) omega[i] = 1 / sqrt(ec.eigenvalues()(N - 1 - i));
-  if (g == 1) return omega;  // B̃ singular: the second form does not exist
+  if (gap == 0) return omega;  // B̃ singular: the second form does not exist
 
-  const auto ef = linalg::self_adjoint(Ft);
-  Eigen::Matrix<W, N, 1> inv_root;
-  for (int i = 0; i < N; ++i) inv_root(i) = 1 / sqrt(ef.eigenvalues()(i));
-  const MatC S = (ef.eigenvectors() * inv_root.asDiagonal() * ef.eigenvectors().transpose())
-                     .template cast<C>();
+  // R⁻¹ by a triangular solve keeps the stiff directions' relative digits, which K̃^{1/2} from
+  // F̃'s eigenvectors lost (their eigenvalues of F̃ have absolute errors ε‖F̃‖)
+  const MatC Ri =
+      MatW(Rw.template triangularView<Eigen::Lower>().solve(MatW::Identity())).template cast<C>();
   MatC Binv = MatC::Identity();
-  const W d = 1 / (1 - g * g);
+  const W d = 1 / (gap * (1 + g));  // 1/(1 − g²)
   Binv(sys.a, sys.a) = Binv(sys.b, sys.b) = d;
   Binv(sys.a, sys.b) = C(0, g * d);
   Binv(sys.b, sys.a) = C(0, -g * d);
-  const auto ee = linalg::self_adjoint<MatC>(S * Binv * S, Eigen::EigenvaluesOnly);
+  MatC H = Ri * Binv * Ri.adjoint();
+  H = (H + H.adjoint()).eval() / W(2);
+  const auto ee = linalg::self_adjoint<MatC>(H, Eigen::EigenvaluesOnly);
   W s_max = 0;
   for (int i = 0; i < N; ++i) s_max = std::max(s_max, std::abs(ee.eigenvalues()(i)));
   // positive s ascending are the last `count` eigenvalues
@@ -153,8 +167,9 @@ CriticalSpeeds<typename SolverT::real_type, SolverT::branches> critical_speeds(
   out.count = count;
   if (count < N) {
     out.missing_branch = N;
-    const W slope = sys.I1 / sys.mass(sys.a);
-    out.missing = slope == W(order) ? NoCrossing::nutation_parallel : NoCrossing::nutation_above;
+    // from the same exact 1 − g as the count
+    out.missing = detail::line_gap(sys, W(order)) == 0 ? NoCrossing::nutation_parallel
+                                                        : NoCrossing::nutation_above;
   }
   Status worst_status = Status::ok;
   for (int i = 0; i < count; ++i) {

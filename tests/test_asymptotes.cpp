@@ -281,3 +281,46 @@ TEST_CASE("locked-tilt corrections next to two nearly equal locked frequencies",
   REQUIRE(b.error_order[2] == 1);
   REQUIRE(std::isnan(b.correction[2]));
 }
+
+TEST_CASE("nutation offset and precession coefficient at extreme parameters, in 50 digits",
+          "[asymptotes]") {
+  // Neither cancels (docs/equations.md §18.1, §18.2): the frame's mirror symmetry makes
+  // F_ab = 0, so det F_ab = F_aa F_bb, and the offset K_aa/M_aa + K_bb/M_bb adds two positive
+  // terms of K = F⁻¹. What K = F⁻¹ loses is F's own conditioning: on plates 1e6 to 1e10 times
+  // softer the offset moves by 1e-14 to 1e-10 when F's entries move by ε (the reference's
+  // exact inverse of the same F is no nearer the truth), so they are left out here.
+  const auto with = [](auto change) {
+    P p;
+    change(p);
+    return p;
+  };
+  const std::vector<std::pair<const char*, P>> sets = {
+      {"Table 1", P{}},
+      {"I0 = 1e12", with([](P& p) { p.I0 = 1e12, p.I1 = 1; })},
+      {"L = 1e-6", with([](P& p) { p.L = 1e-6; })},
+      {"H = 1e-4", with([](P& p) { p.H = 1e-4; })},
+      {"E_x 1e8 times stiffer", with([](P& p) { p.E_x *= 1e8; })},
+      {"E_z 1e8 times softer", with([](P& p) { p.E_z *= 1e-8; })},
+      {"junction angle 135", with([](P& p) { p.junction_angle = 135; })}};
+  for (const auto& [name, p] : sets) {
+    INFO(name);
+    const auto check = [](const auto& solver) {
+      const auto sys = solver.system();
+      const int n = static_cast<int>(sys.F.rows());
+      MX50 F(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) F(i, j) = (mp50(sys.F(i, j)) + mp50(sys.F(j, i))) / 2;
+      const MX50 K = F.fullPivLu().inverse();
+      const int a = sys.a, b = sys.b;
+      const double offset = static_cast<double>(K(a, a) / mp50(sys.mass(a)) +
+                                                K(b, b) / mp50(sys.mass(b)));
+      const double precession = static_cast<double>(
+          1 / (mp50(sys.I1) * boost::multiprecision::sqrt(F(a, a) * F(b, b) - F(a, b) * F(b, a))));
+      const auto asy = asymptotes(solver);
+      REQUIRE(std::abs(asy.nutation_offset / offset - 1) <= 1e-15);
+      REQUIRE(std::abs(asy.precession / precession - 1) <= 1e-15);
+    };
+    check(Solver<double>(p));
+    check(ParallelSolver<double>(p));
+  }
+}

@@ -195,11 +195,8 @@ std::string CampbellPlot::svg(const std::string& default_title, const std::strin
   for (const std::string& e : entries) longest = std::max(longest, svg::text_length(e));
   for (const Overlay::Curve& c : overlay_.curves)
     if (style_.legend) longest = std::max(longest, svg::text_length(c.label));
-  // the title is 16 units high: its characters average about 1.1 times the 13-unit ones (a
-  // wider estimate left a blank strip right of the plot)
-  const double width =
-      std::max({min_width, right + 58 + char_width * double(longest) + 12,
-                1.1 * char_width * double(svg::text_length(title)) + 40});
+  const double width = std::max({min_width, right + 58 + char_width * double(longest) + 12,
+                                  svg::text_width(title, 16) + 40});
 
   std::string out =
       svg::open_document({width, height, "Helvetica, Arial, sans-serif", 13}, title, desc);

@@ -1,6 +1,7 @@
 #include "svg_doc.hpp"
 
 #include <cstdio>
+#include <cstring>
 
 namespace perpgyro::cli::svg {
 
@@ -16,6 +17,22 @@ std::size_t text_length(std::string_view s) {
   std::size_t n = 0;
   for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
   return n;
+}
+
+double text_width(std::string_view s, double font_size) {
+  double em = 0;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte
+    if (u >= 0x80) em += 0.7;          // ², ³, Ω, ω, ...
+    else if (c == ' ') em += 0.32;
+    else if (std::strchr("iljI.,:;|!'()[]", c)) em += 0.4;
+    else if (std::strchr("ftr", c)) em += 0.42;
+    else if (std::strchr("mwMW", c)) em += 1.0;
+    else if (c >= 'A' && c <= 'Z') em += 0.75;
+    else em += 0.64;  // digits 0.636, lower case up to 0.635, signs
+  }
+  return em * font_size;
 }
 
 std::string subscript(int n) {

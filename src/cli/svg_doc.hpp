@@ -22,6 +22,10 @@ std::string escape(std::string_view s);
 
 /// The number of characters (UTF-8 code points) in `s`, to estimate its drawn width.
 std::size_t text_length(std::string_view s);
+/// The width of `s` set at `font_size`, from the advance widths of DejaVu Sans (the widest of
+/// the fonts a renderer falls back to here) by character class: an estimate that rather
+/// overstates, for laying out titles.
+double text_width(std::string_view s, double font_size);
 
 /// `n` (>= 0) in Unicode subscript digits, for labels such as ω₁.
 std::string subscript(int n);

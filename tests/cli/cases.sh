@@ -209,13 +209,18 @@ print(xml.dom.minidom.parse(sys.argv[1]).getElementsByTagName("title")[0].firstC
   read -r lo top step _ hi <<< "$r"
   python3 -c "import sys; sys.exit(not $top <= 1000)" || fail "d.svg: axis not fitted ($r)"
   render d.svg
-  # a long title widens the canvas: at 16 units, 0.6 of that per character at least
-  local long
+  # a long title widens the canvas to its drawn width at 16 units: in DejaVu Sans, the widest
+  # font a renderer falls back to, "Long title " averages 0.457 em a character and digits 0.636
+  local long digits
   long=$(printf 'Long title %.0s' $(seq 12))
-  "$bin" sweep --omax 10 --title "$long" -o /dev/null --plot e.svg
-  python3 -c "import sys, xml.dom.minidom
+  digits=$(printf '0123456789%.0s' $(seq 10))
+  for t in "$long:0.457" "$digits:0.636"; do
+    "$bin" sweep --omax 10 --title "${t%:*}" -o /dev/null --plot e.svg
+    python3 -c "import sys, xml.dom.minidom
 w = float(xml.dom.minidom.parse('e.svg').documentElement.getAttribute('width'))
-sys.exit(not w >= 0.6 * 16 * len(sys.argv[1]))" "$long" || fail "e.svg: title wider than the canvas"
+sys.exit(not w >= float(sys.argv[2]) * 16 * len(sys.argv[1]))" "${t%:*}" "${t##*:}" ||
+      fail "e.svg: title wider than the canvas (${t##*:} em)"
+  done
   # --title on the other plots
   "$bin" map --vary L --from 0.2 --to 0.4 --count 2 --omax 20 --title "A map" -o /dev/null \
     --plot f.svg

@@ -75,6 +75,31 @@ TEST_CASE("sensitivities with mass: every parameter against central differences"
   }
 }
 
+TEST_CASE("sensitivities with mass: the junction angle away from 90 degrees", "[massive]") {
+  // the Z-beam and the tip frame turn together (§26.12): against central differences at 60
+  // and 135 degrees, on a plate, where the turn couples every block of the tip
+  const ParameterSpec<double>& spec = *sensitivity_parameter(Sensitivity::junction_angle);
+  for (double angle : {60.0, 135.0}) {
+    Parameters<double> p;
+    p.base = BaseKind::circular_plate;
+    p.rho_x = 2700, p.rho_z = 7800;
+    p.junction_angle = angle;
+    const double Om = 220;
+    const MassiveSolver<double> solver(p, tight());
+    const MassiveSpectrum<double> r = solver.solve(Om, 9);
+    REQUIRE(r.status == Status::ok);
+    for (int k = 0; k < 9; ++k) {
+      const double w = r.roots[k].omega;
+      const RootSensitivity<double> d = massive_sensitivity(solver, w, Om);
+      REQUIRE(d.status == Status::ok);
+      const double fd = central_difference(p, spec, Om, k);
+      INFO("angle " << angle << " branch " << k + 1 << ": " << d[Sensitivity::junction_angle]
+                    << " vs " << fd);
+      CHECK(std::abs(d[Sensitivity::junction_angle] - fd) <= 1e-6 * std::abs(fd) + 1e-8 * w / angle);
+    }
+  }
+}
+
 TEST_CASE("sensitivities with mass: massless beams give the massless sensitivities", "[massive]") {
   for (BaseKind base : {BaseKind::clamped, BaseKind::log_plate}) {
     Parameters<double> p;

@@ -293,8 +293,8 @@ cli_bad(rho_refine_parallel "--refine with beams with mass (--rho-x) is the perp
         sweep --rho-x 1 --model parallel --refine)
 cli_bad(rho_sensitivity_parallel "--sensitivity with beams with mass (--rho-x) is the perpendicular model's only so far"
         sweep --rho-x 1 --model parallel --sensitivity Omega)
-cli_bad(rho_sensitivity_angle "--sensitivity must be a comma-separated list of Omega|H|ax|Ex|Gx|L|az|Ez|Gz|m|I0|I1|R|thickness|Ep|nu|rho-x|rho-z with beams with mass, got 'junction-angle'"
-        sweep --rho-x 1 --sensitivity junction-angle)
+cli_bad(rho_sensitivity_iz "--sensitivity must be a comma-separated list of Omega|H|ax|Ex|Gx|L|junction-angle|az|Ez|Gz|m|I0|I1|R|thickness|Ep|nu|rho-x|rho-z with beams with mass, got 'Iz'"
+        sweep --rho-x 1 --sensitivity Iz)
 cli_bad(n_branches_orders "--orders needs every branch" sweep --n-branches 3 --orders 1 --plot x.svg)
 cli_bad(n_branches_refine "--refine needs every branch" sweep --n-branches 3 --refine)
 

@@ -45,8 +45,8 @@ def test_beams_with_mass_outside_sweep_and_branch_counts():
     # the massless routes refuse a density rather than drop it; sweep checks n_branches
     with pytest.raises(ValueError, match=r"perpendicular model's only so far, got 'parallel'"):
         perpgyro.sensitivity([0.0], "L", model="parallel", rho_x=2700)
-    with pytest.raises(ValueError, match=r"^sensitivity: unknown parameter 'junction_angle'"):
-        perpgyro.sensitivity([0.0], "junction_angle", rho_x=2700)
+    with pytest.raises(ValueError, match=r"^sensitivity: unknown parameter 'Iz'"):
+        perpgyro.sensitivity([0.0], "Iz", rho_x=2700)
     with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):
         perpgyro.modes(10.0, n_branches=3)
     with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):

@@ -5,7 +5,8 @@
 // as for the massless models (§20), with the beams' dynamic stiffness in place of K. A beam
 // constant p enters through D_tip = Tᵀ K T: at a fixed tip motion the interior is at
 // equilibrium, so ∂D_tip/∂p = Tᵀ (∂K/∂p) T, the terms in ∂T cancelling (§26.10); ∂K/∂p and
-// K′(ω) are exact, by dual numbers through the members' dynamic stiffness.
+// K′(ω) are exact, by dual numbers through the members' dynamic stiffness. The junction angle
+// turns the Z-beam and the tip frame, whose derivative is a commutator with the generator.
 #pragma once
 
 #include <algorithm>
@@ -21,13 +22,12 @@
 
 namespace perpgyro {
 
-/// Whether dω/dp is available with beams with mass: the gyricity, the spinner's m, I0, I1,
-/// every constant of the two beams, densities included, and the plate's; not yet the junction
-/// angle (nor I_z, which follows I1 when unset).
+/// Whether dω/dp is available with beams with mass: the gyricity, the junction angle, the
+/// spinner's m, I0, I1, every constant of the two beams, densities included, and the plate's
+/// (not I_z, which follows I1 when unset).
 inline bool has_massive_sensitivity(Sensitivity s) noexcept {
   const ParameterSpec<double>* p = sensitivity_parameter(s);
-  return s == Sensitivity::gyricity ||
-         (p && p->field && s != Sensitivity::junction_angle);
+  return s == Sensitivity::gyricity || (p && p->field);
 }
 
 namespace detail {
@@ -47,6 +47,33 @@ Matrix12<W> member_parameter_derivative(const Member<Dual<W>>& m, const Member<W
   if (!(m.rhoA.v > 0) && rho_dot != 0)
     out -= rho_dot * omega * omega * member_consistent_mass(unit_density);
   return out;
+}
+
+// ∂D_tip/∂α per degree (docs/equations.md §26.12): turning the junction by dα turns the Z-beam
+// and the tip frame about y by c dα, c = π/180. So the Z-beam's global dynamic stiffness k
+// changes by c(Ĵk − kĴ), and at a fixed tip motion in the tip frame D_tip by that, condensed,
+// plus c(D_tip Ĵ − Ĵ D_tip) from the turning frame; Ĵ is ŷ× on every 3-vector block.
+template <class W>
+Matrix6<W> junction_angle_derivative(const MassiveFrame<W>& f, W omega,
+                                     const TipCondensation<W>& tc) {
+  const W c = W(3.14159265358979323846264338327950288L) / 180;
+  Eigen::Matrix<W, 3, 3> J;
+  J << 0, 0, 1, 0, 0, 0, -1, 0, 0;  // J v = ŷ × v
+  const Matrix12<W> k =
+      element_to_global(member_dynamic_stiffness(f.z_member(), omega), f.layout().R_z);
+  Matrix18<W> dK = Matrix18<W>::Zero();
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      const Eigen::Matrix<W, 3, 3> kb = k.template block<3, 3>(3 * a, 3 * b);
+      dK.template block<3, 3>(6 + 3 * a, 6 + 3 * b) = c * (J * kb - kb * J);
+    }
+  Matrix6<W> out = tc.reduce(dK);
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const Eigen::Matrix<W, 3, 3> Db = tc.D.template block<3, 3>(3 * a, 3 * b);
+      out.template block<3, 3>(3 * a, 3 * b) += c * (Db * J - J * Db);
+    }
+  return (out + out.transpose()) / 2;
 }
 
 }  // namespace detail
@@ -104,6 +131,10 @@ RootSensitivity<T> massive_sensitivity(const MassiveSolver<T>& solver, T omega, 
     if (!has_massive_sensitivity(which) || which == Sensitivity::m || which == Sensitivity::I0 ||
         which == Sensitivity::I1)
       continue;
+    if (which == Sensitivity::junction_angle) {
+      set(which, quad(detail::junction_angle_derivative(f, w, tc)));
+      continue;
+    }
     Parameters<D> q = detail::cast_parameters<D>(p);
     (q.*parameter_row<D>(i - 1).field).d = 1;
     const detail::Matrix12<W> dx = detail::member_parameter_derivative(

@@ -780,3 +780,47 @@ TEST_CASE("whirl with mass: the massless modes as rho -> 0, null vectors at roun
   // no usable root, no vector
   REQUIRE(std::isnan(massive_tip_mode(mh, 100.0, 0.0, 1, Status::failed).tip(0).real()));
 }
+
+TEST_CASE("parallel modes with mass: the massless parallel modes as rho -> 0, null vectors",
+          "[massive]") {
+  // docs/equations.md §26.11: the X-beam's top, five DOFs, from the condensed D_tip(ω)
+  Parameters<double> p;
+  Parameters<double> light = p, heavy = p;
+  light.rho_x = 1e-6;
+  heavy.rho_x = 2700;
+  const ParallelSolver<double> s0(p);
+  const auto shapes = tip_modes(s0);
+  SolverOptions tight;
+  tight.rel_tol = 1e-15;
+  const MassiveSolver<double> ml(light, Model::parallel), mh(heavy, tight, Model::parallel);
+  for (double Om : {0.0, 80.0, 400.0, 1600.0}) {
+    const auto exact = shapes.modes(s0.solve(Om));
+    const MassiveSpectrum<double> sl = ml.solve(Om, 5), sh = mh.solve(Om, 9);
+    for (int k = 0; k < 5; ++k) {
+      INFO("Omega " << Om << " branch " << k + 1);
+      // at Ω = 0 the two bending planes give double roots: no whirl, no single vector
+      const TipMode<double, 5> t =
+          massive_parallel_tip_mode(ml, sl.roots[k].omega, Om, k + 1, sl.roots[k].status);
+      REQUIRE(t.status == exact[k].status);
+      REQUIRE(t.whirl == exact[k].whirl);
+      if (exact[k].status == Status::multiple) continue;
+      REQUIRE(t.tip_orbit.ellipticity == Approx(exact[k].tip_orbit.ellipticity).margin(1e-6));
+      REQUIRE(t.axis_whirl == exact[k].axis_whirl);
+      // the same shape: |x₀ᴴ x| = ‖x₀‖ ‖x‖ up to the light beam's effect
+      const double overlap = std::abs(exact[k].tip.dot(t.tip)) /
+                             (exact[k].tip.norm() * t.tip.norm());
+      REQUIRE(overlap == Approx(1).margin(1e-6));
+    }
+    for (int k = 0; k < 9; ++k) {
+      const TipMode<double, 5> t =
+          massive_parallel_tip_mode(mh, sh.roots[k].omega, Om, k + 1, sh.roots[k].status);
+      INFO("heavy, Omega " << Om << " branch " << k + 1 << " " << to_string(t.status));
+      if (t.status == Status::multiple) continue;
+      REQUIRE(t.residual < 1e-12);
+      if (Om == 0) REQUIRE(t.whirl == Whirl::linear);
+    }
+  }
+  REQUIRE(std::isnan(massive_parallel_tip_mode(mh, 100.0, 0.0, 1, Status::failed).tip(0).real()));
+  REQUIRE_THROWS_AS(massive_parallel_tip_mode(MassiveSolver<double>(heavy), 100.0, 0.0),
+                    ParameterError);
+}

@@ -183,12 +183,34 @@ std::string beams_text(const Parameters<double>& p) {
   return ", \u03c1x = " + shortest(p.rho_x) + ", \u03c1z = " + shortest(p.rho_z) + " kg/m\u00b3";
 }
 
+// The parallel gyroscope on a beam with mass: the N lowest roots' tip modes, tip columns only,
+// as its massless modes (docs/equations.md §26.11).
+int run_massive_parallel_modes(const Settings& s, double Om, int n, int only) {
+  if (!s.plot.empty())
+    throw UsageError("--plot draws the perpendicular model's frame; with --model parallel give "
+                     "-o FILE or nothing (CSV on stdout)");
+  std::vector<TipMode<double, 5>> all;
+  try {
+    const MassiveSolver<double> solver(s.params, Model::parallel);
+    const MassiveSpectrum<double> sp = solver.solve(Om, n);
+    for (int k = 0; k < n; ++k) {
+      const Root<double>& r = sp.roots[static_cast<std::size_t>(k)];
+      all.push_back(massive_parallel_tip_mode(solver, r.omega, Om, k + 1, r.status));
+    }
+  } catch (const ParameterError& e) {
+    throw UsageError(option_message(e));
+  }
+  static const char* const dofs[5] = {"u", "v", "w", "thy", "thz"};
+  return write_tip_modes(s, only, all, dofs);
+}
+
 // Beams with mass: the N lowest roots' modes along the beams (docs/equations.md §26.9).
 int run_massive_modes(const Settings& s, double Om) {
-  check_massive_model(s, false);
+  check_massive_model(s, true);
   const int shown = branch_request(s);
-  const int n = shown > 0 ? shown : default_massive_branches;
+  const int n = shown > 0 ? shown : default_massive_branches_of(*s.model);
   const int only = s.values.count("branch") ? integer_of(s, "branch", 1, n, "branch") : 0;
+  if (*s.model == Model::parallel) return run_massive_parallel_modes(s, Om, n, only);
   check_shown(s, only, n);
   CommandOutputs files(s.output, s.plot);
   std::vector<MassiveMode<double>> all;

@@ -304,7 +304,7 @@ const char* first_given(const po::variables_map& vm, std::initializer_list<const
 int sweep_massive(const Settings& s, int branches) {
   check_massive_model(s);
   if (*s.model != Model::perpendicular)  // the tip modes and locked frame: §26.8, §26.10
-    for (const char* o : {"asymptotes", "whirl", "sensitivity", "refine", "crossings"})
+    for (const char* o : {"asymptotes", "sensitivity", "refine", "crossings"})
       if (std::string(o) == "sensitivity" || std::string(o) == "crossings"
               ? s.values.count(o) > 0
               : s.values[o].as<bool>())
@@ -345,10 +345,14 @@ int sweep_massive(const Settings& s, int branches) {
   if (s.values["whirl"].as<bool>()) {  // the tip pencil's null vector (docs/equations.md §26.8)
     extras.row.labels = {"whirl"};
     const MassiveSolver<double>* m = &solver->solver();
-    extras.row.label = [m](double gyricity, const RootsView& v, const char** out) {
-      for (int k = 0; k < v.branches; ++k)
-        out[k] = whirl_label(massive_tip_mode(*m, v.roots[k].omega, gyricity, k + 1,
-                                              v.roots[k].status));
+    const bool parallel = *s.model == Model::parallel;  // its tip: the X-beam's top (§26.11)
+    extras.row.label = [m, parallel](double gyricity, const RootsView& v, const char** out) {
+      for (int k = 0; k < v.branches; ++k) {
+        const Root<double>& r = v.roots[k];
+        out[k] = parallel
+                     ? whirl_label(massive_parallel_tip_mode(*m, r.omega, gyricity, k + 1, r.status))
+                     : whirl_label(massive_tip_mode(*m, r.omega, gyricity, k + 1, r.status));
+      }
     };
   }
   const std::string title =

@@ -659,7 +659,7 @@ struct ModeColumns {
 py::dict modes(double gyricity, const py::dict& kw, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  const bool massive = check_branches_with_mass(s, n_branches, "every mode", false);
+  const bool massive = check_branches_with_mass(s, n_branches, "every mode");
   if (!std::isfinite(gyricity))
     throw py::value_error("Omega (gyricity [rad/s]) must be a finite number, got " +
                           cli::shortest(gyricity));
@@ -680,7 +680,18 @@ py::dict modes(double gyricity, const py::dict& kw, int n_branches) {
   };
   {
     py::gil_scoped_release free;
-    if (massive) {  // along the beams with mass (docs/equations.md §26.9)
+    if (massive && !frame) {  // the parallel gyroscope's top, on a beam with mass (§26.11)
+      const MassiveSolver<double> solver(s.params, Model::parallel);
+      const int n = n_branches > 0 ? n_branches : default_massive_branches_of(s.model);
+      const MassiveSpectrum<double> sp = solver.solve(gyricity, n);
+      dofs = 5;
+      for (int k = 0; k < n; ++k) {
+        const Root<double>& r = sp.roots[static_cast<std::size_t>(k)];
+        const TipMode<double, 5> m =
+            massive_parallel_tip_mode(solver, r.omega, gyricity, k + 1, r.status);
+        c.add(m, std::isfinite(std::abs(m.tip(0))), 5);
+      }
+    } else if (massive) {  // along the beams with mass (docs/equations.md §26.9)
       const MassiveSolver<double> solver(s.params);
       const int n = n_branches > 0 ? n_branches : default_massive_branches;
       dofs = 6;

@@ -256,6 +256,8 @@ cli_bad(rho_modes_shown "--show-branches: there is no branch 7 (the modes are 1-
 cli_bad(rho_modes_shown_branch "--show-branches and --branch exclude each other"
         modes --Omega 1 --rho-z 1 --n-branches 8 --show-branches 7 --branch 2 --plot m.svg)
 cli_bad(n_branches_modes_massless "--n-branches is for beams with mass" modes --Omega 1 --n-branches 3)
+cli_bad(modes_parallel_mass_plot "--plot draws the perpendicular model's frame"
+        modes --model parallel --rho-x 1 --Omega 1 --plot x.svg)
 cli_bad(rho_critical_model "solved for --model perpendicular and parallel, got 'ex-ctbc'"
         critical --orders 1 --rho-x 1 --model ex-ctbc)
 cli_bad(n_branches_critical_massless "--n-branches is for beams with mass (--rho-x, --rho-z)"
@@ -279,10 +281,8 @@ cli_bad(rho_model "solved for --model perpendicular and parallel, got 'ex-ctbc' 
         sweep --rho-x 1 --model ex-ctbc)
 cli_bad(rho_parallel_z "--rho-z 1: the parallel gyroscope has no Z-beam, so --rho-z must be 0"
         sweep --rho-z 1 --model parallel)
-cli_bad(rho_modes_parallel "solved here for --model perpendicular only so far, got 'parallel'"
-        modes --Omega 1 --rho-x 1 --model parallel)
-cli_bad(rho_whirl_parallel "--whirl with beams with mass (--rho-x) is the perpendicular model's only so far, got 'parallel'"
-        sweep --rho-x 1 --model parallel --whirl)
+cli_bad(rho_modes_ex_ctbc "solved for --model perpendicular and parallel, got 'ex-ctbc'"
+        modes --Omega 1 --rho-x 1 --model ex-ctbc)
 cli_bad(rho_asymptotes_parallel "solved here for --model perpendicular only so far, got 'parallel'"
         asymptotes --rho-x 1 --model parallel)
 cli_bad(rho_asymptotes_without_plot "--asymptotes draws on the Campbell diagram and needs --plot"

@@ -857,6 +857,30 @@ for ra, rb in zip(a, b):
         elif k != "residual":  # each route's own
             assert abs(float(ra[k]) - float(rb[k])) < 1e-6, (ra["branch"], k, ra[k], rb[k])
 PY
+  # the parallel gyroscope on a beam with mass: its massless tip columns as rho -> 0, and N rows
+  "$bin" modes --model parallel --Omega 300 --rho-x 1e-6 --base circular-plate > pl.csv
+  "$bin" modes --model parallel --Omega 300 --base circular-plate > p0.csv
+  "$bin" modes --model parallel --Omega 300 --rho-x 2700 --n-branches 8 --base circular-plate > ph.csv
+  python3 - pl.csv p0.csv ph.csv <<'PY' || fail "parallel modes with mass"
+import csv, sys
+a, b, h = (list(csv.DictReader(open(n))) for n in sys.argv[1:4])
+assert len(a) == len(b) == 5 and list(a[0]) == list(b[0]) == list(h[0]), (len(a), len(b))
+# circular orbits tie |v| and |w|, so the phase each route scales by may differ: the
+# amplitudes' moduli, the frequencies, whirls and ellipticities are compared
+for ra, rb in zip(a, b):
+    for k in ra:
+        if k in ("branch", "status", "sense") or k.endswith("whirl"):
+            assert ra[k] == rb[k], (ra["branch"], k, ra[k], rb[k])
+        elif k.endswith("_re"):
+            m = [abs(complex(float(r[k]), float(r[k[:-3] + "_im"]))) for r in (ra, rb)]
+            assert abs(m[0] - m[1]) < 1e-6, (ra["branch"], k, m)
+        elif not k.endswith("_im") and k != "residual":
+            assert abs(float(ra[k]) - float(rb[k])) < 1e-6, (ra["branch"], k, ra[k], rb[k])
+assert [r["branch"] for r in h] == [str(k) for k in range(1, 9)]
+assert all(r["status"] == "ok" and float(r["residual"]) < 1e-10 for r in h), h
+omegas = [float(r["omega"]) for r in h]
+assert omegas == sorted(omegas) and omegas[0] < float(b[0]["omega"])  # the beam's mass lowers it
+PY
   # the plot: one panel per branch, captions the CSV's frequencies, the densities in the title
   "$bin" modes --Omega 300 --rho-x 7800 --rho-z 7800 --n-branches 9 --plot mm.svg > mm.csv
   "$bin" modes --Omega 300 --rho-x 7800 --rho-z 7800 --n-branches 9 --show-branches 2,8 \
@@ -1658,6 +1682,16 @@ PY
   paste -d, <(cut -d, -f1,3 ml.csv) <(cut -d, -f1,3 m0.csv) | tail -n +2 |
     awk -F, '$1 != $3 || $2 != $4 { bad = 1 } END { exit bad }' ||
     fail "modes with rho 1e-6: whirl differs from the massless modes"
+  # the parallel gyroscope on a beam with mass: --whirl labels its modes' whirl, and as
+  # rho -> 0 the massless parallel labels
+  "$bin" sweep --model parallel --rho-x 2700 --n-branches 7 --omin 300 --omax 300 --whirl > pw.csv
+  "$bin" modes --model parallel --rho-x 2700 --n-branches 7 --Omega 300 > pm.csv
+  expect_eq "$(tail -n +2 pm.csv | cut -d, -f3 | tr '\n' ,)" "$(tail -n 1 pw.csv | cut -d, -f10-16)," \
+    "parallel modes' whirl with mass is the sweep's"
+  "$bin" sweep --model parallel --rho-x 1e-6 --whirl --omin 50 --omax 1600 --step 50 > pl.csv
+  "$bin" sweep --model parallel --whirl --omin 50 --omax 1600 --step 50 > p0.csv
+  cmp -s <(cut -d, -f8-12 pl.csv) <(cut -d, -f8-12 p0.csv) ||
+    fail "parallel whirl with rho 1e-6 differs from the massless labels"
 }
 
 case_units() {  # --units hz|rpm: every Omega and omega converted, columns suffixed, axes named

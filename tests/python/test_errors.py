@@ -53,8 +53,8 @@ def test_beams_with_mass_outside_sweep_and_branch_counts():
         perpgyro.critical([1], n_branches=3)
     with pytest.raises(ValueError, match=r"model='perpendicular' and 'parallel' .* got 'ex-ctbc'"):
         perpgyro.critical([1], model="ex-ctbc", rho_x=1)
-    with pytest.raises(ValueError, match=r"perpendicular model's only so far, got 'parallel'"):
-        perpgyro.modes(10.0, model="parallel", rho_x=1)
+    with pytest.raises(ValueError, match=r"model='perpendicular' and 'parallel' .* got 'ex-ctbc'"):
+        perpgyro.modes(10.0, model="ex-ctbc", rho_x=1)
     with pytest.raises(ValueError, match=r"^n_branches must be an integer in \[1, 200\]"):
         perpgyro.critical([1], rho_x=1, n_branches=0)
     with pytest.raises(ValueError, match=r"^n_branches = 7: massless beams have 6 branches"):

@@ -312,6 +312,18 @@ def test_modes_with_mass_equal_the_tools_columns(cli):
     assert np.allclose(np.abs(m["junction"]).max(axis=1), 1, rtol=1e-14)
 
 
+def test_parallel_modes_with_mass_equal_the_tools_columns(cli):
+    table = read_csv(cli("modes", "--model", "parallel", "--Omega", "250", "--rho-x", "2700",
+                         "--n-branches", "7").stdout)
+    m = perpgyro.modes(250.0, model="parallel", rho_x=2700, n_branches=7)
+    assert len(m["branch"]) == 7 and list(m["dofs"]) == ["u", "v", "w", "theta_y", "theta_z"]
+    assert "junction" not in m
+    for key in ("branch", "omega", "ellipticity", "residual", "sense", "axis_ellipticity"):
+        assert same(m[key], table[key]), key
+    assert list(m["whirl"]) == list(table["whirl"])
+    assert same(m["tip"][:, 1].real, table["tip_v_re"]) and same(m["tip"][:, 4].imag, table["tip_thz_im"])
+
+
 def test_modes_whirl_as_rotordynamics_says():
     # the falling branch (omega_1 ~ P/Omega) whirls backward, the rising nutation branch
     # (omega_N ~ I1/I0 Omega) forward, on every model; the frequencies are the sweep's

@@ -132,8 +132,8 @@ def modes(Omega, *, n_branches=None, **params):
     named by ``dofs`` (the largest real and 1). On the perpendicular model (any junction angle,
     massless or with mass) also junction_whirl, junction_ellipticity, junction (branches, 6;
     then the largest junction amplitude is 1) and base (branches, 3: U_p, phi_y, phi_z). With
-    beams with mass (rho_x, rho_z) the ``n_branches`` lowest branches (1..200, default 6), as
-    ``perpgyro modes --n-branches``.
+    beams with mass (rho_x, rho_z) the ``n_branches`` lowest branches (1..200, default 6, or 5
+    for the parallel model, whose tip is the X-beam's top), as ``perpgyro modes --n-branches``.
     A branch without a single mode (a multiple or unusable root) has NaN amplitudes and whirl
     undetermined."""
     if isinstance(Omega, bool) or _np.ndim(Omega) != 0:

@@ -112,16 +112,6 @@ struct Outline {
   int order = 0;
 };
 
-BaseSprings<long double> as_springs(const PlateStiffness<long double>& k) {
-  BaseSprings<long double> s;
-  s.clamped = false;
-  s.k_axial = k.k_axial, s.k_tilt_y = k.k_tilt_y, s.k_tilt_z = k.k_tilt_z;
-  s.error_axial = k.error_axial, s.error_tilt_y = k.error_tilt_y;
-  s.error_tilt_z = k.error_tilt_z;
-  s.status = k.status;
-  return s;
-}
-
 Outline make_outline(std::mt19937_64& g, BaseKind base) {
   Outline o;
   o.base = base;
@@ -135,9 +125,9 @@ Outline make_outline(std::mt19937_64& g, BaseKind base) {
   o.order = k.max_order;
   PlateStiffnessOptions fine;
   fine.max_order = std::min(400, 2 * k.max_order);
-  o.springs = as_springs(k);
+  o.springs = springs_from(k);
   o.reference =
-      as_springs(rectangular_plate_stiffness<long double>(o.side_y, o.side_z, 1, 1, fine));
+      springs_from(rectangular_plate_stiffness<long double>(o.side_y, o.side_z, 1, 1, fine));
   return o;
 }
 

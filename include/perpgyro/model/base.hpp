@@ -3,6 +3,7 @@
 // the square and rectangular plates through plate_stiffness.hpp).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -41,6 +42,18 @@ BaseSprings<W> cast_springs(const BaseSprings<T>& s) {
 }
 }  // namespace detail
 
+/// The base springs of a plate solve: its three springs, their estimated errors and status.
+template <class T>
+BaseSprings<T> springs_from(const PlateStiffness<T>& k) {
+  BaseSprings<T> s;
+  s.clamped = false;
+  s.k_axial = k.k_axial, s.k_tilt_y = k.k_tilt_y, s.k_tilt_z = k.k_tilt_z;
+  s.error_axial = k.error_axial, s.error_tilt_y = k.error_tilt_y;
+  s.error_tilt_z = k.error_tilt_z;
+  s.status = k.status;
+  return s;
+}
+
 /// The best status a root computed from springs `s` can carry (docs/equations.md §6.7): to
 /// first order a root moves by at most the springs' largest relative error. So springs
 /// estimated within 1e-8 (the plate solver's `ok`) leave the roots' statuses as they are,
@@ -52,16 +65,10 @@ template <class T>
 Status root_status_floor(const BaseSprings<T>& s) {
   if (s.clamped) return Status::ok;
   if (s.status == Status::failed) return Status::failed;
-  using std::abs;
-  const T r[] = {s.error_axial / abs(s.k_axial), s.error_tilt_y / abs(s.k_tilt_y),
-                 s.error_tilt_z / abs(s.k_tilt_z)};
-  T worst_r = 0;
-  for (const T& x : r) {
-    if (!(x >= 0)) return Status::failed;  // NaN: no estimate
-    worst_r = x > worst_r ? x : worst_r;
-  }
-  if (worst_r < T(1e-8)) return Status::ok;
-  return worst_r <= T(1e-7) ? Status::ill_conditioned : Status::failed;
+  const auto worst_r = detail::worst_relative_error(s);
+  if (!(worst_r >= 0)) return Status::failed;  // NaN: no estimate
+  if (worst_r < 1e-8L) return Status::ok;
+  return worst_r <= 1e-7L ? Status::ill_conditioned : Status::failed;
 }
 
 namespace detail {
@@ -74,6 +81,21 @@ T log_radius_ratio(const T& a_x, const T& R) {
   return a_x > R / 2 ? -log1p((a_x - R) / R) : log(R / a_x);
 }
 
+/// g = sinh u − u and f = u cosh u − sinh u for 0 < u < 2 by their series (docs/equations.md
+/// §5.4): the k-th terms are u^(2k+1)/(2k+1)! and 2k times that, all positive; 16 terms reach
+/// 1e-22 of the sum at u = 2.
+template <class T>
+std::array<T, 2> sinh_minus_series(const T& u) {
+  const T u2 = u * u;
+  T term = u * u2 / 6, g = 0, f = 0;
+  for (int k = 1; k <= 16; ++k) {
+    g += term;
+    f += 2 * k * term;
+    term *= u2 / T((2 * k + 2) * (2 * k + 3));
+  }
+  return {g, f};
+}
+
 /// The exact circular plate's springs of docs/equations.md §5.1, in the forms of §5.4 that do not
 /// cancel as u → 0 (a thin ring of plate) and do not overflow as u → ∞. pi_D = π D.
 template <class T>
@@ -84,15 +106,8 @@ void circular_plate_springs(const T& pi_D, const T& R, const T& u, T& k_axial, T
   using std::sinh;
   using std::tanh;
   if (u < 2) {
-    // g = sinh u − u and f = u cosh u − sinh u by their series: the k-th terms are
-    // u^(2k+1)/(2k+1)! and 2k times that; 16 terms reach 1e-22 of the sum at u = 2.
-    const T u2 = u * u;
-    T term = u * u2 / 6, g = 0, f = 0;
-    for (int k = 1; k <= 16; ++k) {
-      g += term;
-      f += 2 * k * term;
-      term *= u2 / T((2 * k + 2) * (2 * k + 3));
-    }
+    const std::array<T, 2> gf = sinh_minus_series(u);
+    const T &g = gf[0], &f = gf[1];
     const T sh = sinh(u);
     k_axial = 8 * pi_D * exp(u) * sh / (R * R * g * (sh + u));
     k_tilt = 4 * pi_D * cosh(u) / f;
@@ -119,16 +134,8 @@ BaseSprings<T> base_springs(const Parameters<T>& p) {
       // the plate solver is not differentiable through (sensitivities refuse these bases)
       throw ParameterError("base", "square and rectangular plates need a floating-point scalar");
     } else {
-      const PlateStiffness<T> k =
-          rectangular_plate_stiffness(p.plate_side_y(), p.plate_side_z(), p.a_x, D);
-      s.k_axial = k.k_axial;
-      s.k_tilt_y = k.k_tilt_y;
-      s.k_tilt_z = k.k_tilt_z;
-      s.error_axial = k.error_axial;
-      s.error_tilt_y = k.error_tilt_y;
-      s.error_tilt_z = k.error_tilt_z;
-      s.status = k.status;
-      return s;
+      return springs_from(
+          rectangular_plate_stiffness(p.plate_side_y(), p.plate_side_z(), p.a_x, D));
     }
   }
   const T u = detail::log_radius_ratio(p.a_x, p.R);

@@ -84,18 +84,6 @@ ShapePair<T> tilt_pair(const T& s) {
   return b;
 }
 
-/// sinh u − u and u cosh u − sinh u for 0 < u < 2 by their positive series (as in §5.4).
-template <class T>
-std::array<T, 2> sinh_minus_series(const T& u) {
-  const T u2 = u * u;
-  T term = u * u2 / 6, g = 0, f = 0;
-  for (int k = 1; k <= 16; ++k) {
-    g += term;
-    f += 2 * k * term;
-    term *= u2 / T((2 * k + 2) * (2 * k + 3));
-  }
-  return {g, f};
-}
 }  // namespace detail
 
 /// The two radial shapes f₀ (axisymmetric, per unit U_p) and f₁ (n = 1, per unit tilt) of the

@@ -257,9 +257,10 @@ PlateStiffness<T> widened(PlateStiffness<T> k, const PlateStiffness<T>& other) {
   return k;
 }
 
-// The largest estimated relative error of the three springs (NaN when one is not positive).
-template <class T>
-plate_real worst_relative_error(const PlateStiffness<T>& k) {
+// The largest estimated relative error of the three springs of `k`, a PlateStiffness or the
+// base's springs built from one (NaN when one is not positive).
+template <class Springs>
+plate_real worst_relative_error(const Springs& k) {
   const plate_real r[] = {plate_real(k.error_axial) / plate_real(k.k_axial),
                           plate_real(k.error_tilt_y) / plate_real(k.k_tilt_y),
                           plate_real(k.error_tilt_z) / plate_real(k.k_tilt_z)};

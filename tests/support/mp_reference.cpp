@@ -2,20 +2,9 @@
 
 #include <algorithm>
 
-#include <boost/multiprecision/cpp_bin_float.hpp>
-#include <boost/multiprecision/eigen.hpp>
+#include "mp50.hpp"
 
-using mp = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50>,
-                                         boost::multiprecision::et_off>;
-
-// Eigen 3.4's hypot needs NumTraits<T>::infinity(), which Boost 1.74's Eigen traits lack.
-namespace Eigen::internal {
-template <>
-struct hypot_impl<mp> {
-  using RealScalar = mp;
-  static mp run(const mp& x, const mp& y) { return boost::multiprecision::sqrt(x * x + y * y); }
-};
-}  // namespace Eigen::internal
+using mp = mp50;
 
 #include <Eigen/Eigenvalues>
 #include <perpgyro/reference/frame.hpp>

@@ -5,6 +5,8 @@
 
 namespace perpgyro {
 
+template void Parameters<double>::validate() const;
+template std::string ParameterSpec<double>::range() const;
 template class ModelSolver<double, Model::perpendicular>;
 template class ModelSolver<double, Model::ex_ctbc>;
 template class ModelSolver<double, Model::parallel>;

@@ -340,4 +340,11 @@ PlateField<T> plate_field(const Parameters<T>& p, const MassiveMode<T>& m) {
   return plate_field(p, base);
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template MassiveMode<double> massive_mode(const MassiveSolver<double>&, double, double, int,
+                                                 Status);
+extern template std::vector<MassiveMode<double>> massive_modes(const MassiveSolver<double>&,
+                                                               const MassiveSpectrum<double>&);
+#endif
+
 }  // namespace perpgyro

@@ -70,63 +70,7 @@ class MassiveFrame {
   /// chain: the base, then the junction, is eliminated in turn, each by a Bunch–Kaufman
   /// factorisation whose inertia the count adds up (Haynsworth). The blocks are those of
   /// assembled(omega), formed without the 18×18 matrix.
-  MassiveFrameState<W> state(W omega) const {
-    using Block = Matrix6<W>;
-    const bool parallel = model_ == Model::parallel;
-    detail::Matrix12<W> kx =
-        detail::element_to_global(member_dynamic_stiffness(x_, omega), layout_.R_x);
-    MassiveFrameState<W> st;
-    st.members = member_clamped_count(x_, omega, !parallel);
-    if (parallel) {  // the twist left out (§26.11): unit equations at both ends
-      for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
-        kx.row(i).setZero();
-        kx.col(i).setZero();
-        kx(i, i) = 1;
-      }
-    }
-    // the X-beam's top: the junction, or the parallel gyroscope's tip
-    Block S2 = kx.template bottomRightCorner<6, 6>();
-    detail::Matrix12<W> kz;
-    if (!parallel) {
-      kz = detail::element_to_global(member_dynamic_stiffness(z_, omega), layout_.R_z);
-      st.members += member_clamped_count(z_, omega);
-      S2 += kz.template topLeftCorner<6, 6>();
-    }
-    if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
-      Block A1 = kx.template topLeftCorner<6, 6>();
-      Block B1 = kx.template topRightCorner<6, 6>();
-      for (int i = 0; i < 6; ++i) A1(i, i) += layout_.spring(i);
-      for (int i = 0; i < 6; ++i) {
-        if (!layout_.held[i]) continue;
-        A1.row(i).setZero();
-        A1.col(i).setZero();
-        A1(i, i) = 1;
-        B1.row(i).setZero();
-      }
-      const detail::HermitianLdl<W, 6> base(A1);
-      S2 -= B1.transpose() * base.solve(B1);
-      st.interior = base.negatives();
-      st.interior_det = base.determinant();
-    }
-    if (parallel) {  // the top is the tip, in global components = the parallel model's (§14)
-      st.D_tip = (S2 + S2.transpose()) / 2;
-      return st;
-    }
-    const detail::HermitianLdl<W, 6> junction((S2 + S2.transpose()) / 2);
-    const Block B2 = kz.template topRightCorner<6, 6>();
-    const Block D = kz.template bottomRightCorner<6, 6>() - B2.transpose() * junction.solve(B2);
-    st.interior += junction.negatives();
-    st.interior_det *= junction.determinant();
-    // global components to the tip frame's (§23.1)
-    const Eigen::Matrix<W, 3, 3> T = layout_.turned.transpose();
-    Block Dt;
-    for (int r = 0; r < 2; ++r)
-      for (int c = 0; c < 2; ++c)
-        Dt.template block<3, 3>(3 * r, 3 * c) =
-            T * D.template block<3, 3>(3 * r, 3 * c) * T.transpose();
-    st.D_tip = (Dt + Dt.transpose()) / 2;
-    return st;
-  }
+  MassiveFrameState<W> state(W omega) const;
 
  private:
   static Model checked(Model m, const Parameters<W>& p) {
@@ -145,6 +89,66 @@ class MassiveFrame {
   detail::FrameLayout<W> layout_;
   bool all_base_held_;  // a clamped base: nothing to eliminate there
 };
+
+// Out of the class, for `extern template` (solve/model_solver.hpp): compiled once.
+template <class W>
+MassiveFrameState<W> MassiveFrame<W>::state(W omega) const {
+  using Block = Matrix6<W>;
+  const bool parallel = model_ == Model::parallel;
+  detail::Matrix12<W> kx =
+      detail::element_to_global(member_dynamic_stiffness(x_, omega), layout_.R_x);
+  MassiveFrameState<W> st;
+  st.members = member_clamped_count(x_, omega, !parallel);
+  if (parallel) {  // the twist left out (§26.11): unit equations at both ends
+    for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
+      kx.row(i).setZero();
+      kx.col(i).setZero();
+      kx(i, i) = 1;
+    }
+  }
+  // the X-beam's top: the junction, or the parallel gyroscope's tip
+  Block S2 = kx.template bottomRightCorner<6, 6>();
+  detail::Matrix12<W> kz;
+  if (!parallel) {
+    kz = detail::element_to_global(member_dynamic_stiffness(z_, omega), layout_.R_z);
+    st.members += member_clamped_count(z_, omega);
+    S2 += kz.template topLeftCorner<6, 6>();
+  }
+  if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
+    Block A1 = kx.template topLeftCorner<6, 6>();
+    Block B1 = kx.template topRightCorner<6, 6>();
+    for (int i = 0; i < 6; ++i) A1(i, i) += layout_.spring(i);
+    for (int i = 0; i < 6; ++i) {
+      if (!layout_.held[i]) continue;
+      A1.row(i).setZero();
+      A1.col(i).setZero();
+      A1(i, i) = 1;
+      B1.row(i).setZero();
+    }
+    const detail::HermitianLdl<W, 6> base(A1);
+    S2 -= B1.transpose() * base.solve(B1);
+    st.interior = base.negatives();
+    st.interior_det = base.determinant();
+  }
+  if (parallel) {  // the top is the tip, in global components = the parallel model's (§14)
+    st.D_tip = (S2 + S2.transpose()) / 2;
+    return st;
+  }
+  const detail::HermitianLdl<W, 6> junction((S2 + S2.transpose()) / 2);
+  const Block B2 = kz.template topRightCorner<6, 6>();
+  const Block D = kz.template bottomRightCorner<6, 6>() - B2.transpose() * junction.solve(B2);
+  st.interior += junction.negatives();
+  st.interior_det *= junction.determinant();
+  // global components to the tip frame's (§23.1)
+  const Eigen::Matrix<W, 3, 3> T = layout_.turned.transpose();
+  Block Dt;
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c)
+      Dt.template block<3, 3>(3 * r, 3 * c) =
+          T * D.template block<3, 3>(3 * r, 3 * c) * T.transpose();
+  st.D_tip = (Dt + Dt.transpose()) / 2;
+  return st;
+}
 
 /// The Wittrick–Williams count at (ω, Ω) and a determinant that changes sign at each simple
 /// root between the members' poles (docs/equations.md §26.5).
@@ -188,5 +192,11 @@ FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
     detail::add_tip_count<Model::perpendicular>(st.D_tip, frame.parameters(), omega, gyricity, r);
   return r;
 }
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template class MassiveFrame<long double>;
+extern template FrameCount<long double> frame_count(const MassiveFrame<long double>&, long double,
+                                                     long double);
+#endif
 
 }  // namespace perpgyro

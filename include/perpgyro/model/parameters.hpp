@@ -370,4 +370,9 @@ Parameters<W> cast_parameters(const Parameters<T>& p) {
 
 }  // namespace detail
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template void Parameters<double>::validate() const;
+extern template std::string ParameterSpec<double>::range() const;
+#endif
+
 }  // namespace perpgyro

@@ -104,80 +104,7 @@ class HermitianLdl {
   }
 
  private:
-  void factor() {
-    using std::abs;
-    using std::sqrt;
-    const Real alpha = (1 + sqrt(Real(17))) / 8;
-    for (int k = 0; k < N;) {
-      const Real absakk = abs(real_part(f_(k, k)));
-      int imax = k;
-      Real colmax = 0;
-      for (int i = k + 1; i < N; ++i)
-        if (abs1(f_(i, k)) > colmax) colmax = abs1(f_(i, k)), imax = i;
-      int kp = k, step = 1;
-      if (absakk == 0 && colmax == 0) {  // a zero column: a zero eigenvalue, nothing to do
-        f_(k, k) = 0;
-        start_[k] = k, size_[k] = 1, perm_[k] = k;
-        ++zeros_;
-        det_ = 0;
-        ++k;
-        continue;
-      }
-      if (absakk < alpha * colmax) {
-        Real rowmax = 0;
-        for (int j = k; j < N; ++j)
-          if (j != imax) rowmax = std::max(rowmax, abs1(f_(imax, j)));
-        if (absakk * rowmax >= alpha * colmax * colmax) {
-          kp = k;
-        } else if (abs(real_part(f_(imax, imax))) >= alpha * rowmax) {
-          kp = imax;
-        } else {
-          kp = imax;
-          step = 2;
-        }
-      }
-      const int kk = k + step - 1;
-      if (kp != kk) {  // the trailing part only: L's earlier columns keep their rows (?hetrs)
-        for (int j = k; j < N; ++j) std::swap(f_(kk, j), f_(kp, j));
-        for (int i = k; i < N; ++i) std::swap(f_(i, kk), f_(i, kp));
-      }
-      if (step == 1) {
-        const Real d = real_part(f_(k, k));
-        for (int i = k + 1; i < N; ++i) {
-          const S li = f_(i, k) / d;
-          for (int j = k + 1; j <= i; ++j) f_(i, j) -= li * conjugate(f_(j, k));
-        }
-        for (int i = k + 1; i < N; ++i) f_(i, k) /= d;
-        negatives_ += d < 0 ? 1 : 0;
-        det_ *= d;
-      } else {
-        const Real d11 = real_part(f_(k, k)), d22 = real_part(f_(k + 1, k + 1));
-        const S d21 = f_(k + 1, k);
-        const Real det = d11 * d22 - abs2(d21);
-        // rows of L: (w1, w2) D⁻¹ for the column pair (w1, w2)
-        S l1[N], l2[N];
-        for (int i = k + 2; i < N; ++i) {
-          const S w1 = f_(i, k), w2 = f_(i, k + 1);
-          l1[i] = (w1 * d22 - w2 * d21) / det;
-          l2[i] = (w2 * d11 - w1 * conjugate(d21)) / det;
-        }
-        for (int i = k + 2; i < N; ++i)
-          for (int j = k + 2; j <= i; ++j)
-            f_(i, j) -= l1[i] * conjugate(f_(j, k)) + l2[i] * conjugate(f_(j, k + 1));
-        for (int i = k + 2; i < N; ++i) f_(i, k) = l1[i], f_(i, k + 1) = l2[i];
-        // a 2×2 Hermitian block: det < 0 is one negative eigenvalue, det > 0 two of d11's sign
-        negatives_ += det < 0 ? 1 : det > 0 ? (d11 < 0 ? 2 : 0) : (d11 + d22 < 0 ? 1 : 0);
-        zeros_ += det == 0 ? 1 : 0;
-        det_ *= det;
-        start_[k + 1] = k;
-      }
-      // the lower triangle is the factor; keep the upper one Hermitian for the next steps
-      for (int i = k + step; i < N; ++i)
-        for (int j = k + step; j < i; ++j) f_(j, i) = conjugate(f_(i, j));
-      start_[k] = k, size_[k] = step, perm_[k] = kp;
-      k += step;
-    }
-  }
+  void factor();  // out of the class, for `extern template` (solve/model_solver.hpp)
 
   Matrix f_;
   int perm_[N] = {};   // at a block's first index: the row interchanged with its last
@@ -186,5 +113,87 @@ class HermitianLdl {
   int negatives_ = 0, zeros_ = 0;
   Real det_ = 1;
 };
+
+template <class S, int N>
+void HermitianLdl<S, N>::factor() {
+  using std::abs;
+  using std::sqrt;
+  const Real alpha = (1 + sqrt(Real(17))) / 8;
+  for (int k = 0; k < N;) {
+    const Real absakk = abs(real_part(f_(k, k)));
+    int imax = k;
+    Real colmax = 0;
+    for (int i = k + 1; i < N; ++i)
+      if (abs1(f_(i, k)) > colmax) colmax = abs1(f_(i, k)), imax = i;
+    int kp = k, step = 1;
+    if (absakk == 0 && colmax == 0) {  // a zero column: a zero eigenvalue, nothing to do
+      f_(k, k) = 0;
+      start_[k] = k, size_[k] = 1, perm_[k] = k;
+      ++zeros_;
+      det_ = 0;
+      ++k;
+      continue;
+    }
+    if (absakk < alpha * colmax) {
+      Real rowmax = 0;
+      for (int j = k; j < N; ++j)
+        if (j != imax) rowmax = std::max(rowmax, abs1(f_(imax, j)));
+      if (absakk * rowmax >= alpha * colmax * colmax) {
+        kp = k;
+      } else if (abs(real_part(f_(imax, imax))) >= alpha * rowmax) {
+        kp = imax;
+      } else {
+        kp = imax;
+        step = 2;
+      }
+    }
+    const int kk = k + step - 1;
+    if (kp != kk) {  // the trailing part only: L's earlier columns keep their rows (?hetrs)
+      for (int j = k; j < N; ++j) std::swap(f_(kk, j), f_(kp, j));
+      for (int i = k; i < N; ++i) std::swap(f_(i, kk), f_(i, kp));
+    }
+    if (step == 1) {
+      const Real d = real_part(f_(k, k));
+      for (int i = k + 1; i < N; ++i) {
+        const S li = f_(i, k) / d;
+        for (int j = k + 1; j <= i; ++j) f_(i, j) -= li * conjugate(f_(j, k));
+      }
+      for (int i = k + 1; i < N; ++i) f_(i, k) /= d;
+      negatives_ += d < 0 ? 1 : 0;
+      det_ *= d;
+    } else {
+      const Real d11 = real_part(f_(k, k)), d22 = real_part(f_(k + 1, k + 1));
+      const S d21 = f_(k + 1, k);
+      const Real det = d11 * d22 - abs2(d21);
+      // rows of L: (w1, w2) D⁻¹ for the column pair (w1, w2)
+      S l1[N], l2[N];
+      for (int i = k + 2; i < N; ++i) {
+        const S w1 = f_(i, k), w2 = f_(i, k + 1);
+        l1[i] = (w1 * d22 - w2 * d21) / det;
+        l2[i] = (w2 * d11 - w1 * conjugate(d21)) / det;
+      }
+      for (int i = k + 2; i < N; ++i)
+        for (int j = k + 2; j <= i; ++j)
+          f_(i, j) -= l1[i] * conjugate(f_(j, k)) + l2[i] * conjugate(f_(j, k + 1));
+      for (int i = k + 2; i < N; ++i) f_(i, k) = l1[i], f_(i, k + 1) = l2[i];
+      // a 2×2 Hermitian block: det < 0 is one negative eigenvalue, det > 0 two of d11's sign
+      negatives_ += det < 0 ? 1 : det > 0 ? (d11 < 0 ? 2 : 0) : (d11 + d22 < 0 ? 1 : 0);
+      zeros_ += det == 0 ? 1 : 0;
+      det_ *= det;
+      start_[k + 1] = k;
+    }
+    // the lower triangle is the factor; keep the upper one Hermitian for the next steps
+    for (int i = k + step; i < N; ++i)
+      for (int j = k + step; j < i; ++j) f_(j, i) = conjugate(f_(i, j));
+    start_[k] = k, size_[k] = step, perm_[k] = kp;
+    k += step;
+  }
+}
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template class HermitianLdl<std::complex<long double>, 6>;
+extern template class HermitianLdl<std::complex<long double>, 5>;
+extern template class HermitianLdl<long double, 6>;
+#endif
 
 }  // namespace perpgyro::detail

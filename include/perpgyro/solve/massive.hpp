@@ -163,80 +163,7 @@ class MassiveSolver {
     return s;
   }
 
-  MassiveSpectrum<T> cold(T gyricity, int branches) const {
-    if (!std::isfinite(static_cast<double>(gyricity)))
-      throw ParameterError("gyricity", "gyricity must be finite");
-    const W Om = W(gyricity);
-    const W tol = W(options_.rel_tol);
-    MassiveSpectrum<T> out;
-    out.gyricity = gyricity;
-    out.roots.resize(static_cast<std::size_t>(branches));
-    const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
-
-    // An upper bound: double until the count reaches the request.
-    W top = initial_scale();
-    int c_top = eval(top).count;
-    for (int d = 0; c_top < branches && d < Tolerances<W>::max_doublings; ++d) {
-      top *= 2;
-      c_top = eval(top).count;
-    }
-    if (c_top < branches || !std::isfinite(static_cast<double>(top))) {
-      out.status = Status::failed;
-      return out;
-    }
-    // Brackets (lo_k, hi_k] with counts, tightened by every evaluation (the count is monotone).
-    const std::size_t n = out.roots.size();
-    std::vector<W> lo(n, W(0)), hi(n, top);
-    std::vector<int> c_lo(n, 0), c_hi(n, c_top), evals(n, 0);
-    const auto record = [&](W x, int c) {
-      for (std::size_t k = 0; k < n; ++k) {
-        if (c >= static_cast<int>(k) + 1) {
-          if (x < hi[k]) hi[k] = x, c_hi[k] = c;
-        } else if (x > lo[k]) {
-          lo[k] = x, c_lo[k] = c;
-        }
-      }
-    };
-    Status worst_status = Status::ok;
-    for (std::size_t k = 0; k < n;) {
-      const int want = static_cast<int>(k);
-      // isolate: exactly one root in (lo, hi], or a cluster narrower than the tolerance
-      int depth = 0;
-      while ((c_lo[k] != want || c_hi[k] != want + 1) && hi[k] - lo[k] > tol * hi[k] &&
-             depth < Tolerances<W>::max_bisection_depth) {
-        const W a = lo[k], b = hi[k];
-        const W mid = a == 0 ? b / 4 : b > 4 * a ? std::sqrt(a * b) : (a + b) / 2;
-        record(mid, eval(mid).count);
-        ++evals[k];
-        ++depth;
-      }
-      Root<T>& r = out.roots[k];
-      const int jump = c_hi[k] - c_lo[k];
-      if (c_lo[k] == want && jump == 1) {
-        evals[k] += 2;
-        polish(eval, k, lo[k], hi[k], eval(lo[k]).det, eval(hi[k]).det, tol, r, evals[k]);
-        record(lo[k], want);
-        record(hi[k], want + 1);
-        worst_status = worst(worst_status, r.status);
-        ++k;
-        continue;
-      }
-      // a cluster: every root in it gets the bracket's midpoint
-      const W mid = (lo[k] + hi[k]) / 2;
-      const bool narrow = hi[k] - lo[k] <= tol * hi[k];
-      const int members = std::max(1, c_hi[k] - want);
-      for (int j = 0; j < members && k < n; ++j, ++k) {
-        Root<T>& rj = out.roots[k];
-        rj.omega = T(mid);
-        rj.multiplicity = jump;
-        rj.iterations = evals[k - j];
-        rj.status = narrow ? (jump > 1 ? Status::multiple : Status::ok) : Status::not_converged;
-        worst_status = worst(worst_status, rj.status);
-      }
-    }
-    out.status = worst_status;
-    return out;
-  }
+  MassiveSpectrum<T> cold(T gyricity, int branches) const;
 
  private:
   // Every root with status ok is kept for the extrapolation; anything else starts afresh.
@@ -260,67 +187,10 @@ class MassiveSolver {
   // bracket holds root k alone when count(a_k) = k and count(b_k) = k + 1, which is all the
   // certificate of the cold solve asks. False on any doubt: the caller solves cold.
   bool continued(T gyricity, int branches, const MassiveContinuation<T>& c,
-                 MassiveSpectrum<T>& out) const {
-    const std::size_t n = static_cast<std::size_t>(branches);
-    if (c.points < 2 || !std::isfinite(static_cast<double>(gyricity))) return false;
-    for (int i = 0; i < c.points; ++i)
-      if (c.roots[static_cast<std::size_t>(i)].size() != n) return false;
-    const W Om = W(gyricity);
-    const W tol = W(options_.rel_tol);
-    const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
-    // Lagrange weights of the last m points at Ω
-    const auto weights = [&](int m, std::array<W, MassiveContinuation<T>::depth>& w) {
-      for (int i = 0; i < m; ++i) {
-        w[i] = 1;
-        for (int j = 0; j < m; ++j)
-          if (j != i) {
-            const W den = W(c.gyricity[i]) - W(c.gyricity[j]);
-            if (den == 0) return false;
-            w[i] *= (Om - W(c.gyricity[j])) / den;
-          }
-      }
-      return true;
-    };
-    std::array<W, MassiveContinuation<T>::depth> hi_w{}, lo_w{};
-    const int m = c.points;
-    if (!weights(m, hi_w) || !weights(m - 1, lo_w)) return false;
-    out.gyricity = gyricity;
-    out.roots.resize(n);
-    W previous_b = 0;
-    Status worst_status = Status::ok;
-    for (std::size_t k = 0; k < n; ++k) {
-      W p = 0, q = 0;
-      for (int i = 0; i < m; ++i) p += hi_w[i] * W(c.roots[i][k]);
-      for (int i = 0; i < m - 1; ++i) q += lo_w[i] * W(c.roots[i][k]);
-      const W half = std::max(2 * std::abs(p - q), 8 * tol * std::abs(p));
-      W a = p - half, b = p + half;
-      if (!(a > previous_b) || !std::isfinite(static_cast<double>(b))) return false;
-      const FrameCount<W> ea = eval(a), eb = eval(b);
-      const int want = static_cast<int>(k);
-      if (ea.count != want || eb.count != want + 1) return false;
-      Root<T>& r = out.roots[k];
-      int evals = 2;
-      polish(eval, k, a, b, ea.det, eb.det, tol, r, evals);
-      if (r.status != Status::ok) return false;
-      worst_status = worst(worst_status, r.status);
-      previous_b = b;
-    }
-    out.status = worst_status;
-    return true;
-  }
+                 MassiveSpectrum<T>& out) const;
 
   // A frequency of the order of the lowest branches: √(k/m) of the static tip.
-  work_type initial_scale() const {
-    const Matrix6<work_type> K = frame_.state(work_type(0)).D_tip;
-    work_type s = std::numeric_limits<work_type>::infinity();
-    visit_model(frame_.model(), [&](auto m) {
-      using Tr = ModelTraits<decltype(m)::value>;
-      const auto M = Tr::mass(frame_.parameters());
-      for (int i = 0; i < Tr::dofs; ++i)
-        s = std::min(s, K(Tr::tip_index[i], Tr::tip_index[i]) / M(i));
-    });
-    return std::isfinite(static_cast<double>(s)) && s > 0 ? std::sqrt(s) / 4 : work_type(1);
-  }
+  work_type initial_scale() const;
 
   // The certified regula falsi in (a, b] (detail::certified_regula_falsi), then the root.
   template <class Eval>
@@ -343,6 +213,147 @@ class MassiveSolver {
   SolverOptions options_;
   Status floor_;  // the base springs' (docs/equations.md §6.7)
 };
+
+// Out of the class, for `extern template` (solve/model_solver.hpp): compiled once.
+template <class T, class W>
+MassiveSpectrum<T> MassiveSolver<T, W>::cold(T gyricity, int branches) const {
+  if (!std::isfinite(static_cast<double>(gyricity)))
+    throw ParameterError("gyricity", "gyricity must be finite");
+  const W Om = W(gyricity);
+  const W tol = W(options_.rel_tol);
+  MassiveSpectrum<T> out;
+  out.gyricity = gyricity;
+  out.roots.resize(static_cast<std::size_t>(branches));
+  const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
+
+  // An upper bound: double until the count reaches the request.
+  W top = initial_scale();
+  int c_top = eval(top).count;
+  for (int d = 0; c_top < branches && d < Tolerances<W>::max_doublings; ++d) {
+    top *= 2;
+    c_top = eval(top).count;
+  }
+  if (c_top < branches || !std::isfinite(static_cast<double>(top))) {
+    out.status = Status::failed;
+    return out;
+  }
+  // Brackets (lo_k, hi_k] with counts, tightened by every evaluation (the count is monotone).
+  const std::size_t n = out.roots.size();
+  std::vector<W> lo(n, W(0)), hi(n, top);
+  std::vector<int> c_lo(n, 0), c_hi(n, c_top), evals(n, 0);
+  const auto record = [&](W x, int c) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (c >= static_cast<int>(k) + 1) {
+        if (x < hi[k]) hi[k] = x, c_hi[k] = c;
+      } else if (x > lo[k]) {
+        lo[k] = x, c_lo[k] = c;
+      }
+    }
+  };
+  Status worst_status = Status::ok;
+  for (std::size_t k = 0; k < n;) {
+    const int want = static_cast<int>(k);
+    // isolate: exactly one root in (lo, hi], or a cluster narrower than the tolerance
+    int depth = 0;
+    while ((c_lo[k] != want || c_hi[k] != want + 1) && hi[k] - lo[k] > tol * hi[k] &&
+           depth < Tolerances<W>::max_bisection_depth) {
+      const W a = lo[k], b = hi[k];
+      const W mid = a == 0 ? b / 4 : b > 4 * a ? std::sqrt(a * b) : (a + b) / 2;
+      record(mid, eval(mid).count);
+      ++evals[k];
+      ++depth;
+    }
+    Root<T>& r = out.roots[k];
+    const int jump = c_hi[k] - c_lo[k];
+    if (c_lo[k] == want && jump == 1) {
+      evals[k] += 2;
+      polish(eval, k, lo[k], hi[k], eval(lo[k]).det, eval(hi[k]).det, tol, r, evals[k]);
+      record(lo[k], want);
+      record(hi[k], want + 1);
+      worst_status = worst(worst_status, r.status);
+      ++k;
+      continue;
+    }
+    // a cluster: every root in it gets the bracket's midpoint
+    const W mid = (lo[k] + hi[k]) / 2;
+    const bool narrow = hi[k] - lo[k] <= tol * hi[k];
+    const int members = std::max(1, c_hi[k] - want);
+    for (int j = 0; j < members && k < n; ++j, ++k) {
+      Root<T>& rj = out.roots[k];
+      rj.omega = T(mid);
+      rj.multiplicity = jump;
+      rj.iterations = evals[k - j];
+      rj.status = narrow ? (jump > 1 ? Status::multiple : Status::ok) : Status::not_converged;
+      worst_status = worst(worst_status, rj.status);
+    }
+  }
+  out.status = worst_status;
+  return out;
+}
+
+template <class T, class W>
+bool MassiveSolver<T, W>::continued(T gyricity, int branches, const MassiveContinuation<T>& c,
+                                    MassiveSpectrum<T>& out) const {
+  const std::size_t n = static_cast<std::size_t>(branches);
+  if (c.points < 2 || !std::isfinite(static_cast<double>(gyricity))) return false;
+  for (int i = 0; i < c.points; ++i)
+    if (c.roots[static_cast<std::size_t>(i)].size() != n) return false;
+  const W Om = W(gyricity);
+  const W tol = W(options_.rel_tol);
+  const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
+  // Lagrange weights of the last m points at Ω
+  const auto weights = [&](int m, std::array<W, MassiveContinuation<T>::depth>& w) {
+    for (int i = 0; i < m; ++i) {
+      w[i] = 1;
+      for (int j = 0; j < m; ++j)
+        if (j != i) {
+          const W den = W(c.gyricity[i]) - W(c.gyricity[j]);
+          if (den == 0) return false;
+          w[i] *= (Om - W(c.gyricity[j])) / den;
+        }
+    }
+    return true;
+  };
+  std::array<W, MassiveContinuation<T>::depth> hi_w{}, lo_w{};
+  const int m = c.points;
+  if (!weights(m, hi_w) || !weights(m - 1, lo_w)) return false;
+  out.gyricity = gyricity;
+  out.roots.resize(n);
+  W previous_b = 0;
+  Status worst_status = Status::ok;
+  for (std::size_t k = 0; k < n; ++k) {
+    W p = 0, q = 0;
+    for (int i = 0; i < m; ++i) p += hi_w[i] * W(c.roots[i][k]);
+    for (int i = 0; i < m - 1; ++i) q += lo_w[i] * W(c.roots[i][k]);
+    const W half = std::max(2 * std::abs(p - q), 8 * tol * std::abs(p));
+    W a = p - half, b = p + half;
+    if (!(a > previous_b) || !std::isfinite(static_cast<double>(b))) return false;
+    const FrameCount<W> ea = eval(a), eb = eval(b);
+    const int want = static_cast<int>(k);
+    if (ea.count != want || eb.count != want + 1) return false;
+    Root<T>& r = out.roots[k];
+    int evals = 2;
+    polish(eval, k, a, b, ea.det, eb.det, tol, r, evals);
+    if (r.status != Status::ok) return false;
+    worst_status = worst(worst_status, r.status);
+    previous_b = b;
+  }
+  out.status = worst_status;
+  return true;
+}
+
+template <class T, class W>
+auto MassiveSolver<T, W>::initial_scale() const -> work_type {
+  const Matrix6<work_type> K = frame_.state(work_type(0)).D_tip;
+  work_type s = std::numeric_limits<work_type>::infinity();
+  visit_model(frame_.model(), [&](auto m) {
+    using Tr = ModelTraits<decltype(m)::value>;
+    const auto M = Tr::mass(frame_.parameters());
+    for (int i = 0; i < Tr::dofs; ++i)
+      s = std::min(s, K(Tr::tip_index[i], Tr::tip_index[i]) / M(i));
+  });
+  return std::isfinite(static_cast<double>(s)) && s > 0 ? std::sqrt(s) / 4 : work_type(1);
+}
 
 /// A MassiveSolver fixed to its `branches` lowest roots: what the sweeps take (solve_range,
 /// sweep, sweep_blocks in solve/sweep.hpp). solve() never throws: a point it cannot solve
@@ -394,5 +405,9 @@ class MassiveBranches {
   MassiveSolver<T> solver_;
   int branches_;
 };
+
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template class MassiveSolver<double, long double>;
+#endif
 
 }  // namespace perpgyro

@@ -6,12 +6,14 @@
 
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
 
 #include <Eigen/Core>
 
 #include <perpgyro/solve/hermitian_ldl.hpp>
 #include <perpgyro/solve/linalg.hpp>
+#include <perpgyro/solve/small_symmetric.hpp>
 
 using namespace perpgyro;
 using LD = long double;
@@ -122,4 +124,65 @@ TEST_CASE("Bunch-Kaufman LDL: the 2x2 pivots of a zero diagonal", "[ldl]") {
   CHECK(f.negatives() == 3);
   CHECK(f.zeros() == 0);
   CHECK(f.determinant() == Approx(-1.0 * -4.0 * -3.0 * 5.0).epsilon(1e-15));
+}
+
+// The fixed-size eigenvalues and Cholesky inverse of the spectral data (solve/small_symmetric.hpp,
+// docs/equations.md §12.2): the second-difference matrix's eigenvalues are known exactly,
+// 2 − 2cos(kπ/(N + 1)); on random graded positive definite matrices they must match Eigen's
+// eigensolver to a few ε of the largest eigenvalue (both are backward stable), and the inverse
+// must invert.
+template <int N, class W>
+void check_small_symmetric(int seed) {
+  using Mat = Eigen::Matrix<W, N, N>;
+  const W eps = std::numeric_limits<W>::epsilon();
+  Mat t = Mat::Zero();
+  for (int i = 0; i < N; ++i) {
+    t(i, i) = 2;
+    if (i > 0) t(i, i - 1) = t(i - 1, i) = -1;
+  }
+  const std::array<W, N> exact = detail::small_symmetric_eigenvalues<N, W>(t);
+  for (int k = 1; k <= N; ++k)
+    CHECK(std::abs(exact[k - 1] - (2 - 2 * std::cos(W(k) * std::acos(W(-1)) / (N + 1)))) <= 8 * eps);
+  std::mt19937_64 g(static_cast<unsigned>(seed));
+  std::normal_distribution<double> d;
+  std::uniform_real_distribution<double> decade(-6, 6);
+  W worst_eig = 0, worst_inv = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Mat b;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) b(i, j) = W(d(g));
+    Eigen::Matrix<W, N, 1> scale;
+    for (int i = 0; i < N; ++i) scale(i) = W(std::pow(10.0, decade(g)));
+    const Mat a = scale.asDiagonal() * (b * b.transpose() + Mat::Identity() / 10) *
+                  scale.asDiagonal();
+    const std::array<W, N> mine = detail::small_symmetric_eigenvalues<N, W>(a);
+    using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
+    const auto es = linalg::self_adjoint(MatX(a), Eigen::EigenvaluesOnly);
+    const W top = es.eigenvalues()(N - 1);
+    for (int i = 0; i < N; ++i)
+      worst_eig = std::max(worst_eig, std::abs(mine[i] - es.eigenvalues()(i)) / (top * eps));
+    // a a⁻¹ = I, measured where it is well posed: in the scaled matrix's own terms
+    const Mat inv = detail::small_cholesky_inverse<N, W>(a);
+    const Mat unscaled = scale.asDiagonal() * inv * scale.asDiagonal();
+    const Mat r = (b * b.transpose() + Mat::Identity() / 10) * unscaled - Mat::Identity();
+    const Mat core = b * b.transpose() + Mat::Identity() / 10;
+    const W cond = core.norm() * linalg::cholesky_inverse(MatX(core)).norm();
+    worst_inv = std::max(worst_inv, r.norm() / (cond * eps));
+  }
+  INFO("worst eigenvalue gap " << double(worst_eig) << " eps of the largest; worst inverse "
+                               << double(worst_inv) << " eps x cond");
+  CHECK(worst_eig < 64);
+  CHECK(worst_inv < 64);
+  // not positive definite: NaN, never a finite wrong inverse
+  Mat indefinite = Mat::Identity();
+  indefinite(N - 1, N - 1) = -1;
+  CHECK(std::isnan(detail::small_cholesky_inverse<N, W>(indefinite)(0, 0)));
+}
+
+TEST_CASE("Small symmetric eigenvalues and Cholesky inverse against exact values and Eigen",
+          "[small]") {
+  check_small_symmetric<6, LD>(11);
+  check_small_symmetric<5, LD>(12);
+  check_small_symmetric<4, LD>(13);
+  check_small_symmetric<6, double>(14);
 }

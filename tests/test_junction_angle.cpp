@@ -1,5 +1,5 @@
-// The junction angle (docs/equations.md §23): at 90° the paper's Q route, unchanged, and the
-// angled route agreeing with it; at 180° the straight two-section beam in closed form; at random
+// The junction angle (docs/equations.md §23): at 90° the closed-form tip flexibility the model
+// takes, agreeing with the paper's Q route, flexibilities and roots; at 180° the straight two-section beam in closed form; at random
 // angles on every base the frame route (its own rotated 12×12 element and condensation), the
 // Ex-CTBC model, the inertia count, the symmetry Ω → −Ω, the locked-tilt asymptotes and the
 // angle's sensitivity against finite differences; and the parameter's validation.
@@ -108,14 +108,14 @@ std::vector<double> straight_beam_roots(const P& p, double Om) {
 
 }  // namespace
 
-TEST_CASE("junction angle 90: the model keeps the paper's Q route bit for bit", "[angle]") {
+TEST_CASE("junction angle 90: the model takes the closed form, the Ex-CTBC model its own "
+          "assembly", "[angle]") {
   for (BaseKind base : perpgyro_test::closed_form_bases) {
     P p;
     p.base = base;
     const auto s = base_springs(p);
     const Matrix6<double> F = ModelTraits<Model::perpendicular>::tip_flexibility(p, s);
-    const Matrix6<double> Fq = assemble_q(p, s).tip_flexibility();
-    REQUIRE((F.array() == Fq.array()).all());
+    REQUIRE((F.array() == angled_tip_flexibility(p, s).array()).all());
     const Matrix6<double> Fe = ModelTraits<Model::ex_ctbc>::tip_flexibility(p, s);
     REQUIRE((Fe.array() == assemble_ex_ctbc(p, s).tip_flexibility().array()).all());
   }
@@ -133,10 +133,10 @@ TEST_CASE("junction angle 90: the angled route agrees with the Q route", "[angle
       const Matrix6<LD> Fa = angled_tip_flexibility(q, s);
       const Matrix6<LD> Fq = assemble_q(q, s).tip_flexibility();
       worst_F = std::max(worst_F, flexibility_gap(Fa.cast<double>(), Fq.cast<double>()));
-      const Solver<double> today(p);
-      const auto angled = solver_for(Fa, p);
+      const Solver<double> model(p);  // the closed form (§23.2)
+      const auto q_route = solver_for(Fq, p);
       for (double Om : {0.0, 65.0, 400.0, 1600.0}) {
-        const auto a = today.solve(Om), b = angled.solve(Om);
+        const auto a = q_route.solve(Om), b = model.solve(Om);
         REQUIRE(a.status == Status::ok);
         REQUIRE(b.status == Status::ok);
         for (int k = 0; k < 6; ++k)

@@ -41,7 +41,7 @@ std::array<W, N - 2> locked_corrections(const GyroscopicSystem<W, N>& sys) {
   using std::sqrt;
   const int a = sys.a, b = sys.b;
   const Eigen::Matrix<W, N, N> F = (sys.F + sys.F.transpose()) / 2;
-  const Eigen::Matrix<W, N, N> K = linalg::cholesky_inverse(F);  // as the spectral data's
+  const Eigen::Matrix<W, N, N> K = small_cholesky_inverse<N, W>(F);  // as the spectral data's
   std::array<int, R> r{};
   for (int i = 0, l = 0; i < N; ++i)
     if (i != a && i != b) r[l++] = i;
@@ -127,7 +127,7 @@ auto asymptotes(const SolverT& solver) {
   using W = decltype(sys.I1);
   Asymptotes<T, N> a;
   a.nutation_slope = static_cast<T>(sys.I1 / sys.mass(sys.a));
-  const Eigen::Matrix<W, N, N> K = linalg::cholesky_inverse(sys.F);
+  const Eigen::Matrix<W, N, N> K = detail::small_cholesky_inverse<N, W>(sys.F);
   a.nutation_offset = static_cast<T>(K(sys.a, sys.a) / sys.mass(sys.a) +
                                      K(sys.b, sys.b) / sys.mass(sys.b));
   const W det_ab = sys.F(sys.a, sys.a) * sys.F(sys.b, sys.b) - sys.F(sys.a, sys.b) * sys.F(sys.b, sys.a);

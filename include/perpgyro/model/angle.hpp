@@ -80,8 +80,10 @@ Matrix6<T> tip_frame_6(const Parameters<T>& p) {
 /// (docs/equations.md §23.2). Sums of flexibilities keep the soft directions' accuracy.
 template <class T>
 Matrix6<T> angled_tip_flexibility(const Parameters<T>& p, const BaseSprings<T>& s) {
-  const Matrix6<T> LT = tip_frame_6(p) * junction_to_tip(p);
-  const Matrix6<T> F = LT * junction_flexibility(p, s) * LT.transpose() + z_beam_flexibility(p);
+  // coefficient-wise products: at 6×6 the blocked kernels cost more than the arithmetic
+  const Matrix6<T> LT = tip_frame_6(p).lazyProduct(junction_to_tip(p));
+  const Matrix6<T> CL = junction_flexibility(p, s).lazyProduct(LT.transpose());
+  const Matrix6<T> F = LT.lazyProduct(CL) + z_beam_flexibility(p);
   return (F + F.transpose()) / 2;
 }
 

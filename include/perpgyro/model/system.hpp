@@ -53,8 +53,9 @@ struct GyroscopicSystem {
 template <Model M>
 struct ModelTraits;
 
-/// The paper's model: F = A B⁻¹ of Q (docs/equations.md §10.2) at the right angle, the angled
-/// tip flexibility otherwise (docs/equations.md §23.2). Tip DOFs in the tip frame.
+/// The paper's model. Its tip flexibility is the closed form of docs/equations.md §23.2 at every
+/// junction angle: at the right angle it equals F = A B⁻¹ of Q (§10.2), at a fraction of the
+/// LU's cost; its stiffness at the right angle is Q's B A⁻¹. Tip DOFs in the tip frame.
 template <>
 struct ModelTraits<Model::perpendicular> {
   static constexpr int dofs = 6;
@@ -70,7 +71,6 @@ struct ModelTraits<Model::perpendicular> {
 
   template <class W>
   static Eigen::Matrix<W, 6, 6> tip_flexibility(const Parameters<W>& p, const BaseSprings<W>& s) {
-    if (right_angle(p)) return assemble_q(p, s).tip_flexibility();
     return angled_tip_flexibility(p, s);
   }
   template <class W>

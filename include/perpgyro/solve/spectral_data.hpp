@@ -14,33 +14,32 @@
 
 #include <perpgyro/solve/linalg.hpp>
 #include <perpgyro/solve/result.hpp>
+#include <perpgyro/solve/small_symmetric.hpp>
 
 namespace perpgyro {
 namespace detail {
 
 /// Ascending eigenvalues of the pencil (K, diag(mass)) for the DOFs in `keep`, each taken from
 /// the form that resolves it to full relative precision: the large ones from M^{-1/2} K M^{-1/2},
-/// the small ones from the inverse of that matrix. Dynamic-size matrices: this runs once per
-/// parameter set, and one instantiation of the eigensolver serves every size.
+/// the small ones from the inverse of that matrix (docs/equations.md §12.2). Fixed-size routines
+/// (solve/small_symmetric.hpp): this runs once per parameter set, where a general eigensolver
+/// would spend most of the set-up on its own machinery.
 template <int N, class W, int M>
 std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
                                     const Eigen::Matrix<W, M, 1>& mass,
                                     const std::array<int, N>& keep) {
-  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
-  MatX Kt(N, N);
+  using MatN = Eigen::Matrix<W, N, N>;
+  MatN Kt;
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j)
       Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
   Kt = (Kt + Kt.transpose()).eval() / 2;
-  MatX Ft = linalg::cholesky_inverse(Kt);
-  Ft = (Ft + Ft.transpose()).eval() / 2;
-  Eigen::SelfAdjointEigenSolver<MatX> ek = linalg::self_adjoint(Kt, Eigen::EigenvaluesOnly);
-  const W lo = ek.eigenvalues()(0), hi = ek.eigenvalues()(N - 1);
-  std::array<W, N> out;
-  for (int i = 0; i < N; ++i) out[i] = ek.eigenvalues()(i);
-  ek = linalg::self_adjoint(Ft, Eigen::EigenvaluesOnly);
+  const MatN Ft = small_cholesky_inverse<N, W>(Kt);
+  std::array<W, N> out = small_symmetric_eigenvalues<N, W>(Kt);
+  const std::array<W, N> inverse = small_symmetric_eigenvalues<N, W>(Ft);
+  const W lo = out[0], hi = out[N - 1];
   for (int i = 0; i < N; ++i) {
-    const W from_f = 1 / ek.eigenvalues()(N - 1 - i);
+    const W from_f = 1 / inverse[N - 1 - i];
     if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
   }
   std::sort(out.begin(), out.end());
@@ -130,7 +129,7 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
                                             const Eigen::Matrix<double, N, N>* F_double = nullptr) {
   using MatN = Eigen::Matrix<W, N, N>;
   F = (F + F.transpose()).eval() / 2;
-  MatN K = linalg::cholesky_inverse(F);
+  MatN K = detail::small_cholesky_inverse<N, W>(F);
   K = (K + K.transpose()).eval() / 2;
   std::array<int, N> all{};
   std::array<int, N - 2> locked{};
@@ -156,7 +155,7 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
     using MatD = Eigen::Matrix<double, N, N>;
     const MatD Fd = F_double ? MatD((*F_double + F_double->transpose()) / 2)
                              : MatD(F.template cast<double>());
-    MatD Kd = linalg::cholesky_inverse(Fd);
+    MatD Kd = detail::small_cholesky_inverse<N, double>(Fd);
     Kd = (Kd + Kd.transpose()).eval() / 2;
     const Eigen::Matrix<double, N, 1> md = mass.template cast<double>();
     const auto ld = detail::pencil_eigenvalues<N>(Kd, md, all);

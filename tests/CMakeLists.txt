@@ -3,10 +3,11 @@ find_package(Boost 1.74 REQUIRED)
 include(Catch)
 
 # main.cpp: the Catch2 main; support/small_systems.cpp: the solver at 3 and 4 DOFs, once;
-# support/eigen_reference.cpp: the reference eigenproblems of the tests, once.
+# support/eigen_reference.cpp: the reference eigenproblems of the tests, once;
+# support/mp50_linalg.cpp: the 50-digit decompositions of the reference checks, once.
 add_library(perpgyro_test_main STATIC main.cpp support/small_systems.cpp
-            support/eigen_reference.cpp)
-target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::compiled)
+            support/eigen_reference.cpp support/mp50_linalg.cpp)
+target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::compiled Boost::headers)
 perpgyro_warnings(perpgyro_test_main)
 # Catch2's main computes nothing: unoptimised, it compiles in a third of the time.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

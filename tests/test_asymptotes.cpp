@@ -11,9 +11,8 @@
 #include <vector>
 
 #include <Eigen/Dense>
-#include <boost/multiprecision/cpp_dec_float.hpp>
 
-#include "support/mp50.hpp"
+#include "support/mp50_linalg.hpp"
 
 #include <perpgyro/analysis/asymptotes.hpp>
 #include <perpgyro/reference/frame.hpp>
@@ -22,6 +21,9 @@
 #include "support/eigen_reference.hpp"
 
 using namespace perpgyro;
+using perpgyro_test::MatrixX50;
+using perpgyro_test::inverse50;
+using perpgyro_test::symmetric_eigenvalues50;
 using P = Parameters<double>;
 using LD = long double;
 
@@ -125,23 +127,23 @@ TEST_CASE("precession correction keeps its digits when a mode the tilts hardly m
   // two traces tr(F M) and tr(K_rr⁻¹ M_r) from the same F in 50 digits, inverting K and its
   // block, and subtracts them there. Softening both beams' torsion makes the torsional mode
   // dominate both traces: subtracting them in extended precision lost 1.7e-7 at 1e-12.
-  using mp = boost::multiprecision::cpp_dec_float_50;
+  using mp = mp50;
   for (double g : {1.0, 1e-4, 1e-8, 1e-12}) {
     P p;
     p.G_x *= g, p.G_z *= g;
     const Solver<double> solver(p);
     const auto sys = solver.system();
-    Eigen::Matrix<mp, 6, 6> F;
+    MatrixX50 F(6, 6);
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) F(i, j) = (mp(sys.F(i, j)) + mp(sys.F(j, i))) / 2;
-    const Eigen::Matrix<mp, 6, 6> K = F.fullPivLu().inverse();
+    const MatrixX50 K = inverse50(F);
     std::vector<int> rest;
     for (int i = 0; i < 6; ++i)
       if (i != sys.a && i != sys.b) rest.push_back(i);
-    Eigen::Matrix<mp, 4, 4> K_rr;
+    MatrixX50 K_rr(4, 4);
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) K_rr(i, j) = K(rest[i], rest[j]);
-    const Eigen::Matrix<mp, 4, 4> S = K_rr.fullPivLu().inverse();
+    const MatrixX50 S = inverse50(K_rr);
     mp trace_lambda = 0, trace_mu = 0;
     for (int i = 0; i < 6; ++i) trace_lambda += F(i, i) * mp(sys.mass(i));
     for (int i = 0; i < 4; ++i) trace_mu += S(i, i) * mp(sys.mass(rest[i]));
@@ -155,7 +157,7 @@ TEST_CASE("precession correction keeps its digits when a mode the tilts hardly m
 
 namespace {
 
-using MX50 = Eigen::Matrix<mp50, Eigen::Dynamic, Eigen::Dynamic>;
+using MX50 = MatrixX50;
 
 // Ascending eigenvalues of (K, M) on the DOFs `keep`, in 50 digits.
 Eigen::Matrix<mp50, Eigen::Dynamic, 1> eigenvalues50(const MX50& K, const MX50& mass,
@@ -165,9 +167,7 @@ Eigen::Matrix<mp50, Eigen::Dynamic, 1> eigenvalues50(const MX50& K, const MX50& 
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       Kt(i, j) = K(keep[i], keep[j]) / boost::multiprecision::sqrt(mass(keep[i]) * mass(keep[j]));
-  return Eigen::SelfAdjointEigenSolver<MX50>(MX50((Kt + Kt.transpose()) / 2),
-                                             Eigen::EigenvaluesOnly)
-      .eigenvalues();
+  return symmetric_eigenvalues50(MX50((Kt + Kt.transpose()) / 2));
 }
 
 // The locked-tilt coefficients as the product formula of docs/equations.md §18.3, evaluated in
@@ -182,7 +182,7 @@ std::vector<double> locked_corrections50(const SolverT& solver) {
     mass(i) = mp50(sys.mass(i));
     for (int j = 0; j < N; ++j) F(i, j) = (mp50(sys.F(i, j)) + mp50(sys.F(j, i))) / 2;
   }
-  const MX50 K = F.fullPivLu().inverse();
+  const MX50 K = inverse50(F);
   std::vector<int> all, rest;
   for (int i = 0; i < N; ++i) {
     all.push_back(i);
@@ -296,7 +296,7 @@ TEST_CASE("nutation offset and precession coefficient at extreme parameters, in 
       MX50 F(n, n);
       for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) F(i, j) = (mp50(sys.F(i, j)) + mp50(sys.F(j, i))) / 2;
-      const MX50 K = F.fullPivLu().inverse();
+      const MX50 K = inverse50(F);
       const int a = sys.a, b = sys.b;
       const double offset = static_cast<double>(K(a, a) / mp50(sys.mass(a)) +
                                                 K(b, b) / mp50(sys.mass(b)));

@@ -10,7 +10,7 @@
 #include <vector>
 
 
-#include "support/mp50.hpp"
+#include "support/mp50_linalg.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <perpgyro/analysis/critical.hpp>
@@ -18,6 +18,11 @@
 #include "random_parameters.hpp"
 
 using namespace perpgyro;
+using perpgyro_test::MatrixX50;
+using perpgyro_test::VectorX50;
+using perpgyro_test::cholesky50;
+using perpgyro_test::multiply50;
+using perpgyro_test::symmetric_eigenvalues50;
 using P = Parameters<double>;
 
 namespace {
@@ -170,7 +175,7 @@ namespace {
 template <class SolverT>
 std::vector<double> crossings50(const SolverT& solver, double k) {
   constexpr int N = SolverT::branches;
-  using MX = Eigen::Matrix<mp50, Eigen::Dynamic, Eigen::Dynamic>;
+  using MX = MatrixX50;
   const auto sys = solver.system();
   MX F(N, N), M = MX::Zero(N, N), G = MX::Zero(N, N);
   for (int i = 0; i < N; ++i) {
@@ -179,15 +184,16 @@ std::vector<double> crossings50(const SolverT& solver, double k) {
   }
   G(sys.a, sys.b) = mp50(sys.I1);
   G(sys.b, sys.a) = -mp50(sys.I1);
-  const MX R = Eigen::LLT<MX>(F).matrixL();
-  const MX A = R.transpose() * M * R, B = -(R.transpose() * G * R) / mp50(k);
+  MX R;
+  REQUIRE(cholesky50(F, R));
+  const MX Rt = R.transpose();
+  const MX A = multiply50(multiply50(Rt, M), R), B = -multiply50(multiply50(Rt, G), R) / mp50(k);
   MX E(2 * N, 2 * N);
   E << A, -B, B, A;
-  const Eigen::SelfAdjointEigenSolver<MX> es(E, Eigen::EigenvaluesOnly);
+  const VectorX50 ev = symmetric_eigenvalues50(E);
   std::vector<double> omega;
   for (int i = 2 * N - 1; i >= 0; i -= 2)
-    if (es.eigenvalues()(i) > 0)
-      omega.push_back(static_cast<double>(1 / boost::multiprecision::sqrt(es.eigenvalues()(i))));
+    if (ev(i) > 0) omega.push_back(static_cast<double>(1 / boost::multiprecision::sqrt(ev(i))));
   return omega;
 }
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "mp50.hpp"
+#include "mp50_linalg.hpp"
 
 using mp = mp50;
 
@@ -23,15 +23,16 @@ bool from_springs(const perpgyro::Parameters<double>& p, const perpgyro::BaseSpr
   const M6 F = detail::frame_tip_flexibility_work(q, springs);
   if (!F.allFinite()) return false;
   // dynamic sizes: one Cholesky and one eigensolver for the frame route and this (compile time)
-  using MX = Eigen::Matrix<mp, Eigen::Dynamic, Eigen::Dynamic>;
-  const Eigen::LLT<MX> llt{MX(F)};
-  if (llt.info() != Eigen::Success) return false;
-  const M6 K = llt.solve(MX::Identity(6, 6));
+  using MX = MatrixX50;
+  MX L;
+  if (!cholesky50(MX(F), L)) return false;
+  const MX Li = inverse50(L);
+  const M6 K = multiply50(Li.transpose(), Li);
   const Vector6<mp> mass = spinner_mass(q);
   Vector6<mp> scale;
   for (int i = 0; i < 6; ++i) scale(i) = 1 / boost::multiprecision::sqrt(mass(i));
   const M6 Kt = scale.asDiagonal() * ((K + K.transpose()) / 2) * scale.asDiagonal();
-  const M6 S = Eigen::SelfAdjointEigenSolver<MX>(MX(Kt)).operatorSqrt();
+  const M6 S = symmetric_sqrt50(MX(Kt));
   const M6 Gt = scale.asDiagonal() * gyroscopic_matrix(q) * scale.asDiagonal();
   // H = A + iB with A = [[0, S], [S, 0]], B = [[0, 0], [0, Ω G̃]] (skew); the real symmetric
   // [[A, −B], [B, A]] has the eigenvalues of H, each twice.
@@ -44,9 +45,9 @@ bool from_springs(const perpgyro::Parameters<double>& p, const perpgyro::BaseSpr
   const M6 B = mp(Omega) * Gt;
   R.block<6, 6>(6, 12 + 6) = -B;
   R.block<6, 6>(12 + 6, 6) = B;
-  const Eigen::SelfAdjointEigenSolver<MX> es(MX(R), Eigen::EigenvaluesOnly);
-  if (es.info() != Eigen::Success) return false;
-  for (int i = 0; i < 6; ++i) omega[i] = static_cast<double>(es.eigenvalues()(12 + 2 * i));
+  const VectorX50 ev = symmetric_eigenvalues50(MX(R));
+  if (!ev.allFinite()) return false;
+  for (int i = 0; i < 6; ++i) omega[i] = static_cast<double>(ev(12 + 2 * i));
   return true;
 }
 

@@ -1,5 +1,6 @@
 """The Python package's figures (issue targets: a call adds <= 10 % to the C++ sweep at 10^5
-points; a local study of 10^4 sets x 100 Omega in <= 1 s on 2 cores), in one run.
+points; a local study of 10^4 sets x 100 Omega in <= 1 s on 2 cores; one of 10^6 sets x 64
+Omega in <= 30 s), in one run.
 Usage: PYTHONPATH=BUILD/python python3 bench/python.py BUILD [RUNS]"""
 
 import statistics
@@ -43,6 +44,16 @@ def main():
     for threads in (1, 2):
         t = median_time(lambda: perpgyro.study(sets, omega, threads=threads))
         print(f"  study, local, threads {threads}: {t:.3f} s ({t / 1e6 * 1e9:.0f} ns per set-point)")
+    # the issue's scale: 10^6 sets x 64 Omega on 2 threads, timed once (about 4 GB of results)
+    big = {"ax": 0.02 * rng.uniform(0.99, 1.01, 1000000),
+           "L": 0.5 * rng.uniform(0.99, 1.01, 1000000)}
+    omega64 = perpgyro.grid(0, 1575, 25)
+    assert len(omega64) == 64
+    t = time.perf_counter()
+    result = perpgyro.study(big, omega64, threads=2)
+    t = time.perf_counter() - t
+    del result
+    print(f"  study of 10^6 sets x 64 Omega, local, threads 2, once: {t:.1f} s")
     try:
         from distributed import Client, LocalCluster
     except ImportError:

@@ -6,6 +6,10 @@
 namespace perpgyro {
 
 template void Parameters<double>::validate() const;
+template Matrix6<double> angled_tip_flexibility(const Parameters<double>&,
+                                                const BaseSprings<double>&);
+template Matrix6<long double> angled_tip_flexibility(const Parameters<long double>&,
+                                                     const BaseSprings<long double>&);
 template std::string ParameterSpec<double>::range() const;
 template class ModelSolver<double, Model::perpendicular>;
 template class ModelSolver<double, Model::ex_ctbc>;

@@ -163,4 +163,13 @@ auto asymptotes(const SolverT& solver) {
   return a;
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+namespace detail {
+extern template std::array<long double, 4> locked_corrections(
+    const GyroscopicSystem<long double, 6>&);
+extern template std::array<long double, 3> locked_corrections(
+    const GyroscopicSystem<long double, 5>&);
+}  // namespace detail
+#endif
+
 }  // namespace perpgyro

@@ -87,4 +87,11 @@ Matrix6<T> angled_tip_flexibility(const Parameters<T>& p, const BaseSprings<T>& 
   return (F + F.transpose()) / 2;
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template Matrix6<double> angled_tip_flexibility(const Parameters<double>&,
+                                                       const BaseSprings<double>&);
+extern template Matrix6<long double> angled_tip_flexibility(const Parameters<long double>&,
+                                                            const BaseSprings<long double>&);
+#endif
+
 }  // namespace perpgyro

@@ -3,7 +3,7 @@
 // branches at large Ω (the order of the error fitted from two Ω, before and after the
 // correction), the frame with the tip's tilts held by consistent-mass finite elements refined
 // and extrapolated, and the member derivative and consistent mass against the dynamic
-// stiffness itself.
+// stiffness itself; for the perpendicular gyroscope and the parallel one (§26.11).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -78,12 +78,15 @@ struct Fe {
 };
 
 // Each beam cut into n elements; the tip node's DOFs in the tip frame, its two tilts held (a
-// unit row: a positive pivot at every ω), the spinner's m, m, m, Iz on the others.
-Fe locked_fe(const Parameters<double>& p, int n) {
+// unit row: a positive pivot at every ω), the spinner's m, m, m, Iz on the others. The parallel
+// gyroscope (§26.11): the X-beam alone, its twist held at every node, the top's θy, θz held and
+// m, m, m on its translations.
+Fe locked_fe(const Parameters<double>& p, int n, Model model = Model::perpendicular) {
+  const bool parallel = model == Model::parallel;
   const Parameters<LD> pl = detail::cast_parameters<LD>(p);
   const detail::FrameLayout<LD> lay = detail::frame_layout(pl, base_springs(pl));
   Fe f;
-  f.size = 6 * (2 * n + 1);
+  f.size = 6 * ((parallel ? 1 : 2) * n + 1);
   f.K = MatrixL::Zero(f.size, f.size);
   f.M = MatrixL::Zero(f.size, f.size);
   const auto beam = [&](const Member<LD>& whole, const detail::Matrix3<LD>& R, int first) {
@@ -97,7 +100,7 @@ Fe locked_fe(const Parameters<double>& p, int n) {
     }
   };
   beam(circular_member<LD>(pl.a_x, pl.E_x, pl.G_x, pl.rho_x, pl.H), lay.R_x, 0);
-  beam(circular_member<LD>(pl.a_z, pl.E_z, pl.G_z, pl.rho_z, pl.L), lay.R_z, n);
+  if (!parallel) beam(circular_member<LD>(pl.a_z, pl.E_z, pl.G_z, pl.rho_z, pl.L), lay.R_z, n);
   const auto hold = [&](int i) {
     f.K.row(i).setZero(), f.K.col(i).setZero(), f.M.row(i).setZero(), f.M.col(i).setZero();
     f.K(i, i) = 1;
@@ -106,7 +109,14 @@ Fe locked_fe(const Parameters<double>& p, int n) {
     f.K(i, i) += lay.spring(i);
     if (lay.held[i]) hold(i);
   }
-  const int t = 6 * 2 * n;
+  const int t = f.size - 6;
+  if (parallel) {  // the top's global components are the model's; the twist left out
+    for (int i = 0; i <= n; ++i) hold(6 * i + dof::theta_x);
+    for (int i = 0; i < 3; ++i) f.M(t + i, t + i) += pl.m;
+    hold(t + dof::theta_y);
+    hold(t + dof::theta_z);
+    return f;
+  }
   MatrixL Tr = MatrixL::Identity(f.size, f.size);  // tip-frame DOFs: d_global = Λᵀ d_tip
   Tr.block<3, 3>(t, t) = lay.turned;
   Tr.block<3, 3>(t + 3, t + 3) = lay.turned;
@@ -335,4 +345,141 @@ TEST_CASE("nutation with mass: near slope Omega at the position the locked frequ
   // branch counts outside 1..200 are refused, as the solver refuses them
   CHECK_THROWS_AS(massive_asymptotes(solver, 0), ParameterError);
   CHECK_THROWS_AS(massive_asymptotes(solver, 201), ParameterError);
+}
+
+// ---- the parallel gyroscope (§26.10, §26.11): the same routes, its tip the X-beam's top
+
+TEST_CASE("the parallel model: rho -> 0 gives the massless parallel asymptotes",
+          "[massive_asymptotes]") {
+  for (BaseKind base : {BaseKind::clamped, BaseKind::circular_plate, BaseKind::log_plate}) {
+    Parameters<double> p;
+    p.base = base;
+    INFO(to_string(base));
+    const auto m = asymptotes(ParallelSolver<double>(p));
+    const MassiveAsymptotes<double> z =
+        massive_asymptotes(MassiveSolver<double>(p, Model::parallel), 5);
+    // measured: values to 4.4e-16, corrections to rounding
+    REQUIRE(z.nutation_branch == 4);
+    REQUIRE(z.locked.size() == 3);
+    CHECK(z.nutation_slope == m.nutation_slope);
+    CHECK(z.precession == Approx(m.precession).epsilon(1e-13));
+    for (int j = 0; j < 3; ++j) CHECK(z.locked[j] == Approx(m.locked[j]).epsilon(1e-13));
+    for (int k = 0; k < 5; ++k) {
+      INFO("branch " << k + 1 << ": " << z.correction[k] << " vs " << m.correction[k]);
+      CHECK(z.error_order[k] == m.error_order[k]);
+      if (m.error_order[k] == 2)
+        CHECK(z.correction[k] == Approx(m.correction[k]).epsilon(1e-12).margin(1e-12));
+      else
+        CHECK(std::isnan(z.correction[k]));
+    }
+    // ρ = 1e-6: one locked frequency more, the beam's own, far above; the others move by up to
+    // 6.3e-10, their corrections by 3e-11
+    const MassiveAsymptotes<double> t =
+        massive_asymptotes(MassiveSolver<double>(with_mass(p, 1e-6, 0), Model::parallel), 5);
+    REQUIRE(t.nutation_branch == -1);
+    REQUIRE(t.locked.size() == 4);
+    CHECK(t.locked[3] > 1e6);
+    CHECK(t.precession == Approx(m.precession).epsilon(1e-11));
+    for (int j = 0; j < 3; ++j) CHECK(t.locked[j] == Approx(m.locked[j]).epsilon(1e-9));
+    for (int k = 0; k < 4; ++k) {
+      INFO("rho 1e-6, branch " << k + 1 << ": " << t.correction[k] << " vs " << m.correction[k]);
+      CHECK(t.error_order[k] == m.error_order[k]);
+      if (m.error_order[k] == 2)
+        CHECK(t.correction[k] == Approx(m.correction[k]).epsilon(1e-7).margin(1e-7));
+    }
+  }
+}
+
+TEST_CASE("the parallel model: locked frequencies by finite elements of its locked frame",
+          "[massive_asymptotes]") {
+  for (BaseKind base : {BaseKind::clamped, BaseKind::circular_plate}) {
+    Parameters<double> p;
+    p.base = base;
+    p.rho_x = 2700;
+    const int n_roots = 7;
+    const MassiveAsymptotes<double> a =
+        massive_asymptotes(MassiveSolver<double>(p, Model::parallel), n_roots + 1);
+    REQUIRE(a.locked.size() == std::size_t(n_roots));
+    std::vector<std::vector<LD>> fe(n_roots);
+    for (int n : {8, 16, 32, 64}) {
+      const Fe f = locked_fe(p, n, Model::parallel);
+      // the count's k-th root, from below: a double root is found once for k and k + 1
+      for (int k = 0; k < n_roots; ++k) fe[k].push_back(fe_root(f, k + 1, a.locked[k]));
+    }
+    for (int k = 0; k < n_roots; ++k) {
+      const double err = double(std::abs(LD(a.locked[k]) / richardson(fe[k]) - 1));
+      // measured: 1.5e-11 at worst
+      INFO(to_string(p.base) << ": locked " << k + 1 << " " << a.locked[k] << " ("
+                             << to_string(a.status[k + 1]) << "), FE "
+                             << double(richardson(fe[k])) << ", relative " << err);
+      CHECK(usable(a.status[k + 1]));
+      CHECK(err < 1e-9);
+    }
+  }
+}
+
+TEST_CASE("the parallel model: its branches at large Omega approach the asymptotes",
+          "[massive_asymptotes]") {
+  SolverOptions tight;
+  tight.rel_tol = 1e-15;
+  for (BaseKind base : {BaseKind::clamped, BaseKind::log_plate}) {
+    Parameters<double> p;
+    p.base = base;
+    p.rho_x = 2700;
+    const MassiveSolver<double> solver(p, tight, Model::parallel);
+    const int N = 7;
+    const MassiveAsymptotes<double> a = massive_asymptotes(solver, N);
+    int simple = 0, split = 0;
+    for (int k = 0; k < N; ++k) {
+      const double Om1 = k == 0 ? 1e4 : 40 * a.locked[k - 1] / a.nutation_slope;
+      const double Om2 = 2 * Om1;
+      const auto err = [&](double Om, bool corrected) {
+        const MassiveSpectrum<double> s = solver.solve(Om, N);
+        REQUIRE(usable(s.roots[k].status));
+        const double lead = a.leading(k, Om) * (corrected ? 1 + a.correction[k] / (Om * Om) : 1);
+        return s.roots[k].omega / lead - 1;
+      };
+      const double e1 = err(Om1, false), e2 = err(Om2, false);
+      INFO(to_string(p.base) << ": branch " << k + 1 << ", Omega " << Om1 << ", errors " << e1
+                             << ", " << e2 << ", correction " << a.correction[k] << ", order "
+                             << a.error_order[k]);
+      if (a.error_order[k] == 1) {  // a double locked frequency: the pair splits by O(1/Ω)
+        if (k + 1 == N) continue;     // its partner is not among the N
+        REQUIRE(a.error_order[k + 1] == 1);
+        REQUIRE(a.locked[k] == a.locked[k - 1]);
+        const auto partner = [&](double Om) {
+          return solver.solve(Om, N).roots[k + 1].omega / a.locked[k] - 1;
+        };
+        const double f1 = partner(Om1), f2 = partner(Om2);
+        INFO("partner's errors " << f1 << ", " << f2);
+        ++split;
+        // half their difference O(1/Ω), their mean O(Ω⁻²)
+        CHECK(order(f1 - e1, f2 - e2, Om1, Om2) == Approx(1).margin(0.002));
+        CHECK(order(f1 + e1, f2 + e2, Om1, Om2) == Approx(2).margin(0.05));
+        ++k;
+        continue;
+      }
+      REQUIRE(a.error_order[k] == 2);
+      if (a.correction[k] == 0) {  // an axial mode: the spinner's tilts never see it
+        ++simple;
+        CHECK(std::abs(e1) < 1e-13);
+        CHECK(std::abs(e2) < 1e-13);
+        continue;
+      }
+      ++simple;
+      const double c1 = err(Om1, true), c2 = err(Om2, true);
+      INFO("corrected " << c1 << ", " << c2);
+      CHECK(order(e1, e2, Om1, Om2) == Approx(2).margin(0.005));
+      CHECK(e2 * Om2 * Om2 == Approx(a.correction[k]).epsilon(1e-3));
+      CHECK(order(c1, c2, Om1, Om2) > 3.9);
+      CHECK(std::abs(c2) < 1e-3 * std::abs(e2));
+    }
+    CHECK(simple > 0);
+    CHECK(split > 0);
+    // the precession: P against the lowest root times Ω
+    for (double Om : {1e6, 1e7}) {
+      const double w = solver.solve(Om, 1).roots[0].omega;
+      CHECK(w * Om == Approx(a.precession * (1 + a.correction[0] / (Om * Om))).epsilon(1e-13));
+    }
+  }
 }

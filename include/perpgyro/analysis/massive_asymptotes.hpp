@@ -1,10 +1,13 @@
 // High-spin asymptotes of the N lowest branches with beams of mass (docs/equations.md §26.10):
 // the precession P/|Ω| from the static tip stiffness, the locked-tilt frequencies √μ_j of the
 // frame whose tip tilts are held (each certified by that frame's Wittrick–Williams count), the
-// nutation slope I1/I0, and the O(Ω⁻²) corrections from the condensed tip pencil.
+// nutation slope I1/I0, and the O(Ω⁻²) corrections from the condensed tip pencil. One route
+// for both models with mass: the parallel gyroscope's frame is its X-beam, its tip the top
+// (§26.11), its locked DOFs its gyroscopic pair θy, θz.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -92,62 +95,123 @@ Matrix12<W> member_consistent_mass(const Member<W>& m) {
   return k;
 }
 
-// Two member matrices (local axes) on the 18 DOFs of the frame, held DOFs cleared: the shape
-// of a derivative of assembled(ω), whose held rows are constant.
+// The frame of model M as the analyses below see it (docs/equations.md §26.4, §26.11): the
+// perpendicular gyroscope's 18 DOFs (base, junction, tip), the parallel one's 12 (base, top), the
+// tip last in both. A unit equation is a held base DOF or, in the parallel model, the twist.
+template <Model M>
+inline constexpr int frame_dofs = ModelTraits<M>::has_z_beam ? 18 : 12;
+template <class W, Model M = Model::perpendicular>
+using FrameMatrix = Eigen::Matrix<W, frame_dofs<M>, frame_dofs<M>>;
 template <class W>
-Matrix18<W> assemble_members(const MassiveFrame<W>& f, const Matrix12<W>& x, const Matrix12<W>& z) {
-  Matrix18<W> K = Matrix18<W>::Zero();
+using Matrix18 = FrameMatrix<W, Model::perpendicular>;
+
+template <Model M, class W>
+bool unit_equation(const MassiveFrame<W>& f, int i) {
+  return f.layout().held[i] || (!ModelTraits<M>::has_z_beam && i % 6 == dof::theta_x);
+}
+
+// Two member matrices (local axes) on the frame's DOFs (the Z-beam's only where M has one),
+// unit equations cleared: the shape of a derivative of the assembled matrix, whose unit rows
+// are constant.
+template <Model M, class W>
+FrameMatrix<W, M> assemble_members(const MassiveFrame<W>& f, const Matrix12<W>& x,
+                                   const Matrix12<W>& z) {
+  FrameMatrix<W, M> K = FrameMatrix<W, M>::Zero();
   K.template block<12, 12>(0, 0) += element_to_global(x, f.layout().R_x);
-  K.template block<12, 12>(6, 6) += element_to_global(z, f.layout().R_z);
-  for (int i = 0; i < 18; ++i)
-    if (f.layout().held[i]) K.row(i).setZero(), K.col(i).setZero();
+  if constexpr (ModelTraits<M>::has_z_beam)
+    K.template block<12, 12>(6, 6) += element_to_global(z, f.layout().R_z);
+  for (int i = 0; i < frame_dofs<M>; ++i)
+    if (unit_equation<M>(f, i)) K.row(i).setZero(), K.col(i).setZero();
   return K;
 }
 
-/// The tip-condensed stiffness of an assembled K (18×18) and the map T from the tip's
-/// displacements (tip frame) to all 18 (global): D = Tᵀ K T (docs/equations.md §26.4), and the
-/// condensation of any other 18×18 matrix X on the same shapes is Tᵀ X T (§26.10).
-template <class W>
+/// Model M's assembled dynamic stiffness at ω: the frame's own for the perpendicular model;
+/// for the parallel one the X-beam's with the base springs, unit equations as state() has them.
+template <Model M, class W>
+FrameMatrix<W, M> model_assembled(const MassiveFrame<W>& f, W omega) {
+  if constexpr (ModelTraits<M>::has_z_beam) {
+    return f.assembled(omega);
+  } else {
+    FrameMatrix<W, M> K = assemble_members<M>(
+        f, member_dynamic_stiffness(f.x_member(), omega), Matrix12<W>::Zero().eval());
+    for (int i = 0; i < 6; ++i) K(i, i) += f.layout().spring(i);
+    for (int i = 0; i < frame_dofs<M>; ++i)
+      if (unit_equation<M>(f, i)) K(i, i) = 1;
+    return K;
+  }
+}
+
+/// The tip-condensed stiffness of an assembled K and the map T from the tip's displacements
+/// (the tip frame; the parallel model's top in global components) to all the frame's DOFs
+/// (global): D = Tᵀ K T (docs/equations.md §26.4), and the condensation of any other matrix X
+/// on the same shapes is Tᵀ X T (§26.10).
+template <class W, Model M = Model::perpendicular>
 struct TipCondensation {
   Matrix6<W> D;
-  Eigen::Matrix<W, 18, 6> T;
-  Matrix6<W> reduce(const Matrix18<W>& X) const {
+  Eigen::Matrix<W, frame_dofs<M>, 6> T;
+  Matrix6<W> reduce(const FrameMatrix<W, M>& X) const {
     const Matrix6<W> r = T.transpose() * X * T;
     return (r + r.transpose()) / 2;
   }
 };
 
-template <class W>
-TipCondensation<W> condense_tip(const MassiveFrame<W>& f, const Matrix18<W>& K) {
+template <Model M = Model::perpendicular, class W>
+TipCondensation<W, M> condense_tip(const MassiveFrame<W>& f, const FrameMatrix<W, M>& K) {
   using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
-  const auto es = linalg::self_adjoint<MatX>(K.template topLeftCorner<12, 12>());
-  Eigen::Matrix<W, 12, 6> Y = es.eigenvectors().transpose() * K.template block<12, 6>(0, 12);
-  for (int i = 0; i < 12; ++i) Y.row(i) /= es.eigenvalues()(i);
-  Matrix6<W> Lam = Matrix6<W>::Zero();  // tip frame → global: d_global = Λᵀ d_tip
-  Lam.template topLeftCorner<3, 3>() = f.layout().turned.transpose();
-  Lam.template bottomRightCorner<3, 3>() = f.layout().turned.transpose();
-  TipCondensation<W> c;
-  c.T.template topRows<12>() = -(es.eigenvectors() * Y) * Lam.transpose();
+  constexpr int n = frame_dofs<M> - 6;  // the interior
+  const auto es = linalg::self_adjoint<MatX>(K.template topLeftCorner<n, n>());
+  Eigen::Matrix<W, n, 6> Y = es.eigenvectors().transpose() * K.template block<n, 6>(0, n);
+  for (int i = 0; i < n; ++i) Y.row(i) /= es.eigenvalues()(i);
+  Matrix6<W> Lam = Matrix6<W>::Identity();  // tip frame → global: d_global = Λᵀ d_tip
+  if constexpr (ModelTraits<M>::has_z_beam) {
+    Lam.template topLeftCorner<3, 3>() = f.layout().turned.transpose();
+    Lam.template bottomRightCorner<3, 3>() = f.layout().turned.transpose();
+  }
+  TipCondensation<W, M> c;
+  c.T.template topRows<n>() = -(es.eigenvectors() * Y) * Lam.transpose();
   c.T.template bottomRows<6>() = Lam.transpose();
   c.D = c.reduce(K);
   return c;
 }
 
-// The non-tilt DOFs (u, v, w, θz) and the tilts (θx, θy) of the tip frame.
-inline constexpr int tip_free[4] = {dof::u, dof::v, dof::w, dof::theta_z};
-inline constexpr int tip_tilt[2] = {dof::theta_x, dof::theta_y};
+/// Model M's spinner on the six DOFs of the frame's tip node (0 on the parallel model's twist,
+/// which it leaves out), and which of those DOFs the high-spin limit locks (the gyroscopic pair,
+/// in its order) and leaves free (the model's others): docs/equations.md §26.10, §26.11.
+template <Model M, class W>
+Vector6<W> tip_mass(const Parameters<W>& p) {
+  using Tr = ModelTraits<M>;
+  const Eigen::Matrix<W, Tr::dofs, 1> m = Tr::mass(p);
+  Vector6<W> out = Vector6<W>::Zero();
+  for (int i = 0; i < Tr::dofs; ++i) out(Tr::tip_index[i]) = m(i);
+  return out;
+}
+template <Model M>
+constexpr std::array<int, 2> tip_tilt() {
+  using Tr = ModelTraits<M>;
+  return {Tr::tip_index[Tr::gyro_a], Tr::tip_index[Tr::gyro_b]};
+}
+template <Model M>
+constexpr std::array<int, ModelTraits<M>::dofs - 2> tip_free() {
+  using Tr = ModelTraits<M>;
+  std::array<int, Tr::dofs - 2> r{};
+  for (int i = 0, l = 0; i < Tr::dofs; ++i)
+    if (i != Tr::gyro_a && i != Tr::gyro_b) r[static_cast<std::size_t>(l++)] = Tr::tip_index[i];
+  return r;
+}
 
-/// The count of §26.5 on the frame with the tip's tilts held (docs/equations.md §26.10), and a
-/// determinant changing sign at its simple roots.
-template <class W>
+/// The count of §26.5 on model M's frame with the tip's tilts held (docs/equations.md §26.10),
+/// and a determinant changing sign at its simple roots.
+template <Model M, class W>
 FrameCount<W> locked_count(const MassiveFrame<W>& f, W omega) {
+  constexpr auto free = tip_free<M>();
+  constexpr int R = static_cast<int>(free.size());
   const MassiveFrameState<W> st = f.state(omega);
-  const Vector6<W> M = spinner_mass(f.parameters());
-  Eigen::Matrix<W, 4, 4> A;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) A(i, j) = st.D_tip(tip_free[i], tip_free[j]);
-  for (int i = 0; i < 4; ++i) A(i, i) -= omega * omega * M(tip_free[i]);
-  const HermitianLdl<W, 4> ldl(A);  // the inertia and determinant, as frame_count's (§26.5)
+  const Vector6<W> mass = tip_mass<M>(f.parameters());
+  Eigen::Matrix<W, R, R> A;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j) A(i, j) = st.D_tip(free[i], free[j]);
+  for (int i = 0; i < R; ++i) A(i, i) -= omega * omega * mass(free[i]);
+  const HermitianLdl<W, R> ldl(A);  // the inertia and determinant, as frame_count's (§26.5)
   FrameCount<W> r;
   r.count = st.members + st.interior + ldl.negatives();
   r.det = st.interior_det * ldl.determinant();
@@ -156,18 +220,19 @@ FrameCount<W> locked_count(const MassiveFrame<W>& f, W omega) {
 
 /// The n lowest roots of the locked frame: bisection on the count isolates each, regula falsi
 /// (Illinois) on the determinant, each point placed by the count, polishes it (as §26.6 does
-/// for the full frame). Fewer than n when the frame has fewer (massless beams: four).
-template <class W>
+/// for the full frame). Fewer than n when the frame has fewer (massless beams: the model's
+/// DOFs less the two tilts).
+template <Model M, class W>
 std::vector<std::pair<W, Status>> locked_roots(const MassiveFrame<W>& f, int n, W tol) {
   std::map<W, int> seen;  // every count taken: the brackets tighten from all of them
   const auto count = [&](W w) {
     const auto it = seen.find(w);
-    return it != seen.end() ? it->second : (seen[w] = locked_count(f, w).count);
+    return it != seen.end() ? it->second : (seen[w] = locked_count<M>(f, w).count);
   };
   const Matrix6<W> K0 = f.state(W(0)).D_tip;
-  const Vector6<W> M = spinner_mass(f.parameters());
+  const Vector6<W> mass = tip_mass<M>(f.parameters());
   W top = std::numeric_limits<W>::infinity();
-  for (int i : tip_free) top = std::min(top, K0(i, i) / M(i));
+  for (int i : tip_free<M>()) top = std::min(top, K0(i, i) / mass(i));
   top = std::isfinite(static_cast<double>(top)) && top > 0 ? std::sqrt(top) / 4 : W(1);
   for (int d = 0; count(top) < n && d < Tolerances<W>::max_doublings; ++d) top *= 2;
   n = std::min(n, count(top));
@@ -197,44 +262,43 @@ std::vector<std::pair<W, Status>> locked_roots(const MassiveFrame<W>& f, int n, 
       continue;
     }
     detail::certified_regula_falsi(
-        [&](W w) { return locked_count(f, w); }, [&](W w, int c) { seen[w] = c; }, k, lo, hi,
-        locked_count(f, lo).det, locked_count(f, hi).det, tol, 200);
+        [&](W w) { return locked_count<M>(f, w); }, [&](W w, int c) { seen[w] = c; }, k, lo, hi,
+        locked_count<M>(f, lo).det, locked_count<M>(f, hi).det, tol, 200);
     out.emplace_back((lo + hi) / 2, hi - lo <= tol * hi ? Status::ok : Status::not_converged);
   }
   return out;
 }
 
 /// The relative O(Ω⁻²) coefficient of a locked root ω0 (docs/equations.md §26.10): the second
-/// order of the eigenvalue of the tip pencil condensed onto (u, v, w, θz) that vanishes at ω0,
+/// order of the eigenvalue of the tip pencil condensed onto the free DOFs that vanishes at ω0,
 /// over its ω-derivative. NaN with `repeated` set when another eigenvalue vanishes too.
-template <class W>
+template <Model M, class W>
 W locked_correction(const MassiveFrame<W>& f, W w0, bool& repeated) {
   using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
+  constexpr auto free = tip_free<M>();
+  constexpr auto tilt = tip_tilt<M>();
+  constexpr int R = static_cast<int>(free.size());
   repeated = false;
-  const TipCondensation<W> c = condense_tip(f, f.assembled(w0));
+  const TipCondensation<W, M> c = condense_tip<M>(f, model_assembled<M>(f, w0));
   const Matrix6<W> dD =
-      c.reduce(assemble_members(f, member_stiffness_derivative(f.x_member(), w0),
-                                member_stiffness_derivative(f.z_member(), w0)));
+      c.reduce(assemble_members<M>(f, member_stiffness_derivative(f.x_member(), w0),
+                                   member_stiffness_derivative(f.z_member(), w0)));
   const Parameters<W>& p = f.parameters();
-  const Vector6<W> M = spinner_mass(p);
+  const Vector6<W> mass = tip_mass<M>(p);
   // mass-scaled A = D − ω²M and A' = D' − 2ωM (a congruence: the same roots, better scaled)
-  Matrix6<W> A, dA;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const W s = 1 / std::sqrt(M(i) * M(j));
-      A(i, j) = (c.D(i, j) - (i == j ? w0 * w0 * M(i) : W(0))) * s;
-      dA(i, j) = (dD(i, j) - (i == j ? 2 * w0 * M(i) : W(0))) * s;
+  const auto A = [&](int i, int j) {
+    return (c.D(i, j) - (i == j ? w0 * w0 * mass(i) : W(0))) / std::sqrt(mass(i) * mass(j));
+  };
+  MatX S0(R, R), dS0(R, R), Art(R, 2);
+  for (int i = 0; i < R; ++i) {
+    for (int j = 0; j < R; ++j) {
+      S0(i, j) = A(free[i], free[j]);
+      dS0(i, j) = (dD(free[i], free[j]) - (i == j ? 2 * w0 * mass(free[i]) : W(0))) /
+                  std::sqrt(mass(free[i]) * mass(free[j]));
     }
-  MatX S0(4, 4), dS0(4, 4), Art(4, 2);
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      S0(i, j) = A(tip_free[i], tip_free[j]);
-      dS0(i, j) = dA(tip_free[i], tip_free[j]);
-    }
-    for (int j = 0; j < 2; ++j) Art(i, j) = A(tip_free[i], tip_tilt[j]);
+    for (int j = 0; j < 2; ++j) Art(i, j) = A(free[i], tilt[j]);
   }
-  const W a = A(dof::theta_x, dof::theta_x), b = A(dof::theta_x, dof::theta_y),
-          d = A(dof::theta_y, dof::theta_y);
+  const W a = A(tilt[0], tilt[0]), b = A(tilt[0], tilt[1]), d = A(tilt[1], tilt[1]);
   Eigen::Matrix<W, 2, 2> J, adj;
   J << 0, 1, -1, 0;
   adj << d, -b, -b, a;
@@ -244,14 +308,14 @@ W locked_correction(const MassiveFrame<W>& f, W w0, bool& repeated) {
   const auto es = linalg::self_adjoint<MatX>(S0);
   const auto& sig = es.eigenvalues();
   int j0 = 0;
-  for (int i = 1; i < 4; ++i)
+  for (int i = 1; i < R; ++i)
     if (std::abs(sig(i)) < std::abs(sig(j0))) j0 = i;
   // ω0 is a root of the frame but not of the tip block: a mode that leaves the tip still, so
   // the spinner never sees it and its frequency does not move with Ω
   if (!(std::abs(sig(j0)) <= W(1e-8) * w0 * w0)) return 0;
   const auto x = es.eigenvectors().col(j0);
   W s2 = x.dot(S2 * x);
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < R; ++i) {
     if (i == j0) continue;
     if (std::abs(sig(i)) <= W(1e-9) * w0 * w0) repeated = true;
     const W yc = es.eigenvectors().col(i).dot(C * x);
@@ -262,20 +326,13 @@ W locked_correction(const MassiveFrame<W>& f, W w0, bool& repeated) {
   return -s2 / (ds * w0);
 }
 
-}  // namespace detail
-
-/// The asymptotes of the `branches` lowest branches (1..200) of `solver`'s model, the
-/// perpendicular gyroscope, as Ω → ∞ (docs/equations.md §26.10). ParameterError for
-/// `branches` out of range, and for the parallel model (its locked frame is not built yet).
-template <class T>
-MassiveAsymptotes<T> massive_asymptotes(const MassiveSolver<T>& solver, int branches,
-                                        T rel_tol = T(1e-15)) {
-  using W = typename MassiveSolver<T>::work_type;
-  solver.check_branches(branches);
-  if (solver.frame().model() != Model::perpendicular)
-    throw ParameterError("model", "the high-spin asymptotes with beams with mass are the "
-                                  "perpendicular model's only so far");
-  const MassiveFrame<W>& f = solver.frame();
+// The asymptotes of model M's frame (the public massive_asymptotes below).
+template <Model M, class T, class W>
+MassiveAsymptotes<T> model_asymptotes(const MassiveFrame<W>& f, int branches, T rel_tol) {
+  constexpr int N = ModelTraits<M>::dofs;
+  constexpr auto free = tip_free<M>();
+  constexpr auto tilt = tip_tilt<M>();
+  constexpr int R = N - 2;
   const Parameters<W>& p = f.parameters();
   const bool massless = !(f.x_member().rhoA > 0) && !(f.z_member().rhoA > 0);
   MassiveAsymptotes<T> a;
@@ -287,18 +344,18 @@ MassiveAsymptotes<T> massive_asymptotes(const MassiveSolver<T>& solver, int bran
   // Precession (§26.10): the static tip stiffness K (as ω → 0), K_c its condensation on the
   // tilts, P = √det K_c / I1; the correction −P²τ/2 with τ the kinetic-energy trace of the
   // static shapes Z of unit tip tilts, spinner and beams (consistent mass) together.
-  const detail::TipCondensation<W> c0 = detail::condense_tip(f, f.assembled(W(0)));
+  const TipCondensation<W, M> c0 = condense_tip<M>(f, model_assembled<M>(f, W(0)));
   const Matrix6<W>& K = c0.D;
-  Eigen::Matrix<W, 4, 4> Krr;
-  Eigen::Matrix<W, 4, 2> Krt;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) Krr(i, j) = K(detail::tip_free[i], detail::tip_free[j]);
-    for (int j = 0; j < 2; ++j) Krt(i, j) = K(detail::tip_free[i], detail::tip_tilt[j]);
+  Eigen::Matrix<W, R, R> Krr;
+  Eigen::Matrix<W, R, 2> Krt;
+  for (int i = 0; i < R; ++i) {
+    for (int j = 0; j < R; ++j) Krr(i, j) = K(free[i], free[j]);
+    for (int j = 0; j < 2; ++j) Krt(i, j) = K(free[i], tilt[j]);
   }
-  const Eigen::Matrix<W, 4, 2> X = Krr.llt().solve(Krt);
+  const Eigen::Matrix<W, R, 2> X = Krr.llt().solve(Krt);
   Eigen::Matrix<W, 2, 2> Kc;
   for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) Kc(i, j) = K(detail::tip_tilt[i], detail::tip_tilt[j]);
+    for (int j = 0; j < 2; ++j) Kc(i, j) = K(tilt[i], tilt[j]);
   Kc -= Krt.transpose() * X;
   const W P = std::sqrt(Kc.determinant()) / p.I1;
   a.precession = T(P);
@@ -306,35 +363,34 @@ MassiveAsymptotes<T> massive_asymptotes(const MassiveSolver<T>& solver, int bran
   const Eigen::Matrix<W, 2, 2> Fab = Kc.inverse();
   const Eigen::Matrix<W, 2, 2> L = Fab.llt().matrixL();
   Eigen::Matrix<W, 6, 2> Z = Eigen::Matrix<W, 6, 2>::Zero();
-  for (int i = 0; i < 4; ++i) Z.row(detail::tip_free[i]) = -X.row(i);
-  for (int j = 0; j < 2; ++j) Z(detail::tip_tilt[j], j) = 1;
+  for (int i = 0; i < R; ++i) Z.row(free[i]) = -X.row(i);
+  for (int j = 0; j < 2; ++j) Z(tilt[j], j) = 1;
   const Eigen::Matrix<W, 6, 2> W6 = Z * L;
-  const Vector6<W> M = spinner_mass(p);
+  const Vector6<W> mass = tip_mass<M>(p);
   W tau = 0;
-  for (int i = 0; i < 6; ++i) tau += M(i) * W6.row(i).squaredNorm();
+  for (int i = 0; i < 6; ++i) tau += mass(i) * W6.row(i).squaredNorm();
   if (!massless) {
-    const detail::Matrix18<W> Mc =
-        detail::assemble_members(f, detail::member_consistent_mass(f.x_member()),
-                                 detail::member_consistent_mass(f.z_member()));
-    const Eigen::Matrix<W, 18, 2> U = c0.T * W6;
+    const FrameMatrix<W, M> Mc = assemble_members<M>(f, member_consistent_mass(f.x_member()),
+                                                     member_consistent_mass(f.z_member()));
+    const Eigen::Matrix<W, frame_dofs<M>, 2> U = c0.T * W6;
     tau += (U.transpose() * Mc * U).trace();
   }
   a.correction[0] = T(-P * P * tau / 2);
 
-  // Nutation: on massless beams ω² = (I1Ω/I0)² + (K_θxθx + K_θyθy)/I0 + … (§18.1)
-  const int want_locked = massless && branches == 6 ? 4 : branches - 1;
+  // Nutation: on massless beams ω² = (I1Ω/I0)² + (K_aa + K_bb)/I0 + …, the tilts' (§18.1)
+  const int want_locked = massless && branches == N ? R : branches - 1;
   if (massless) {
     const W slope = p.I1 / p.I0;
-    a.nutation_correction = T((K(dof::theta_x, dof::theta_x) + K(dof::theta_y, dof::theta_y)) /
-                              p.I0 / (2 * slope * slope));
-    if (branches == 6) {
-      a.nutation_branch = 5;
-      a.correction[5] = a.nutation_correction;
+    a.nutation_correction = T((K(tilt[0], tilt[0]) + K(tilt[1], tilt[1])) / p.I0 /
+                              (2 * slope * slope));
+    if (branches == N) {
+      a.nutation_branch = N - 1;
+      a.correction[N - 1] = a.nutation_correction;
     }
   }
 
   // Locked tilts: the certified roots of the frame with the tip's tilts held, and theirs
-  const auto roots = detail::locked_roots(f, want_locked, W(rel_tol));
+  const auto roots = locked_roots<M>(f, want_locked, W(rel_tol));
   for (int j = 0; j < want_locked; ++j) {
     const std::size_t k = static_cast<std::size_t>(j) + 1;
     if (j >= static_cast<int>(roots.size())) {  // the count never reached it
@@ -348,12 +404,26 @@ MassiveAsymptotes<T> massive_asymptotes(const MassiveSolver<T>& solver, int bran
     a.locked.push_back(T(w0));
     a.status[k] = st;
     bool repeated = false;
-    const W corr = st == Status::ok ? detail::locked_correction(f, w0, repeated)
+    const W corr = st == Status::ok ? locked_correction<M>(f, w0, repeated)
                                     : std::numeric_limits<W>::quiet_NaN();
     a.correction[k] = T(corr);
     a.error_order[k] = repeated || st == Status::multiple ? 1 : std::isfinite(corr) ? 2 : 0;
   }
   return a;
+}
+
+}  // namespace detail
+
+/// The asymptotes of the `branches` lowest branches (1..200) of `solver`'s model, the
+/// perpendicular or the parallel gyroscope, as Ω → ∞ (docs/equations.md §26.10, §26.11).
+/// ParameterError for `branches` out of range.
+template <class T>
+MassiveAsymptotes<T> massive_asymptotes(const MassiveSolver<T>& solver, int branches,
+                                        T rel_tol = T(1e-15)) {
+  solver.check_branches(branches);
+  if (solver.frame().model() == Model::parallel)
+    return detail::model_asymptotes<Model::parallel>(solver.frame(), branches, rel_tol);
+  return detail::model_asymptotes<Model::perpendicular>(solver.frame(), branches, rel_tol);
 }
 
 }  // namespace perpgyro

@@ -1,6 +1,6 @@
-// Parameter sensitivities dω_k/dp of the branches of the perpendicular gyroscope on beams with
-// mass (docs/equations.md §26.12). At a simple root ω of the condensed tip pencil
-// P(ω) = D_tip(ω) − ω²M + iωΩG with null vector d, differentiating dᴴP d = 0 gives
+// Parameter sensitivities dω_k/dp of the branches of the perpendicular and the parallel
+// gyroscope on beams with mass (docs/equations.md §26.12). At a simple root ω of the condensed
+// tip pencil P(ω) = D_tip(ω) − ω²M + iωΩG with null vector d, differentiating dᴴP d = 0 gives
 //   dω/dp = −dᴴ(∂P/∂p)d / dᴴ(∂P/∂ω)d,   ∂P/∂ω = D_tip′(ω) − 2ωM + iΩG,
 // as for the massless models (§20), with the beams' dynamic stiffness in place of K. A beam
 // constant p enters through D_tip = Tᵀ K T: at a fixed tip motion the interior is at
@@ -55,7 +55,7 @@ Matrix12<W> member_parameter_derivative(const Member<Dual<W>>& m, const Member<W
 // plus c(D_tip Ĵ − Ĵ D_tip) from the turning frame; Ĵ is ŷ× on every 3-vector block.
 template <class W>
 Matrix6<W> junction_angle_derivative(const MassiveFrame<W>& f, W omega,
-                                     const TipCondensation<W>& tc) {
+                                     const TipCondensation<W, Model::perpendicular>& tc) {
   const W c = W(3.14159265358979323846264338327950288L) / 180;
   Eigen::Matrix<W, 3, 3> J;
   J << 0, 0, 1, 0, 0, 0, -1, 0, 0;  // J v = ŷ × v
@@ -78,53 +78,55 @@ Matrix6<W> junction_angle_derivative(const MassiveFrame<W>& f, W omega,
 
 }  // namespace detail
 
-/// dω/dp of root k of `spectrum` (from `solver`, the perpendicular model), per SI unit of p,
-/// for every p with has_massive_sensitivity; NaN elsewhere and where the root is not usable.
-/// Status `multiple` for a root that is not simple (no derivative exists).
-template <class T>
-RootSensitivity<T> massive_sensitivity(const MassiveSolver<T>& solver, T omega, T gyricity,
-                                       Status root_status = Status::ok, int multiplicity = 1) {
+namespace detail {
+
+// dω/dp of a simple root of model M's frame (the public massive_sensitivity below). The mode d
+// lives on the model's DOFs; on the frame's six tip DOFs it is d6, 0 on the parallel model's
+// twist (§26.11), so the condensed 6×6 derivatives serve both models.
+template <Model M, class T>
+RootSensitivity<T> model_sensitivity(const MassiveSolver<T>& solver, T omega, T gyricity,
+                                     Status root_status, RootSensitivity<T> out) {
   using W = typename MassiveSolver<T>::work_type;
   using C = std::complex<W>;
-  RootSensitivity<T> out;
-  out.d.fill(std::numeric_limits<T>::quiet_NaN());
-  if (!usable(root_status) || !(omega > 0)) return out;
-  if (multiplicity > 1 || root_status == Status::multiple) {
-    out.status = Status::multiple;
-    return out;
-  }
+  using Tr = ModelTraits<M>;
+  constexpr int N = Tr::dofs;
   const MassiveFrame<W>& f = solver.frame();
   const Parameters<W>& p = f.parameters();
-  const TipMode<T, 6> mode = massive_tip_mode(solver, omega, gyricity, 1, root_status);
+  const TipMode<T, N> mode = massive_model_tip_mode<M>(solver, omega, gyricity, 1, root_status);
   if (!usable(mode.status)) {
     out.status = mode.status;
     return out;
   }
-  const Eigen::Matrix<C, 6, 1> d = mode.tip.template cast<C>();
+  Eigen::Matrix<C, 6, 1> d = Eigen::Matrix<C, 6, 1>::Zero();
+  for (int i = 0; i < N; ++i) d(Tr::tip_index[i]) = static_cast<C>(mode.tip(i));
   const W w = W(omega), g = W(gyricity);
-  const detail::TipCondensation<W> tc = detail::condense_tip(f, f.assembled(w));
+  const TipCondensation<W, M> tc = condense_tip<M>(f, model_assembled<M>(f, w));
   const auto quad = [&](const Matrix6<W>& X) { return std::real(d.dot(X.template cast<C>() * d)); };
-  const auto norm2 = [&](int i) { return std::norm(d(i)); };
-  using Tr = ModelTraits<Model::perpendicular>;
-  const Vector6<W> M = Tr::mass(p);
+  const auto norm2 = [&](int i) { return std::norm(d(Tr::tip_index[i])); };  // model DOF i
+  const Eigen::Matrix<W, N, 1> mass = Tr::mass(p);
   // dᴴ(iG)d with G(a, b) = I1 = −G(b, a)
-  const W dGd = -2 * p.I1 * std::imag(std::conj(d(Tr::gyro_a)) * d(Tr::gyro_b));
-  W den = quad(tc.reduce(detail::assemble_members(
-              f, detail::member_stiffness_derivative(f.x_member(), w),
-              detail::member_stiffness_derivative(f.z_member(), w)))) +
+  const W dGd = -2 * p.I1 *
+                std::imag(std::conj(d(Tr::tip_index[Tr::gyro_a])) * d(Tr::tip_index[Tr::gyro_b]));
+  W den = quad(tc.reduce(assemble_members<M>(f, member_stiffness_derivative(f.x_member(), w),
+                                             member_stiffness_derivative(f.z_member(), w)))) +
           g * dGd;
-  for (int i = 0; i < 6; ++i) den -= 2 * w * M(i) * norm2(i);
+  for (int i = 0; i < N; ++i) den -= 2 * w * mass(i) * norm2(i);
   if (!(den != 0) || !std::isfinite(static_cast<double>(den))) return out;
   auto set = [&](Sensitivity s, W numerator) {
     out.d[static_cast<int>(s)] = static_cast<T>(-numerator / den);
   };
   set(Sensitivity::gyricity, w * dGd);
-  set(Sensitivity::m, -w * w * (norm2(0) + norm2(1) + norm2(2)));
+  set(Sensitivity::m, -w * w * (norm2(0) + norm2(1) + norm2(2)));  // u, v, w in both models
   set(Sensitivity::I0, -w * w * (norm2(Tr::gyro_a) + norm2(Tr::gyro_b)));
-  set(Sensitivity::I1, w * g * dGd / p.I1 - (p.I_z ? W(0) : w * w * norm2(dof::theta_z)));
-  // the beams' and the base's constants: ∂K/∂p on the frame's DOFs (both members and the base
-  // springs, run on dual numbers), condensed
-  using D = detail::Dual<W>;
+  // the perpendicular tip's twist carries I1 while I_z is unset; the parallel one has none
+  W dI1 = w * g * dGd / p.I1;
+  if constexpr (Tr::has_z_beam)
+    if (!p.I_z) dI1 -= w * w * norm2(dof::theta_z);
+  set(Sensitivity::I1, dI1);
+  // the beams' and the base's constants: ∂K/∂p on the frame's DOFs (the members and the base
+  // springs, run on dual numbers), condensed; the parallel model has no Z-beam and no
+  // junction, so theirs are 0, as for the massless parallel model (§26.12)
+  using D = Dual<W>;
   const bool springs = !std::all_of(f.layout().held, f.layout().held + 6, [](bool h) { return h; });
   for (int i = 1; i < sensitivity_count; ++i) {
     const Sensitivity which = static_cast<Sensitivity>(i);
@@ -132,18 +134,23 @@ RootSensitivity<T> massive_sensitivity(const MassiveSolver<T>& solver, T omega, 
         which == Sensitivity::I1)
       continue;
     if (which == Sensitivity::junction_angle) {
-      set(which, quad(detail::junction_angle_derivative(f, w, tc)));
+      if constexpr (Tr::has_z_beam)
+        set(which, quad(junction_angle_derivative(f, w, tc)));
+      else
+        set(which, W(0));
       continue;
     }
-    Parameters<D> q = detail::cast_parameters<D>(p);
+    Parameters<D> q = cast_parameters<D>(p);
     (q.*parameter_row<D>(i - 1).field).d = 1;
-    const detail::Matrix12<W> dx = detail::member_parameter_derivative(
+    const Matrix12<W> dx = member_parameter_derivative(
         circular_member(q.a_x, q.E_x, q.G_x, q.rho_x, q.H),
         circular_member(p.a_x, p.E_x, p.G_x, W(1), p.H), q.rho_x.d, w);
-    const detail::Matrix12<W> dz = detail::member_parameter_derivative(
-        circular_member(q.a_z, q.E_z, q.G_z, q.rho_z, q.L),
-        circular_member(p.a_z, p.E_z, p.G_z, W(1), p.L), q.rho_z.d, w);
-    detail::Matrix18<W> dK = detail::assemble_members(f, dx, dz);
+    Matrix12<W> dz = Matrix12<W>::Zero();
+    if constexpr (Tr::has_z_beam)
+      dz = member_parameter_derivative(circular_member(q.a_z, q.E_z, q.G_z, q.rho_z, q.L),
+                                       circular_member(p.a_z, p.E_z, p.G_z, W(1), p.L),
+                                       q.rho_z.d, w);
+    FrameMatrix<W, M> dK = assemble_members<M>(f, dx, dz);
     if (springs) {
       const BaseSprings<D> sd = base_springs(q);
       dK(dof::u, dof::u) += sd.k_axial.d;
@@ -154,6 +161,28 @@ RootSensitivity<T> massive_sensitivity(const MassiveSolver<T>& solver, T omega, 
   }
   out.status = root_status == Status::ill_conditioned ? Status::ill_conditioned : Status::ok;
   return out;
+}
+
+}  // namespace detail
+
+/// dω/dp of root k of `spectrum` (from `solver`, the perpendicular or the parallel model), per
+/// SI unit of p, for every p with has_massive_sensitivity (0 for the parallel model's absent
+/// Z-beam and junction); NaN elsewhere and where the root is not usable. Status `multiple` for
+/// a root that is not simple (no derivative exists).
+template <class T>
+RootSensitivity<T> massive_sensitivity(const MassiveSolver<T>& solver, T omega, T gyricity,
+                                       Status root_status = Status::ok, int multiplicity = 1) {
+  RootSensitivity<T> out;
+  out.d.fill(std::numeric_limits<T>::quiet_NaN());
+  if (!usable(root_status) || !(omega > 0)) return out;
+  if (multiplicity > 1 || root_status == Status::multiple) {
+    out.status = Status::multiple;
+    return out;
+  }
+  if (solver.frame().model() == Model::parallel)
+    return detail::model_sensitivity<Model::parallel>(solver, omega, gyricity, root_status, out);
+  return detail::model_sensitivity<Model::perpendicular>(solver, omega, gyricity, root_status,
+                                                         out);
 }
 
 /// dω_k/dΩ of every root of `s` (NaN where a root is not usable or not simple): what the gap

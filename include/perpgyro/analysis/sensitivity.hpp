@@ -66,6 +66,19 @@ inline bool has_sensitivity(Sensitivity s) noexcept {
   return s == Sensitivity::gyricity || (p && p->field && !p->beam_mass);
 }
 
+/// Whether s is a constant of model m. The parallel gyroscope has no Z-beam and no junction
+/// (docs/equations.md §14, §26.11): L, the junction angle and the Z-beam's constants, its
+/// density among them, do not enter it (their derivatives are 0), so a user interface refuses
+/// them there rather than report zeros for parameters the model does not have.
+inline bool in_model(Sensitivity s, Model m) noexcept {
+  const ParameterSpec<double>* p = sensitivity_parameter(s);
+  if (m != Model::parallel || !p) return true;
+  using Pd = Parameters<double>;
+  for (double Pd::*z : {&Pd::L, &Pd::junction_angle, &Pd::a_z, &Pd::E_z, &Pd::G_z, &Pd::rho_z})
+    if (p->field == z) return false;
+  return true;
+}
+
 /// The library's name: "Omega" for the gyricity, else the Parameters member's name ("h"). A
 /// user interface names it by the table's option instead (sensitivity_parameter(s)->option).
 inline const char* to_string(Sensitivity s) noexcept {

@@ -66,7 +66,7 @@ int write_asymptotes(const Settings& s, const SolverT& solver) {
 int write_massive_asymptotes(const Settings& s, int branches) {
   const MassiveSolver<double> solver = [&] {
     try {
-      return MassiveSolver<double>(s.params);
+      return MassiveSolver<double>(s.params, SolverOptions{}, s.model.value_or(Model::perpendicular));
     } catch (const ParameterError& e) {
       throw UsageError(option_message(e));
     }
@@ -107,16 +107,17 @@ boost::program_options::options_description asymptotes_options() {
   po::options_description extra = option_group("Branches");
   extra.add_options()("n-branches", po::value<std::string>()->value_name("N"),
                       "with beams with mass (--rho-x, --rho-z): the asymptotes of the N lowest "
-                      "branches, 1..200 (default 6), and the nutation's; massless beams give "
-                      "all of theirs");
+                      "branches, 1..200 (default 6, 5 for --model parallel), and the "
+                      "nutation's; massless beams give all of theirs");
   return extra;
 }
 
 int run_asymptotes(const Settings& s) {
   const int shown = branch_request(s);
   if (!s.params.massless_beams()) {
-    check_massive_model(s, false);
-    return write_massive_asymptotes(s, shown > 0 ? shown : default_massive_branches);
+    check_massive_model(s);
+    return write_massive_asymptotes(
+        s, shown > 0 ? shown : default_massive_branches_of(s.model.value_or(Model::perpendicular)));
   }
   if (shown > 0)
     throw UsageError("--n-branches is for beams with mass (--rho-x, --rho-z); massless beams "

@@ -44,31 +44,40 @@ std::string sensitivity_name(Sensitivity s) {
 }
 
 namespace {
-bool available(Sensitivity s, bool with_mass) {
-  return with_mass ? has_massive_sensitivity(s) : has_sensitivity(s);
+bool available(Sensitivity s, bool with_mass, Model model) {
+  return (with_mass ? has_massive_sensitivity(s) : has_sensitivity(s)) && in_model(s, model);
 }
 }  // namespace
 
-std::string sensitivity_names(bool with_mass) {
+std::string sensitivity_names(bool with_mass, Model model) {
   std::string list;
   for (int i = 0; i < sensitivity_count; ++i)
-    if (available(static_cast<Sensitivity>(i), with_mass))
+    if (available(static_cast<Sensitivity>(i), with_mass, model))
       list += (list.empty() ? "" : "|") + sensitivity_name(static_cast<Sensitivity>(i));
   return list;
 }
 
-std::vector<Sensitivity> parse_sensitivities(const std::string& text, bool with_mass) {
+std::vector<Sensitivity> parse_sensitivities(const std::string& text, bool with_mass,
+                                             Model model) {
   std::vector<Sensitivity> out;
   for (const std::string& item : split_list(text)) {
     std::optional<Sensitivity> s;  // by the option's name, as everywhere on the command line
     for (int i = 0; i < sensitivity_count; ++i)
-      if (available(static_cast<Sensitivity>(i), with_mass) &&
+      if (available(static_cast<Sensitivity>(i), with_mass, model) &&
           item == sensitivity_name(static_cast<Sensitivity>(i)))
         s = static_cast<Sensitivity>(i);
-    if (!s)
+    if (!s) {
+      bool absent = false;  // a parameter of another model
+      for (int i = 0; i < sensitivity_count; ++i)
+        absent = absent || (!in_model(static_cast<Sensitivity>(i), model) &&
+                            item == sensitivity_name(static_cast<Sensitivity>(i)));
       throw UsageError("--sensitivity must be a comma-separated list of " +
-                       sensitivity_names(with_mass) +
-                       (with_mass ? " with beams with mass" : "") + ", got '" + item + "'");
+                       sensitivity_names(with_mass, model) +
+                       (with_mass ? " with beams with mass" : "") +
+                       (model == Model::parallel ? " for --model parallel" : "") + ", got '" +
+                       item + "'" +
+                       (absent ? " (the parallel gyroscope has no Z-beam and no junction)" : ""));
+    }
     out.push_back(*s);
   }
   return out;

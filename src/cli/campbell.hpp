@@ -23,15 +23,17 @@ namespace perpgyro::cli {
 std::vector<double> parse_orders(const std::string& text);
 
 /// "--sensitivity P1,P2,..." as parameters; throws UsageError listing the valid names.
-/// With beams with mass (`with_mass`), the names of has_massive_sensitivity.
-std::vector<Sensitivity> parse_sensitivities(const std::string& text, bool with_mass = false);
+/// With beams with mass (`with_mass`), the names of has_massive_sensitivity; of `model`'s
+/// parameters only (in_model: the parallel gyroscope has no Z-beam).
+std::vector<Sensitivity> parse_sensitivities(const std::string& text, bool with_mass = false,
+                                             Model model = Model::perpendicular);
 
 /// A sensitivity's name on the command line and in CSV headers: "Omega", else the parameter's
 /// option name ("thickness").
 std::string sensitivity_name(Sensitivity s);
 
 /// The valid --sensitivity names, "|"-separated.
-std::string sensitivity_names(bool with_mass = false);
+std::string sensitivity_names(bool with_mass = false, Model model = Model::perpendicular);
 
 /// A note for a branch without a crossing: which, and why.
 std::string no_crossing_note(NoCrossing why, int branch, double order, double slope);

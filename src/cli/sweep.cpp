@@ -163,9 +163,9 @@ po::options_description campbell_options() {
       "sensitivity", po::value<std::string>()->value_name("P1,P2,..."),
       ("extra CSV columns d omega_k / d P for each P of " + sensitivity_names() +
        " (Omega: the branch slope), in rad/s per unit of P as its option states it (per degree "
-       "for junction-angle); with beams with mass (--model perpendicular) also rho-x and "
-       "rho-z, not junction-angle; wide: domega_<k>_d<P> after status, long: domega_d<P>; "
-       "nan where a root is multiple or unusable")
+       "for junction-angle); with beams with mass also rho-x and rho-z; --model parallel has "
+       "no L, junction-angle, az, Ez, Gz, rho-z (no Z-beam); wide: domega_<k>_d<P> after "
+       "status, long: domega_d<P>; nan where a root is multiple or unusable")
           .c_str())(
       "whirl", po::bool_switch(),
       "extra CSV columns: the whirl of each branch's tip orbit relative to the spin, "
@@ -217,7 +217,8 @@ SweepExtras sweep_extras(const Settings& s, const SolverT& solver) {
   if (vm.count("orders")) add_orders(x.overlay, solver, s.grid, parse_orders(vm["orders"].as<std::string>()));
   if (vm["asymptotes"].as<bool>()) add_asymptotes(x.overlay, solver, s.grid);
   if (vm.count("sensitivity")) {
-    const std::vector<Sensitivity> list = parse_sensitivities(vm["sensitivity"].as<std::string>());
+    const std::vector<Sensitivity> list = parse_sensitivities(
+        vm["sensitivity"].as<std::string>(), false, s.model.value_or(Model::perpendicular));
     for (Sensitivity p : list) x.row.columns.push_back(sensitivity_name(p));
     const auto sens = std::make_shared<const SensitivitySolver<SolverT>>(solver);
     x.row.compute = [sens, list](double gyricity, const RootsView& v, std::vector<double>& out) {
@@ -297,20 +298,12 @@ const char* first_given(const po::variables_map& vm, std::initializer_list<const
   return nullptr;
 }
 
-// Beams with mass (--rho-x, --rho-z): the N lowest branches of the perpendicular gyroscope,
-// each certified by the Wittrick–Williams count (MassiveBranches). --orders marks the crossings
-// of docs/equations.md §26.7, --asymptotes draws those of §26.10, --sensitivity and --refine
-// take the slopes of §26.12.
+// Beams with mass (--rho-x, --rho-z): the N lowest branches of the perpendicular or the parallel
+// gyroscope (§26.11), each certified by the Wittrick–Williams count (MassiveBranches). --orders
+// marks the crossings of docs/equations.md §26.7, --asymptotes draws those of §26.10,
+// --sensitivity and --refine take the slopes of §26.12.
 int sweep_massive(const Settings& s, int branches) {
   check_massive_model(s);
-  if (*s.model != Model::perpendicular)  // the tip modes and locked frame: §26.8, §26.10
-    for (const char* o : {"asymptotes", "sensitivity", "refine", "crossings"})
-      if (std::string(o) == "sensitivity" || std::string(o) == "crossings"
-              ? s.values.count(o) > 0
-              : s.values[o].as<bool>())
-        throw UsageError(std::string("--") + o + " with beams with mass (--rho-x) is the "
-                         "perpendicular model's only so far, got '" +
-                         to_string(*s.model) + "'");
   Refiner<MassiveBranches<double>> refine(s, branches);  // opens --crossings FILE at once
   std::optional<MassiveBranches<double>> solver;
   try {
@@ -327,7 +320,7 @@ int sweep_massive(const Settings& s, int branches) {
     add_asymptotes(extras.overlay, massive_asymptotes(massive, branches), s.grid);
   if (s.values.count("sensitivity")) {  // docs/equations.md §26.12
     const std::vector<Sensitivity> list =
-        parse_sensitivities(s.values["sensitivity"].as<std::string>(), true);
+        parse_sensitivities(s.values["sensitivity"].as<std::string>(), true, *s.model);
     for (Sensitivity p : list) extras.row.columns.push_back(sensitivity_name(p));
     const MassiveSolver<double>* m = &massive;
     extras.row.compute = [m, list](double gyricity, const RootsView& v, std::vector<double>& out) {
@@ -387,7 +380,8 @@ int run_sweep(const Settings& s) {
                      " draws on the Campbell diagram and needs --plot FILE");
   if (s.values.count("orders")) parse_orders(s.values["orders"].as<std::string>());
   if (s.values.count("sensitivity")) {
-    parse_sensitivities(s.values["sensitivity"].as<std::string>(), !s.params.massless_beams());
+    parse_sensitivities(s.values["sensitivity"].as<std::string>(), !s.params.massless_beams(),
+                        s.model.value_or(Model::perpendicular));
     if (is_polygon_plate(s.params.base))
       throw UsageError("--sensitivity is available on the clamped, log-plate and circular-plate "
                        "bases, not on " + std::string(to_string(s.params.base)));

@@ -16,7 +16,7 @@ foreach(case header_rows decimal_step long_format output_file config_precedence 
              model_ex_ctbc
              compare_csv compare_svg square_plate compare_bases critical critical_mass critical_disc
              asymptotes asymptotes_mass sweep_campbell sweep_sensitivity refine map_csv map_svg plot_style progress
-             beam_mass units meta manual plot_overlay)
+             beam_mass units meta manual plot_overlay parallel_mass)
   add_test(NAME cli.${case}
            COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cases.sh ${cli} ${PROJECT_SOURCE_DIR}
                    ${case})
@@ -268,7 +268,7 @@ cli_bad(n_branches_asymptotes_massless "--n-branches is for beams with mass (--r
         asymptotes --n-branches 3)
 cli_bad(n_branches_asymptotes_range "--n-branches (branches computed and written) must be an integer in [1, 200], got '201'"
         asymptotes --rho-x 1 --n-branches 201)
-cli_bad(rho_asymptotes_model "solved here for --model perpendicular only so far, got 'ex-ctbc'"
+cli_bad(rho_asymptotes_model "solved for --model perpendicular and parallel, got 'ex-ctbc'"
         asymptotes --rho-x 1 --model ex-ctbc)
 cli_bad(rho_plate_branch "--branch (branch) must be an integer in [1, 200], got '201'"
         plate --branch 201 --rho-x 1 --base circular-plate --Omega 1 -o p.csv)
@@ -283,16 +283,24 @@ cli_bad(rho_parallel_z "--rho-z 1: the parallel gyroscope has no Z-beam, so --rh
         sweep --rho-z 1 --model parallel)
 cli_bad(rho_modes_ex_ctbc "solved for --model perpendicular and parallel, got 'ex-ctbc'"
         modes --Omega 1 --rho-x 1 --model ex-ctbc)
-cli_bad(rho_asymptotes_parallel "solved here for --model perpendicular only so far, got 'parallel'"
-        asymptotes --rho-x 1 --model parallel)
+cli_bad(rho_asymptotes_parallel_z "--rho-z 1: the parallel gyroscope has no Z-beam"
+        asymptotes --rho-x 1 --rho-z 1 --model parallel)
 cli_bad(rho_asymptotes_without_plot "--asymptotes draws on the Campbell diagram and needs --plot"
         sweep --rho-x 1 --asymptotes -o out.csv)
 cli_bad(rho_bad_order "--orders must be a comma-separated list of numbers > 0"
         sweep --rho-x 1 --orders 0 --plot x.svg)
-cli_bad(rho_refine_parallel "--refine with beams with mass (--rho-x) is the perpendicular model's only so far"
-        sweep --rho-x 1 --model parallel --refine)
-cli_bad(rho_sensitivity_parallel "--sensitivity with beams with mass (--rho-x) is the perpendicular model's only so far"
-        sweep --rho-x 1 --model parallel --sensitivity Omega)
+# the parallel gyroscope has no Z-beam and no junction: their constants are refused by name
+set(parallel_names "Omega|H|ax|Ex|Gx|m|I0|I1|R|thickness|Ep|nu")
+foreach(p L junction-angle az Ez Gz rho-z)
+  cli_bad(rho_sensitivity_parallel_${p}
+          "--sensitivity must be a comma-separated list of ${parallel_names}|rho-x with beams with mass for --model parallel, got '${p}' (the parallel gyroscope has no Z-beam and no junction)"
+          sweep --rho-x 1 --model parallel --sensitivity Omega,${p})
+endforeach()
+cli_bad(sensitivity_parallel_L
+        "--sensitivity must be a comma-separated list of ${parallel_names} for --model parallel, got 'L' (the parallel gyroscope has no Z-beam and no junction)"
+        sweep --model parallel --sensitivity L)
+cli_bad(sensitivity_parallel_rho "--sensitivity must be a comma-separated list of ${parallel_names} for --model parallel, got 'rho-x'"
+        sweep --model parallel --sensitivity rho-x)
 cli_bad(rho_sensitivity_iz "--sensitivity must be a comma-separated list of Omega|H|ax|Ex|Gx|L|junction-angle|az|Ez|Gz|m|I0|I1|R|thickness|Ep|nu|rho-x|rho-z with beams with mass, got 'Iz'"
         sweep --rho-x 1 --sensitivity Iz)
 cli_bad(n_branches_orders "--orders needs every branch" sweep --n-branches 3 --orders 1 --plot x.svg)

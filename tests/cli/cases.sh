@@ -1951,4 +1951,85 @@ PY
   [ ! -e z.svg ] || fail "a refused plot was written"
 }
 
+case_parallel_mass() {  # the parallel gyroscope on a beam with mass: asymptotes, slopes, crossings
+  local rho=(--model parallel --rho-x 2700)
+  "$bin" asymptotes -q "${rho[@]}" > a.csv
+  expect_eq "$(tail -n +2 a.csv | cut -d, -f1,2 | tr '\n' ' ')" \
+    "1,precession 2,locked 3,locked 4,locked 5,locked ,nutation " "asymptote rows"
+  # against the solver at Omega = 1e5 and 2e5 (a double locked frequency splits by O(1/Omega),
+  # its correction nan), and the massless tool as rho -> 0
+  "$bin" sweep "${rho[@]}" --omin 1e5 --omax 2e5 --step 1e5 --n-branches 5 > s.csv
+  "$bin" asymptotes -q --model parallel > m0.csv
+  "$bin" asymptotes -q --model parallel --rho-x 1e-6 > m6.csv
+  python3 - a.csv s.csv m0.csv m6.csv <<'PY' || fail "parallel asymptotes with mass"
+import csv, math, sys
+a, s, m0, m6 = (list(csv.reader(open(f))) for f in sys.argv[1:])
+for row in s[1:]:
+    Om = float(row[0])
+    for k in range(5):
+        lead = float(a[1][2]) / Om if k == 0 else float(a[k + 1][2])
+        e = float(row[1 + k]) / lead - 1
+        corr = float(a[k + 1][3])
+        if math.isnan(corr):
+            assert 1e-9 < abs(e) < 1e3 / Om, (k, e)  # O(1/Omega)
+        else:
+            assert abs(e) < 2 * abs(corr) / Om**2 + 1e-11, (k, e)
+            assert abs(float(row[1 + k]) / (lead * (1 + corr / Om**2)) - 1) < 1e-11, (k, e)
+for k in range(1, 5):  # precession and the three massless locked frequencies
+    assert abs(float(m6[k][2]) / float(m0[k][2]) - 1) < 1e-9, k
+    assert m0[k][3] == m6[k][3] == "nan" or abs(float(m6[k][3]) - float(m0[k][3])) <= \
+        1e-6 * abs(float(m0[k][3])) + 1e-9, k
+PY
+  # the Campbell plot takes them, and the CSV is unchanged
+  "$bin" sweep "${rho[@]}" --omax 1600 --step 100 --asymptotes --plot p.svg > with.csv
+  "$bin" sweep "${rho[@]}" --omax 1600 --step 100 > without.csv
+  cmp -s with.csv without.csv || fail "--asymptotes changed the parallel CSV"
+  grep -q 'class="overlay"' p.svg || fail "no asymptotes drawn"
+  # --sensitivity: Omega against the slope of Omega +- 0.1, rho-x against rho-x +- 1, and the
+  # massless parallel columns as rho -> 0
+  "$bin" sweep "${rho[@]}" --omin 100 --omax 100 --n-branches 7 --sensitivity Omega,rho-x,H > sd.csv
+  "$bin" sweep "${rho[@]}" --omin 99.9 --omax 100.1 --step 0.2 --n-branches 7 > sw.csv
+  "$bin" sweep --model parallel --rho-x 2701 --omin 100 --omax 100 --n-branches 7 > r1.csv
+  "$bin" sweep --model parallel --rho-x 2699 --omin 100 --omax 100 --n-branches 7 > r0.csv
+  "$bin" sweep --model parallel --rho-x 1e-6 --omin 100 --omax 100 --sensitivity Omega,H,m > l6.csv
+  "$bin" sweep --model parallel --omin 100 --omax 100 --sensitivity Omega,H,m > l0.csv
+  python3 - sd.csv sw.csv r0.csv r1.csv l6.csv l0.csv <<'PY' || fail "parallel sensitivities with mass"
+import csv, sys
+d, w, r0, r1, l6, l0 = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
+for k in range(1, 8):
+    wk = float(d[0][f"omega_{k}"])
+    slope = (float(w[1][f"omega_{k}"]) - float(w[0][f"omega_{k}"])) / 0.2
+    got = float(d[0][f"domega_{k}_dOmega"])
+    assert abs(got - slope) <= 1e-4 * abs(slope) + 1e-8 * wk, (k, got, slope)
+    drho = (float(r1[0][f"omega_{k}"]) - float(r0[0][f"omega_{k}"])) / 2
+    got = float(d[0][f"domega_{k}_drho-x"])
+    assert abs(got - drho) <= 1e-5 * abs(drho) + 1e-9 * wk, (k, got, drho)
+for key in l0[0]:
+    if key.startswith("domega_"):
+        a, b = float(l6[0][key]), float(l0[0][key])
+        assert abs(a - b) <= 1e-7 * abs(b) + 1e-9, (key, a, b)
+PY
+  # --crossings: the massless report as rho -> 0 (kinds, branches, Omega to 1e-6)
+  "$bin" sweep --model parallel --rho-x 1e-6 --omax 600 --step 3 -q --crossings c6.csv -o /dev/null
+  "$bin" sweep --model parallel --omax 600 --step 3 -q --crossings c0.csv -o /dev/null
+  python3 - c6.csv c0.csv <<'PY' || fail "parallel crossings with mass"
+import csv, sys
+c6, c0 = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
+assert len(c6) == len(c0) > 0, (len(c6), len(c0))
+for a, b in zip(c6, c0):
+    assert (a["lower_branch"], a["kind"]) == (b["lower_branch"], b["kind"]), (a, b)
+    assert abs(float(a["Omega"]) - float(b["Omega"])) < 1e-6, (a, b)
+PY
+  # a heavy beam: the nutation crosses the axial mode exactly, where both roots meet
+  "$bin" sweep --model parallel --rho-x 7800 --base circular-plate --n-branches 8 --omax 600 \
+    --step 3 -q --crossings ch.csv -o /dev/null
+  python3 - ch.csv <<'PY' || fail "parallel crossing with a heavy beam"
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["kind"] == "crossing" and float(r["Omega"]) > 0]
+assert rows, "no crossing at Omega > 0"
+for r in rows:
+    assert float(r["gap"]) <= 1e-12 * float(r["omega_upper"]), r
+PY
+}
+
 "case_$name"

@@ -228,18 +228,13 @@ void sweep_into(const SolverT& solver, const double* gyricity, std::size_t n, in
 }
 
 // Beams with mass are solved for the perpendicular and parallel models (docs/equations.md
-// §26.11); `parallel` false: the perpendicular one only.
-void check_model_with_mass(const Setup& s, bool parallel = true) {
+// §26.11).
+void check_model_with_mass(const Setup& s) {
   if (s.model == Model::parallel && s.params.rho_z != 0)
     throw py::value_error("rho_z = " + cli::shortest(s.params.rho_z) +
                           ": the parallel gyroscope has no Z-beam, so rho_z must be 0");
-  if (s.params.massless_beams() || s.model == Model::perpendicular ||
-      (parallel && s.model == Model::parallel))
+  if (s.params.massless_beams() || s.model == Model::perpendicular || s.model == Model::parallel)
     return;
-  if (!parallel)
-    throw py::value_error("the tip modes with beams with mass (rho_x, rho_z) are the "
-                          "perpendicular model's only so far, got '" +
-                          std::string(to_string(s.model)) + "'");
   throw py::value_error("beams with mass (rho_x, rho_z) are solved for model='perpendicular' and 'parallel'"
                           " (the Ex-CTBC model's tip conditions carry the spinner along a massless "
                           "Z-beam), got '" + std::string(to_string(s.model)) + "'");
@@ -247,13 +242,12 @@ void check_model_with_mass(const Setup& s, bool parallel = true) {
 
 // critical and modes with beams with mass: n_branches (0: the default six) only with a
 // density. Whether the beams have mass.
-bool check_branches_with_mass(const Setup& s, int n_branches, const char* massless_gives,
-                              bool parallel = true) {
+bool check_branches_with_mass(const Setup& s, int n_branches, const char* massless_gives) {
   const bool massive = !s.params.massless_beams();
   if (n_branches != 0 && !massive)
     throw py::value_error(std::string("n_branches is for beams with mass (rho_x, rho_z); "
                                       "massless beams give ") + massless_gives);
-  check_model_with_mass(s, parallel);
+  check_model_with_mass(s);
   if (n_branches < 0 || n_branches > max_massive_branches)
     throw py::value_error("n_branches must be an integer in [1, 200], got " +
                           std::to_string(n_branches));
@@ -408,8 +402,8 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
                                 const py::dict& kw, int threads, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  // with mass: the perpendicular model, docs/equations.md §26.12
-  const bool massive = check_branches_with_mass(s, n_branches, "every branch", false);
+  // with mass: docs/equations.md §26.12
+  const bool massive = check_branches_with_mass(s, n_branches, "every branch");
   if (is_polygon_plate(s.params.base))
     throw py::value_error(std::string("sensitivity is available on the clamped, log-plate and "
                                       "circular-plate bases, not on ") + to_string(s.params.base));
@@ -420,12 +414,22 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
     const auto x = static_cast<Sensitivity>(i);
     const ParameterSpec<double>* p = sensitivity_parameter(x);
     if (!(massive ? has_massive_sensitivity(x) : has_sensitivity(x))) continue;
+    if (!in_model(x, s.model)) continue;  // the parallel gyroscope has no Z-beam
     known.push_back(p ? keyword(p->option) : "Omega");
     all.push_back(x);
   }
   std::vector<Sensitivity> list;
   for (const std::string& name : names) {
     const auto at = std::find(known.begin(), known.end(), name);
+    bool absent = false;  // a parameter of the perpendicular model only
+    for (int i = 0; i < sensitivity_count; ++i) {
+      const auto x = static_cast<Sensitivity>(i);
+      absent = absent || (!in_model(x, s.model) && name == keyword(sensitivity_parameter(x)->option));
+    }
+    if (absent)
+      throw py::value_error("sensitivity: '" + name + "' is not a parameter of the parallel "
+                            "gyroscope (it has no Z-beam and no junction); one of " +
+                            choices(known, ", "));
     if (at == known.end())
       throw py::value_error("sensitivity: unknown parameter '" + name + "'; one of " +
                             choices(known, ", ") + cli::suggestion(name, known));
@@ -433,7 +437,7 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
   }
   const Array omega = gyricities(omega_in);
   const auto n = static_cast<std::size_t>(omega.size());
-  const int N = massive ? (n_branches > 0 ? n_branches : default_massive_branches)
+  const int N = massive ? (n_branches > 0 ? n_branches : default_massive_branches_of(s.model))
                         : branches(s.model);
   py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(N),
                            static_cast<py::ssize_t>(list.size())});
@@ -441,7 +445,7 @@ py::array_t<double> sensitivity(const Array& omega_in, const std::vector<std::st
   const double* g = omega.data();
   if (massive) {
     py::gil_scoped_release free;
-    const MassiveBranches<double> solver(s.params, N);
+    const MassiveBranches<double> solver(s.params, N, SolverOptions{}, s.model);
     std::vector<MassiveSpectrum<double>> sp(n);
     solve_points(solver, g, n, sp.data(), threads);
     const long long nn = static_cast<long long>(n);
@@ -546,18 +550,17 @@ py::dict critical(const std::vector<double>& orders, const py::dict& kw, int n_b
 py::dict asymptotes_of(const py::dict& kw, int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  const bool massive =
-      check_branches_with_mass(s, n_branches, "the asymptotes of every branch", false);
+  const bool massive = check_branches_with_mass(s, n_branches, "the asymptotes of every branch");
   py::dict d;
   std::vector<std::string> kind;
   std::vector<int> branch;
   std::vector<double> coefficient, correction;
   if (massive) {
-    const int n = n_branches > 0 ? n_branches : default_massive_branches;
+    const int n = n_branches > 0 ? n_branches : default_massive_branches_of(s.model);
     std::optional<MassiveAsymptotes<double>> a;
     {
       py::gil_scoped_release free;
-      a.emplace(massive_asymptotes(MassiveSolver<double>(s.params), n));
+      a.emplace(massive_asymptotes(MassiveSolver<double>(s.params, s.model), n));
     }
     for (int k = 0; k < n; ++k) {
       const bool good = usable(a->status[k]);
@@ -735,7 +738,7 @@ py::dict crossings(double omin, double omax, double step, const py::dict& kw, in
                    int n_branches) {
   const Setup s = setup_from(kw);
   check(s);
-  const bool massive = check_branches_with_mass(s, n_branches, "every branch", false);
+  const bool massive = check_branches_with_mass(s, n_branches, "every branch");
   const Grid<double> g{omin, omax, step};
   try {
     g.validate();
@@ -748,8 +751,8 @@ py::dict crossings(double omin, double omax, double step, const py::dict& kw, in
     if (massive) {  // located with roots to 1e-15, as the tool does (docs/equations.md §26.12)
       SolverOptions fine;
       fine.rel_tol = 1e-15;
-      const int N = n_branches > 0 ? n_branches : default_massive_branches;
-      found = gap_minima(MassiveBranches<double>(s.params, N, fine), g, {}, threads);
+      const int N = n_branches > 0 ? n_branches : default_massive_branches_of(s.model);
+      found = gap_minima(MassiveBranches<double>(s.params, N, fine, s.model), g, {}, threads);
     } else {
       visit_model(s.model, [&](auto model) {
         found = gap_minima(ModelSolver<double, decltype(model)::value>(s.params), g, {}, threads);

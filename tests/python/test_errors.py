@@ -43,7 +43,7 @@ def test_value_error_with_the_tools_message(cli, args, params):
 
 def test_beams_with_mass_outside_sweep_and_branch_counts():
     # the massless routes refuse a density rather than drop it; sweep checks n_branches
-    with pytest.raises(ValueError, match=r"perpendicular model's only so far, got 'parallel'"):
+    with pytest.raises(ValueError, match=r"^sensitivity: 'L' is not a parameter of the parallel"):
         perpgyro.sensitivity([0.0], "L", model="parallel", rho_x=2700)
     with pytest.raises(ValueError, match=r"^sensitivity: unknown parameter 'Iz'"):
         perpgyro.sensitivity([0.0], "Iz", rho_x=2700)

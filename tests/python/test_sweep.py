@@ -219,6 +219,25 @@ def test_sensitivity_with_mass_equals_the_tool(cli):
             assert same(d[name][:, k], table[f"domega_{k + 1}_{column}"]), (name, k)
 
 
+def test_parallel_sensitivity_with_mass_equals_the_tool(cli):
+    args = ["--omax", "60", "--step", "20", "--model", "parallel", "--rho-x", "2700",
+            "--sensitivity", "Omega,H,rho-x"]
+    table = read_csv(cli("sweep", *args).stdout)
+    d = perpgyro.sensitivity(perpgyro.grid(0, 60, 20), ["Omega", "H", "rho_x"],
+                             model="parallel", rho_x=2700)
+    for name, column in (("Omega", "dOmega"), ("H", "dH"), ("rho_x", "drho-x")):
+        assert d[name].shape == (4, 5)
+        for k in range(5):
+            assert same(d[name][:, k], table[f"domega_{k + 1}_{column}"]), (name, k)
+    # the parallel gyroscope has no Z-beam and no junction: their constants are refused
+    for name in ("L", "junction_angle", "az", "Gz", "rho_z"):
+        with pytest.raises(ValueError, match=f"^sensitivity: '{name}' is not a parameter of the "
+                                             "parallel gyroscope"):
+            perpgyro.sensitivity([10.0], name, model="parallel", rho_x=2700)
+    with pytest.raises(ValueError, match="^sensitivity: 'L' is not a parameter of the parallel"):
+        perpgyro.sensitivity([10.0], "L", model="parallel")
+
+
 def test_critical_lies_on_its_line_and_on_a_branch():
     c = perpgyro.critical([2])
     assert np.allclose(c["omega"], 2 * c["Omega"], rtol=1e-14)
@@ -251,6 +270,20 @@ def test_asymptotes_with_mass_equal_the_tool(cli):
     assert w * Om == pytest.approx(P * (1 + c / Om**2), rel=1e-11)
     with pytest.raises(ValueError, match=r"^n_branches is for beams with mass"):
         perpgyro.asymptotes(n_branches=3)
+
+
+def test_parallel_asymptotes_with_mass_equal_the_tool(cli):
+    table = read_csv(cli("asymptotes", "-q", "--model", "parallel", "--rho-x", "2700").stdout)
+    a = perpgyro.asymptotes(model="parallel", rho_x=2700)
+    assert list(a["kind"]) == list(table["asymptote"])
+    assert list(a["branch"]) == list(range(1, 6)) + [0]
+    assert same(a["coefficient"], table["coefficient"])
+    assert same(a["correction"], table["correction"])
+    # the lowest branch at high spin: omega_1 Omega -> P with the correction
+    Om = 1e5
+    w = perpgyro.sweep([Om], model="parallel", rho_x=2700, n_branches=1).omega[0, 0]
+    P, c = a["coefficient"][0], a["correction"][0]
+    assert w * Om == pytest.approx(P * (1 + c / Om**2), rel=1e-11)
 
 
 def test_base_springs():
@@ -349,6 +382,8 @@ def test_modes_whirl_as_rotordynamics_says():
     (["--omax", "900", "--step", "3", "--model", "parallel"], {"model": "parallel"}),
     (["--omax", "200", "--step", "2", "--rho-x", "2700", "--rho-z", "2700"],
      {"rho_x": 2700, "rho_z": 2700}),
+    (["--omax", "600", "--step", "3", "--model", "parallel", "--rho-x", "7800", "--base",
+      "circular-plate"], {"model": "parallel", "rho_x": 7800, "base": "circular-plate"}),
 ])
 def test_crossings_equal_the_tools_report(cli, tmp_path, args, params):
     report = tmp_path / "crossings.csv"

@@ -114,8 +114,9 @@ def sensitivity(Omega, names, *, threads=0, n_branches=None, **params):
     """d omega_k / d p at every gyricity of ``Omega`` for each p of ``names`` (keywords, or
     "Omega" for the branch slope), in rad/s per unit of p (per degree for junction_angle):
     {name: array (n, N)}, NaN where a root is multiple or unusable. With beams with mass
-    (rho_x, rho_z; the perpendicular model) the ``n_branches`` lowest (default 6), every
-    parameter but junction_angle, the densities included, as ``perpgyro sweep --sensitivity``."""
+    (rho_x, rho_z) the ``n_branches`` lowest (default 6, 5 for model="parallel"), every
+    parameter, the densities included, as ``perpgyro sweep --sensitivity``. The parallel model
+    has no Z-beam and no junction: L, junction_angle, az, Ez, Gz and rho_z are refused."""
     if isinstance(names, str):
         names = [names]
     names = list(names)
@@ -152,8 +153,8 @@ def crossings(Omega=None, *, threads=0, n_branches=None, **params):
     points of ``grid(omin, omax, step)``; default ``grid()``), located to 1e-9 rad/s in Omega,
     as ``perpgyro sweep --crossings``: a dict of arrays lower_branch, upper_branch, Omega,
     Omega_error, gap, omega_lower, omega_upper, kind (avoided, crossing, at_end, not_located)
-    and status, one entry per minimum, in order of Omega. With beams with mass (rho_x, rho_z;
-    the perpendicular model) those of the ``n_branches`` lowest branches (default 6)."""
+    and status, one entry per minimum, in order of Omega. With beams with mass (rho_x, rho_z)
+    those of the ``n_branches`` lowest branches (default 6, 5 for model="parallel")."""
     Omega = _gyricities(Omega)
     n = len(Omega)
     step = float(f"{(Omega[-1] - Omega[0]) / (n - 1):.12g}") if n > 1 else 1.0
@@ -183,9 +184,9 @@ def asymptotes(*, n_branches=None, **params):
     coefficient (omega_1 ~ c/|Omega|, the middle branches ~ c, the nutation ~ c*|Omega|),
     correction (omega = asymptote*(1 + correction/Omega^2 + ...)), and nutation_offset.
     With beams with mass (rho_x, rho_z) the rows are branches 1..``n_branches`` (1..200,
-    default 6; the tool's asymptotes --n-branches), the precession and the frequencies with
-    the tip's tilts held, then the nutation with branch 0: it rises through the others, and
-    its correction and nutation_offset are NaN."""
+    default 6, 5 for model="parallel"; the tool's asymptotes --n-branches), the precession
+    and the frequencies with the tip's tilts held, then the nutation with branch 0: it rises
+    through the others, and its correction and nutation_offset are NaN."""
     return _core.asymptotes(params, _n_branches(n_branches))
 
 

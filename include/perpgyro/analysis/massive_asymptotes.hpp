@@ -158,7 +158,8 @@ struct TipCondensation {
 template <Model M = Model::perpendicular, class W>
 TipCondensation<W, M> condense_tip(const MassiveFrame<W>& f, const FrameMatrix<W, M>& K) {
   using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
-  constexpr int n = frame_dofs<M> - 6;  // the interior
+  constexpr int all = frame_dofs<M>;
+  constexpr int n = all - 6;  // the interior
   const auto es = linalg::self_adjoint<MatX>(K.template topLeftCorner<n, n>());
   Eigen::Matrix<W, n, 6> Y = es.eigenvectors().transpose() * K.template block<n, 6>(0, n);
   for (int i = 0; i < n; ++i) Y.row(i) /= es.eigenvalues()(i);

@@ -353,7 +353,8 @@ int sweep_massive(const Settings& s, int branches) {
       (*s.model == Model::parallel ? "a beam of " + shortest(s.params.rho_x)
                                    : "beams of " + shortest(s.params.rho_x) + " and " +
                                          shortest(s.params.rho_z)) +
-      " kg/m³, " + base_text(s) + ", " + length_text(s);
+      " kg/m³, " + base_text(s) +
+      (*s.model == Model::parallel ? std::string() : ", " + length_text(s));  // no Z-beam
   if (!refine.active())
     return run_observed(s, "sweep", {{"", branches}}, title, &extras,
                         [](double, const RootsView*) {},

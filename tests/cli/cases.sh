@@ -1985,6 +1985,9 @@ PY
   "$bin" sweep "${rho[@]}" --omax 1600 --step 100 > without.csv
   cmp -s with.csv without.csv || fail "--asymptotes changed the parallel CSV"
   grep -q 'class="overlay"' p.svg || fail "no asymptotes drawn"
+  # the title: no L, the parallel gyroscope has no Z-beam
+  grep -q '<title>Parallel gyroscope, a beam of 2700 kg/m³, clamped base</title>' p.svg ||
+    fail "title: $(grep -o '<title>[^<]*' p.svg)"
   # --sensitivity: Omega against the slope of Omega +- 0.1, rho-x against rho-x +- 1, and the
   # massless parallel columns as rho -> 0
   "$bin" sweep "${rho[@]}" --omin 100 --omax 100 --n-branches 7 --sensitivity Omega,rho-x,H > sd.csv

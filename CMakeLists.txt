@@ -82,7 +82,8 @@ add_library(perpgyro_compiled STATIC
   src/instances/modes.cpp
   src/instances/linalg_other.cpp
   src/instances/solvers.cpp
-  src/instances/massive.cpp)
+  src/instances/massive.cpp
+  src/instances/massive_analysis.cpp)
 add_library(perpgyro::compiled ALIAS perpgyro_compiled)
 set_target_properties(perpgyro_compiled PROPERTIES EXPORT_NAME compiled
                       OUTPUT_NAME perpgyro_compiled POSITION_INDEPENDENT_CODE ON)

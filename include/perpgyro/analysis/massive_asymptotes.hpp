@@ -427,4 +427,9 @@ MassiveAsymptotes<T> massive_asymptotes(const MassiveSolver<T>& solver, int bran
   return detail::model_asymptotes<Model::perpendicular>(solver.frame(), branches, rel_tol);
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template MassiveAsymptotes<double> massive_asymptotes(const MassiveSolver<double>&, int,
+                                                             double);
+#endif
+
 }  // namespace perpgyro

@@ -128,4 +128,9 @@ MassiveCriticalSpeeds<T> massive_critical_speeds(const MassiveSolver<T>& solver,
   return out;
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template MassiveCriticalSpeeds<double> massive_critical_speeds(const MassiveSolver<double>&,
+                                                                      double, int, int, double);
+#endif
+
 }  // namespace perpgyro

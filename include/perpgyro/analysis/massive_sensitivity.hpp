@@ -199,4 +199,11 @@ std::vector<T> branch_slopes(const MassiveBranches<T>& solver, const MassiveSpec
   return out;
 }
 
+#if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
+extern template RootSensitivity<double> massive_sensitivity(const MassiveSolver<double>&, double,
+                                                            double, Status, int);
+extern template std::vector<double> branch_slopes(const MassiveBranches<double>&,
+                                                  const MassiveSpectrum<double>&);
+#endif
+
 }  // namespace perpgyro

@@ -75,15 +75,46 @@ Matrix6<T> tip_frame_6(const Parameters<T>& p) {
   return Lam;
 }
 
+namespace detail {
+
+// Rows of the transport T = junction_to_tip(p) applied to a: T a, as the four row updates of
+// its off-diagonal entries, where a dense product would spend 36 multiplications per row.
+template <class T>
+void transport_rows(Matrix6<T>& a, T rx, T rz) {
+  using namespace dof;
+  a.row(u) += rz * a.row(theta_y);
+  a.row(v) += rx * a.row(theta_z) - rz * a.row(theta_x);
+  a.row(w) -= rx * a.row(theta_y);
+}
+
+// Rows of Λ = tip_frame_6(p) applied to a: the rotation in the (1, 3) plane of each triple.
+template <class T>
+void rotate_rows(Matrix6<T>& a, T sin, T cos) {
+  for (int k = 0; k < 6; k += 3) {
+    const Eigen::Matrix<T, 1, 6> r1 = a.row(k), r3 = a.row(k + 2);
+    a.row(k) = sin * r1 + cos * r3;
+    a.row(k + 2) = sin * r3 - cos * r1;
+  }
+}
+
+}  // namespace detail
+
 /// Tip flexibility in the tip frame at any junction angle: the X-beam's junction flexibility
 /// carried rigidly to the tip and turned into the tip frame, plus the Z-beam's own
 /// (docs/equations.md §23.2). Sums of flexibilities keep the soft directions' accuracy.
+/// Λ T C Tᵀ Λᵀ is formed as row updates, applied to C, its transpose, and again (Λ and T are
+/// sparse): the same value as the dense products to rounding, at a fifth of the cost.
 template <class T>
 Matrix6<T> angled_tip_flexibility(const Parameters<T>& p, const BaseSprings<T>& s) {
-  // coefficient-wise products: at 6×6 the blocked kernels cost more than the arithmetic
-  const Matrix6<T> LT = tip_frame_6(p).lazyProduct(junction_to_tip(p));
-  const Matrix6<T> CL = junction_flexibility(p, s).lazyProduct(LT.transpose());
-  const Matrix6<T> F = LT.lazyProduct(CL) + z_beam_flexibility(p);
+  const detail::SinCos<T> a = detail::sin_cos_degrees(p.junction_angle);
+  const T rx = -p.L * a.cos, rz = p.L * a.sin;  // r = L e3, as in junction_to_tip
+  Matrix6<T> F = junction_flexibility(p, s);
+  for (int pass = 0; pass < 2; ++pass) {  // X ↦ Λ T X, then transposed: Λ T C Tᵀ Λᵀ
+    detail::transport_rows(F, rx, rz);
+    detail::rotate_rows(F, a.sin, a.cos);
+    F.transposeInPlace();
+  }
+  F += z_beam_flexibility(p);
   return (F + F.transpose()) / 2;
 }
 

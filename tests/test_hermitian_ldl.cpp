@@ -4,6 +4,7 @@
 // diagonal force the 2×2 pivots, graded ones the interchanges, a zero column the zero pivot.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -143,6 +144,23 @@ void check_small_symmetric(int seed) {
   const std::array<W, N> exact = detail::small_symmetric_eigenvalues<N, W>(t);
   for (int k = 1; k <= N; ++k)
     CHECK(std::abs(exact[k - 1] - (2 - 2 * std::cos(W(k) * std::acos(W(-1)) / (N + 1)))) <= 8 * eps);
+  // where the squares of the entries over- or underflow (the rotations fall back on
+  // std::hypot there): the eigenvalues still scale with the matrix
+  const int top_exponent = std::numeric_limits<W>::max_exponent / 2 + 8;
+  for (int ex : {top_exponent, -top_exponent}) {
+    const Mat scaled = t * std::ldexp(W(1), ex);
+    const std::array<W, N> big = detail::small_symmetric_eigenvalues<N, W>(scaled);
+    for (int k = 0; k < N; ++k)
+      CHECK(std::abs(std::ldexp(big[k], -ex) - exact[k]) <= 8 * eps * exact[N - 1]);
+  }
+  // a zero off-diagonal splits the matrix: each block's eigenvalues, exactly for 1×1 blocks
+  Mat split = Mat::Zero();
+  for (int i = 0; i < N; ++i) split(i, i) = W(i + 1);
+  split(1, 0) = split(0, 1) = 1;  // the block [[1, 1], [1, 2]]: (3 ± √5) / 2
+  const std::array<W, N> blocks = detail::small_symmetric_eigenvalues<N, W>(split);
+  CHECK(std::abs(blocks[0] - (3 - std::sqrt(W(5))) / 2) <= 4 * eps);
+  for (int k = 3; k <= N; ++k) CHECK(std::find(blocks.begin(), blocks.end(), W(k)) != blocks.end());
+  CHECK(detail::small_symmetric_eigenvalues<N, W>(Mat::Zero().eval())[N - 1] == 0);
   std::mt19937_64 g(static_cast<unsigned>(seed));
   std::normal_distribution<double> d;
   std::uniform_real_distribution<double> decade(-6, 6);
@@ -169,7 +187,7 @@ void check_small_symmetric(int seed) {
     const W cond = core.norm() * linalg::cholesky_inverse(MatX(core)).norm();
     worst_inv = std::max(worst_inv, r.norm() / (cond * eps));
   }
-  INFO("worst eigenvalue gap " << double(worst_eig) << " eps of the largest; worst inverse "
+  WARN("N = " << N << ": worst eigenvalue gap " << double(worst_eig) << " eps of the largest; worst inverse "
                                << double(worst_inv) << " eps x cond");
   CHECK(worst_eig < 64);
   CHECK(worst_inv < 64);

@@ -262,10 +262,10 @@ case_progress() {  # a bar with rate and ETA on a terminal only (script(1) gives
   tr '\r' '\n' < tty.txt > bar.txt
   grep -Eq 'of 5000002 points, .* points/s, ETA' bar.txt ||
     fail "map: no progress bar over every value: $(tail -c 300 bar.txt)"
-  # critical: 49 971 orders, a couple of seconds
-  script -qec "$(printf '%q ' "$bin" critical --orders 0.6:1000:0.02 -o /dev/null)" tty.txt > /dev/null
+  # critical: 99 941 orders (the most it takes), about two seconds on a fast machine
+  script -qec "$(printf '%q ' "$bin" critical --orders 0.6:1000:0.01 -o /dev/null)" tty.txt > /dev/null
   tr '\r' '\n' < tty.txt > bar.txt
-  grep -Eq 'of 49971 orders, [0-9.e+]+ orders/s, ETA' bar.txt ||
+  grep -Eq 'of 99941 orders, [0-9.e+]+ orders/s, ETA' bar.txt ||
     fail "critical: no progress bar over the orders: $(tail -c 300 bar.txt)"
   script -qec "$(printf '%q ' "$bin" sweep "${long[@]}" -q)" tty.txt > /dev/null
   ! grep -q 'points/s' tty.txt || fail "sweep -q drew a progress bar"

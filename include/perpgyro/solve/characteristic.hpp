@@ -201,7 +201,7 @@ class CharacteristicFunction {
       if constexpr (D >= 2) d2p[k] = 0;
       if constexpr (Bound) (*bound)[k] = 0;
     }
-    for (int i = 0; i < n; ++i) {
+    const auto factor = [&](int i) {
       const T slope = -inv[i];
       for (std::size_t k = 0; k < M; ++k) {
         const T t = s[k] * slope, fac = 1 + t;
@@ -211,6 +211,18 @@ class CharacteristicFunction {
           (*bound)[k] = (*bound)[k] * std::abs(fac) + 2 * std::abs(p[k]) * (std::abs(t) + std::abs(fac));
         p[k] *= fac;
       }
+    };
+    // Several points at once (the Halley steps and certificates of a swept point), at the usual
+    // sizes (no decoupled mode): a fixed trip count, which the compiler unrolls. One point at a
+    // time (Laguerre's steps from a cold start) runs faster rolled.
+    if constexpr (M == 1) {
+      for (int i = 0; i < n; ++i) factor(i);
+    } else if (n == N) {
+      for (int i = 0; i < N; ++i) factor(i);
+    } else if (n == N - 2) {
+      for (int i = 0; i < N - 2; ++i) factor(i);
+    } else {
+      for (int i = 0; i < n; ++i) factor(i);
     }
   }
 

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -197,8 +198,65 @@ void check_small_symmetric(int seed) {
   CHECK(std::isnan(detail::small_cholesky_inverse<N, W>(indefinite)(0, 0)));
 }
 
+// Matrices that split into independent blocks (rows grouped at random, zero between groups)
+// take the block-by-block route: the eigenvalues must match Eigen's eigensolver run on the
+// whole matrix, the blocks found must be the groups, and the inverse must match Eigen's.
+template <int N, class W>
+void check_small_blocks(int seed) {
+  using Mat = Eigen::Matrix<W, N, N>;
+  using MatX = Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic>;
+  const W eps = std::numeric_limits<W>::epsilon();
+  std::mt19937_64 g(static_cast<unsigned>(seed));
+  std::normal_distribution<double> d;
+  std::uniform_real_distribution<double> decade(-4, 4);
+  std::uniform_int_distribution<int> group_of(0, 2);
+  W worst_eig = 0, worst_inv = 0;
+  int split = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::array<int, N> group{};
+    for (int& x : group) x = group_of(g);
+    Mat b;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) b(i, j) = W(d(g));
+    Mat a = b * b.transpose() + Mat::Identity() / 10;
+    for (int i = 0; i < N; ++i) {
+      const W si = W(std::pow(10.0, decade(g)));
+      a.row(i) *= si;
+      a.col(i) *= si;
+    }
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j)
+        if (group[i] != group[j]) a(i, j) = 0;
+    std::array<int, N> block{};
+    const int blocks = detail::symmetric_blocks<N, W>(a, block);
+    std::array<bool, 3> used{};
+    for (int x : group) used[x] = true;
+    CHECK(blocks == used[0] + used[1] + used[2]);
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) CHECK((block[i] == block[j]) == (group[i] == group[j]));
+    split += blocks > 1;
+    const std::array<W, N> mine = detail::small_symmetric_eigenvalues<N, W>(a);
+    const auto es = linalg::self_adjoint(MatX(a), Eigen::EigenvaluesOnly);
+    const W top = es.eigenvalues()(N - 1);
+    for (int i = 0; i < N; ++i)
+      worst_eig = std::max(worst_eig, std::abs(mine[i] - es.eigenvalues()(i)) / (top * eps));
+    const Mat inv = detail::small_cholesky_inverse<N, W>(a);
+    const Mat ref = linalg::cholesky_inverse(MatX(a));
+    const W cond = a.norm() * ref.norm();
+    worst_inv = std::max(worst_inv, (inv - ref).norm() / (ref.norm() * cond * eps));
+  }
+  WARN("N = " << N << ", split matrices: worst eigenvalue gap " << double(worst_eig)
+              << " eps of the largest; worst inverse gap " << double(worst_inv) << " eps x cond");
+  CHECK(split > 1500);
+  CHECK(worst_eig < 64);
+  CHECK(worst_inv < 64);
+}
+
 TEST_CASE("Small symmetric eigenvalues and Cholesky inverse against exact values and Eigen",
           "[small]") {
+  check_small_blocks<6, LD>(15);
+  check_small_blocks<5, LD>(16);
+  check_small_blocks<6, double>(17);
   check_small_symmetric<6, LD>(11);
   check_small_symmetric<5, LD>(12);
   check_small_symmetric<4, LD>(13);

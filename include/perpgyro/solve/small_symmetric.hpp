@@ -3,6 +3,8 @@
 // tridiagonal form, then the implicit QL iteration: the same backward-stable steps as a
 // general symmetric eigensolver, written for fixed N in plain loops, with no allocation and no
 // blocking. At N ≤ 6 the general solvers spend most of their time on their own machinery.
+// A matrix that splits into independent blocks (exact zeros between them) is solved block by
+// block.
 #pragma once
 
 #include <algorithm>
@@ -22,13 +24,33 @@ W plain_hypot(W x, W y) {
   return r > W(1e-140) && r < W(1e140) ? r : std::hypot(x, y);
 }
 
-/// The eigenvalues of the symmetric matrix a (its lower triangle is read), ascending. NaN
-/// everywhere if the QL iteration does not converge (it does in a few steps per eigenvalue).
+// The eigenvalues of the symmetric matrix a (its lower triangle is read), ascending, as one
+// dense block. NaN everywhere if the QL iteration does not converge (it does in a few steps per
+// eigenvalue).
 template <int N, class W>
-std::array<W, N> small_symmetric_eigenvalues(Eigen::Matrix<W, N, N> a) {
+std::array<W, N> dense_symmetric_eigenvalues(Eigen::Matrix<W, N, N> a) {
   using std::abs;
   using std::sqrt;
   std::array<W, N> d{}, e{};
+  if constexpr (N == 1) {
+    d[0] = a(0, 0);
+    return d;
+  } else if constexpr (N == 2) {
+    // in closed form: the eigenvalue of larger magnitude from the sum, the other from the
+    // determinant divided by it, so that neither cancels
+    const W p = a(0, 0), q = a(1, 1), b = a(1, 0);
+    const W sum = p + q, half_gap = plain_hypot((p - q) / 2, b);
+    const W big = sum >= 0 ? sum / 2 + half_gap : sum / 2 - half_gap;
+    const W far = abs(p) > abs(q) ? p : q, near = abs(p) > abs(q) ? q : p;
+    const W other = big != 0 ? (far / big) * near - (b / big) * b : W(0);  // det / big
+    if (!std::isfinite(big) || !std::isfinite(other)) {
+      d.fill(std::numeric_limits<W>::quiet_NaN());
+      return d;
+    }
+    d[0] = std::min(big, other);
+    d[1] = std::max(big, other);
+    return d;
+  }
   // Householder: row i's part left of the diagonal is reflected onto its last entry
   for (int i = N - 1; i > 0; --i) {
     const int l = i - 1;
@@ -109,10 +131,10 @@ std::array<W, N> small_symmetric_eigenvalues(Eigen::Matrix<W, N, N> a) {
   return d;
 }
 
-/// The inverse of the symmetric positive definite matrix a (its lower triangle is read), by
-/// a = L Lᵀ; NaN where a pivot is not positive.
+// The inverse of the symmetric positive definite matrix a (its lower triangle is read), by
+// a = L Lᵀ, as one dense block; NaN where a pivot is not positive.
 template <int N, class W>
-Eigen::Matrix<W, N, N> small_cholesky_inverse(const Eigen::Matrix<W, N, N>& a) {
+Eigen::Matrix<W, N, N> dense_cholesky_inverse(const Eigen::Matrix<W, N, N>& a) {
   using std::sqrt;
   Eigen::Matrix<W, N, N> L = Eigen::Matrix<W, N, N>::Zero(), X;
   for (int j = 0; j < N; ++j) {
@@ -143,6 +165,115 @@ Eigen::Matrix<W, N, N> small_cholesky_inverse(const Eigen::Matrix<W, N, N>& a) {
       for (int k = i; k < N; ++k) t += X(k, i) * X(k, j);
       out(i, j) = out(j, i) = t;
     }
+  return out;
+}
+
+/// The blocks of a symmetric matrix: the connected components of the graph of its nonzero
+/// off-diagonal entries (lower triangle), block[i] the one of row i, numbered by first row.
+/// Returns how many there are. A NaN entry connects, as any nonzero one.
+template <int N, class W>
+int symmetric_blocks(const Eigen::Matrix<W, N, N>& a, std::array<int, N>& block) {
+  std::array<int, N> parent{};
+  for (int i = 0; i < N; ++i) parent[i] = i;
+  const auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (int i = 1; i < N; ++i)
+    for (int j = 0; j < i; ++j)
+      if (a(i, j) != W(0)) {
+        const int ri = root(i), rj = root(j);
+        if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+      }
+  std::array<int, N> label;
+  label.fill(-1);
+  int count = 0;
+  for (int i = 0; i < N; ++i) {
+    const int r = root(i);
+    if (label[r] < 0) label[r] = count++;
+    block[i] = label[r];
+  }
+  return count;
+}
+
+// Calls op.template run<M>() with M = m, the block size, for 1 ≤ m ≤ N: each size keeps its
+// fixed-size code.
+template <int M, int N, class Op>
+void with_block_size(int m, Op& op) {
+  if constexpr (M <= N) {
+    if (m == M) return op.template run<M>();
+    with_block_size<M + 1, N>(m, op);
+  }
+}
+
+// One block's rows `rows[0 .. M)` of a: its eigenvalues appended at out, or its inverse
+// scattered into inverse (false if it is not positive definite).
+template <int N, class W>
+struct BlockStep {
+  const Eigen::Matrix<W, N, N>& a;
+  const std::array<int, N>& rows;
+  W* out = nullptr;
+  Eigen::Matrix<W, N, N>* inverse = nullptr;
+  bool ok = true;
+  template <int M>
+  void run() {
+    Eigen::Matrix<W, M, M> s;
+    for (int i = 0; i < M; ++i)
+      for (int j = 0; j < M; ++j) s(i, j) = a(rows[i], rows[j]);
+    if (out) {
+      const std::array<W, M> e = dense_symmetric_eigenvalues<M, W>(s);
+      std::copy(e.begin(), e.end(), out);
+    } else {
+      const Eigen::Matrix<W, M, M> x = dense_cholesky_inverse<M, W>(s);
+      ok = !std::isnan(x(0, 0));
+      for (int i = 0; i < M; ++i)
+        for (int j = 0; j < M; ++j) (*inverse)(rows[i], rows[j]) = x(i, j);
+    }
+  }
+};
+
+/// The eigenvalues of the symmetric matrix a (its lower triangle is read), ascending: block by
+/// block where a splits into independent blocks (docs/equations.md §12.2), exactly the union
+/// of theirs, at a fraction of the cost of the whole. NaN where the QL iteration does not
+/// converge (it does in a few steps per eigenvalue).
+template <int N, class W>
+std::array<W, N> small_symmetric_eigenvalues(const Eigen::Matrix<W, N, N>& a) {
+  std::array<int, N> block;
+  const int blocks = symmetric_blocks<N, W>(a, block);
+  if (blocks == 1) return dense_symmetric_eigenvalues<N, W>(a);
+  std::array<W, N> out{};
+  int filled = 0;
+  for (int b = 0; b < blocks; ++b) {
+    std::array<int, N> rows{};
+    int m = 0;
+    for (int i = 0; i < N; ++i)
+      if (block[i] == b) rows[m++] = i;
+    BlockStep<N, W> step{a, rows, out.data() + filled};
+    with_block_size<1, N>(m, step);
+    filled += m;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The inverse of the symmetric positive definite matrix a (its lower triangle is read), by
+/// a = L Lᵀ, block by block where a splits (the same values as the whole: the other blocks
+/// only add exact zeros); NaN where a pivot is not positive.
+template <int N, class W>
+Eigen::Matrix<W, N, N> small_cholesky_inverse(const Eigen::Matrix<W, N, N>& a) {
+  std::array<int, N> block;
+  const int blocks = symmetric_blocks<N, W>(a, block);
+  if (blocks == 1) return dense_cholesky_inverse<N, W>(a);
+  Eigen::Matrix<W, N, N> out = Eigen::Matrix<W, N, N>::Zero();
+  for (int b = 0; b < blocks; ++b) {
+    std::array<int, N> rows{};
+    int m = 0;
+    for (int i = 0; i < N; ++i)
+      if (block[i] == b) rows[m++] = i;
+    BlockStep<N, W> step{a, rows, nullptr, &out};
+    with_block_size<1, N>(m, step);
+    if (!step.ok) return Eigen::Matrix<W, N, N>::Constant(std::numeric_limits<W>::quiet_NaN());
+  }
   return out;
 }
 

@@ -109,9 +109,11 @@ Matrix6<T> angled_tip_flexibility(const Parameters<T>& p, const BaseSprings<T>& 
   const detail::SinCos<T> a = detail::sin_cos_degrees(p.junction_angle);
   const T rx = -p.L * a.cos, rz = p.L * a.sin;  // r = L e3, as in junction_to_tip
   Matrix6<T> F = junction_flexibility(p, s);
+  bool identity = false;  // Λ = I exactly (90°); a dual number keeps the angle's derivative
+  if constexpr (std::is_floating_point_v<T>) identity = a.cos == 0 && a.sin == 1;
   for (int pass = 0; pass < 2; ++pass) {  // X ↦ Λ T X, then transposed: Λ T C Tᵀ Λᵀ
     detail::transport_rows(F, rx, rz);
-    detail::rotate_rows(F, a.sin, a.cos);
+    if (!identity) detail::rotate_rows(F, a.sin, a.cos);
     F.transposeInPlace();
   }
   F += z_beam_flexibility(p);

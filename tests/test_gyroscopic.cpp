@@ -2,6 +2,9 @@
 // Hermitian eigensolve written here, with and without coincident frequencies.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -101,4 +104,73 @@ TEST_CASE("repeated frequencies of a symmetric system", "[gyroscopic]") {
   REQUIRE(spun.status == Status::ok);
   for (int k = 0; k < 4; ++k) CHECK(spun.roots[k].omega == Approx(w[k]).epsilon(1e-13));
   CHECK(spun.roots[1].omega > spun.roots[0].omega * (1 + 1e-3));
+}
+
+namespace {
+
+// λ, μ and ν of systems whose stiffness splits into blocks (DOFs grouped at random, no coupling
+// between groups, as the perpendicular gyroscope's {u, w, θy} and {v, θx, θz}): the spectral
+// data solves each block once, and a block shared by two pencils once for both (§12.2). Each
+// pencil must match Eigen's generalized eigensolver on the whole pencil.
+template <int N>
+void check_split_pencils(unsigned seed) {
+  using MatX = perpgyro_test::MatrixXld;
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> u(0.2, 5);
+  std::uniform_int_distribution<int> group_of(0, 1);
+  double worst = 0;
+  for (int n = 0; n < 200; ++n) {
+    std::array<int, N> group{};
+    for (int& x : group) x = group_of(g);
+    Eigen::Matrix<double, N, N> X;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) X(i, j) = n01(g);
+    Eigen::Matrix<double, N, N> K = X * X.transpose() + 0.1 * Eigen::Matrix<double, N, N>::Identity();
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j)
+        if (group[i] != group[j]) K(i, j) = 0;
+    Eigen::Matrix<double, N, 1> m;
+    for (int i = 0; i < N; ++i) m(i) = u(g);
+    const int a = n % N, b = (a + 1 + n % (N - 1)) % N;
+    const Eigen::Matrix<long double, N, N> F = K.template cast<long double>().inverse();
+    const auto d = gyroscopic_spectral_data<double, N, long double>(
+        F, m.template cast<long double>(), a, b, 0.5L);
+    // the reference pencils: all DOFs, a and b locked, b locked
+    const auto reference = [&](auto keep) {
+      const Eigen::Index k = static_cast<Eigen::Index>(keep.size());
+      MatX Ks(k, k), Ms = MatX::Zero(k, k);
+      for (Eigen::Index i = 0; i < k; ++i) {
+        for (Eigen::Index j = 0; j < k; ++j) Ks(i, j) = K(keep[i], keep[j]);
+        Ms(i, i) = m(keep[i]);
+      }
+      return perpgyro_test::pencil_eigenvalues(Ks, Ms);
+    };
+    std::vector<int> all, locked, b_locked;
+    for (int i = 0; i < N; ++i) {
+      all.push_back(i);
+      if (i != a && i != b) locked.push_back(i);
+      if (i != b) b_locked.push_back(i);
+    }
+    const auto l = reference(all), mu = reference(locked), nu = reference(b_locked);
+    INFO("N = " << N << " sample " << n);
+    REQUIRE(d.valid);
+    const auto gap = [&](double mine, long double ref) {
+      const double e = std::abs(mine / double(ref) - 1);
+      worst = std::max(worst, e);
+      return e;
+    };
+    for (int i = 0; i < N; ++i) CHECK(gap(d.lambda[i], l(i)) <= 1e-13);
+    for (int i = 0; i < N - 2; ++i) CHECK(gap(d.mu[i], mu(i)) <= 1e-13);
+    for (int i = 0; i < N - 1; ++i) CHECK(gap(d.nu[i], nu(i)) <= 1e-13);
+  }
+  WARN("split pencils, N = " << N << ": worst relative gap to the whole-pencil reference "
+                             << worst);
+}
+
+}  // namespace
+
+TEST_CASE("spectral data of split systems against each whole pencil", "[gyroscopic]") {
+  check_split_pencils<6>(5);
+  check_split_pencils<5>(6);
 }

@@ -27,6 +27,21 @@ W plain_hypot(W x, W y) {
 // The eigenvalues of the symmetric matrix a (its lower triangle is read), ascending, as one
 // dense block. NaN everywhere if the QL iteration does not converge (it does in a few steps per
 // eigenvalue).
+// The eigenvalues of [[p, b], [b, q]] into lo ≤ hi, in closed form: the one of larger
+// magnitude from the sum, the other as the determinant divided by it, so that neither cancels;
+// false if they are not finite.
+template <class W>
+bool two_by_two_eigenvalues(W p, W q, W b, W& lo, W& hi) {
+  using std::abs;
+  const W sum = p + q, half_gap = plain_hypot((p - q) / 2, b);
+  const W big = sum >= 0 ? sum / 2 + half_gap : sum / 2 - half_gap;
+  const W far = abs(p) > abs(q) ? p : q, near = abs(p) > abs(q) ? q : p;
+  const W other = big != 0 ? (far / big) * near - (b / big) * b : W(0);  // det / big
+  lo = std::min(big, other);
+  hi = std::max(big, other);
+  return std::isfinite(big) && std::isfinite(other);
+}
+
 template <int N, class W>
 std::array<W, N> dense_symmetric_eigenvalues(Eigen::Matrix<W, N, N> a) {
   using std::abs;
@@ -36,19 +51,8 @@ std::array<W, N> dense_symmetric_eigenvalues(Eigen::Matrix<W, N, N> a) {
     d[0] = a(0, 0);
     return d;
   } else if constexpr (N == 2) {
-    // in closed form: the eigenvalue of larger magnitude from the sum, the other from the
-    // determinant divided by it, so that neither cancels
-    const W p = a(0, 0), q = a(1, 1), b = a(1, 0);
-    const W sum = p + q, half_gap = plain_hypot((p - q) / 2, b);
-    const W big = sum >= 0 ? sum / 2 + half_gap : sum / 2 - half_gap;
-    const W far = abs(p) > abs(q) ? p : q, near = abs(p) > abs(q) ? q : p;
-    const W other = big != 0 ? (far / big) * near - (b / big) * b : W(0);  // det / big
-    if (!std::isfinite(big) || !std::isfinite(other)) {
+    if (!two_by_two_eigenvalues(a(0, 0), a(1, 1), a(1, 0), d[0], d[1]))
       d.fill(std::numeric_limits<W>::quiet_NaN());
-      return d;
-    }
-    d[0] = std::min(big, other);
-    d[1] = std::max(big, other);
     return d;
   }
   // Householder: row i's part left of the diagonal is reflected onto its last entry
@@ -96,6 +100,14 @@ std::array<W, N> dense_symmetric_eigenvalues(Eigen::Matrix<W, N, N> a) {
       for (; m < N - 1; ++m)
         if (abs(e[m]) <= eps * (abs(d[m]) + abs(d[m + 1]))) break;
       if (m == l) break;
+      if (m == l + 1) {  // an isolated 2×2 block: in closed form, as LAPACK's steqr does
+        if (!two_by_two_eigenvalues(d[l], d[l + 1], e[l], d[l], d[l + 1])) {
+          d.fill(std::numeric_limits<W>::quiet_NaN());
+          return d;
+        }
+        e[l] = 0;
+        break;
+      }
       if (iter == 60) {
         d.fill(std::numeric_limits<W>::quiet_NaN());
         return d;

@@ -19,29 +19,90 @@
 namespace perpgyro {
 namespace detail {
 
+/// The eigenvalues of the blocks of the pencils met so far, in both forms: a block that
+/// appears again in another pencil (the same DOFs, so the same entries of K and M) is not
+/// solved twice (docs/equations.md §12.2).
+template <class W, int M>
+struct PencilBlocks {
+  struct Block {
+    unsigned dofs = 0;  // bit i: DOF i
+    std::array<W, M> k{}, f{};  // eigenvalues of M^{-1/2} K M^{-1/2} and of its inverse, ascending
+  };
+  std::array<Block, 3 * M> known{};
+  int count = 0;
+  const Block* find(unsigned dofs) const {
+    for (int i = 0; i < count; ++i)
+      if (known[i].dofs == dofs) return &known[i];
+    return nullptr;
+  }
+};
+
+// One block of rows `rows[0 .. m)` of the scaled stiffness: its eigenvalues in both forms.
+template <int N, class W, int M>
+struct PencilBlockStep {
+  const Eigen::Matrix<W, N, N>& Kt;
+  const std::array<int, N>& rows;
+  typename PencilBlocks<W, M>::Block& out;
+  template <int B>
+  void run() {
+    Eigen::Matrix<W, B, B> k;
+    for (int i = 0; i < B; ++i)
+      for (int j = 0; j < B; ++j) k(i, j) = Kt(rows[i], rows[j]);
+    const std::array<W, B> ek = dense_symmetric_eigenvalues<B, W>(k);
+    const std::array<W, B> ef = dense_symmetric_eigenvalues<B, W>(dense_cholesky_inverse<B, W>(k));
+    std::copy(ek.begin(), ek.end(), out.k.begin());
+    std::copy(ef.begin(), ef.end(), out.f.begin());
+  }
+};
+
 /// Ascending eigenvalues of the pencil (K, diag(mass)) for the DOFs in `keep`, each taken from
 /// the form that resolves it to full relative precision: the large ones from M^{-1/2} K M^{-1/2},
-/// the small ones from the inverse of that matrix (docs/equations.md §12.2). Fixed-size routines
-/// (solve/small_symmetric.hpp): this runs once per parameter set, where a general eigensolver
-/// would spend most of the set-up on its own machinery.
+/// the small ones from the inverse of that matrix (docs/equations.md §12.2). Block by block
+/// where the matrix splits; `blocks`, when given, holds the blocks already solved. Fixed-size
+/// routines (solve/small_symmetric.hpp): this runs once per parameter set, where a general
+/// eigensolver would spend most of the set-up on its own machinery.
 template <int N, class W, int M>
 std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
                                     const Eigen::Matrix<W, M, 1>& mass,
-                                    const std::array<int, N>& keep) {
+                                    const std::array<int, N>& keep,
+                                    PencilBlocks<W, M>* blocks = nullptr) {
+  static_assert(M <= 32, "DOF sets are bit masks");
   using MatN = Eigen::Matrix<W, N, N>;
-  MatN Kt;
+  MatN Kt;  // symmetrised: (K_ij/√(m_i m_j) + K_ji/√(m_j m_i)) / 2, formed once per pair
   for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j)
-      Kt(i, j) = K(keep[i], keep[j]) / std::sqrt(mass(keep[i]) * mass(keep[j]));
-  Kt = (Kt + Kt.transpose()).eval() / 2;
-  const MatN Ft = small_cholesky_inverse<N, W>(Kt);
-  std::array<W, N> out = small_symmetric_eigenvalues<N, W>(Kt);
-  const std::array<W, N> inverse = small_symmetric_eigenvalues<N, W>(Ft);
-  const W lo = out[0], hi = out[N - 1];
-  for (int i = 0; i < N; ++i) {
-    const W from_f = 1 / inverse[N - 1 - i];
-    if (!(out[i] * out[i] > lo * hi)) out[i] = from_f;
+    for (int j = 0; j <= i; ++j) {
+      const W root = std::sqrt(mass(keep[i]) * mass(keep[j]));
+      Kt(i, j) = Kt(j, i) = (K(keep[i], keep[j]) / root + K(keep[j], keep[i]) / root) / 2;
+    }
+  std::array<int, N> block{};
+  const int count = symmetric_blocks<N, W>(Kt, block);
+  std::array<W, N> from_k{}, from_f{};  // each eigenvalue in both forms, block by block
+  for (int b = 0, filled = 0; b < count; ++b) {
+    std::array<int, N> rows{};
+    int m = 0;
+    unsigned dofs = 0;
+    for (int i = 0; i < N; ++i)
+      if (block[i] == b) rows[m++] = i, dofs |= 1u << keep[i];
+    const typename PencilBlocks<W, M>::Block* known = blocks ? blocks->find(dofs) : nullptr;
+    typename PencilBlocks<W, M>::Block fresh;
+    if (!known) {
+      fresh.dofs = dofs;
+      PencilBlockStep<N, W, M> step{Kt, rows, fresh};
+      with_block_size<1, N>(m, step);
+      if (blocks && blocks->count < int(blocks->known.size())) blocks->known[blocks->count++] = fresh;
+      known = &fresh;
+    }
+    for (int i = 0; i < m; ++i) {
+      from_k[filled + i] = known->k[i];
+      from_f[filled + i] = 1 / known->f[m - 1 - i];
+    }
+    filled += m;
   }
+  W lo = from_k[0], hi = from_k[0];
+  for (W x : from_k) lo = std::min(lo, x), hi = std::max(hi, x);
+  std::array<W, N> out;
+  for (int i = 0; i < N; ++i)
+    out[i] = std::isnan(from_k[i]) || from_k[i] * from_k[i] > lo * hi ? from_k[i] : from_f[i];
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -139,9 +200,10 @@ SpectralData<T, N> gyroscopic_spectral_data(Eigen::Matrix<W, N, N> F,
     if (i != a && i != b) locked[l++] = i;
     if (i != b) b_locked[m++] = i;
   }
-  const auto lambda = detail::pencil_eigenvalues<N>(K, mass, all);
-  const auto mu = detail::pencil_eigenvalues<N - 2>(K, mass, locked);
-  const auto nu = detail::pencil_eigenvalues<N - 1>(K, mass, b_locked);
+  detail::PencilBlocks<W, N> blocks;  // ν's blocks are often λ's and μ's
+  const auto lambda = detail::pencil_eigenvalues<N>(K, mass, all, &blocks);
+  const auto mu = detail::pencil_eigenvalues<N - 2>(K, mass, locked, &blocks);
+  const auto nu = detail::pencil_eigenvalues<N - 1>(K, mass, b_locked, &blocks);
   SpectralData<T, N> d;
   for (int i = 0; i < N; ++i) d.lambda[i] = static_cast<T>(lambda[i]);
   for (int i = 0; i < N - 2; ++i) d.mu[i] = static_cast<T>(mu[i]);

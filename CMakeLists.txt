@@ -90,6 +90,13 @@ set_target_properties(perpgyro_compiled PROPERTIES EXPORT_NAME compiled
 target_link_libraries(perpgyro_compiled PUBLIC perpgyro)
 target_compile_definitions(perpgyro_compiled PUBLIC PERPGYRO_EXTERN_TEMPLATES)
 perpgyro_warnings(perpgyro_compiled)
+# The rectangular plate's independent least-squares solves run side by side with OpenMP
+# (plate/stiffness.hpp); its users then link the OpenMP runtime too (perpgyroConfig finds it).
+set(PERPGYRO_COMPILED_OPENMP OFF)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(perpgyro_compiled PRIVATE OpenMP::OpenMP_CXX)
+  set(PERPGYRO_COMPILED_OPENMP ON)
+endif()
 # Extra options for the three files that only instantiate Eigen's decompositions through
 # solve/linalg.hpp. The sanitized build (.ci/sanitize) compiles them without instrumentation,
 # which halves their cost: the code in them is Eigen's, and what it is given comes from

@@ -23,6 +23,11 @@ const Parameters<double>& params() {
     Parameters<double> q;
     if (const char* base = std::getenv("PERPGYRO_BENCH_BASE"))
       if (auto b = parse_base(base)) q.base = *b;
+    // a rectangular plate's sides, "2x3" [m]
+    if (const char* sides = std::getenv("PERPGYRO_BENCH_SIDES")) {
+      double y = 0, z = 0;
+      if (std::sscanf(sides, "%lfx%lf", &y, &z) == 2) q.side_y = y, q.side_z = z;
+    }
     return q;
   }();
   return p;

@@ -59,6 +59,9 @@ echo "$t0 $t1" | awk '{ printf "perpgyro --version, whole process (mean of 50): 
 echo "== square plate"
 PERPGYRO_BENCH_BASE=square-plate "$build/bench/bench_solver" --benchmark_filter=solver_setup \
   --benchmark_min_time=0.5 2>/dev/null | grep 'solver setup'
+printf 'a 2 x 3 rectangle: '
+PERPGYRO_BENCH_BASE=rectangular-plate PERPGYRO_BENCH_SIDES=2x3 "$build/bench/bench_solver" \
+  --benchmark_filter=solver_setup --benchmark_min_time=0.5 2>/dev/null | grep 'solver setup'
 for v in "side 1.5 3" "thickness 0.005 0.02"; do
   set -- $v
   printf 'map --base square-plate --vary %s --count 20 --omax 100 --step 10: ' "$1"

@@ -231,10 +231,17 @@ TEST_CASE("a plate narrow in z stiffens the beam's (w, θy) plane, not its (v, �
   const Matrix6<double> K = junction_stiffness(p);
   CHECK(K(dof::w, dof::w) > K(dof::v, dof::v));
   CHECK(K(dof::theta_y, dof::theta_y) > K(dof::theta_z, dof::theta_z));
+  // the two orientations are separate least-squares solves (other edge points, sin against
+  // cos): they agree to the springs' accuracy, which status ok puts below 1e-8 (§6.5)
   std::swap(p.side_y, p.side_z);
+  const auto ss = base_springs(p);
+  REQUIRE(s.status == Status::ok);
+  REQUIRE(ss.status == Status::ok);
+  CHECK(ss.k_tilt_z == Approx(s.k_tilt_y).epsilon(1e-8));
+  CHECK(ss.k_tilt_y == Approx(s.k_tilt_z).epsilon(1e-8));
   const Matrix6<double> Ks = junction_stiffness(p);
-  CHECK(Ks(dof::v, dof::v) == Approx(K(dof::w, dof::w)).epsilon(1e-9));
-  CHECK(Ks(dof::theta_z, dof::theta_z) == Approx(K(dof::theta_y, dof::theta_y)).epsilon(1e-9));
+  CHECK(Ks(dof::v, dof::v) == Approx(K(dof::w, dof::w)).epsilon(1e-8));
+  CHECK(Ks(dof::theta_z, dof::theta_z) == Approx(K(dof::theta_y, dof::theta_y)).epsilon(1e-8));
 }
 
 TEST_CASE("paper §6c: plate shape moves only the plate-dominated branch", "[base]") {

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -142,7 +143,20 @@ R trefftz_stiffness(const std::vector<EdgePoint>& edge, R a, R D, PlateProblem p
     const plate_real rho = r / a, lr = std::log(rho);
     // cos nθ and sin nθ of the orders used (and 1, the rigid tilt), once per point rather than
     // twice for each of an order's two basis functions
-    for (const int n : orders) sin_n[n] = std::sin(n * th), cos_n[n] = std::cos(n * th);
+    // by the angle-addition recurrence in steps of `step`·θ, started afresh from sin and cos
+    // every 8 steps: the recurrence's rounding grows by about ε a step, and sinl and cosl
+    // cost more than the rest of the row
+    const plate_real s_step = std::sin(step * th), c_step = std::cos(step * th);
+    for (std::size_t k = 0; k < orders.size(); ++k) {
+      const int n = orders[k];
+      if (k % 8 == 0) {
+        sin_n[n] = std::sin(n * th), cos_n[n] = std::cos(n * th);
+      } else {
+        const int m = orders[k - 1];
+        sin_n[n] = sin_n[m] * c_step + cos_n[m] * s_step;
+        cos_n[n] = cos_n[m] * c_step - sin_n[m] * s_step;
+      }
+    }
     sin_n[1] = std::sin(th), cos_n[1] = std::cos(th);
     // w = f(r) T(nθ): value and normal derivative f' T e_r·n + f T'/r e_θ·n
     auto put = [&](int col, int n, plate_real f, plate_real df, plate_real* w, plate_real* dn) {
@@ -228,11 +242,30 @@ PlateStiffness<T> plate_stiffness_from(const std::vector<EdgePoint>& fine_edge,
   // an outline with the diagonal mirrors (axial_step 4: a square, a circle) turns the tilt
   // about y into the tilt about z: one problem, solved once
   const bool mirrored = axial_step == 4;
-  for (int i = 0; i < (mirrored ? 2 : 3); ++i) {
-    const plate_real fine =
-        trefftz_stiffness<plate_real>(fine_edge, a, D, problems[i], max_order, axial_step);
-    const plate_real coarse =
-        trefftz_stiffness<plate_real>(coarse_edge, a, D, problems[i], coarse_order, axial_step);
+  const int count = mirrored ? 2 : 3;
+  // the fine and the coarse solve of each problem: independent least-squares problems, solved
+  // side by side where OpenMP is enabled (inside a parallel region, one thread runs them all);
+  // the fine ones, the larger, first: task t < count is problem t's fine solve, t ≥ count its
+  // coarse one
+  plate_real solved[6] = {};
+  std::exception_ptr thrown[6];
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic)
+#endif
+  for (int t = 0; t < 2 * count; ++t) {
+    try {
+      const bool fine = t < count;
+      solved[t] = trefftz_stiffness<plate_real>(fine ? fine_edge : coarse_edge, a, D,
+                                                problems[t % count],
+                                                fine ? max_order : coarse_order, axial_step);
+    } catch (...) {
+      thrown[t] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : thrown)
+    if (e) std::rethrow_exception(e);
+  for (int i = 0; i < count; ++i) {
+    const plate_real fine = solved[i], coarse = solved[count + i];
     *value[i] = T(fine);
     *error[i] = T(std::abs(fine - coarse));
     out.status = worst(out.status, spring_status(fine, std::abs(fine - coarse)));

@@ -166,7 +166,7 @@ void HermitianLdl<S, N>::factor() {
       const S d21 = f_(k + 1, k);
       const Real det = d11 * d22 - abs2(d21);
       // rows of L: (w1, w2) D⁻¹ for the column pair (w1, w2)
-      S l1[N], l2[N];
+      S l1[N]{}, l2[N]{};  // zeroed: cppcheck cannot see that only rows k + 2.. are read
       for (int i = k + 2; i < N; ++i) {
         const S w1 = f_(i, k), w2 = f_(i, k + 1);
         l1[i] = (w1 * d22 - w2 * d21) / det;

@@ -28,7 +28,7 @@ struct PencilBlocks {
     unsigned dofs = 0;  // bit i: DOF i
     std::array<W, M> k{}, f{};  // eigenvalues of M^{-1/2} K M^{-1/2} and of its inverse, ascending
   };
-  std::array<Block, 3 * M> known{};
+  std::array<Block, std::size_t{3} * M> known{};
   int count = 0;
   const Block* find(unsigned dofs) const {
     for (int i = 0; i < count; ++i)

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -24,9 +25,6 @@ W plain_hypot(W x, W y) {
   return r > W(1e-140) && r < W(1e140) ? r : std::hypot(x, y);
 }
 
-// The eigenvalues of the symmetric matrix a (its lower triangle is read), ascending, as one
-// dense block. NaN everywhere if the QL iteration does not converge (it does in a few steps per
-// eigenvalue).
 // The eigenvalues of [[p, b], [b, q]] into lo ≤ hi, in closed form: the one of larger
 // magnitude from the sum, the other as the determinant divided by it, so that neither cancels;
 // false if they are not finite.
@@ -42,6 +40,9 @@ bool two_by_two_eigenvalues(W p, W q, W b, W& lo, W& hi) {
   return std::isfinite(big) && std::isfinite(other);
 }
 
+// The eigenvalues of the symmetric matrix a (its lower triangle is read), ascending, as one
+// dense block. NaN everywhere if the QL iteration does not converge (it does in a few steps per
+// eigenvalue).
 template <int N, class W>
 std::array<W, N> dense_symmetric_eigenvalues(Eigen::Matrix<W, N, N> a) {
   using std::abs;
@@ -208,41 +209,39 @@ int symmetric_blocks(const Eigen::Matrix<W, N, N>& a, std::array<int, N>& block)
   return count;
 }
 
-// Calls op.template run<M>() with M = m, the block size, for 1 ≤ m ≤ N: each size keeps its
-// fixed-size code.
-template <int M, int N, class Op>
-void with_block_size(int m, Op& op) {
+// Calls op(std::integral_constant<int, M>{}) with M = m, for 1 ≤ m ≤ N: each block size keeps
+// its fixed-size code.
+template <int N, int M = 1, class Op>
+void with_block_size(int m, Op&& op) {
   if constexpr (M <= N) {
-    if (m == M) return op.template run<M>();
-    with_block_size<M + 1, N>(m, op);
+    if (m == M) return op(std::integral_constant<int, M>{});
+    with_block_size<N, M + 1>(m, op);
   }
 }
 
-// One block's rows `rows[0 .. M)` of a: its eigenvalues appended at out, or its inverse
-// scattered into inverse (false if it is not positive definite).
-template <int N, class W>
-struct BlockStep {
-  const Eigen::Matrix<W, N, N>& a;
-  const std::array<int, N>& rows;
-  W* out = nullptr;
-  Eigen::Matrix<W, N, N>* inverse = nullptr;
-  bool ok = true;
-  template <int M>
-  void run() {
-    Eigen::Matrix<W, M, M> s;
-    for (int i = 0; i < M; ++i)
-      for (int j = 0; j < M; ++j) s(i, j) = a(rows[i], rows[j]);
-    if (out) {
-      const std::array<W, M> e = dense_symmetric_eigenvalues<M, W>(s);
-      std::copy(e.begin(), e.end(), out);
-    } else {
-      const Eigen::Matrix<W, M, M> x = dense_cholesky_inverse<M, W>(s);
-      ok = !std::isnan(x(0, 0));
-      for (int i = 0; i < M; ++i)
-        for (int j = 0; j < M; ++j) (*inverse)(rows[i], rows[j]) = x(i, j);
-    }
+/// Rows and columns rows[0 .. B) of a, as a fixed-size matrix.
+template <int B, int N, class W>
+Eigen::Matrix<W, B, B> gather(const Eigen::Matrix<W, N, N>& a, const std::array<int, N>& rows) {
+  Eigen::Matrix<W, B, B> s;
+  for (int i = 0; i < B; ++i)
+    for (int j = 0; j < B; ++j) s(i, j) = a(rows[i], rows[j]);
+  return s;
+}
+
+/// Calls visit(rows, m) for each block of the symmetric matrix a (symmetric_blocks), its rows
+/// rows[0 .. m) in ascending order.
+template <int N, class W, class Visit>
+void for_each_block(const Eigen::Matrix<W, N, N>& a, Visit&& visit) {
+  std::array<int, N> block{};
+  const int count = symmetric_blocks<N, W>(a, block);
+  for (int b = 0; b < count; ++b) {
+    std::array<int, N> rows{};
+    int m = 0;
+    for (int i = 0; i < N; ++i)
+      if (block[i] == b) rows[m++] = i;
+    visit(rows, m);
   }
-};
+}
 
 /// The eigenvalues of the symmetric matrix a (its lower triangle is read), ascending: block by
 /// block where a splits into independent blocks (docs/equations.md §12.2), exactly the union
@@ -250,20 +249,16 @@ struct BlockStep {
 /// converge (it does in a few steps per eigenvalue).
 template <int N, class W>
 std::array<W, N> small_symmetric_eigenvalues(const Eigen::Matrix<W, N, N>& a) {
-  std::array<int, N> block;
-  const int blocks = symmetric_blocks<N, W>(a, block);
-  if (blocks == 1) return dense_symmetric_eigenvalues<N, W>(a);
   std::array<W, N> out{};
   int filled = 0;
-  for (int b = 0; b < blocks; ++b) {
-    std::array<int, N> rows{};
-    int m = 0;
-    for (int i = 0; i < N; ++i)
-      if (block[i] == b) rows[m++] = i;
-    BlockStep<N, W> step{a, rows, out.data() + filled};
-    with_block_size<1, N>(m, step);
+  for_each_block<N, W>(a, [&](const std::array<int, N>& rows, int m) {
+    with_block_size<N>(m, [&](auto size) {
+      constexpr int B = decltype(size)::value;
+      const std::array<W, B> e = dense_symmetric_eigenvalues<B, W>(gather<B, N, W>(a, rows));
+      std::copy(e.begin(), e.end(), out.begin() + filled);
+    });
     filled += m;
-  }
+  });
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -273,20 +268,18 @@ std::array<W, N> small_symmetric_eigenvalues(const Eigen::Matrix<W, N, N>& a) {
 /// only add exact zeros); NaN where a pivot is not positive.
 template <int N, class W>
 Eigen::Matrix<W, N, N> small_cholesky_inverse(const Eigen::Matrix<W, N, N>& a) {
-  std::array<int, N> block;
-  const int blocks = symmetric_blocks<N, W>(a, block);
-  if (blocks == 1) return dense_cholesky_inverse<N, W>(a);
   Eigen::Matrix<W, N, N> out = Eigen::Matrix<W, N, N>::Zero();
-  for (int b = 0; b < blocks; ++b) {
-    std::array<int, N> rows{};
-    int m = 0;
-    for (int i = 0; i < N; ++i)
-      if (block[i] == b) rows[m++] = i;
-    BlockStep<N, W> step{a, rows, nullptr, &out};
-    with_block_size<1, N>(m, step);
-    if (!step.ok) return Eigen::Matrix<W, N, N>::Constant(std::numeric_limits<W>::quiet_NaN());
-  }
-  return out;
+  bool definite = true;
+  for_each_block<N, W>(a, [&](const std::array<int, N>& rows, int m) {
+    with_block_size<N>(m, [&](auto size) {
+      constexpr int B = decltype(size)::value;
+      const Eigen::Matrix<W, B, B> x = dense_cholesky_inverse<B, W>(gather<B, N, W>(a, rows));
+      definite &= !std::isnan(x(0, 0));
+      for (int i = 0; i < B; ++i)
+        for (int j = 0; j < B; ++j) out(rows[i], rows[j]) = x(i, j);
+    });
+  });
+  return definite ? out : Eigen::Matrix<W, N, N>::Constant(std::numeric_limits<W>::quiet_NaN());
 }
 
 }  // namespace perpgyro::detail

@@ -35,23 +35,8 @@ struct PencilBlocks {
       if (known[i].dofs == dofs) return &known[i];
     return nullptr;
   }
-};
-
-// One block of rows `rows[0 .. m)` of the scaled stiffness: its eigenvalues in both forms.
-template <int N, class W, int M>
-struct PencilBlockStep {
-  const Eigen::Matrix<W, N, N>& Kt;
-  const std::array<int, N>& rows;
-  typename PencilBlocks<W, M>::Block& out;
-  template <int B>
-  void run() {
-    Eigen::Matrix<W, B, B> k;
-    for (int i = 0; i < B; ++i)
-      for (int j = 0; j < B; ++j) k(i, j) = Kt(rows[i], rows[j]);
-    const std::array<W, B> ek = dense_symmetric_eigenvalues<B, W>(k);
-    const std::array<W, B> ef = dense_symmetric_eigenvalues<B, W>(dense_cholesky_inverse<B, W>(k));
-    std::copy(ek.begin(), ek.end(), out.k.begin());
-    std::copy(ef.begin(), ef.end(), out.f.begin());
+  void add(const Block& b) {
+    if (count < int(known.size())) known[count++] = b;
   }
 };
 
@@ -74,22 +59,25 @@ std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
       const W root = std::sqrt(mass(keep[i]) * mass(keep[j]));
       Kt(i, j) = Kt(j, i) = (K(keep[i], keep[j]) / root + K(keep[j], keep[i]) / root) / 2;
     }
-  std::array<int, N> block{};
-  const int count = symmetric_blocks<N, W>(Kt, block);
+  using Block = typename PencilBlocks<W, M>::Block;
   std::array<W, N> from_k{}, from_f{};  // each eigenvalue in both forms, block by block
-  for (int b = 0, filled = 0; b < count; ++b) {
-    std::array<int, N> rows{};
-    int m = 0;
+  int filled = 0;
+  for_each_block<N, W>(Kt, [&](const std::array<int, N>& rows, int m) {
     unsigned dofs = 0;
-    for (int i = 0; i < N; ++i)
-      if (block[i] == b) rows[m++] = i, dofs |= 1u << keep[i];
-    const typename PencilBlocks<W, M>::Block* known = blocks ? blocks->find(dofs) : nullptr;
-    typename PencilBlocks<W, M>::Block fresh;
+    for (int i = 0; i < m; ++i) dofs |= 1u << keep[rows[i]];
+    const Block* known = blocks ? blocks->find(dofs) : nullptr;
+    Block fresh;
     if (!known) {
       fresh.dofs = dofs;
-      PencilBlockStep<N, W, M> step{Kt, rows, fresh};
-      with_block_size<1, N>(m, step);
-      if (blocks && blocks->count < int(blocks->known.size())) blocks->known[blocks->count++] = fresh;
+      with_block_size<N>(m, [&](auto size) {
+        constexpr int B = decltype(size)::value;
+        const Eigen::Matrix<W, B, B> k = gather<B, N, W>(Kt, rows);
+        const std::array<W, B> ek = dense_symmetric_eigenvalues<B, W>(k);
+        const std::array<W, B> ef = dense_symmetric_eigenvalues<B, W>(dense_cholesky_inverse<B, W>(k));
+        std::copy(ek.begin(), ek.end(), fresh.k.begin());
+        std::copy(ef.begin(), ef.end(), fresh.f.begin());
+      });
+      if (blocks) blocks->add(fresh);
       known = &fresh;
     }
     for (int i = 0; i < m; ++i) {
@@ -97,7 +85,7 @@ std::array<W, N> pencil_eigenvalues(const Eigen::Matrix<W, M, M>& K,
       from_f[filled + i] = 1 / known->f[m - 1 - i];
     }
     filled += m;
-  }
+  });
   W lo = from_k[0], hi = from_k[0];
   for (W x : from_k) lo = std::min(lo, x), hi = std::max(hi, x);
   std::array<W, N> out;

@@ -33,12 +33,23 @@ Eigen::Matrix<T, 3, 3> tip_frame(const Parameters<T>& p) {
   return R;
 }
 
+namespace detail {
+// r = L e3 = (rx, 0, rz): the Z-beam's span from junction to tip, in global components
+template <class T>
+struct Span {
+  T rx, rz;
+};
+template <class T>
+Span<T> z_span(const Parameters<T>& p, const SinCos<T>& a) {
+  return {-p.L * a.cos, p.L * a.sin};
+}
+}  // namespace detail
+
 /// The rigid transport T from junction to tip in global components: u_tip = u + θ × r with
 /// r = L e3, θ_tip = θ (docs/equations.md §23.2).
 template <class T>
 Matrix6<T> junction_to_tip(const Parameters<T>& p) {
-  const detail::SinCos<T> a = detail::sin_cos_degrees(p.junction_angle);
-  const T rx = -p.L * a.cos, rz = p.L * a.sin;  // r = (rx, 0, rz)
+  const auto [rx, rz] = detail::z_span(p, detail::sin_cos_degrees(p.junction_angle));
   Matrix6<T> Tr = Matrix6<T>::Identity();
   // θ × r = (θy rz, θz rx − θx rz, −θy rx)
   Tr(dof::u, dof::theta_y) = rz;
@@ -107,7 +118,7 @@ void rotate_rows(Matrix6<T>& a, T sin, T cos) {
 template <class T>
 Matrix6<T> angled_tip_flexibility(const Parameters<T>& p, const BaseSprings<T>& s) {
   const detail::SinCos<T> a = detail::sin_cos_degrees(p.junction_angle);
-  const T rx = -p.L * a.cos, rz = p.L * a.sin;  // r = L e3, as in junction_to_tip
+  const auto [rx, rz] = detail::z_span(p, a);
   Matrix6<T> F = junction_flexibility(p, s);
   bool identity = false;  // Λ = I exactly (90°); a dual number keeps the angle's derivative
   if constexpr (std::is_floating_point_v<T>) identity = a.cos == 0 && a.sin == 1;

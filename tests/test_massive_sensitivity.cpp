@@ -36,6 +36,13 @@ double central_difference(const Parameters<double>& p, const ParameterSpec<doubl
   return (wa - wb) / (2 * h);
 }
 
+// dω_k/dΩ: the branch's slope by central differences, Ω ± 1e-3.
+double slope_difference(const MassiveSolver<double>& solver, double Om, int k) {
+  const double h = 1e-3;
+  return (solver.solve(Om + h, 8).roots[k].omega - solver.solve(Om - h, 8).roots[k].omega) /
+         (2 * h);
+}
+
 }  // namespace
 
 TEST_CASE("sensitivities with mass: every parameter against central differences", "[massive]") {
@@ -52,9 +59,7 @@ TEST_CASE("sensitivities with mass: every parameter against central differences"
       const RootSensitivity<double> d = massive_sensitivity(solver, w, Om);
       REQUIRE(d.status == Status::ok);
       // the gyricity: the branch slope
-      const double h = 1e-3;
-      const double slope = (solver.solve(Om + h, 8).roots[k].omega -
-                            solver.solve(Om - h, 8).roots[k].omega) / (2 * h);
+      const double slope = slope_difference(solver, Om, k);
       CHECK(std::abs(d[Sensitivity::gyricity] - slope) <= 1e-7 * (std::abs(slope) + w / Om));
       for (int i = 1; i < sensitivity_count; ++i) {
         const Sensitivity s = static_cast<Sensitivity>(i);
@@ -155,9 +160,7 @@ TEST_CASE("sensitivities with mass, parallel model: every parameter against cent
       const double w = r.roots[k].omega;
       const RootSensitivity<double> d = massive_sensitivity(solver, w, Om);
       REQUIRE(d.status == Status::ok);
-      const double h = 1e-3;
-      const double slope = (solver.solve(Om + h, 8).roots[k].omega -
-                            solver.solve(Om - h, 8).roots[k].omega) / (2 * h);
+      const double slope = slope_difference(solver, Om, k);
       INFO(to_string(base) << " branch " << k + 1 << " slope " << d[Sensitivity::gyricity]
                            << " vs " << slope);
       CHECK(std::abs(d[Sensitivity::gyricity] - slope) <= 1e-7 * (std::abs(slope) + w / Om));

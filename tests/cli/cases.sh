@@ -9,6 +9,24 @@ cd "$tmp"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 expect_eq() { [ "$1" = "$2" ] || fail "$3: got '$1', expected '$2'"; }
+# BRANCHES: the --sensitivity columns of sd.csv (one Omega) against the branches' slope from
+# sw.csv (Omega -+ 0.1) and the rho-x difference of r0.csv and r1.csv (rho-x -+ 1); the roots'
+# 1e-12 and the steps' truncation set the tolerances
+mass_sensitivities() {
+  python3 - "$1" sd.csv sw.csv r0.csv r1.csv <<'PY'
+import csv, sys
+branches = int(sys.argv[1])
+d, w, r0, r1 = (list(csv.DictReader(open(f))) for f in sys.argv[2:])
+for k in range(1, branches + 1):
+    wk = float(d[0][f"omega_{k}"])
+    slope = (float(w[1][f"omega_{k}"]) - float(w[0][f"omega_{k}"])) / 0.2
+    got = float(d[0][f"domega_{k}_dOmega"])
+    assert abs(got - slope) <= 1e-4 * abs(slope) + 1e-8 * wk, (k, got, slope)
+    drho = (float(r1[0][f"omega_{k}"]) - float(r0[0][f"omega_{k}"])) / 2
+    got = float(d[0][f"domega_{k}_drho-x"])
+    assert abs(got - drho) <= 1e-5 * abs(drho) + 1e-9 * wk, (k, got, drho)
+PY
+}
 wide_header="Omega,omega_1,omega_2,omega_3,omega_4,omega_5,omega_6,status"
 
 case_header_rows() {  # the paper's default sweep: 0..1600 rad/s in steps of 1
@@ -1556,18 +1574,7 @@ PY
   "$bin" sweep --omin 99.9 --omax 100.1 --step 0.2 --rho-x 2700 --rho-z 2700 --n-branches 8 > sw.csv
   "$bin" sweep --omin 100 --omax 100 --rho-x 2701 --rho-z 2700 --n-branches 8 > r1.csv
   "$bin" sweep --omin 100 --omax 100 --rho-x 2699 --rho-z 2700 --n-branches 8 > r0.csv
-  python3 - sd.csv sw.csv r0.csv r1.csv <<'PY' || fail "sensitivities with mass"
-import csv, sys
-d, w, r0, r1 = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
-for k in range(1, 9):
-    wk = float(d[0][f"omega_{k}"])
-    slope = (float(w[1][f"omega_{k}"]) - float(w[0][f"omega_{k}"])) / 0.2
-    got = float(d[0][f"domega_{k}_dOmega"])
-    assert abs(got - slope) <= 1e-4 * abs(slope) + 1e-8 * wk, (k, got, slope)
-    drho = (float(r1[0][f"omega_{k}"]) - float(r0[0][f"omega_{k}"])) / 2
-    got = float(d[0][f"domega_{k}_drho-x"])
-    assert abs(got - drho) <= 1e-5 * abs(drho) + 1e-9 * wk, (k, got, drho)
-PY
+  mass_sensitivities 8 || fail "sensitivities with mass"
   # --refine with mass: the located 2-3 avoided crossing is a minimum of the gap written by sweep
   "$bin" sweep --omax 200 --rho-x 2700 --rho-z 2700 --refine -o /dev/null 2> cr.csv
   W=$(awk -F, '$1 == 2 && $8 == "avoided" {print $3}' cr.csv)
@@ -1996,17 +2003,10 @@ PY
   "$bin" sweep --model parallel --rho-x 2699 --omin 100 --omax 100 --n-branches 7 > r0.csv
   "$bin" sweep --model parallel --rho-x 1e-6 --omin 100 --omax 100 --sensitivity Omega,H,m > l6.csv
   "$bin" sweep --model parallel --omin 100 --omax 100 --sensitivity Omega,H,m > l0.csv
-  python3 - sd.csv sw.csv r0.csv r1.csv l6.csv l0.csv <<'PY' || fail "parallel sensitivities with mass"
+  mass_sensitivities 7 || fail "parallel sensitivities with mass"
+  python3 - l6.csv l0.csv <<'PY' || fail "parallel sensitivities as rho -> 0"
 import csv, sys
-d, w, r0, r1, l6, l0 = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
-for k in range(1, 8):
-    wk = float(d[0][f"omega_{k}"])
-    slope = (float(w[1][f"omega_{k}"]) - float(w[0][f"omega_{k}"])) / 0.2
-    got = float(d[0][f"domega_{k}_dOmega"])
-    assert abs(got - slope) <= 1e-4 * abs(slope) + 1e-8 * wk, (k, got, slope)
-    drho = (float(r1[0][f"omega_{k}"]) - float(r0[0][f"omega_{k}"])) / 2
-    got = float(d[0][f"domega_{k}_drho-x"])
-    assert abs(got - drho) <= 1e-5 * abs(drho) + 1e-9 * wk, (k, got, drho)
+l6, l0 = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
 for key in l0[0]:
     if key.startswith("domega_"):
         a, b = float(l6[0][key]), float(l0[0][key])

@@ -217,6 +217,12 @@ TEST_CASE("member clamped count: jumps exactly at the closed-form frequencies", 
     CHECK(member_clamped_count(m, w * (1 - 1e-12L)) == below);
     below += jumps[i].size;
     CHECK(member_clamped_count(m, w * (1 + 1e-12L)) == below);
+    // the count the dynamic stiffness returns with its entries, with and without the twist
+    int with = -1, without = -1;
+    member_dynamic_stiffness(m, w * (1 + 1e-12L), &with);
+    member_dynamic_stiffness(m, w * (1 + 1e-12L), &without, false);
+    CHECK(with == below);
+    CHECK(without == member_clamped_count(m, w * (1 + 1e-12L), false));
   }
   // The poles: the member's entries change sign through infinity there (bending, then torsion).
   const LD w1 = clamped_bending_root<LD>(1) * clamped_bending_root<LD>(1) * bend;
@@ -294,6 +300,48 @@ TEST_CASE("massless frame: tip dynamic stiffness is the frame route's K, the cou
             inertia_count(dynamic_stiffness(K, p, om, Om)));
     }
   }
+}
+
+TEST_CASE("split frames: the two real halves give the complex count and determinant", "[massive]") {
+  // Both beams lie in the x-z plane and the base springs are diagonal, so D_tip never couples
+  // {u, w, θy} with {v, θx, θz}; the spinner's iωΩI₁ then enters only through a real Schur
+  // complement (docs/equations.md §26.5). Checked against the complex factorisation of the
+  // whole P at random ω and Ω, at several junction angles, for both models.
+  std::mt19937_64 g(2615);
+  int compared = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Parameters<double> p =
+        perpgyro_test::random_parameters(g, perpgyro_test::closed_form_bases[trial % 3]);
+    p.rho_x = log_uniform(g, 1, 2e4);
+    const bool parallel = trial % 4 == 3;
+    p.rho_z = parallel ? 0 : log_uniform(g, 1, 2e4);
+    if (trial % 3 == 1) p.junction_angle = 45 + 10 * trial;
+    const Model model = parallel ? Model::parallel : Model::perpendicular;
+    const MassiveSolver<double> s(p, model);
+    const MassiveFrame<LD>& frame = s.frame();
+    REQUIRE(frame.split());
+    const LD top = LD(s.solve(0, 8).roots[7].omega);
+    for (int t = 0; t < 30; ++t) {
+      const LD om = top * LD(log_uniform(g, 1e-3, 1.5)), Om = LD(log_uniform(g, 1, 3000));
+      const MassiveFrameState<LD> st = frame.state(om);
+      FrameCount<LD> split, whole;
+      const auto add = [&](FrameCount<LD>& r, bool halves) {
+        if (parallel)
+          detail::add_tip_count<Model::parallel>(st.D_tip, frame.parameters(), om, Om, r, halves);
+        else
+          detail::add_tip_count<Model::perpendicular>(st.D_tip, frame.parameters(), om, Om, r,
+                                                      halves);
+      };
+      split.det = whole.det = 1;
+      add(split, true);
+      add(whole, false);
+      INFO("trial " << trial << ", omega " << double(om) << ", Omega " << double(Om));
+      CHECK(split.count == whole.count);
+      CHECK(std::abs(split.det / whole.det - 1) < 1e-12L);
+      ++compared;
+    }
+  }
+  CHECK(compared == 360);
 }
 
 // ---------------------------------------------------------------------------------------------

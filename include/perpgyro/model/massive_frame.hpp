@@ -6,9 +6,12 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <tuple>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -35,16 +38,21 @@ struct MassiveFrameState {
 template <class W>
 class MassiveFrame {
  public:
-  MassiveFrame(const Parameters<W>& p, const BaseSprings<W>& s,
-               Model model = Model::perpendicular)
+  MassiveFrame(const Parameters<W>& p, const BaseSprings<W>& s, Model model = Model::perpendicular)
       : p_(p),
         model_(checked(model, p)),
         x_(circular_member(p.a_x, p.E_x, p.G_x, p.rho_x, p.H)),
         z_(circular_member(p.a_z, p.E_z, p.G_z, p.rho_z, p.L)),
         layout_(detail::frame_layout(p, s)),
-        all_base_held_(std::all_of(layout_.held, layout_.held + 6, [](bool h) { return h; })) {}
+        all_base_held_(std::all_of(layout_.held, layout_.held + 6, [](bool h) { return h; })),
+        straight_(layout_.turned.isIdentity(0)),
+        x_placed_(detail::signed_permutation(layout_.R_x, at_x_)),
+        z_placed_(detail::signed_permutation(layout_.R_z, at_z_)),
+        split_(splits()) {}
 
   Model model() const noexcept { return model_; }
+  /// True when the tip DOFs of even and odd frame index never couple in D_tip (§26.4).
+  bool split() const noexcept { return split_; }
 
   const Member<W>& x_member() const noexcept { return x_; }
   const Member<W>& z_member() const noexcept { return z_; }
@@ -88,6 +96,36 @@ class MassiveFrame {
   Member<W> x_, z_;
   detail::FrameLayout<W> layout_;
   bool all_base_held_;  // a clamped base: nothing to eliminate there
+  bool straight_;       // the tip frame is the global one (the junction angle 90°)
+  // Each member straight into global components when its rotation is a signed permutation.
+  detail::Placement<W> at_x_, at_z_;
+  bool x_placed_, z_placed_;
+
+  bool split_;  // the groups {u, w, θy} and {v, θx, θz} never couple (§26.4)
+
+  // True when no member entry joins the two groups: both beams lie in the x–z plane and the
+  // base springs are diagonal, so the condensation splits into two of half the size.
+  bool splits() const {
+    const auto apart = [](const detail::Matrix12<W>& k) {
+      for (int r = 0; r < 12; ++r)
+        for (int c = 0; c < 12; ++c)
+          if ((r % 6) % 2 != (c % 6) % 2 && k(r, c) != 0) return false;
+      return true;
+    };
+    const W omega = 1;  // any frequency away from the poles shows the pattern
+    return apart(global_stiffness(x_, omega, nullptr, true, layout_.R_x, at_x_, x_placed_)) &&
+           apart(global_stiffness(z_, omega, nullptr, true, layout_.R_z, at_z_, z_placed_));
+  }
+  template <int N>
+  void condense(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
+                const std::array<int, N>& g, MassiveFrameState<W>& st, Matrix6<W>& D) const;
+
+  static detail::Matrix12<W> global_stiffness(const Member<W>& m, W omega, int* clamped, bool twist,
+                                              const detail::Matrix3<W>& R,
+                                              const detail::Placement<W>& at, bool placed) {
+    if (placed) return member_dynamic_stiffness(m, omega, clamped, twist, at);
+    return detail::element_to_global(member_dynamic_stiffness(m, omega, clamped, twist), R);
+  }
 };
 
 // Out of the class, for `extern template` (solve/model_solver.hpp): compiled once.
@@ -95,10 +133,11 @@ template <class W>
 MassiveFrameState<W> MassiveFrame<W>::state(W omega) const {
   using Block = Matrix6<W>;
   const bool parallel = model_ == Model::parallel;
-  detail::Matrix12<W> kx =
-      detail::element_to_global(member_dynamic_stiffness(x_, omega), layout_.R_x);
   MassiveFrameState<W> st;
-  st.members = member_clamped_count(x_, omega, !parallel);
+  int clamped = 0;
+  detail::Matrix12<W> kx =
+      global_stiffness(x_, omega, &clamped, !parallel, layout_.R_x, at_x_, x_placed_);
+  st.members = clamped;
   if (parallel) {  // the twist left out (§26.11): unit equations at both ends
     for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
       kx.row(i).setZero();
@@ -106,39 +145,27 @@ MassiveFrameState<W> MassiveFrame<W>::state(W omega) const {
       kx(i, i) = 1;
     }
   }
-  // the X-beam's top: the junction, or the parallel gyroscope's tip
-  Block S2 = kx.template bottomRightCorner<6, 6>();
   detail::Matrix12<W> kz;
   if (!parallel) {
-    kz = detail::element_to_global(member_dynamic_stiffness(z_, omega), layout_.R_z);
-    st.members += member_clamped_count(z_, omega);
-    S2 += kz.template topLeftCorner<6, 6>();
+    kz = global_stiffness(z_, omega, &clamped, true, layout_.R_z, at_z_, z_placed_);
+    st.members += clamped;
   }
-  if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
-    Block A1 = kx.template topLeftCorner<6, 6>();
-    Block B1 = kx.template topRightCorner<6, 6>();
-    for (int i = 0; i < 6; ++i) A1(i, i) += layout_.spring(i);
-    for (int i = 0; i < 6; ++i) {
-      if (!layout_.held[i]) continue;
-      A1.row(i).setZero();
-      A1.col(i).setZero();
-      A1(i, i) = 1;
-      B1.row(i).setZero();
-    }
-    const detail::HermitianLdl<W, 6> base(A1);
-    S2 -= B1.transpose() * base.solve(B1);
-    st.interior = base.negatives();
-    st.interior_det = base.determinant();
+  Block D;
+  if (split_) {
+    D.setZero();
+    condense<3>(kx, kz, {0, 2, 4}, st, D);
+    condense<3>(kx, kz, {1, 3, 5}, st, D);
+  } else {
+    condense<6>(kx, kz, {0, 1, 2, 3, 4, 5}, st, D);
   }
   if (parallel) {  // the top is the tip, in global components = the parallel model's (§14)
-    st.D_tip = (S2 + S2.transpose()) / 2;
+    st.D_tip = D;
     return st;
   }
-  const detail::HermitianLdl<W, 6> junction((S2 + S2.transpose()) / 2);
-  const Block B2 = kz.template topRightCorner<6, 6>();
-  const Block D = kz.template bottomRightCorner<6, 6>() - B2.transpose() * junction.solve(B2);
-  st.interior += junction.negatives();
-  st.interior_det *= junction.determinant();
+  if (straight_) {  // the tip frame is the global one at the right angle
+    st.D_tip = (D + D.transpose()) / 2;
+    return st;
+  }
   // global components to the tip frame's (§23.1)
   const Eigen::Matrix<W, 3, 3> T = layout_.turned.transpose();
   Block Dt;
@@ -148,6 +175,53 @@ MassiveFrameState<W> MassiveFrame<W>::state(W omega) const {
           T * D.template block<3, 3>(3 * r, 3 * c) * T.transpose();
   st.D_tip = (Dt + Dt.transpose()) / 2;
   return st;
+}
+
+// The condensation of §26.4 on the DOFs g of every node (all six, or one of the two groups
+// that never couple), its inertia and determinant added to st, its result written to D at g.
+template <class W>
+template <int N>
+void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
+                               const std::array<int, N>& g, MassiveFrameState<W>& st,
+                               Matrix6<W>& D) const {
+  using Block = Eigen::Matrix<W, N, N>;
+  const auto gather = [&](const detail::Matrix12<W>& k, int r0, int c0) {
+    Block b;
+    for (int c = 0; c < N; ++c)
+      for (int r = 0; r < N; ++r) b(r, c) = k(r0 + g[r], c0 + g[c]);
+    return b;
+  };
+  const bool parallel = model_ == Model::parallel;
+  // the X-beam's top: the junction, or the parallel gyroscope's tip
+  Block S2 = gather(kx, 6, 6);
+  if (!parallel) S2 += gather(kz, 0, 0);
+  if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
+    Block A1 = gather(kx, 0, 0), B1 = gather(kx, 0, 6);
+    for (int i = 0; i < N; ++i) A1(i, i) += layout_.spring(g[i]);
+    for (int i = 0; i < N; ++i) {
+      if (!layout_.held[g[i]]) continue;
+      A1.row(i).setZero();
+      A1.col(i).setZero();
+      A1(i, i) = 1;
+      B1.row(i).setZero();
+    }
+    const detail::HermitianLdl<W, N> base(A1);
+    S2 -= B1.transpose() * base.solve(B1);
+    st.interior += base.negatives();
+    st.interior_det *= base.determinant();
+  }
+  Block Dg;
+  if (parallel) {
+    Dg = (S2 + S2.transpose()) / 2;
+  } else {
+    const detail::HermitianLdl<W, N> junction((S2 + S2.transpose()) / 2);
+    const Block B2 = gather(kz, 0, 6);
+    Dg = gather(kz, 6, 6) - B2.transpose() * junction.solve(B2);
+    st.interior += junction.negatives();
+    st.interior_det *= junction.determinant();
+  }
+  for (int c = 0; c < N; ++c)
+    for (int r = 0; r < N; ++r) D(g[r], g[c]) = Dg(r, c);
 }
 
 /// The Wittrick–Williams count at (ω, Ω) and a determinant that changes sign at each simple
@@ -161,13 +235,75 @@ struct FrameCount {
 namespace detail {
 // P = D_tip − ω²M + iωΩG on model M's tip DOFs (§26.5, §26.11), its count and determinant
 // added to r.
+// With `split` (MassiveFrame::split()), D_tip never couples the tip DOFs of even and odd frame
+// index, and the spinner joins the two groups only by iγ, γ = ωΩI₁, between gyro_a and gyro_b:
+// P = [E, B; Bᴴ, O] with B = ∓iγ e_b e_aᵀ, and by Haynsworth In(P) = In(E) + In(S), det P =
+// det E · det S, where S = O − γ² (E⁻¹)_bb e_a e_aᵀ is real (docs/equations.md §26.5). Two real
+// factorisations of half the size replace the complex one; a singular E takes the complex one.
+template <Model M>
+constexpr int tip_parity(int i) {
+  return ModelTraits<M>::tip_index[static_cast<std::size_t>(i)] % 2;
+}
+
 template <Model M, class W>
-void add_tip_count(const Matrix6<W>& D_tip, const Parameters<W>& p, W omega, W gyricity,
-                   FrameCount<W>& r) {
+bool add_split_tip_count(const Matrix6<W>& D_tip,
+                         const Eigen::Matrix<W, ModelTraits<M>::dofs, 1>& mass, W omega, W gamma,
+                         FrameCount<W>& r) {
   using Tr = ModelTraits<M>;
   constexpr int N = Tr::dofs;
-  Eigen::Matrix<std::complex<W>, N, N> P;
+  constexpr auto parity = tip_parity<M>;
+  constexpr int b = parity(Tr::gyro_a) == 0 ? Tr::gyro_a : Tr::gyro_b;  // in the even group
+  constexpr int a = b == Tr::gyro_a ? Tr::gyro_b : Tr::gyro_a;
+  static_assert(parity(a) != parity(b), "the spinner joins the two groups");
+  constexpr int NE = [] {
+    int n = 0;
+    for (int i = 0; i < N; ++i) n += tip_parity<M>(i) == 0;
+    return n;
+  }();
+  std::array<int, NE> even{};
+  std::array<int, N - NE> odd{};
+  int be = 0, ao = 0;
+  for (int i = 0, ne = 0, no = 0; i < N; ++i) {
+    if (parity(i) == 0) {
+      if (i == b) be = ne;
+      even[static_cast<std::size_t>(ne++)] = i;
+    } else {
+      if (i == a) ao = no;
+      odd[static_cast<std::size_t>(no++)] = i;
+    }
+  }
+  const auto block = [&](const auto& idx) {
+    constexpr int n = static_cast<int>(std::tuple_size_v<std::decay_t<decltype(idx)>>);
+    Eigen::Matrix<W, n, n> X;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        X(i, j) = D_tip(Tr::tip_index[static_cast<std::size_t>(idx[i])],
+                        Tr::tip_index[static_cast<std::size_t>(idx[j])]);
+    for (int i = 0; i < n; ++i) X(i, i) -= omega * omega * mass(idx[i]);
+    return X;
+  };
+  const HermitianLdl<W, NE> e(block(even));
+  if (e.zeros() > 0) return false;
+  Eigen::Matrix<W, NE, 1> unit = Eigen::Matrix<W, NE, 1>::Zero();
+  unit(be) = 1;
+  const W e_bb = e.solve(unit)(be);
+  if (!std::isfinite(static_cast<double>(e_bb))) return false;
+  Eigen::Matrix<W, N - NE, N - NE> S = block(odd);
+  S(ao, ao) -= gamma * gamma * e_bb;
+  const HermitianLdl<W, N - NE> o(S);
+  r.count += e.negatives() + o.negatives();
+  r.det *= e.determinant() * o.determinant();
+  return true;
+}
+
+template <Model M, class W>
+void add_tip_count(const Matrix6<W>& D_tip, const Parameters<W>& p, W omega, W gyricity,
+                   FrameCount<W>& r, bool split = false) {
+  using Tr = ModelTraits<M>;
+  constexpr int N = Tr::dofs;
   const Eigen::Matrix<W, N, 1> mass = Tr::mass(p);
+  if (split && add_split_tip_count<M>(D_tip, mass, omega, omega * gyricity * p.I1, r)) return;
+  Eigen::Matrix<std::complex<W>, N, N> P;
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j) P(i, j) = D_tip(Tr::tip_index[i], Tr::tip_index[j]);
   for (int i = 0; i < N; ++i) P(i, i) -= omega * omega * mass(i);
@@ -187,9 +323,11 @@ FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
   r.count = st.members + st.interior;
   r.det = st.interior_det;
   if (frame.model() == Model::parallel)
-    detail::add_tip_count<Model::parallel>(st.D_tip, frame.parameters(), omega, gyricity, r);
+    detail::add_tip_count<Model::parallel>(st.D_tip, frame.parameters(), omega, gyricity, r,
+                                           frame.split());
   else
-    detail::add_tip_count<Model::perpendicular>(st.D_tip, frame.parameters(), omega, gyricity, r);
+    detail::add_tip_count<Model::perpendicular>(st.D_tip, frame.parameters(), omega, gyricity, r,
+                                                frame.split());
   return r;
 }
 
@@ -197,6 +335,8 @@ FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
 extern template class MassiveFrame<long double>;
 extern template FrameCount<long double> frame_count(const MassiveFrame<long double>&, long double,
                                                      long double);
+extern template class MassiveFrame<double>;
+extern template FrameCount<double> frame_count(const MassiveFrame<double>&, double, double);
 #endif
 
 }  // namespace perpgyro

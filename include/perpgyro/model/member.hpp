@@ -18,16 +18,29 @@ namespace detail {
 template <class T>
 using Matrix12 = Eigen::Matrix<T, 12, 12>;
 
+/// Where a member's local DOFs land in a 12×12 matrix: local DOF r at index[r], times
+/// sign[r]. The identity by default; a signed permutation puts the member straight into global
+/// components (element_to_global's fast case, without its pass over all 144 entries).
+template <class T>
+struct Placement {
+  int index[12] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  T sign[12] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  void put(Matrix12<T>& k, int r, int c, T v) const {
+    k(index[r], index[c]) = sign[r] * sign[c] * v;
+  }
+};
+
 /// Scatters a bending block b, scaled by EI/ℓ, into both bending planes of a 12×12 element
 /// matrix. b is written for x'-y' in the order (deflection, rotation) at node 1, then node 2,
 /// where the rotation θz' = +v'; in x'-z' the rotation θy' = −w' turns the rotations' sign.
 template <class T>
-void scatter_bending(Matrix12<T>& k, const T (&b)[4][4], T EI_l) {
+void scatter_bending(Matrix12<T>& k, const T (&b)[4][4], T EI_l,
+                     const Placement<T>& at = Placement<T>{}) {
   const auto plane = [&](int d1, int r1, int d2, int r2, T sign) {
     const int idx[4] = {d1, r1, d2, r2};
     const T sg[4] = {1, sign, 1, sign};
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) k(idx[i], idx[j]) = EI_l * b[i][j] * sg[i] * sg[j];
+      for (int j = 0; j < 4; ++j) at.put(k, idx[i], idx[j], EI_l * b[i][j] * sg[i] * sg[j]);
   };
   plane(1, 5, 7, 11, T(1));   // v', θz'
   plane(2, 4, 8, 10, T(-1));  // w', θy' = −w'
@@ -68,7 +81,9 @@ void sin_cos(T x, T& s, T& c) {
       constexpr long double P1 = 0x6487ED51p-30L, P2 = 0x85A308D3p-65L,
                             P3 = 0x98cc51701b839a25p-132L;  // π/2 = P1 + P2 + P3
       constexpr long double two_over_pi = 0.636619772367581343075535053490057448L;
-      const long double n = std::nearbyint(x * two_over_pi);
+      // round to nearest by a cast (nearbyint is a library call here); a tie may go either way
+      const long double n = static_cast<long double>(
+          static_cast<long long>(x * two_over_pi + (x < 0 ? -0.5L : 0.5L)));
       const long double r = ((x - n * P1) - n * P2) - n * P3;
       const long double sr = sin(r), cr = cos(r);
       switch (static_cast<long long>(n) & 3) {
@@ -90,8 +105,9 @@ struct BendingCoefficients {
   T a, b, c, d, e, q;
 };
 
+/// `delta`, when given, receives sech λ − cos λ for λ ≥ 1 (the sign bending_count reads).
 template <class T>
-BendingCoefficients<T> bending_coefficients(T lambda) {
+BendingCoefficients<T> bending_coefficients(T lambda, T* delta_out = nullptr) {
   using std::cos;
   using std::exp;
   using std::sin;
@@ -123,6 +139,7 @@ BendingCoefficients<T> bending_coefficients(T lambda) {
   T s, c;
   sin_cos(lambda, s, c);
   const T delta = sech - c;
+  if (delta_out) *delta_out = delta;
   const T l2 = lambda * lambda, l3 = l2 * lambda;
   return {l3 * (s + c * th) / delta, l2 * s * th / delta,      l3 * (th + s * sech) / delta,
           l2 * (1 - c * sech) / delta, lambda * (s - c * th) / delta,
@@ -151,33 +168,71 @@ T bending_lambda(const Member<T>& m, T omega) {
   return m.length * sqrt(sqrt(m.rhoA / m.section.EI) * omega);
 }
 
+/// n with nπ < x: a rod's clamped–clamped frequencies below x = ωℓ/c (§26.3).
+template <class T>
+int rod_count(T x) {
+  using std::floor;
+  if (!(x > 0)) return 0;  // a massless member has no interior frequency
+  const T pi = T(3.14159265358979323846264338327950288L);
+  const T q = floor(x / pi);
+  return static_cast<int>(std::min(q, T(1 << 20))) - (q * pi >= x ? 1 : 0);
+}
+
+/// Both bending planes' clamped–clamped frequencies below λ, given δ = sech λ − cos λ (§26.3):
+/// λ_q lies in (qπ, (q+1)π), where cos λ − sech λ starts with the sign (−1)^q; it has passed
+/// λ_q once that sign has flipped.
+template <class T>
+int bending_count(T lambda, T delta) {
+  using std::floor;
+  const T pi = T(3.14159265358979323846264338327950288L);
+  const T q = floor(lambda / pi);
+  if (!(q >= 1)) return 0;
+  const int qi = static_cast<int>(std::min(q, T(1 << 20)));
+  const int passed = (qi % 2 == 0 ? -delta : delta) < 0 ? 1 : 0;
+  return 2 * (qi - 1 + passed);
+}
+
 }  // namespace detail
 
 /// Exact dynamic stiffness (end forces per end displacement at frequency ω) in local axes,
 /// node DOFs [u', v', w', θx', θy', θz'] at each end, docs/equations.md §26.1, §26.2. Symmetric
 /// and real; infinite entries at the clamped–clamped frequencies (poles of the member).
+/// `clamped`, when given, receives member_clamped_count(m, ω, twist) from the same functions;
+/// `at` places the entries (detail::Placement).
 template <class T>
-detail::Matrix12<T> member_dynamic_stiffness(const Member<T>& m, T omega) {
+detail::Matrix12<T> member_dynamic_stiffness(const Member<T>& m, T omega, int* clamped = nullptr,
+                                             bool twist = true,
+                                             const detail::Placement<T>& at = {}) {
   using std::sqrt;
   const T l = m.length;
   detail::Matrix12<T> k = detail::Matrix12<T>::Zero();
-  const auto rod = [&](int i, T stiffness, T inertia) {
+  int count = 0;
+  const auto rod = [&](int i, T stiffness, T inertia, bool counted) {
     T diag, off;
-    detail::rod_coefficients(omega * l * sqrt(inertia / stiffness), diag, off);
-    k(i, i) = k(i + 6, i + 6) = stiffness / l * diag;
-    k(i, i + 6) = k(i + 6, i) = -stiffness / l * off;
+    const T x = omega * l * sqrt(inertia / stiffness);
+    detail::rod_coefficients(x, diag, off);
+    at.put(k, i, i, stiffness / l * diag);
+    at.put(k, i + 6, i + 6, stiffness / l * diag);
+    at.put(k, i, i + 6, -stiffness / l * off);
+    at.put(k, i + 6, i, -stiffness / l * off);
+    if constexpr (std::is_floating_point_v<T>)  // not for the dual numbers of the derivatives
+      if (clamped && counted && omega > 0) count += detail::rod_count(x);
   };
-  rod(0, m.section.EA, m.rhoA);
-  rod(3, m.section.GJ, m.rhoJ);
-  const detail::BendingCoefficients<T> c =
-      detail::bending_coefficients(detail::bending_lambda(m, omega));
+  rod(0, m.section.EA, m.rhoA, true);
+  rod(3, m.section.GJ, m.rhoJ, twist);
+  const T lambda = detail::bending_lambda(m, omega);
+  T delta = 0;
+  const detail::BendingCoefficients<T> c = detail::bending_coefficients(lambda, &delta);
+  if constexpr (std::is_floating_point_v<T>)
+    if (clamped)
+      *clamped = count + (omega > 0 && lambda >= 1 ? detail::bending_count(lambda, delta) : 0);
   const T EI_l = m.section.EI / l;
   // (deflection 1, rotation 1, deflection 2, rotation 2) with the rotation +v' (§16.1's order)
   const T b[4][4] = {{c.a / (l * l), c.b / l, -c.c / (l * l), c.d / l},
                      {c.b / l, c.e, -c.d / l, c.q},
                      {-c.c / (l * l), -c.d / l, c.a / (l * l), -c.b / l},
                      {c.d / l, c.q, -c.b / l, c.e}};
-  detail::scatter_bending(k, b, EI_l);
+  detail::scatter_bending(k, b, EI_l, at);
   return k;
 }
 
@@ -204,33 +259,18 @@ T clamped_bending_root(int n) {
 /// the member.
 template <class T>
 int member_clamped_count(const Member<T>& m, T omega, bool twist = true) {
-  using std::cos;
   using std::exp;
-  using std::floor;
   using std::sqrt;
   if (!(omega > 0)) return 0;
-  const T pi = T(3.14159265358979323846264338327950288L);
-  // n with nπ < x
-  const auto rod = [&](T x) {
-    if (!(x > 0)) return 0;  // a massless member has no interior frequency
-    const T q = floor(x / pi);
-    return static_cast<int>(std::min(q, T(1 << 20))) - (q * pi >= x ? 1 : 0);
-  };
   const T l = m.length;
-  int n = rod(omega * l * sqrt(m.rhoA / m.section.EA)) +
-          (twist ? rod(omega * l * sqrt(m.rhoJ / m.section.GJ)) : 0);
-  // Bending: λ_q lies in (qπ, (q+1)π), where cos λ − sech λ starts with the sign (−1)^q; it has
-  // passed λ_q once that sign has flipped.
+  int n = detail::rod_count(omega * l * sqrt(m.rhoA / m.section.EA)) +
+          (twist ? detail::rod_count(omega * l * sqrt(m.rhoJ / m.section.GJ)) : 0);
   const T lambda = detail::bending_lambda(m, omega);
-  const T q = floor(lambda / pi);
-  if (q >= 1) {
-    const int qi = static_cast<int>(std::min(q, T(1 << 20)));
+  if (lambda >= 1) {
     const T e = exp(-lambda);
     T s, c;
     detail::sin_cos(lambda, s, c);
-    const T h = c - 2 * e / (1 + e * e);
-    const int passed = (qi % 2 == 0 ? h : -h) < 0 ? 1 : 0;
-    n += 2 * (qi - 1 + passed);
+    n += detail::bending_count(lambda, 2 * e / (1 + e * e) - c);
   }
   return n;
 }

@@ -72,25 +72,27 @@ Matrix3<T> frame_rotation(const Vector3<T>& axis, const Vector3<T>& ref) {
 /// Formed as the 16 blocks Rᵀ k_ab R, skipping R's zeros, or as a signed permutation when R
 /// is one (both beams at the junction angle 90°): the count of the beams with mass pays this
 /// at every ω.
+/// True when R is a signed permutation, R(π(i), i) = ±1, with `at` then the placement of
+/// Λᵀ k Λ: local DOF 3a + π(i) goes to 3a + i with R's sign.
+template <class T>
+bool signed_permutation(const Matrix3<T>& R, Placement<T>& at) {
+  for (int i = 0; i < 3; ++i) {
+    int nonzero = 0, pi = 0;
+    for (int p = 0; p < 3; ++p)
+      if (R(p, i) != 0) pi = p, ++nonzero;
+    if (nonzero != 1 || (R(pi, i) != 1 && R(pi, i) != -1)) return false;
+    for (int a = 0; a < 4; ++a) at.index[3 * a + pi] = 3 * a + i, at.sign[3 * a + pi] = R(pi, i);
+  }
+  return true;
+}
+
 template <class T>
 Matrix12<T> element_to_global(const Matrix12<T>& local, const Matrix3<T>& R) {
-  // a signed permutation, R(π(i), i) = ±1: out(3a+i, 3b+j) = ±local(3a+π(i), 3b+π(j))
-  int pi[3];
-  T sign[3];
-  bool permutation = true;
-  for (int i = 0; i < 3 && permutation; ++i) {
-    int nonzero = 0;
-    for (int p = 0; p < 3; ++p)
-      if (R(p, i) != 0) pi[i] = p, sign[i] = R(p, i), ++nonzero;
-    permutation = nonzero == 1 && (sign[i] == 1 || sign[i] == -1);
-  }
-  if (permutation) {
+  Placement<T> at;
+  if (signed_permutation(R, at)) {
     Matrix12<T> out;
-    for (int b = 0; b < 4; ++b)
-      for (int j = 0; j < 3; ++j)
-        for (int a = 0; a < 4; ++a)
-          for (int i = 0; i < 3; ++i)
-            out(3 * a + i, 3 * b + j) = sign[i] * sign[j] * local(3 * a + pi[i], 3 * b + pi[j]);
+    for (int c = 0; c < 12; ++c)
+      for (int r = 0; r < 12; ++r) at.put(out, r, c, local(r, c));
     return out;
   }
   Matrix12<T> kr = Matrix12<T>::Zero(), out = Matrix12<T>::Zero();

@@ -101,14 +101,17 @@ void massive_10_branches_sweep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 1024);
 }
 
-// One evaluation of the Wittrick–Williams count and determinant (§26.5).
+// One evaluation of the Wittrick–Williams count and determinant (§26.5), in long double (what
+// certifies a root) and in double (what finds it, §26.6).
+template <class W>
 void massive_count(benchmark::State& state) {
   Parameters<double> p = params();
   p.rho_x = p.rho_z = 2700;
-  const MassiveSolver<double> solver(p);
-  long double w = 100;
+  const Parameters<W> pw = detail::cast_parameters<W>(p);
+  const MassiveFrame<W> frame(pw, base_springs(pw));
+  W w = 100;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(frame_count(solver.frame(), w, 50.0L));
+    benchmark::DoNotOptimize(frame_count(frame, w, W(50)));
     w = w < 2000 ? w + 1 : 100;
   }
 }
@@ -119,7 +122,12 @@ BENCHMARK(hermitian_route);
 BENCHMARK(solver_setup);
 BENCHMARK(massive_10_branches)->Unit(benchmark::kMillisecond);
 BENCHMARK(massive_10_branches_sweep)->Unit(benchmark::kMillisecond);
-BENCHMARK(massive_count)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(massive_count, long double)
+    ->Name("massive_count")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(massive_count, double)
+    ->Name("massive_count_double")
+    ->Unit(benchmark::kMicrosecond);
 // the median of 7: on a shared machine the second core's speed varies from run to run
 BENCHMARK(sweep_threads)
     ->Arg(1)
@@ -192,8 +200,11 @@ int main(int argc, char** argv) {
   std::printf("beams with mass  %8.1f us per Omega point, 10 branches, swept (%.0f x the massless "
               "sweep's 6)\n",
               massive_swept / 1e3, massive_swept / swept);
-  std::printf("beams with mass  %8.2f us per count evaluation (%.0f evaluations per swept point)\n",
-              get("massive_count") / 1e3, massive_swept / get("massive_count"));
+  std::printf(
+      "beams with mass  %8.2f us per count evaluation in long double, %.2f in double "
+      "(ratio %.1f x)\n",
+      get("massive_count") / 1e3, get("massive_count_double") / 1e3,
+      get("massive_count") / get("massive_count_double"));
   std::printf("sweep of 1000001 points (median of 7): %.1f ms on 1 thread, %.1f ms on 2 "
               "(scaling %.2f x)\n",
               s1 / 1e6, s2 / 1e6, s1 / s2);

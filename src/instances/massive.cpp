@@ -15,6 +15,8 @@ template class HermitianLdl<long double, 6>;
 template class MassiveFrame<long double>;
 template FrameCount<long double> frame_count(const MassiveFrame<long double>&, long double,
                                              long double);
+template class MassiveFrame<double>;
+template FrameCount<double> frame_count(const MassiveFrame<double>&, double, double);
 template class MassiveSolver<double, long double>;
 template MassiveMode<double> massive_mode(const MassiveSolver<double>&, double, double, int, Status);
 template std::vector<MassiveMode<double>> massive_modes(const MassiveSolver<double>&,

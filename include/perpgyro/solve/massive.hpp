@@ -1,7 +1,8 @@
 // Eigenfrequencies of the perpendicular gyroscope on beams with mass (docs/equations.md §26.6):
 // every branch below the N-th isolated by bisection on the Wittrick–Williams count, then
 // polished by safeguarded regula falsi on the assembled determinant inside the certified
-// bracket. The count certifies every bracket, so a root is never skipped or repeated.
+// bracket, all in double; then each root confirmed by the count in long double. The long double
+// count certifies every bracket, so a root is never skipped or repeated.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -32,13 +34,16 @@ namespace detail {
 /// the determinant does near a member's pole (docs/equations.md §26.6); every fourth step
 /// bisects unless the last four halved the bracket. Stops at b − a ≤ tol·b, adjacent numbers
 /// or max_iterations; returns the steps taken. `eval(ω)` returns a FrameCount; `seen(ω, count)`
-/// is told every count taken.
+/// is told every count taken. With `settled`, it also stops once two successive interpolated
+/// points lie within tol/8 of each other, the last of them in *settled (else left alone): an
+/// estimate, not a certified bracket (§26.6).
 template <class W, class Eval, class Seen>
 int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W& b, W fa, W fb,
-                           W tol, int max_iterations) {
+                           W tol, int max_iterations, W* settled = nullptr) {
   int side = 0;
   int it = 0;
   W checkpoint = b - a;
+  W previous = 0;  // the last interpolated point, 0 before the first
   for (; it < max_iterations && b - a > tol * b; ++it) {
     bool bisect = false;
     if (it > 0 && it % 4 == 0) {
@@ -46,13 +51,21 @@ int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W
       checkpoint = b - a;
     }
     W x = (a + b) / 2;
+    bool interpolated = false;
     if (!bisect && std::isfinite(fa) && std::isfinite(fb) && (fa < 0) != (fb < 0)) {
       const W s = b - fb * (b - a) / (fb - fa);
-      if (s > a && s < b) x = s;
+      if (s > a && s < b) x = s, interpolated = true;
     }
     if (!(x > a && x < b)) break;  // adjacent numbers
     const auto e = eval(x);
     seen(x, e.count);
+    if (settled && interpolated) {
+      if (previous > 0 && std::abs(x - previous) <= tol * x / 8) {
+        *settled = x;
+        return it + 1;
+      }
+      previous = x;
+    }
     if (e.count >= want + 1) {
       b = x, fb = e.det;
       if (side == 1) fa /= 2;
@@ -145,6 +158,8 @@ class MassiveSolver {
   MassiveSolver(const Parameters<T>& p, const BaseSprings<work_type>& springs,
                 SolverOptions options, Model model)
       : frame_(detail::cast_parameters<work_type>(p), springs, model),
+        fast_(detail::cast_parameters<double>(p), detail::cast_springs<double>(springs), model),
+        scale_(initial_scale()),
         massless_branches_(p.massless_beams() ? default_massive_branches_of(model) : 0),
         options_(options),
         floor_(root_status_floor(springs)) {}
@@ -163,7 +178,20 @@ class MassiveSolver {
     return s;
   }
 
+  // The roots found in double on fast_, each confirmed in W (confirmed()), else found in W on
+  // frame_: what is returned is certified in W either way (docs/equations.md §26.6).
   MassiveSpectrum<T> cold(T gyricity, int branches) const;
+  // The search of §26.6 on `frame`, in its precision V.
+  template <class V>
+  MassiveSpectrum<T> cold_in(const MassiveFrame<V>& frame, T gyricity, int branches, V tol) const;
+
+  // Each root of s is bracketed in W about its value by counts within the tolerance (or, when
+  // the root lies outside, a bracket 64, 64², 64³ times wider, then polished): false unless
+  // every bracket holds its root alone, s updated with the certified roots.
+  bool confirmed(T gyricity, MassiveSpectrum<T>& s) const;
+  double fast_tolerance() const {
+    return std::max(options_.rel_tol / 4, 16 * std::numeric_limits<double>::epsilon());
+  }
 
  private:
   // Every root with status ok is kept for the extrapolation; anything else starts afresh.
@@ -182,33 +210,46 @@ class MassiveSolver {
     c.points = std::min(c.points + 1, MassiveContinuation<T>::depth);
   }
 
-  // Root k is sought in (a_k, b_k] about its extrapolation p_k, of half-width twice the change
-  // from the lower-order extrapolation (quadratic against linear, linear against constant): the
-  // bracket holds root k alone when count(a_k) = k and count(b_k) = k + 1, which is all the
-  // certificate of the cold solve asks. False on any doubt: the caller solves cold.
+  // Root k is sought in (a_k, b_k] about its extrapolation p_k, of half-width a quarter of the
+  // change from the lower-order extrapolation (quadratic against linear, linear against
+  // constant), four times wider while the root lies outside: the bracket holds root k alone
+  // when count(a_k) = k and count(b_k) = k + 1, which is all the certificate of the cold solve
+  // asks. In double when mixed, then confirmed(). False on any doubt: the caller solves cold.
   bool continued(T gyricity, int branches, const MassiveContinuation<T>& c,
                  MassiveSpectrum<T>& out) const;
+  template <class V>
+  bool continued_in(const MassiveFrame<V>& frame, T gyricity, int branches,
+                    const MassiveContinuation<T>& c, V tol, MassiveSpectrum<T>& out) const;
 
   // A frequency of the order of the lowest branches: √(k/m) of the static tip.
   work_type initial_scale() const;
 
-  // The certified regula falsi in (a, b] (detail::certified_regula_falsi), then the root.
-  template <class Eval>
-  void polish(const Eval& eval, std::size_t k, W& a, W& b, W fa, W fb, W tol, Root<T>& r,
+  // The certified regula falsi in (a, b] (detail::certified_regula_falsi), then the root. In
+  // double, when W confirms (mixed), a settled interpolation ends it: an estimate for confirmed().
+  template <class V, class Eval>
+  void polish(const Eval& eval, std::size_t k, V& a, V& b, V fa, V fb, V tol, Root<T>& r,
               int& evals) const {
+    constexpr bool estimate = mixed && std::is_same_v<V, double>;
+    V settled = 0;
     evals += detail::certified_regula_falsi(
-        eval, [](W, int) {}, static_cast<int>(k), a, b, fa, fb, tol, options_.max_iterations);
-    r.omega = T((a + b) / 2);
+        eval, [](V, int) {}, static_cast<int>(k), a, b, fa, fb, tol, options_.max_iterations,
+        estimate ? &settled : nullptr);
+    r.omega = T(settled > 0 ? settled : (a + b) / 2);
     r.iterations = evals;
     r.multiplicity = 1;
     r.residual = T((b - a) / b);  // the certified relative bracket width
-    const bool within = b - a <= tol * b;
-    r.status = within ? Status::ok
-               : (b - a) <= W(Tolerances<W>::usable_limit) * b ? Status::ill_conditioned
+    const bool within = b - a <= tol * b || settled > 0;
+    r.status = within                                          ? Status::ok
+               : (b - a) <= V(Tolerances<V>::usable_limit) * b ? Status::ill_conditioned
                                                                : Status::not_converged;
   }
 
+  // Double finds the roots, W confirms them: a double evaluation costs a seventh of a long
+  // double one (§26.6).
+  static constexpr bool mixed = !std::is_same_v<W, double>;
   MassiveFrame<work_type> frame_;
+  MassiveFrame<double> fast_;
+  work_type scale_;        // initial_scale()
   int massless_branches_;  // the model's DOFs on massless beams, else 0 (no limit)
   SolverOptions options_;
   Status floor_;  // the base springs' (docs/equations.md §6.7)
@@ -219,17 +260,27 @@ template <class T, class W>
 MassiveSpectrum<T> MassiveSolver<T, W>::cold(T gyricity, int branches) const {
   if (!std::isfinite(static_cast<double>(gyricity)))
     throw ParameterError("gyricity", "gyricity must be finite");
-  const W Om = W(gyricity);
-  const W tol = W(options_.rel_tol);
+  if constexpr (mixed) {
+    MassiveSpectrum<T> s = cold_in(fast_, gyricity, branches, fast_tolerance());
+    if (s.status == Status::ok && confirmed(gyricity, s)) return s;
+  }
+  return cold_in(frame_, gyricity, branches, W(options_.rel_tol));
+}
+
+template <class T, class W>
+template <class V>
+MassiveSpectrum<T> MassiveSolver<T, W>::cold_in(const MassiveFrame<V>& frame, T gyricity,
+                                                int branches, V tol) const {
+  const V Om = V(gyricity);
   MassiveSpectrum<T> out;
   out.gyricity = gyricity;
   out.roots.resize(static_cast<std::size_t>(branches));
-  const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
+  const auto eval = [&](V w) { return frame_count(frame, w, Om); };
 
   // An upper bound: double until the count reaches the request.
-  W top = initial_scale();
+  V top = V(scale_);
   int c_top = eval(top).count;
-  for (int d = 0; c_top < branches && d < Tolerances<W>::max_doublings; ++d) {
+  for (int d = 0; c_top < branches && d < Tolerances<V>::max_doublings; ++d) {
     top *= 2;
     c_top = eval(top).count;
   }
@@ -239,9 +290,9 @@ MassiveSpectrum<T> MassiveSolver<T, W>::cold(T gyricity, int branches) const {
   }
   // Brackets (lo_k, hi_k] with counts, tightened by every evaluation (the count is monotone).
   const std::size_t n = out.roots.size();
-  std::vector<W> lo(n, W(0)), hi(n, top);
+  std::vector<V> lo(n, V(0)), hi(n, top);
   std::vector<int> c_lo(n, 0), c_hi(n, c_top), evals(n, 0);
-  const auto record = [&](W x, int c) {
+  const auto record = [&](V x, int c) {
     for (std::size_t k = 0; k < n; ++k) {
       if (c >= static_cast<int>(k) + 1) {
         if (x < hi[k]) hi[k] = x, c_hi[k] = c;
@@ -256,9 +307,9 @@ MassiveSpectrum<T> MassiveSolver<T, W>::cold(T gyricity, int branches) const {
     // isolate: exactly one root in (lo, hi], or a cluster narrower than the tolerance
     int depth = 0;
     while ((c_lo[k] != want || c_hi[k] != want + 1) && hi[k] - lo[k] > tol * hi[k] &&
-           depth < Tolerances<W>::max_bisection_depth) {
-      const W a = lo[k], b = hi[k];
-      const W mid = a == 0 ? b / 4 : b > 4 * a ? std::sqrt(a * b) : (a + b) / 2;
+           depth < Tolerances<V>::max_bisection_depth) {
+      const V a = lo[k], b = hi[k];
+      const V mid = a == 0 ? b / 4 : b > 4 * a ? std::sqrt(a * b) : (a + b) / 2;
       record(mid, eval(mid).count);
       ++evals[k];
       ++depth;
@@ -275,7 +326,7 @@ MassiveSpectrum<T> MassiveSolver<T, W>::cold(T gyricity, int branches) const {
       continue;
     }
     // a cluster: every root in it gets the bracket's midpoint
-    const W mid = (lo[k] + hi[k]) / 2;
+    const V mid = (lo[k] + hi[k]) / 2;
     const bool narrow = hi[k] - lo[k] <= tol * hi[k];
     const int members = std::max(1, c_hi[k] - want);
     for (int j = 0; j < members && k < n; ++j, ++k) {
@@ -298,47 +349,115 @@ bool MassiveSolver<T, W>::continued(T gyricity, int branches, const MassiveConti
   if (c.points < 2 || !std::isfinite(static_cast<double>(gyricity))) return false;
   for (int i = 0; i < c.points; ++i)
     if (c.roots[static_cast<std::size_t>(i)].size() != n) return false;
-  const W Om = W(gyricity);
-  const W tol = W(options_.rel_tol);
-  const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
+  if constexpr (mixed)
+    return continued_in(fast_, gyricity, branches, c, fast_tolerance(), out) &&
+           confirmed(gyricity, out);
+  else
+    return continued_in(frame_, gyricity, branches, c, W(options_.rel_tol), out);
+}
+
+template <class T, class W>
+template <class V>
+bool MassiveSolver<T, W>::continued_in(const MassiveFrame<V>& frame, T gyricity, int branches,
+                                       const MassiveContinuation<T>& c, V tol,
+                                       MassiveSpectrum<T>& out) const {
+  const std::size_t n = static_cast<std::size_t>(branches);
+  const V Om = V(gyricity);
+  const auto eval = [&](V w) { return frame_count(frame, w, Om); };
   // Lagrange weights of the last m points at Ω
-  const auto weights = [&](int m, std::array<W, MassiveContinuation<T>::depth>& w) {
+  const auto weights = [&](int m, std::array<V, MassiveContinuation<T>::depth>& w) {
     for (int i = 0; i < m; ++i) {
       w[i] = 1;
       for (int j = 0; j < m; ++j)
         if (j != i) {
-          const W den = W(c.gyricity[i]) - W(c.gyricity[j]);
+          const V den = V(c.gyricity[i]) - V(c.gyricity[j]);
           if (den == 0) return false;
-          w[i] *= (Om - W(c.gyricity[j])) / den;
+          w[i] *= (Om - V(c.gyricity[j])) / den;
         }
     }
     return true;
   };
-  std::array<W, MassiveContinuation<T>::depth> hi_w{}, lo_w{};
+  std::array<V, MassiveContinuation<T>::depth> hi_w{}, lo_w{};
   const int m = c.points;
   if (!weights(m, hi_w) || !weights(m - 1, lo_w)) return false;
   out.gyricity = gyricity;
   out.roots.resize(n);
-  W previous_b = 0;
+  V previous_b = 0;
   Status worst_status = Status::ok;
   for (std::size_t k = 0; k < n; ++k) {
-    W p = 0, q = 0;
-    for (int i = 0; i < m; ++i) p += hi_w[i] * W(c.roots[i][k]);
-    for (int i = 0; i < m - 1; ++i) q += lo_w[i] * W(c.roots[i][k]);
-    const W half = std::max(2 * std::abs(p - q), 8 * tol * std::abs(p));
-    W a = p - half, b = p + half;
-    if (!(a > previous_b) || !std::isfinite(static_cast<double>(b))) return false;
-    const FrameCount<W> ea = eval(a), eb = eval(b);
+    V p = 0, q = 0;
+    for (int i = 0; i < m; ++i) p += hi_w[i] * V(c.roots[i][k]);
+    for (int i = 0; i < m - 1; ++i) q += lo_w[i] * V(c.roots[i][k]);
+    // a quarter of the change first, four times wider while the root lies outside
+    V half = std::max(std::abs(p - q) / 4, 8 * tol * std::abs(p));
+    V a = p - half, b = p + half;
+    if (!(a > previous_b)) return false;
+    FrameCount<V> ea = eval(a), eb = eval(b);
     const int want = static_cast<int>(k);
-    if (ea.count != want || eb.count != want + 1) return false;
-    Root<T>& r = out.roots[k];
     int evals = 2;
+    for (int widen = 0; ea.count != want || eb.count != want + 1; ++widen, ++evals) {
+      if (widen == 3 || ea.count < want || eb.count > want + 1) return false;
+      half *= 4;
+      if (ea.count > want) {  // below a
+        b = a, eb = ea;
+        a = p - half;
+        if (!(a > previous_b)) return false;
+        ea = eval(a);
+      } else {  // above b
+        a = b, ea = eb;
+        b = p + half;
+        eb = eval(b);
+      }
+    }
+    if (!std::isfinite(static_cast<double>(b))) return false;
+    Root<T>& r = out.roots[k];
     polish(eval, k, a, b, ea.det, eb.det, tol, r, evals);
     if (r.status != Status::ok) return false;
     worst_status = worst(worst_status, r.status);
     previous_b = b;
   }
   out.status = worst_status;
+  return true;
+}
+
+template <class T, class W>
+bool MassiveSolver<T, W>::confirmed(T gyricity, MassiveSpectrum<T>& s) const {
+  const W Om = W(gyricity);
+  const W tol = W(options_.rel_tol);
+  const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
+  W previous_b = 0;
+  for (std::size_t k = 0; k < s.roots.size(); ++k) {
+    Root<T>& r = s.roots[k];
+    const int want = static_cast<int>(k);
+    const W x = W(r.omega);
+    bool done = false;
+    W half = W(0.49) * tol * x;  // just inside the tolerance, then 64 times wider each try
+    for (int attempt = 0; attempt < 4 && !done; ++attempt, half *= 64) {
+      W a = x - half, b = x + half;
+      if (!(a > previous_b)) return false;
+      const FrameCount<W> ea = eval(a), eb = eval(b);
+      int evals = r.iterations + 2;
+      if (ea.count > want || eb.count < want + 1) continue;  // the root is outside: wider
+      if (ea.count != want || eb.count != want + 1) return false;
+      if (attempt == 0) {  // certified to the tolerance: placed by the determinant
+        W w = (a + b) / 2;
+        if ((ea.det < 0) != (eb.det < 0)) {
+          const W t = a - ea.det * (b - a) / (eb.det - ea.det);
+          if (t > a && t < b) w = t;
+        }
+        r.omega = T(w);
+        r.iterations = evals;
+        r.residual = T((b - a) / b);
+        r.status = Status::ok;
+      } else {
+        polish(eval, k, a, b, ea.det, eb.det, tol, r, evals);
+        if (r.status != Status::ok) return false;
+      }
+      previous_b = b;
+      done = true;
+    }
+    if (!done) return false;
+  }
   return true;
 }
 

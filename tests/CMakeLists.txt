@@ -4,9 +4,10 @@ include(Catch)
 
 # main.cpp: the Catch2 main; support/small_systems.cpp: the solver at 3 and 4 DOFs, once;
 # support/eigen_reference.cpp: the reference eigenproblems of the tests, once;
-# support/mp50_linalg.cpp: the 50-digit decompositions of the reference checks, once.
+# support/mp50_linalg.cpp: the 50-digit decompositions of the reference checks, once;
+# support/mp_massive.cpp: the solver of the beams with mass in 50 digits, once.
 add_library(perpgyro_test_main STATIC main.cpp support/small_systems.cpp
-            support/eigen_reference.cpp support/mp50_linalg.cpp)
+            support/eigen_reference.cpp support/mp50_linalg.cpp support/mp_massive.cpp)
 target_link_libraries(perpgyro_test_main PUBLIC Catch2::Catch2 perpgyro::compiled Boost::headers)
 perpgyro_warnings(perpgyro_test_main)
 # Catch2's main computes nothing: unoptimised, it compiles in a third of the time.

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "massive_tolerance.hpp"
 #include <perpgyro/analysis/asymptotes.hpp>
 #include <perpgyro/analysis/massive_asymptotes.hpp>
 #include <perpgyro/reference/frame.hpp>
@@ -288,7 +289,7 @@ TEST_CASE("large Omega: the solver's branches approach the asymptotes as Omega^-
       const double Om2 = 2 * Om1;
       const auto err = [&](double Om, bool corrected) {
         const MassiveSpectrum<double> s = solver.solve(Om, N);
-        REQUIRE(s.roots[k].status == Status::ok);
+        REQUIRE(perpgyro_test::resolved(s.roots[k], 1e-13));
         const double lead = a.leading(k, Om) * (corrected ? 1 + a.correction[k] / (Om * Om) : 1);
         return s.roots[k].omega / lead - 1;
       };

@@ -28,6 +28,8 @@
 #include <perpgyro/solve/model_solver.hpp>
 #include <perpgyro/solve/sweep.hpp>
 
+#include "massive_tolerance.hpp"
+#include "support/mp_massive.hpp"
 #include "random_parameters.hpp"
 
 using namespace perpgyro;
@@ -300,6 +302,58 @@ TEST_CASE("massless frame: tip dynamic stiffness is the frame route's K, the cou
             inertia_count(dynamic_stiffness(K, p, om, Om)));
     }
   }
+}
+
+TEST_CASE(
+    "massive solver: ok roots within rel_tol of a 50-digit solve, flagged ones within "
+    "their residual",
+    "[massive]") {
+  // The long double count certifies a root only to the rounding of its own condensation, which
+  // can exceed 1e-12 when a stiff member sits in series with a soft one (docs/equations.md
+  // §26.4); the solver then flags it ill_conditioned with that rounding as its residual
+  // (§26.6). Both checked against the same count in 50-digit arithmetic on random sets, cold
+  // and swept, both models.
+  std::mt19937_64 g(2616);
+  int ok = 0, flagged = 0;
+  double worst_ok = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    Parameters<double> p =
+        perpgyro_test::random_parameters(g, perpgyro_test::closed_form_bases[trial % 3]);
+    const bool parallel = trial % 7 == 3;
+    p.rho_x = log_uniform(g, 1, 2e4);
+    p.rho_z = parallel ? 0 : log_uniform(g, 1, 2e4);
+    if (trial % 5 == 0) p.junction_angle = 80 + 20 * std::uniform_real_distribution<double>()(g);
+    if (trial < 3)
+      p = massive(Parameters<double>{}, Densities{2700, 2700}),
+      p.base = perpgyro_test::closed_form_bases[trial];
+    const Model model = parallel ? Model::parallel : Model::perpendicular;
+    const double Om = log_uniform(g, 1, 3000);
+    const MassiveBranches<double> b(p, 10, SolverOptions{}, model);
+    Grid<double> grid;
+    grid.omin = Om, grid.omax = 1.1 * Om, grid.step = 0.01 * Om;
+    const std::vector<MassiveSpectrum<double>> swept = sweep(b, grid, 1);
+    const std::vector<double> ref = perpgyro_test::massive_roots50(p, model, grid.at(10), 10);
+    const MassiveSpectrum<double> one = b.solve(grid.at(10));
+    for (const MassiveSpectrum<double>* t : {&swept[10], &one})
+      for (std::size_t k = 0; k < 10; ++k) {
+        const Root<double>& r = t->roots[k];
+        const double err = std::abs(r.omega / ref[k] - 1);
+        INFO("trial " << trial << ", branch " << k + 1 << ", status " << to_string(r.status)
+                      << ", residual " << r.residual << ", error " << err);
+        REQUIRE(std::isfinite(ref[k]));
+        if (r.status == Status::ok) {
+          CHECK(err <= 1e-12);
+          worst_ok = std::max(worst_ok, err);
+          ++ok;
+        } else {
+          REQUIRE(r.status == Status::ill_conditioned);
+          CHECK(err <= r.residual);
+          ++flagged;
+        }
+      }
+  }
+  WARN("ok roots " << ok << ", worst error " << worst_ok << "; flagged " << flagged);
+  CHECK(flagged * 20 < ok);  // the flag is the exception on these deliberately wide ranges
 }
 
 TEST_CASE("split frames: the two real halves give the complex count and determinant", "[massive]") {
@@ -718,7 +772,7 @@ TEST_CASE("massive solver: random densities, the count at random ω, heavier bea
     const MassiveSolver<double> s(massive(p, rho));
     const MassiveSpectrum<double> r = s.solve(Om, 8);
     INFO("trial " << trial << ", rho " << rho.rho_x << ", " << rho.rho_z << ", Omega " << Om);
-    REQUIRE(r.status == Status::ok);
+    REQUIRE(perpgyro_test::resolved(r, 1e-9));
     for (int k = 1; k < 8; ++k) CHECK(r.roots[k].omega > r.roots[k - 1].omega);
     for (int t = 0; t < 20; ++t) {
       const double om = r.roots[7].omega * log_uniform(g, 1e-3, 1.0);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "massive_tolerance.hpp"
 #include <perpgyro/analysis/crossings.hpp>
 #include <perpgyro/analysis/massive_sensitivity.hpp>
 #include <perpgyro/solve/model_solver.hpp>
@@ -53,7 +54,7 @@ TEST_CASE("sensitivities with mass: every parameter against central differences"
     const double Om = 150;
     const MassiveSolver<double> solver(p, tight());
     const MassiveSpectrum<double> r = solver.solve(Om, 8);
-    REQUIRE(r.status == Status::ok);
+    REQUIRE(perpgyro_test::resolved(r, 1e-13));
     for (int k : {0, 2, 5, 7}) {
       const double w = r.roots[k].omega;
       const RootSensitivity<double> d = massive_sensitivity(solver, w, Om);
@@ -94,7 +95,7 @@ TEST_CASE("sensitivities with mass: the junction angle away from 90 degrees", "[
     const double Om = 220;
     const MassiveSolver<double> solver(p, tight());
     const MassiveSpectrum<double> r = solver.solve(Om, 9);
-    REQUIRE(r.status == Status::ok);
+    REQUIRE(perpgyro_test::resolved(r, 1e-13));
     for (int k = 0; k < 9; ++k) {
       const double w = r.roots[k].omega;
       const RootSensitivity<double> d = massive_sensitivity(solver, w, Om);
@@ -155,7 +156,7 @@ TEST_CASE("sensitivities with mass, parallel model: every parameter against cent
     const double Om = 150;
     const MassiveSolver<double> solver(p, tight(), Model::parallel);
     const MassiveSpectrum<double> r = solver.solve(Om, 8);
-    REQUIRE(r.status == Status::ok);
+    REQUIRE(perpgyro_test::resolved(r, 1e-13));
     for (int k = 0; k < 8; ++k) {
       const double w = r.roots[k].omega;
       const RootSensitivity<double> d = massive_sensitivity(solver, w, Om);

@@ -17,6 +17,7 @@ template FrameCount<long double> frame_count(const MassiveFrame<long double>&, l
                                              long double);
 template class MassiveFrame<double>;
 template FrameCount<double> frame_count(const MassiveFrame<double>&, double, double);
+template double root_rounding(const MassiveFrame<double>&, double, double, double);
 template class MassiveSolver<double, long double>;
 template MassiveMode<double> massive_mode(const MassiveSolver<double>&, double, double, int, Status);
 template std::vector<MassiveMode<double>> massive_modes(const MassiveSolver<double>&,

@@ -78,7 +78,13 @@ class MassiveFrame {
   /// chain: the base, then the junction, is eliminated in turn, each by a Bunch–Kaufman
   /// factorisation whose inertia the count adds up (Haynsworth). The blocks are those of
   /// assembled(omega), formed without the 18×18 matrix.
-  MassiveFrameState<W> state(W omega) const;
+  MassiveFrameState<W> state(W omega, Matrix6<W>* magnitude = nullptr) const;
+
+  /// The first-order rounding of xᴴ D_tip(ω) x, per unit roundoff (docs/equations.md §26.6):
+  /// every stage of the condensation's magnitudes met along x's own displacements, those of
+  /// the junction z = S₂⁻¹B₂x and of the base A₁⁻¹B₁z. x: the frame's six tip DOFs, in the tip
+  /// frame.
+  W rounding_along(W omega, const Eigen::Matrix<std::complex<W>, 6, 1>& x) const;
 
  private:
   static Model checked(Model m, const Parameters<W>& p) {
@@ -117,8 +123,13 @@ class MassiveFrame {
            apart(global_stiffness(z_, omega, nullptr, true, layout_.R_z, at_z_, z_placed_));
   }
   template <int N>
+  W rounding_group(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
+                   const std::array<int, N>& g,
+                   const Eigen::Matrix<std::complex<W>, 6, 1>& x) const;
+  template <int N>
   void condense(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
-                const std::array<int, N>& g, MassiveFrameState<W>& st, Matrix6<W>& D) const;
+                const std::array<int, N>& g, MassiveFrameState<W>& st, Matrix6<W>& D,
+                Matrix6<W>* E) const;
 
   static detail::Matrix12<W> global_stiffness(const Member<W>& m, W omega, int* clamped, bool twist,
                                               const detail::Matrix3<W>& R,
@@ -130,7 +141,7 @@ class MassiveFrame {
 
 // Out of the class, for `extern template` (solve/model_solver.hpp): compiled once.
 template <class W>
-MassiveFrameState<W> MassiveFrame<W>::state(W omega) const {
+MassiveFrameState<W> MassiveFrame<W>::state(W omega, Matrix6<W>* magnitude) const {
   using Block = Matrix6<W>;
   const bool parallel = model_ == Model::parallel;
   MassiveFrameState<W> st;
@@ -150,20 +161,18 @@ MassiveFrameState<W> MassiveFrame<W>::state(W omega) const {
     kz = global_stiffness(z_, omega, &clamped, true, layout_.R_z, at_z_, z_placed_);
     st.members += clamped;
   }
-  Block D;
+  Block D, E;
   if (split_) {
     D.setZero();
-    condense<3>(kx, kz, {0, 2, 4}, st, D);
-    condense<3>(kx, kz, {1, 3, 5}, st, D);
+    E.setZero();
+    condense<3>(kx, kz, {0, 2, 4}, st, D, magnitude ? &E : nullptr);
+    condense<3>(kx, kz, {1, 3, 5}, st, D, magnitude ? &E : nullptr);
   } else {
-    condense<6>(kx, kz, {0, 1, 2, 3, 4, 5}, st, D);
+    condense<6>(kx, kz, {0, 1, 2, 3, 4, 5}, st, D, magnitude ? &E : nullptr);
   }
-  if (parallel) {  // the top is the tip, in global components = the parallel model's (§14)
-    st.D_tip = D;
-    return st;
-  }
-  if (straight_) {  // the tip frame is the global one at the right angle
-    st.D_tip = (D + D.transpose()) / 2;
+  if (parallel || straight_) {  // the tip frame is the global one (the parallel model's, §14)
+    st.D_tip = parallel ? D : Block((D + D.transpose()) / 2);
+    if (magnitude) *magnitude = E;
     return st;
   }
   // global components to the tip frame's (§23.1)
@@ -174,16 +183,24 @@ MassiveFrameState<W> MassiveFrame<W>::state(W omega) const {
       Dt.template block<3, 3>(3 * r, 3 * c) =
           T * D.template block<3, 3>(3 * r, 3 * c) * T.transpose();
   st.D_tip = (Dt + Dt.transpose()) / 2;
+  if (magnitude) {
+    const Eigen::Matrix<W, 3, 3> aT = T.cwiseAbs();
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c)
+        magnitude->template block<3, 3>(3 * r, 3 * c) =
+            aT * E.template block<3, 3>(3 * r, 3 * c) * aT.transpose();
+  }
   return st;
 }
 
 // The condensation of §26.4 on the DOFs g of every node (all six, or one of the two groups
-// that never couple), its inertia and determinant added to st, its result written to D at g.
+// that never couple), its inertia and determinant added to st, its result written to D at g;
+// with E, the magnitudes whose rounding reaches that result (§26.6) written to E at g.
 template <class W>
 template <int N>
 void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
-                               const std::array<int, N>& g, MassiveFrameState<W>& st,
-                               Matrix6<W>& D) const {
+                               const std::array<int, N>& g, MassiveFrameState<W>& st, Matrix6<W>& D,
+                               Matrix6<W>* E) const {
   using Block = Eigen::Matrix<W, N, N>;
   const auto gather = [&](const detail::Matrix12<W>& k, int r0, int c0) {
     Block b;
@@ -195,6 +212,10 @@ void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matr
   // the X-beam's top: the junction, or the parallel gyroscope's tip
   Block S2 = gather(kx, 6, 6);
   if (!parallel) S2 += gather(kz, 0, 0);
+  Block E2;  // |S2|'s terms
+  if (E)
+    E2 = gather(kx, 6, 6).cwiseAbs() +
+         (parallel ? Block::Zero() : Block(gather(kz, 0, 0).cwiseAbs()));
   if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
     Block A1 = gather(kx, 0, 0), B1 = gather(kx, 0, 6);
     for (int i = 0; i < N; ++i) A1(i, i) += layout_.spring(g[i]);
@@ -206,22 +227,116 @@ void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matr
       B1.row(i).setZero();
     }
     const detail::HermitianLdl<W, N> base(A1);
-    S2 -= B1.transpose() * base.solve(B1);
+    const Block Y1 = base.solve(B1);
+    S2 -= B1.transpose() * Y1;
+    if (E) {
+      const Block aY1 = Y1.cwiseAbs();
+      E2 += B1.cwiseAbs().transpose() * aY1 + aY1.transpose() * A1.cwiseAbs() * aY1;
+    }
     st.interior += base.negatives();
     st.interior_det *= base.determinant();
   }
-  Block Dg;
+  Block Dg, Eg;
   if (parallel) {
     Dg = (S2 + S2.transpose()) / 2;
+    if (E) Eg = E2;
   } else {
     const detail::HermitianLdl<W, N> junction((S2 + S2.transpose()) / 2);
     const Block B2 = gather(kz, 0, 6);
-    Dg = gather(kz, 6, 6) - B2.transpose() * junction.solve(B2);
+    const Block Y2 = junction.solve(B2);
+    Dg = gather(kz, 6, 6) - B2.transpose() * Y2;
+    if (E) {
+      const Block aY2 = Y2.cwiseAbs();
+      Eg = gather(kz, 6, 6).cwiseAbs() + B2.cwiseAbs().transpose() * aY2 +
+           aY2.transpose() * E2 * aY2;
+    }
     st.interior += junction.negatives();
     st.interior_det *= junction.determinant();
   }
   for (int c = 0; c < N; ++c)
-    for (int r = 0; r < N; ++r) D(g[r], g[c]) = Dg(r, c);
+    for (int r = 0; r < N; ++r) {
+      D(g[r], g[c]) = Dg(r, c);
+      if (E) (*E)(g[r], g[c]) = Eg(r, c);
+    }
+}
+
+template <class W>
+W MassiveFrame<W>::rounding_along(W omega, const Eigen::Matrix<std::complex<W>, 6, 1>& x) const {
+  const bool parallel = model_ == Model::parallel;
+  detail::Matrix12<W> kx =
+      global_stiffness(x_, omega, nullptr, !parallel, layout_.R_x, at_x_, x_placed_);
+  if (parallel)
+    for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
+      kx.row(i).setZero();
+      kx.col(i).setZero();
+      kx(i, i) = 1;
+    }
+  detail::Matrix12<W> kz;
+  if (!parallel) kz = global_stiffness(z_, omega, nullptr, true, layout_.R_z, at_z_, z_placed_);
+  Eigen::Matrix<std::complex<W>, 6, 1> xg = x;  // in global components
+  if (!parallel && !straight_) {
+    const Eigen::Matrix<std::complex<W>, 3, 3> T = layout_.turned.template cast<std::complex<W>>();
+    xg.template head<3>() = T * x.template head<3>();
+    xg.template tail<3>() = T * x.template tail<3>();
+  }
+  if (split_)
+    return rounding_group<3>(kx, kz, {0, 2, 4}, xg) + rounding_group<3>(kx, kz, {1, 3, 5}, xg);
+  return rounding_group<6>(kx, kz, {0, 1, 2, 3, 4, 5}, xg);
+}
+
+// One group's part of rounding_along. The displacements are carried with their signs (a pole's
+// large entries cancel along the mode), and each stage's magnitudes are met by their moduli.
+template <class W>
+template <int N>
+W MassiveFrame<W>::rounding_group(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
+                                  const std::array<int, N>& g,
+                                  const Eigen::Matrix<std::complex<W>, 6, 1>& x) const {
+  using VectorC = Eigen::Matrix<std::complex<W>, N, 1>;
+  using Block = Eigen::Matrix<W, N, N>;
+  using Vector = Eigen::Matrix<W, N, 1>;
+  const auto gather = [&](const detail::Matrix12<W>& k, int r0, int c0) {
+    Block b;
+    for (int c = 0; c < N; ++c)
+      for (int r = 0; r < N; ++r) b(r, c) = k(r0 + g[r], c0 + g[c]);
+    return b;
+  };
+  const bool parallel = model_ == Model::parallel;
+  Block S2 = gather(kx, 6, 6);
+  if (!parallel) S2 += gather(kz, 0, 0);
+  Block A1, B1, Y1;
+  if (!all_base_held_) {
+    A1 = gather(kx, 0, 0), B1 = gather(kx, 0, 6);
+    for (int i = 0; i < N; ++i) A1(i, i) += layout_.spring(g[i]);
+    for (int i = 0; i < N; ++i) {
+      if (!layout_.held[g[i]]) continue;
+      A1.row(i).setZero();
+      A1.col(i).setZero();
+      A1(i, i) = 1;
+      B1.row(i).setZero();
+    }
+    Y1 = detail::HermitianLdl<W, N>(A1).solve(B1);
+    S2 -= B1.transpose() * Y1;
+  }
+  VectorC xt;
+  for (int i = 0; i < N; ++i) xt(i) = x(g[i]);
+  const Vector at = xt.cwiseAbs();
+  W sum = 0;
+  VectorC z = xt;  // the top of the X-beam: the tip itself on the parallel model
+  if (!parallel) {
+    const Block B2 = gather(kz, 0, 6);
+    const Block Y2 = detail::HermitianLdl<W, N>((S2 + S2.transpose()) / 2).solve(B2);
+    z = Y2.template cast<std::complex<W>>() * xt;
+    const Vector az = z.cwiseAbs();
+    sum += at.dot(gather(kz, 6, 6).cwiseAbs() * at) + 2 * az.dot(B2.cwiseAbs() * at) +
+           az.dot(gather(kz, 0, 0).cwiseAbs() * az);
+  }
+  const Vector az = z.cwiseAbs();
+  sum += az.dot(gather(kx, 6, 6).cwiseAbs() * az);
+  if (!all_base_held_) {
+    const Vector az1 = (Y1.template cast<std::complex<W>>() * z).cwiseAbs();
+    sum += 2 * az1.dot(B1.cwiseAbs() * az) + az1.dot(A1.cwiseAbs() * az1);
+  }
+  return sum;
 }
 
 /// The Wittrick–Williams count at (ω, Ω) and a determinant that changes sign at each simple
@@ -331,12 +446,84 @@ FrameCount<W> frame_count(const MassiveFrame<W>& frame, W omega, W gyricity) {
   return r;
 }
 
+namespace detail {
+template <Model M, class W>
+W root_rounding(const MassiveFrame<W>& f, W omega, W gyricity, W enough) {
+  using Tr = ModelTraits<M>;
+  constexpr int N = Tr::dofs;
+  using C = std::complex<W>;
+  using std::abs;
+  using std::sqrt;
+  Matrix6<W> E;
+  const Matrix6<W> D = f.state(omega, &E).D_tip;
+  const Eigen::Matrix<W, N, 1> mass = Tr::mass(f.parameters());
+  // Without x: 4 (1 + max E_ij / (ω² √(m_i m_j))), never below the estimate on random sets
+  // (it reached 1.02 times that sum), so when it suffices the rest is not needed.
+  W coarse = 0;
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i)
+      coarse = std::max(coarse, E(Tr::tip_index[static_cast<std::size_t>(i)],
+                                  Tr::tip_index[static_cast<std::size_t>(j)]) /
+                                    sqrt(mass(i) * mass(j)));
+  coarse = 4 * (1 + coarse / (omega * omega));
+  if (coarse <= enough) return coarse;
+  const W h = W(1e-6);  // P′ by a forward difference: its error enters the estimate only
+  const Matrix6<W> Dh = f.state(omega * (1 + h)).D_tip;
+  const W I1 = f.parameters().I1;
+  Eigen::Matrix<C, N, N> P, dP;
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) {
+      const int ti = Tr::tip_index[static_cast<std::size_t>(i)];
+      const int tj = Tr::tip_index[static_cast<std::size_t>(j)];
+      P(i, j) = D(ti, tj);
+      dP(i, j) = (Dh(ti, tj) - D(ti, tj)) / (h * omega);
+    }
+  for (int i = 0; i < N; ++i) {
+    P(i, i) -= omega * omega * mass(i);
+    dP(i, i) -= 2 * omega * mass(i);
+  }
+  P(Tr::gyro_a, Tr::gyro_b) += C(0, omega * gyricity * I1);
+  P(Tr::gyro_b, Tr::gyro_a) -= C(0, omega * gyricity * I1);
+  dP(Tr::gyro_a, Tr::gyro_b) += C(0, gyricity * I1);
+  dP(Tr::gyro_b, Tr::gyro_a) -= C(0, gyricity * I1);
+  // the null vector by inverse iteration: P is singular to rounding at the root
+  const HermitianLdl<C, N> ldl(P);
+  Eigen::Matrix<C, N, 1> x = Eigen::Matrix<C, N, 1>::Ones();
+  for (int it = 0; it < 3; ++it) {
+    x = ldl.solve(x);
+    x /= x.norm();
+  }
+  W inertia = 0;
+  Eigen::Matrix<C, 6, 1> x6 = Eigen::Matrix<C, 6, 1>::Zero();
+  for (int i = 0; i < N; ++i) {
+    inertia += omega * omega * mass(i) * std::norm(x(i));
+    x6(Tr::tip_index[static_cast<std::size_t>(i)]) = x(i);
+  }
+  const W spread = f.rounding_along(omega, x6);
+  const W slope = abs((x.adjoint() * dP * x)(0, 0).real()) * omega;
+  const W r = (spread + inertia) / slope;
+  return std::isfinite(static_cast<double>(r)) ? r : W(0);
+}
+}  // namespace detail
+
+/// How far rounding in the condensation may move a simple root ω, relative, per unit roundoff
+/// of the arithmetic (docs/equations.md §26.6): to first order, the entries' rounding E that
+/// reaches D_tip, weighted by P's null vector x at ω, over ω |xᴴP′(ω)x|. Zero if it cannot be
+/// formed (no null vector). A coarser value without x is returned when it is ≤ `enough`.
+template <class W>
+W root_rounding(const MassiveFrame<W>& frame, W omega, W gyricity, W enough = 0) {
+  return frame.model() == Model::parallel
+             ? detail::root_rounding<Model::parallel>(frame, omega, gyricity, enough)
+             : detail::root_rounding<Model::perpendicular>(frame, omega, gyricity, enough);
+}
+
 #if defined(PERPGYRO_EXTERN_TEMPLATES)  // see solve/model_solver.hpp
 extern template class MassiveFrame<long double>;
 extern template FrameCount<long double> frame_count(const MassiveFrame<long double>&, long double,
                                                      long double);
 extern template class MassiveFrame<double>;
 extern template FrameCount<double> frame_count(const MassiveFrame<double>&, double, double);
+extern template double root_rounding(const MassiveFrame<double>&, double, double, double);
 #endif
 
 }  // namespace perpgyro

@@ -215,7 +215,7 @@ detail::Matrix12<T> member_dynamic_stiffness(const Member<T>& m, T omega, int* c
     at.put(k, i + 6, i + 6, stiffness / l * diag);
     at.put(k, i, i + 6, -stiffness / l * off);
     at.put(k, i + 6, i, -stiffness / l * off);
-    if constexpr (std::is_floating_point_v<T>)  // not for the dual numbers of the derivatives
+    if constexpr (std::numeric_limits<T>::is_specialized)  // not for the derivatives' duals
       if (clamped && counted && omega > 0) count += detail::rod_count(x);
   };
   rod(0, m.section.EA, m.rhoA, true);
@@ -223,7 +223,7 @@ detail::Matrix12<T> member_dynamic_stiffness(const Member<T>& m, T omega, int* c
   const T lambda = detail::bending_lambda(m, omega);
   T delta = 0;
   const detail::BendingCoefficients<T> c = detail::bending_coefficients(lambda, &delta);
-  if constexpr (std::is_floating_point_v<T>)
+  if constexpr (std::numeric_limits<T>::is_specialized)
     if (clamped)
       *clamped = count + (omega > 0 && lambda >= 1 ? detail::bending_count(lambda, delta) : 0);
   const T EI_l = m.section.EI / l;

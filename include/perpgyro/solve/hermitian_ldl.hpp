@@ -17,7 +17,7 @@ namespace perpgyro::detail {
 
 template <class S>
 typename Eigen::NumTraits<S>::Real real_part(const S& x) {
-  if constexpr (std::is_arithmetic_v<S>) {
+  if constexpr (!Eigen::NumTraits<S>::IsComplex) {
     return x;
   } else {
     return x.real();
@@ -26,7 +26,7 @@ typename Eigen::NumTraits<S>::Real real_part(const S& x) {
 
 template <class S>
 S conjugate(const S& x) {
-  if constexpr (std::is_arithmetic_v<S>) {
+  if constexpr (!Eigen::NumTraits<S>::IsComplex) {
     return x;
   } else {
     return std::conj(x);
@@ -37,7 +37,7 @@ S conjugate(const S& x) {
 template <class S>
 typename Eigen::NumTraits<S>::Real abs1(const S& x) {
   using std::abs;
-  if constexpr (std::is_arithmetic_v<S>) {
+  if constexpr (!Eigen::NumTraits<S>::IsComplex) {
     return abs(x);
   } else {
     return abs(x.real()) + abs(x.imag());
@@ -46,7 +46,7 @@ typename Eigen::NumTraits<S>::Real abs1(const S& x) {
 
 template <class S>
 typename Eigen::NumTraits<S>::Real abs2(const S& x) {
-  if constexpr (std::is_arithmetic_v<S>) {
+  if constexpr (!Eigen::NumTraits<S>::IsComplex) {
     return x * x;
   } else {
     return x.real() * x.real() + x.imag() * x.imag();

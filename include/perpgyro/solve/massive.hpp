@@ -40,6 +40,7 @@ namespace detail {
 template <class W, class Eval, class Seen>
 int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W& b, W fa, W fb,
                            W tol, int max_iterations, W* settled = nullptr) {
+  using std::abs;  // and the multiprecision types' own, by argument lookup
   int side = 0;
   int it = 0;
   W checkpoint = b - a;
@@ -52,7 +53,8 @@ int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W
     }
     W x = (a + b) / 2;
     bool interpolated = false;
-    if (!bisect && std::isfinite(fa) && std::isfinite(fb) && (fa < 0) != (fb < 0)) {
+    if (!bisect && std::isfinite(static_cast<double>(fa)) &&
+        std::isfinite(static_cast<double>(fb)) && (fa < 0) != (fb < 0)) {
       const W s = b - fb * (b - a) / (fb - fa);
       if (s > a && s < b) x = s, interpolated = true;
     }
@@ -60,7 +62,7 @@ int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W
     const auto e = eval(x);
     seen(x, e.count);
     if (settled && interpolated) {
-      if (previous > 0 && std::abs(x - previous) <= tol * x / 8) {
+      if (previous > 0 && abs(x - previous) <= tol * x / 8) {
         *settled = x;
         return it + 1;
       }
@@ -271,6 +273,7 @@ template <class T, class W>
 template <class V>
 MassiveSpectrum<T> MassiveSolver<T, W>::cold_in(const MassiveFrame<V>& frame, T gyricity,
                                                 int branches, V tol) const {
+  using std::sqrt;  // and the multiprecision types' own, by argument lookup
   const V Om = V(gyricity);
   MassiveSpectrum<T> out;
   out.gyricity = gyricity;
@@ -309,7 +312,7 @@ MassiveSpectrum<T> MassiveSolver<T, W>::cold_in(const MassiveFrame<V>& frame, T 
     while ((c_lo[k] != want || c_hi[k] != want + 1) && hi[k] - lo[k] > tol * hi[k] &&
            depth < Tolerances<V>::max_bisection_depth) {
       const V a = lo[k], b = hi[k];
-      const V mid = a == 0 ? b / 4 : b > 4 * a ? std::sqrt(a * b) : (a + b) / 2;
+      const V mid = a == 0 ? b / 4 : b > 4 * a ? V(sqrt(a * b)) : (a + b) / 2;
       record(mid, eval(mid).count);
       ++evals[k];
       ++depth;
@@ -361,6 +364,7 @@ template <class V>
 bool MassiveSolver<T, W>::continued_in(const MassiveFrame<V>& frame, T gyricity, int branches,
                                        const MassiveContinuation<T>& c, V tol,
                                        MassiveSpectrum<T>& out) const {
+  using std::abs;  // and the multiprecision types' own, by argument lookup
   const std::size_t n = static_cast<std::size_t>(branches);
   const V Om = V(gyricity);
   const auto eval = [&](V w) { return frame_count(frame, w, Om); };
@@ -389,7 +393,7 @@ bool MassiveSolver<T, W>::continued_in(const MassiveFrame<V>& frame, T gyricity,
     for (int i = 0; i < m; ++i) p += hi_w[i] * V(c.roots[i][k]);
     for (int i = 0; i < m - 1; ++i) q += lo_w[i] * V(c.roots[i][k]);
     // a quarter of the change first, four times wider while the root lies outside
-    V half = std::max(std::abs(p - q) / 4, 8 * tol * std::abs(p));
+    V half = std::max(V(abs(p - q) / 4), V(8 * tol * abs(p)));
     V a = p - half, b = p + half;
     if (!(a > previous_b)) return false;
     FrameCount<V> ea = eval(a), eb = eval(b);
@@ -422,6 +426,7 @@ bool MassiveSolver<T, W>::continued_in(const MassiveFrame<V>& frame, T gyricity,
 
 template <class T, class W>
 bool MassiveSolver<T, W>::confirmed(T gyricity, MassiveSpectrum<T>& s) const {
+  using std::abs;  // and the multiprecision types' own, by argument lookup
   const W Om = W(gyricity);
   const W tol = W(options_.rel_tol);
   const auto eval = [&](W w) { return frame_count(frame_, w, Om); };
@@ -453,11 +458,22 @@ bool MassiveSolver<T, W>::confirmed(T gyricity, MassiveSpectrum<T>& s) const {
         polish(eval, k, a, b, ea.det, eb.det, tol, r, evals);
         if (r.status != Status::ok) return false;
       }
+      // W's count resolves the root to the rounding of W's condensation, not better (§26.6)
+      const W unit = 2 * std::numeric_limits<W>::epsilon();
+      const W rounding =
+          unit * W(root_rounding(fast_, double(r.omega), double(gyricity), double(tol / unit)));
+      if (rounding > tol) {
+        r.residual = T(rounding);
+        r.status = rounding <= W(Tolerances<W>::usable_limit) ? Status::ill_conditioned
+                                                              : Status::not_converged;
+      }
       previous_b = b;
       done = true;
     }
     if (!done) return false;
   }
+  s.status = Status::ok;
+  for (const Root<T>& r : s.roots) s.status = worst(s.status, r.status);
   return true;
 }
 
@@ -471,7 +487,8 @@ auto MassiveSolver<T, W>::initial_scale() const -> work_type {
     for (int i = 0; i < Tr::dofs; ++i)
       s = std::min(s, K(Tr::tip_index[i], Tr::tip_index[i]) / M(i));
   });
-  return std::isfinite(static_cast<double>(s)) && s > 0 ? std::sqrt(s) / 4 : work_type(1);
+  using std::sqrt;
+  return std::isfinite(static_cast<double>(s)) && s > 0 ? work_type(sqrt(s) / 4) : work_type(1);
 }
 
 /// A MassiveSolver fixed to its `branches` lowest roots: what the sweeps take (solve_range,

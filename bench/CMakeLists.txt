@@ -8,6 +8,11 @@ endif()
 add_executable(bench_solver bench_solver.cpp)
 target_link_libraries(bench_solver PRIVATE perpgyro::compiled benchmark::benchmark)
 perpgyro_warnings(bench_solver)
+# Functions start on 64-byte lines: otherwise a benchmark added elsewhere in the file moves
+# the swept point's inlined loop and its time by 6% (0.245 against 0.261 µs, same library).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(bench_solver PRIVATE -falign-functions=64)
+endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bench_solver PRIVATE OpenMP::OpenMP_CXX)
 endif()

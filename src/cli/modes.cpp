@@ -206,7 +206,7 @@ int run_massive_parallel_modes(const Settings& s, double Om, int n, int only) {
 
 // Beams with mass: the N lowest roots' modes along the beams (docs/equations.md §26.9).
 int run_massive_modes(const Settings& s, double Om) {
-  check_massive_model(s, true);
+  check_massive_model(s);
   const int shown = branch_request(s);
   const int n = shown > 0 ? shown : default_massive_branches_of(*s.model);
   const int only = s.values.count("branch") ? integer_of(s, "branch", 1, n, "branch") : 0;
@@ -268,8 +268,7 @@ int run_plate(const Settings& s) {
   check_plate_model(s);
   const double Om = gyricity_of(s);
   if (!s.values.count("branch")) throw UsageError("--branch (1..6) is required");
-  const bool massive = !s.params.massless_beams();
-  if (massive) check_massive_model(s, false);
+  const bool massive = !s.params.massless_beams();  // the model is the perpendicular one here
   const int branch = integer_of(s, "branch", 1, massive ? max_massive_branches : 6, "branch");
   const int frames = integer_of(s, "frames", 1, 48, "phases drawn");
   if (s.params.base != BaseKind::circular_plate && s.params.base != BaseKind::log_plate)

@@ -590,15 +590,12 @@ int branch_request(const Settings& s) {
                                         max_massive_branches, "branches computed and written"));
 }
 
-void check_massive_model(const Settings& s, bool parallel) {
+void check_massive_model(const Settings& s) {
   const Model m = s.model.value_or(Model::perpendicular);
   if (m == Model::parallel && s.params.rho_z != 0)
     throw UsageError("--rho-z " + shortest(s.params.rho_z) +
                      ": the parallel gyroscope has no Z-beam, so --rho-z must be 0");
-  if (m == Model::perpendicular || (parallel && m == Model::parallel)) return;
-  if (!parallel)
-    throw UsageError("--rho-x and --rho-z (beams with mass) are solved here for --model "
-                     "perpendicular only so far, got '" + std::string(to_string(m)) + "'");
+  if (m == Model::perpendicular || m == Model::parallel) return;
   throw UsageError("--rho-x and --rho-z (beams with mass) are solved for --model perpendicular "
                    "and parallel, got '" + std::string(to_string(m)) +
                    "' (its tip conditions carry the spinner along a massless Z-beam)");

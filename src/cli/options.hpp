@@ -180,10 +180,9 @@ int branch_request(const Settings& s);
 /// with mass), naming the model.
 void check_massless_branches(int shown, int all, const char* model);
 
-/// Beams with mass are solved for the perpendicular model only: UsageError for another.
 /// UsageError unless beams with mass are solved for the model of `s` (docs/equations.md
-/// §26.11): the perpendicular one, and the parallel one when `parallel` (its --rho-z 0).
-void check_massive_model(const Settings& s, bool parallel = true);
+/// §26.11): the perpendicular one and the parallel one (its --rho-z 0), not the Ex-CTBC.
+void check_massive_model(const Settings& s);
 /// The title of the model of `s` ("Perpendicular gyroscope", ...).
 std::string model_title(const Settings& s);
 

@@ -40,10 +40,10 @@ class MassiveFrame {
  public:
   MassiveFrame(const Parameters<W>& p, const BaseSprings<W>& s, Model model = Model::perpendicular)
       : p_(p),
-        model_(checked(model, p)),
         x_(circular_member(p.a_x, p.E_x, p.G_x, p.rho_x, p.H)),
         z_(circular_member(p.a_z, p.E_z, p.G_z, p.rho_z, p.L)),
         layout_(detail::frame_layout(p, s)),
+        model_(checked(model, p)),
         all_base_held_(std::all_of(layout_.held, layout_.held + 6, [](bool h) { return h; })),
         straight_(layout_.turned.isIdentity(0)),
         x_placed_(detail::signed_permutation(layout_.R_x, at_x_)),
@@ -98,15 +98,15 @@ class MassiveFrame {
   }
 
   Parameters<W> p_;
-  Model model_;
   Member<W> x_, z_;
   detail::FrameLayout<W> layout_;
+  // Each member straight into global components when its rotation is a signed permutation
+  // (x_placed_, z_placed_).
+  detail::Placement<W> at_x_, at_z_;
+  Model model_;
   bool all_base_held_;  // a clamped base: nothing to eliminate there
   bool straight_;       // the tip frame is the global one (the junction angle 90°)
-  // Each member straight into global components when its rotation is a signed permutation.
-  detail::Placement<W> at_x_, at_z_;
   bool x_placed_, z_placed_;
-
   bool split_;  // the groups {u, w, θy} and {v, θx, θz} never couple (§26.4)
 
   // True when no member entry joins the two groups: both beams lie in the x–z plane and the

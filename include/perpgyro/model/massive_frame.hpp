@@ -231,7 +231,8 @@ void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matr
     S2 -= B1.transpose() * Y1;
     if (E) {
       const Block aY1 = Y1.cwiseAbs();
-      E2 += B1.cwiseAbs().transpose() * aY1 + aY1.transpose() * A1.cwiseAbs() * aY1;
+      const Block aB1 = B1.cwiseAbs(), aA1 = A1.cwiseAbs();
+      E2 += aB1.transpose() * aY1 + aY1.transpose() * aA1 * aY1;
     }
     st.interior += base.negatives();
     st.interior_det *= base.determinant();
@@ -247,7 +248,8 @@ void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matr
     Dg = gather(kz, 6, 6) - B2.transpose() * Y2;
     if (E) {
       const Block aY2 = Y2.cwiseAbs();
-      Eg = gather(kz, 6, 6).cwiseAbs() + B2.cwiseAbs().transpose() * aY2 +
+      const Block aB2 = B2.cwiseAbs();
+      Eg = gather(kz, 6, 6).cwiseAbs() + aB2.transpose() * aY2 +
            aY2.transpose() * E2 * aY2;
     }
     st.interior += junction.negatives();

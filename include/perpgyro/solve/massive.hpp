@@ -436,12 +436,13 @@ bool MassiveSolver<T, W>::confirmed(T gyricity, MassiveSpectrum<T>& s) const {
     const int want = static_cast<int>(k);
     const W x = W(r.omega);
     bool done = false;
+    int evals = r.iterations;  // the double search's, then every count taken here
     W half = W(0.49) * tol * x;  // just inside the tolerance, then 64 times wider each try
     for (int attempt = 0; attempt < 4 && !done; ++attempt, half *= 64) {
       W a = x - half, b = x + half;
       if (!(a > previous_b)) return false;
       const FrameCount<W> ea = eval(a), eb = eval(b);
-      int evals = r.iterations + 2;
+      evals += 2;
       if (ea.count > want || eb.count < want + 1) continue;  // the root is outside: wider
       if (ea.count != want || eb.count != want + 1) return false;
       if (attempt == 0) {  // certified to the tolerance: placed by the determinant

@@ -122,6 +122,36 @@ class MassiveFrame {
     return apart(global_stiffness(x_, omega, nullptr, true, layout_.R_x, at_x_, x_placed_)) &&
            apart(global_stiffness(z_, omega, nullptr, true, layout_.R_z, at_z_, z_placed_));
   }
+  // The X-beam's matrix at ω in global components, the parallel model's twist left out as
+  // unit equations at both ends (§26.11); `clamped`, when given, receives its J₀.
+  detail::Matrix12<W> x_stiffness(W omega, int* clamped) const;
+  // The Z-beam's (none on the parallel model: not formed).
+  detail::Matrix12<W> z_stiffness(W omega, int* clamped) const {
+    return global_stiffness(z_, omega, clamped, true, layout_.R_z, at_z_, z_placed_);
+  }
+
+  // The rows and columns g of k's block at (r0, c0).
+  template <int N>
+  static Eigen::Matrix<W, N, N> gather(const detail::Matrix12<W>& k, const std::array<int, N>& g,
+                                       int r0, int c0) {
+    Eigen::Matrix<W, N, N> b;
+    for (int c = 0; c < N; ++c)
+      for (int r = 0; r < N; ++r) b(r, c) = k(r0 + g[r], c0 + g[c]);
+    return b;
+  }
+
+  // One group's elimination of §26.4, what condense and rounding_group both read. A1, B1, Y1:
+  // the base block (springs added, held DOFs unit equations), its coupling and A₁⁻¹B₁, set
+  // when the base is eliminated; B2, Y2 the Z-beam's coupling and S₂⁻¹B₂ (not on the parallel
+  // model); D the condensed result.
+  template <int N>
+  struct Elimination {
+    Eigen::Matrix<W, N, N> A1, B1, Y1, B2, Y2, D;
+  };
+  // With st, the factorisations' inertias and determinants are added to it.
+  template <int N>
+  Elimination<N> eliminate(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
+                           const std::array<int, N>& g, MassiveFrameState<W>* st) const;
   template <int N>
   W rounding_group(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
                    const std::array<int, N>& g,
@@ -146,19 +176,10 @@ MassiveFrameState<W> MassiveFrame<W>::state(W omega, Matrix6<W>* magnitude) cons
   const bool parallel = model_ == Model::parallel;
   MassiveFrameState<W> st;
   int clamped = 0;
-  detail::Matrix12<W> kx =
-      global_stiffness(x_, omega, &clamped, !parallel, layout_.R_x, at_x_, x_placed_);
-  st.members = clamped;
-  if (parallel) {  // the twist left out (§26.11): unit equations at both ends
-    for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
-      kx.row(i).setZero();
-      kx.col(i).setZero();
-      kx(i, i) = 1;
-    }
-  }
+  const detail::Matrix12<W> kx = x_stiffness(omega, &st.members);
   detail::Matrix12<W> kz;
   if (!parallel) {
-    kz = global_stiffness(z_, omega, &clamped, true, layout_.R_z, at_z_, z_placed_);
+    kz = z_stiffness(omega, &clamped);
     st.members += clamped;
   }
   Block D, E;
@@ -193,6 +214,64 @@ MassiveFrameState<W> MassiveFrame<W>::state(W omega, Matrix6<W>* magnitude) cons
   return st;
 }
 
+template <class W>
+detail::Matrix12<W> MassiveFrame<W>::x_stiffness(W omega, int* clamped) const {
+  const bool parallel = model_ == Model::parallel;
+  detail::Matrix12<W> k =
+      global_stiffness(x_, omega, clamped, !parallel, layout_.R_x, at_x_, x_placed_);
+  if (parallel)  // the twist left out (§26.11): unit equations at both ends
+    for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
+      k.row(i).setZero();
+      k.col(i).setZero();
+      k(i, i) = 1;
+    }
+  return k;
+}
+
+template <class W>
+template <int N>
+inline auto MassiveFrame<W>::eliminate(const detail::Matrix12<W>& kx, const detail::Matrix12<W>& kz,
+                                       const std::array<int, N>& g, MassiveFrameState<W>* st) const
+    -> Elimination<N> {
+  const bool parallel = model_ == Model::parallel;
+  using Block = Eigen::Matrix<W, N, N>;
+  Elimination<N> e;
+  // the X-beam's top: the junction, or the parallel gyroscope's tip
+  Block S2 = gather<N>(kx, g, 6, 6);
+  if (!parallel) S2 += gather<N>(kz, g, 0, 0);
+  if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
+    e.A1 = gather<N>(kx, g, 0, 0), e.B1 = gather<N>(kx, g, 0, 6);
+    for (int i = 0; i < N; ++i) e.A1(i, i) += layout_.spring(g[i]);
+    for (int i = 0; i < N; ++i) {
+      if (!layout_.held[g[i]]) continue;
+      e.A1.row(i).setZero();
+      e.A1.col(i).setZero();
+      e.A1(i, i) = 1;
+      e.B1.row(i).setZero();
+    }
+    const detail::HermitianLdl<W, N> base(e.A1);
+    e.Y1 = base.solve(e.B1);
+    S2 -= e.B1.transpose() * e.Y1;
+    if (st) {
+      st->interior += base.negatives();
+      st->interior_det *= base.determinant();
+    }
+  }
+  if (parallel) {
+    e.D = (S2 + S2.transpose()) / 2;
+    return e;
+  }
+  const detail::HermitianLdl<W, N> junction((S2 + S2.transpose()) / 2);
+  e.B2 = gather<N>(kz, g, 0, 6);
+  e.Y2 = junction.solve(e.B2);
+  e.D = gather<N>(kz, g, 6, 6) - e.B2.transpose() * e.Y2;
+  if (st) {
+    st->interior += junction.negatives();
+    st->interior_det *= junction.determinant();
+  }
+  return e;
+}
+
 // The condensation of §26.4 on the DOFs g of every node (all six, or one of the two groups
 // that never couple), its inertia and determinant added to st, its result written to D at g;
 // with E, the magnitudes whose rounding reaches that result (§26.6) written to E at g.
@@ -202,62 +281,26 @@ void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matr
                                const std::array<int, N>& g, MassiveFrameState<W>& st, Matrix6<W>& D,
                                Matrix6<W>* E) const {
   using Block = Eigen::Matrix<W, N, N>;
-  const auto gather = [&](const detail::Matrix12<W>& k, int r0, int c0) {
-    Block b;
-    for (int c = 0; c < N; ++c)
-      for (int r = 0; r < N; ++r) b(r, c) = k(r0 + g[r], c0 + g[c]);
-    return b;
-  };
   const bool parallel = model_ == Model::parallel;
-  // the X-beam's top: the junction, or the parallel gyroscope's tip
-  Block S2 = gather(kx, 6, 6);
-  if (!parallel) S2 += gather(kz, 0, 0);
-  Block E2;  // |S2|'s terms
-  if (E)
-    E2 = gather(kx, 6, 6).cwiseAbs() +
-         (parallel ? Block::Zero() : Block(gather(kz, 0, 0).cwiseAbs()));
-  if (!all_base_held_) {  // held DOFs are unit equations, decoupled from the junction
-    Block A1 = gather(kx, 0, 0), B1 = gather(kx, 0, 6);
-    for (int i = 0; i < N; ++i) A1(i, i) += layout_.spring(g[i]);
-    for (int i = 0; i < N; ++i) {
-      if (!layout_.held[g[i]]) continue;
-      A1.row(i).setZero();
-      A1.col(i).setZero();
-      A1(i, i) = 1;
-      B1.row(i).setZero();
-    }
-    const detail::HermitianLdl<W, N> base(A1);
-    const Block Y1 = base.solve(B1);
-    S2 -= B1.transpose() * Y1;
-    if (E) {
-      const Block aY1 = Y1.cwiseAbs();
-      const Block aB1 = B1.cwiseAbs(), aA1 = A1.cwiseAbs();
+  const Elimination<N> e = eliminate<N>(kx, kz, g, &st);
+  Block Eg;
+  if (E) {
+    Block E2 = gather<N>(kx, g, 6, 6).cwiseAbs();  // |S2|'s terms
+    if (!parallel) E2 += gather<N>(kz, g, 0, 0).cwiseAbs();
+    if (!all_base_held_) {
+      const Block aY1 = e.Y1.cwiseAbs(), aB1 = e.B1.cwiseAbs(), aA1 = e.A1.cwiseAbs();
       E2 += aB1.transpose() * aY1 + aY1.transpose() * aA1 * aY1;
     }
-    st.interior += base.negatives();
-    st.interior_det *= base.determinant();
-  }
-  Block Dg, Eg;
-  if (parallel) {
-    Dg = (S2 + S2.transpose()) / 2;
-    if (E) Eg = E2;
-  } else {
-    const detail::HermitianLdl<W, N> junction((S2 + S2.transpose()) / 2);
-    const Block B2 = gather(kz, 0, 6);
-    const Block Y2 = junction.solve(B2);
-    Dg = gather(kz, 6, 6) - B2.transpose() * Y2;
-    if (E) {
-      const Block aY2 = Y2.cwiseAbs();
-      const Block aB2 = B2.cwiseAbs();
-      Eg = gather(kz, 6, 6).cwiseAbs() + aB2.transpose() * aY2 +
-           aY2.transpose() * E2 * aY2;
+    if (parallel) {
+      Eg = E2;
+    } else {
+      const Block aY2 = e.Y2.cwiseAbs(), aB2 = e.B2.cwiseAbs();
+      Eg = gather<N>(kz, g, 6, 6).cwiseAbs() + aB2.transpose() * aY2 + aY2.transpose() * E2 * aY2;
     }
-    st.interior += junction.negatives();
-    st.interior_det *= junction.determinant();
   }
   for (int c = 0; c < N; ++c)
     for (int r = 0; r < N; ++r) {
-      D(g[r], g[c]) = Dg(r, c);
+      D(g[r], g[c]) = e.D(r, c);
       if (E) (*E)(g[r], g[c]) = Eg(r, c);
     }
 }
@@ -265,16 +308,9 @@ void MassiveFrame<W>::condense(const detail::Matrix12<W>& kx, const detail::Matr
 template <class W>
 W MassiveFrame<W>::rounding_along(W omega, const Eigen::Matrix<std::complex<W>, 6, 1>& x) const {
   const bool parallel = model_ == Model::parallel;
-  detail::Matrix12<W> kx =
-      global_stiffness(x_, omega, nullptr, !parallel, layout_.R_x, at_x_, x_placed_);
-  if (parallel)
-    for (int i : {int(dof::theta_x), 6 + dof::theta_x}) {
-      kx.row(i).setZero();
-      kx.col(i).setZero();
-      kx(i, i) = 1;
-    }
+  const detail::Matrix12<W> kx = x_stiffness(omega, nullptr);
   detail::Matrix12<W> kz;
-  if (!parallel) kz = global_stiffness(z_, omega, nullptr, true, layout_.R_z, at_z_, z_placed_);
+  if (!parallel) kz = z_stiffness(omega, nullptr);
   Eigen::Matrix<std::complex<W>, 6, 1> xg = x;  // in global components
   if (!parallel && !straight_) {
     const Eigen::Matrix<std::complex<W>, 3, 3> T = layout_.turned.template cast<std::complex<W>>();
@@ -294,49 +330,25 @@ W MassiveFrame<W>::rounding_group(const detail::Matrix12<W>& kx, const detail::M
                                   const std::array<int, N>& g,
                                   const Eigen::Matrix<std::complex<W>, 6, 1>& x) const {
   using VectorC = Eigen::Matrix<std::complex<W>, N, 1>;
-  using Block = Eigen::Matrix<W, N, N>;
   using Vector = Eigen::Matrix<W, N, 1>;
-  const auto gather = [&](const detail::Matrix12<W>& k, int r0, int c0) {
-    Block b;
-    for (int c = 0; c < N; ++c)
-      for (int r = 0; r < N; ++r) b(r, c) = k(r0 + g[r], c0 + g[c]);
-    return b;
-  };
   const bool parallel = model_ == Model::parallel;
-  Block S2 = gather(kx, 6, 6);
-  if (!parallel) S2 += gather(kz, 0, 0);
-  Block A1, B1, Y1;
-  if (!all_base_held_) {
-    A1 = gather(kx, 0, 0), B1 = gather(kx, 0, 6);
-    for (int i = 0; i < N; ++i) A1(i, i) += layout_.spring(g[i]);
-    for (int i = 0; i < N; ++i) {
-      if (!layout_.held[g[i]]) continue;
-      A1.row(i).setZero();
-      A1.col(i).setZero();
-      A1(i, i) = 1;
-      B1.row(i).setZero();
-    }
-    Y1 = detail::HermitianLdl<W, N>(A1).solve(B1);
-    S2 -= B1.transpose() * Y1;
-  }
+  const Elimination<N> e = eliminate<N>(kx, kz, g, nullptr);
   VectorC xt;
   for (int i = 0; i < N; ++i) xt(i) = x(g[i]);
   const Vector at = xt.cwiseAbs();
   W sum = 0;
   VectorC z = xt;  // the top of the X-beam: the tip itself on the parallel model
   if (!parallel) {
-    const Block B2 = gather(kz, 0, 6);
-    const Block Y2 = detail::HermitianLdl<W, N>((S2 + S2.transpose()) / 2).solve(B2);
-    z = Y2.template cast<std::complex<W>>() * xt;
+    z = e.Y2.template cast<std::complex<W>>() * xt;
     const Vector az = z.cwiseAbs();
-    sum += at.dot(gather(kz, 6, 6).cwiseAbs() * at) + 2 * az.dot(B2.cwiseAbs() * at) +
-           az.dot(gather(kz, 0, 0).cwiseAbs() * az);
+    sum += at.dot(gather<N>(kz, g, 6, 6).cwiseAbs() * at) + 2 * az.dot(e.B2.cwiseAbs() * at) +
+           az.dot(gather<N>(kz, g, 0, 0).cwiseAbs() * az);
   }
   const Vector az = z.cwiseAbs();
-  sum += az.dot(gather(kx, 6, 6).cwiseAbs() * az);
+  sum += az.dot(gather<N>(kx, g, 6, 6).cwiseAbs() * az);
   if (!all_base_held_) {
-    const Vector az1 = (Y1.template cast<std::complex<W>>() * z).cwiseAbs();
-    sum += 2 * az1.dot(B1.cwiseAbs() * az) + az1.dot(A1.cwiseAbs() * az1);
+    const Vector az1 = (e.Y1.template cast<std::complex<W>>() * z).cwiseAbs();
+    sum += 2 * az1.dot(e.B1.cwiseAbs() * az) + az1.dot(e.A1.cwiseAbs() * az1);
   }
   return sum;
 }
@@ -413,6 +425,24 @@ bool add_split_tip_count(const Matrix6<W>& D_tip,
   return true;
 }
 
+// K on model M's tip DOFs, less diag(c), plus iγ at (gyro_a, gyro_b) and −iγ at (gyro_b,
+// gyro_a): with K = D_tip, c = ω²m, γ = ωΩI₁ the pencil P(ω) of §26.5; with K = D_tip′,
+// c = 2ωm, γ = ΩI₁ its ω-derivative.
+template <Model M, class W>
+Eigen::Matrix<std::complex<W>, ModelTraits<M>::dofs, ModelTraits<M>::dofs> tip_pencil(
+    const Matrix6<W>& K, const Eigen::Matrix<W, ModelTraits<M>::dofs, 1>& c, W gamma) {
+  using Tr = ModelTraits<M>;
+  constexpr int N = Tr::dofs;
+  Eigen::Matrix<std::complex<W>, N, N> P;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) P(i, j) = K(Tr::tip_index[i], Tr::tip_index[j]);
+  for (int i = 0; i < N; ++i) P(i, i) -= c(i);
+  const std::complex<W> g(0, gamma);
+  P(Tr::gyro_a, Tr::gyro_b) += g;
+  P(Tr::gyro_b, Tr::gyro_a) -= g;
+  return P;
+}
+
 template <Model M, class W>
 void add_tip_count(const Matrix6<W>& D_tip, const Parameters<W>& p, W omega, W gyricity,
                    FrameCount<W>& r, bool split = false) {
@@ -420,14 +450,9 @@ void add_tip_count(const Matrix6<W>& D_tip, const Parameters<W>& p, W omega, W g
   constexpr int N = Tr::dofs;
   const Eigen::Matrix<W, N, 1> mass = Tr::mass(p);
   if (split && add_split_tip_count<M>(D_tip, mass, omega, omega * gyricity * p.I1, r)) return;
-  Eigen::Matrix<std::complex<W>, N, N> P;
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) P(i, j) = D_tip(Tr::tip_index[i], Tr::tip_index[j]);
-  for (int i = 0; i < N; ++i) P(i, i) -= omega * omega * mass(i);
-  const std::complex<W> g(0, omega * gyricity * p.I1);
-  P(Tr::gyro_a, Tr::gyro_b) += g;
-  P(Tr::gyro_b, Tr::gyro_a) -= g;
-  const HermitianLdl<std::complex<W>, N> tip(P);
+  const Eigen::Matrix<W, N, 1> inertia = (omega * omega) * mass;
+  const HermitianLdl<std::complex<W>, N> tip(
+      tip_pencil<M>(D_tip, inertia, omega * gyricity * p.I1));
   r.count += tip.negatives();
   r.det *= tip.determinant();
 }
@@ -472,22 +497,11 @@ W root_rounding(const MassiveFrame<W>& f, W omega, W gyricity, W enough) {
   const W h = W(1e-6);  // P′ by a forward difference: its error enters the estimate only
   const Matrix6<W> Dh = f.state(omega * (1 + h)).D_tip;
   const W I1 = f.parameters().I1;
-  Eigen::Matrix<C, N, N> P, dP;
-  for (int j = 0; j < N; ++j)
-    for (int i = 0; i < N; ++i) {
-      const int ti = Tr::tip_index[static_cast<std::size_t>(i)];
-      const int tj = Tr::tip_index[static_cast<std::size_t>(j)];
-      P(i, j) = D(ti, tj);
-      dP(i, j) = (Dh(ti, tj) - D(ti, tj)) / (h * omega);
-    }
-  for (int i = 0; i < N; ++i) {
-    P(i, i) -= omega * omega * mass(i);
-    dP(i, i) -= 2 * omega * mass(i);
-  }
-  P(Tr::gyro_a, Tr::gyro_b) += C(0, omega * gyricity * I1);
-  P(Tr::gyro_b, Tr::gyro_a) -= C(0, omega * gyricity * I1);
-  dP(Tr::gyro_a, Tr::gyro_b) += C(0, gyricity * I1);
-  dP(Tr::gyro_b, Tr::gyro_a) -= C(0, gyricity * I1);
+  const Eigen::Matrix<W, N, 1> mass_terms = (omega * omega) * mass,
+                               their_slope = (2 * omega) * mass;
+  const Eigen::Matrix<C, N, N> P = tip_pencil<M>(D, mass_terms, omega * gyricity * I1);
+  const Eigen::Matrix<C, N, N> dP =
+      tip_pencil<M>(Matrix6<W>((Dh - D) / (h * omega)), their_slope, gyricity * I1);
   // the null vector by inverse iteration: P is singular to rounding at the root
   const HermitianLdl<C, N> ldl(P);
   Eigen::Matrix<C, N, 1> x = Eigen::Matrix<C, N, 1>::Ones();

@@ -68,10 +68,6 @@ Matrix3<T> frame_rotation(const Vector3<T>& axis, const Vector3<T>& ref) {
   return R;
 }
 
-/// A local element matrix in global DOFs: Λᵀ k Λ with Λ = diag(R, R, R, R).
-/// Formed as the 16 blocks Rᵀ k_ab R, skipping R's zeros, or as a signed permutation when R
-/// is one (both beams at the junction angle 90°): the count of the beams with mass pays this
-/// at every ω.
 /// True when R is a signed permutation, R(π(i), i) = ±1, with `at` then the placement of
 /// Λᵀ k Λ: local DOF 3a + π(i) goes to 3a + i with R's sign.
 template <class T>
@@ -86,6 +82,10 @@ bool signed_permutation(const Matrix3<T>& R, Placement<T>& at) {
   return true;
 }
 
+/// A local element matrix in global DOFs: Λᵀ k Λ with Λ = diag(R, R, R, R).
+/// Formed as the 16 blocks Rᵀ k_ab R, skipping R's zeros, or as a signed permutation when R
+/// is one (both beams at the junction angle 90°; the frame with mass places its members so
+/// directly, detail::Placement).
 template <class T>
 Matrix12<T> element_to_global(const Matrix12<T>& local, const Matrix3<T>& R) {
   Placement<T> at;

@@ -6,7 +6,8 @@ add_library(perpgyro_cli_core STATIC
   options.cpp
   output.cpp
   render.cpp
-  csv.cpp)
+  csv.cpp
+  shortest.cpp)
 target_include_directories(perpgyro_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(perpgyro_cli_core PUBLIC perpgyro::compiled Boost::program_options)
 

@@ -1,22 +1,35 @@
 #include "csv.hpp"
 
-#include <array>
-#include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <utility>
 
+#include "shortest.hpp"
+
 namespace perpgyro::cli {
 
+namespace {
+
+// the longest text one number takes ("-2.2250738585072014e-308" has 24 characters)
+constexpr std::size_t number_width = 32;
+
+char* put_number(char* p, double x) {
+  if (std::isnan(x)) return std::copy_n("nan", 3, p);  // to_chars: "-nan" with the sign bit set
+  return write_shortest(p, x);
+}
+
+char* put_text(char* p, const char* text) {
+  return std::copy_n(text, std::strlen(text), p);
+}
+
+}  // namespace
+
 void append_number(std::string& out, double x) {
-  if (std::isnan(x)) {  // to_chars writes "-nan" for a NaN with its sign bit set
-    out += "nan";
-    return;
-  }
-  std::array<char, 32> buf;  // the longest shortest form of a double has 24 characters
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
-  out.append(buf.data(), ec == std::errc() ? end : buf.data());
+  char buf[number_width];
+  out.append(buf, put_number(buf, x));
 }
 
 void append_root(std::string& out, const Root<double>& r) {
@@ -103,22 +116,42 @@ void CsvTable::format(std::string& out, double gyricity, const RootsView* views,
       }
     return;
   }
-  out += lead_value_;
-  append_number(out, value(gyricity));
+  // the wide row written straight into `out`, grown once by a bound on its length
+  std::size_t columns = 1 + np * static_cast<std::size_t>(views[0].branches);
+  std::size_t texts = lead_value_.size();
+  for (std::size_t f = 0; f < n; ++f) {
+    columns += static_cast<std::size_t>(views[f].branches);
+    texts += std::strlen(to_string(views[f].status)) + 1;
+  }
+  for (std::size_t l = 0; l < nl * static_cast<std::size_t>(views[0].branches); ++l)
+    texts += std::strlen(text[l]) + 1;
+  const std::size_t start = out.size();
+  out.resize(start + columns * (number_width + 1) + texts + 1);
+  char* const begin = &out[0];
+  char* p = put_text(begin + start, lead_value_.c_str());
+  p = put_number(p, value(gyricity));
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < views[f].branches; ++k) {
-      out += ',';
-      append_omega(out, views[f].roots[k]);
+      *p++ = ',';
+      const Root<double>& r = views[f].roots[k];
+      p = put_number(p, usable(r.status) ? value(r.omega) : std::numeric_limits<double>::quiet_NaN());
     }
-  for (std::size_t f = 0; f < n; ++f) (out += ',') += to_string(views[f].status);
-  for (std::size_t p = 0; p < np; ++p)
+  for (std::size_t f = 0; f < n; ++f) {
+    *p++ = ',';
+    p = put_text(p, to_string(views[f].status));
+  }
+  for (std::size_t q = 0; q < np; ++q)
     for (int k = 0; k < views[0].branches; ++k) {
-      out += ',';
-      append_number(out, sensitivity(p, extra[k * np + p]));
+      *p++ = ',';
+      p = put_number(p, sensitivity(q, extra[k * np + q]));
     }
   for (std::size_t l = 0; l < nl; ++l)
-    for (int k = 0; k < views[0].branches; ++k) (out += ',') += text[k * nl + l];
-  out += '\n';
+    for (int k = 0; k < views[0].branches; ++k) {
+      *p++ = ',';
+      p = put_text(p, text[k * nl + l]);
+    }
+  *p++ = '\n';
+  out.resize(static_cast<std::size_t>(p - begin));
 }
 
 void CsvWriter::flush() {

@@ -1,4 +1,4 @@
-# CLI tests: every one runs the real perpgyro binary.
+# CLI tests: every one runs the real perpgyro binary, but cli_shortest (the CSV number format).
 find_program(BASH bash REQUIRED)
 set(cli $<TARGET_FILE:perpgyro_cli>)
 
@@ -418,3 +418,9 @@ cli_bad(plate_bad_frames "--frames (phases drawn) must be an integer in [1, 48]"
 # map --vary P computes what sweep --P computes, for every parameter of the table.
 add_test(NAME cli.vary_matches_sweep
          COMMAND ${BASH} ${CMAKE_CURRENT_SOURCE_DIR}/vary_matches_sweep.sh ${cli})
+
+# The CSV's numbers: the exact shortest-form route against std::to_chars (docs/output.md §1).
+add_executable(cli_shortest shortest.cpp)
+target_link_libraries(cli_shortest PRIVATE perpgyro_test_main perpgyro_cli_core)
+perpgyro_warnings(cli_shortest)
+catch_discover_tests(cli_shortest TEST_PREFIX "cli_shortest: ")

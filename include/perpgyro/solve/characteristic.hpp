@@ -135,6 +135,47 @@ class CharacteristicFunction {
 
   /// A starting point for the lowest root: f ≈ (1 − s/λ_0) − cΩ² s near s = 0.
   T lowest_guess() const { return 1 / (inv_lambda_[0] + c2_); }
+  /// Estimates of all the roots at once, into x[0 .. degree), for a cold start: root k lies
+  /// between λ_k and μ_{k−1} (0 and λ_0 for the lowest, above λ_{n−1} for the highest). With
+  /// every factor of f but (1 − s/λ_k) and (1 − s/μ_{k−1}) frozen (the gyroscopic term's s for
+  /// the lowest and the highest, which lack the latter), f is linear in s; the factors are
+  /// frozen at the bracket's end, then `passes` − 1 times at the last estimate. The roots'
+  /// products are formed side by side (docs/equations.md §12.5).
+  void guesses(std::array<T, N>& x, int passes) const {
+    const int n = nl_;
+    std::array<T, N> lo{}, hi{};
+    for (int k = 0; k < N; ++k) {
+      if (k >= n) {
+        x[k] = 1, lo[k] = hi[k] = 0;  // unused lanes
+      } else if (k == n - 1) {
+        x[k] = lo[k] = d_.lambda_r[k], hi[k] = std::numeric_limits<T>::infinity();
+      } else if (k == 0) {
+        x[k] = lo[k] = 0, hi[k] = d_.lambda_r[0];
+      } else {
+        lo[k] = std::min(d_.lambda_r[k], d_.mu_r[k - 1]);
+        hi[k] = std::max(d_.lambda_r[k], d_.mu_r[k - 1]);
+        x[k] = lo[k];
+      }
+    }
+    for (int pass = 0; pass < passes; ++pass) {
+      std::array<T, N> A, B;
+      for (int k = 0; k < N; ++k) {
+        A[k] = 1;
+        B[k] = k > 0 && k < n - 1 ? c2_ * x[k] : c2_;
+      }
+      for (int i = 0; i < nl_; ++i)
+        for (int k = 0; k < N; ++k) A[k] *= i == k ? T(1) : 1 - x[k] * inv_lambda_[i];
+      for (int j = 0; j < nm_; ++j)
+        for (int k = 0; k < N; ++k) B[k] *= j == k - 1 ? T(1) : 1 - x[k] * inv_mu_[j];
+      for (int k = 0; k < n; ++k) {
+        // A (1 − s/λ_k) = B (1 − s/μ_{k−1}), or = B s at the ends
+        const T s = k > 0 && k < n - 1
+                        ? (B[k] - A[k]) / (B[k] * inv_mu_[k - 1] - A[k] * inv_lambda_[k])
+                        : A[k] / (A[k] * inv_lambda_[k] + B[k]);
+        if (s > lo[k] && s < hi[k]) x[k] = s;
+      }
+    }
+  }
 
   /// s, or a point a few ulps above it when s is exactly some μ or ν (where A_r is singular):
   /// the point at which `count_below(s)` counts.

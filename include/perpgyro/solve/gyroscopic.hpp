@@ -107,10 +107,28 @@ class GyroscopicSolver {
     return polish(f, x, out);
   }
 
+  // Cold start, all roots at once (docs/equations.md §12.5): each root's estimate with the
+  // other factors of f frozen, then Aberth's steps side by side and the certificate.
+  // Laguerre's iteration, one root after the other, is the fallback. Not inlined: in `solve`
+  // it moved the continuation's loop and slowed swept points by a few per cent.
+  [[gnu::noinline]] bool guessed(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out) const {
+    const int n = f.degree();
+    if (n < 2) return false;
+    std::array<T, N> x;
+    f.guesses(x, 4);
+    for (int k = 0; k < n; ++k)
+      if (!(x[k] > (k ? x[k - 1] : T(0)))) return false;
+    return polish<true>(f, x, out);
+  }
+
   // Halley steps on all roots side by side from the increasing guesses x, then the certificate.
+  // Aberth (the cold start's rough guesses): Newton's step on f deflated by the other
+  // approximations instead, which keeps two from converging to one root; a step past 0 is
+  // halved, and the roots, found in any order, are sorted.
   // Halley's method is cubic: a root whose Newton step falls below `halley_done` is taken to be
   // within the tolerance after that step, which the evaluation at the final point (needed for
   // the certificate anyway) then confirms; this saves one evaluation of f, f′, f″ per point.
+  template <bool Aberth = false>
   bool polish(const CharacteristicFunction<T, N>& f, std::array<T, N>& x,
               Spectrum<T, N>& out) const {
     const int n = f.degree();
@@ -128,8 +146,10 @@ class GyroscopicSolver {
           if (!(std::abs(fin[k].f) <= tol * x[k] * std::abs(fin[k].df))) done[k] = false, ++left;
         if (left == 0) break;
       }
-      if (it > 8 || it > opt_.max_iterations) return false;  // not converging: cold start
+      if (it > (Aberth ? 16 : 8) || it > opt_.max_iterations) return false;  // not converging: cold start
       f.with_curvature(x, v);
+      std::array<T, N> before;  // Aberth: the approximations the steps deflate by
+      if constexpr (Aberth) before = x;
       for (int k = 0; k < n; ++k) {
         if (done[k]) continue;
         its[k] = it;
@@ -139,12 +159,29 @@ class GyroscopicSolver {
           continue;
         }
         const T newton = e.f / e.df, den = 2 * e.df * e.df - e.f * e.d2f;
-        const T step = den > 0 ? 2 * e.f * e.df / den : newton;  // Halley, else Newton
+        T step = den > 0 ? 2 * e.f * e.df / den : newton;  // Halley, else Newton
+        if constexpr (Aberth) {
+          T g = e.df / e.f;
+          for (int j = 0; j < n; ++j)
+            if (j != k) g -= 1 / (before[k] - before[j]);
+          step = 1 / g;
+        }
+        if constexpr (Aberth) {  // a step past 0 is halved: the simultaneous steps recover
+          if (std::isfinite(step) && !(x[k] - step > 0)) step = x[k] / 2;
+        }
         if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
         x[k] -= step;
         // judged by the Newton step: Halley's also vanishes at an extremum of f, not a root
         if (std::abs(newton) <= tol_.halley_done * x[k]) done[k] = true, --left;
       }
+    }
+    if constexpr (Aberth) {  // found in any order: sorted (insertion, n <= N), with their values
+      for (int k = 1; k < n; ++k)
+        for (int j = k; j > 0 && x[j] < x[j - 1]; --j) {
+          std::swap(x[j], x[j - 1]);
+          std::swap(fin[j], fin[j - 1]);
+          std::swap(its[j], its[j - 1]);
+        }
     }
     for (int k = 1; k < n; ++k)
       if (!(x[k] > x[k - 1])) return false;
@@ -493,7 +530,7 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
     // the roots of f (the modes that move with Ω), then the decoupled ones merged in
     Spectrum<T, N> moving;
     const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
-    if (!warm && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
+    if (!warm && !guessed(f, moving) && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
     std::array<Status, N> fixed_status{};
     check_decoupled(f, moving, fixed_status);
     merge(moving, f.degree(), fixed_status, out);

@@ -67,6 +67,17 @@ Member<T> circular_member(T radius, T E, T G, T rho, T length) {
 
 namespace detail {
 
+/// ⌊x⌋ for 0 ≤ x (not NaN), capped at 2^20, for counting. In long double through double: x87's own
+/// conversion to an integer switches the rounding mode twice, which cost the count of the
+/// beams with mass more than its arithmetic. Through double the result may be one too large
+/// (x just below an integer rounds up to it), so callers check it against what it counts.
+template <class T>
+int whole_part(T x) {
+  if (!(x < T(1 << 20))) return 1 << 20;
+  if constexpr (std::is_same_v<T, long double>) return static_cast<int>(static_cast<double>(x));
+  return static_cast<int>(x);  // truncation: x ≥ 0
+}
+
 /// sin x and cos x. In long double, reduced by π/2 in three parts (Cody–Waite) below 2^30:
 /// the library's long double sin and cos reduce every argument above π/4 by the general
 /// multi-word route, which costs the count of the beams with mass about four times the
@@ -81,9 +92,11 @@ void sin_cos(T x, T& s, T& c) {
       constexpr long double P1 = 0x6487ED51p-30L, P2 = 0x85A308D3p-65L,
                             P3 = 0x98cc51701b839a25p-132L;  // π/2 = P1 + P2 + P3
       constexpr long double two_over_pi = 0.636619772367581343075535053490057448L;
-      // round to nearest by a cast (nearbyint is a library call here); a tie may go either way
-      const long double n = static_cast<long double>(
-          static_cast<long long>(x * two_over_pi + (x < 0 ? -0.5L : 0.5L)));
+      // round to nearest by a cast through double (nearbyint is a library call here, x87's
+      // own cast switches the rounding mode twice); any integer next to x 2/π reduces x to
+      // within a hair of [−π/4, π/4], where sin and cos are as accurate
+      const long double n = static_cast<long double>(static_cast<long long>(
+          static_cast<double>(x * two_over_pi + (x < 0 ? -0.5L : 0.5L))));
       const long double r = ((x - n * P1) - n * P2) - n * P3;
       const long double sr = sin(r), cr = cos(r);
       switch (static_cast<long long>(n) & 3) {
@@ -105,12 +118,49 @@ struct BendingCoefficients {
   T a, b, c, d, e, q;
 };
 
+/// The power series of bending_coefficients for λ < 1, in t = λ⁴, as polynomial
+/// coefficients: term j of each series (the loop below) over t^j, formed at compile time.
+template <class T>
+struct BendingSeries {
+  static constexpr int terms = 12;
+  // f, ss, g, sp, cm, sm, delta
+  T c[7][terms] = {};
+  constexpr BendingSeries() {
+    T fact = 1, sj = 1;  // (4j)!, (−4)^j
+    for (int j = 0; j < terms; ++j) {
+      const T f1 = fact * (4 * j + 1), f2 = f1 * (4 * j + 2), f3 = f2 * (4 * j + 3);
+      const T f4 = f3 * (4 * j + 4);
+      c[0][j] = 2 * sj / f1;
+      c[1][j] = 2 * sj / f2;
+      c[2][j] = 4 * sj / f3;
+      c[3][j] = 2 / f1;
+      c[4][j] = 2 / f2;
+      c[5][j] = 2 / f3;
+      c[6][j] = 4 * sj / f4;
+      sj *= -4;
+      fact = f4;
+    }
+  }
+};
+
 /// `delta`, when given, receives sech λ − cos λ for λ ≥ 1 (the sign bending_count reads).
 template <class T>
 BendingCoefficients<T> bending_coefficients(T lambda, T* delta_out = nullptr) {
   using std::cos;
   using std::exp;
   using std::sin;
+  if constexpr (std::is_floating_point_v<T>) {
+    if (lambda < 1) {  // the series below, by Horner's rule on coefficients formed once
+      static constexpr BendingSeries<T> series{};
+      const T t = lambda * lambda * lambda * lambda;
+      T v[7];
+      for (int i = 0; i < 7; ++i) v[i] = series.c[i][BendingSeries<T>::terms - 1];
+      for (int j = BendingSeries<T>::terms - 2; j >= 0; --j)
+        for (int i = 0; i < 7; ++i) v[i] = v[i] * t + series.c[i][j];
+      const T delta = v[6];
+      return {v[0] / delta, v[1] / delta, v[3] / delta, v[4] / delta, v[2] / delta, v[5] / delta};
+    }
+  }
   if (lambda < 1) {
     // Power series reduced by their leading powers: no 0/0 and no cancellation for small λ.
     const T t = lambda * lambda * lambda * lambda;
@@ -171,11 +221,11 @@ T bending_lambda(const Member<T>& m, T omega) {
 /// n with nπ < x: a rod's clamped–clamped frequencies below x = ωℓ/c (§26.3).
 template <class T>
 int rod_count(T x) {
-  using std::floor;
   if (!(x > 0)) return 0;  // a massless member has no interior frequency
   const T pi = T(3.14159265358979323846264338327950288L);
-  const T q = floor(x / pi);
-  return static_cast<int>(std::min(q, T(1 << 20))) - (q * pi >= x ? 1 : 0);
+  int q = whole_part(x / pi);
+  if (q < (1 << 20) && T(q) * pi >= x) --q;  // x/π rounded up to q, or exactly q
+  return q;
 }
 
 /// Both bending planes' clamped–clamped frequencies below λ, given δ = sech λ − cos λ (§26.3):
@@ -183,11 +233,11 @@ int rod_count(T x) {
 /// λ_q once that sign has flipped.
 template <class T>
 int bending_count(T lambda, T delta) {
-  using std::floor;
   const T pi = T(3.14159265358979323846264338327950288L);
-  const T q = floor(lambda / pi);
-  if (!(q >= 1)) return 0;
-  const int qi = static_cast<int>(std::min(q, T(1 << 20)));
+  if (!(lambda >= 0)) return 0;
+  int qi = whole_part(lambda / pi);
+  if (qi < (1 << 20) && T(qi) * pi > lambda) --qi;  // λ/π rounded up to qi
+  if (qi < 1) return 0;
   const int passed = (qi % 2 == 0 ? -delta : delta) < 0 ? 1 : 0;
   return 2 * (qi - 1 + passed);
 }

@@ -80,6 +80,78 @@ TEST_CASE("generic solver matches a direct Hermitian eigensolve", "[gyroscopic]"
   check_random_systems<6>(4);
 }
 
+namespace perpgyro {
+// Each cold-start route on its own: 0 all roots at once (Aberth), 1 Laguerre one root after
+// the other, 2 bisection on the count. False when the route gives up (bisection never does).
+template <class T, int N>
+struct ColdRoutes<GyroscopicSolver<T, N>> {
+  static bool run(const GyroscopicSolver<T, N>& s, T Omega, int route, Spectrum<T, N>& out) {
+    const CharacteristicFunction<T, N> f(s.d_, Omega, s.inv_);
+    if (route == 0) return s.guessed(f, out);
+    if (route == 1) return s.laguerre(f, out);
+    s.bisection(f, out, Omega);
+    return true;
+  }
+};
+}  // namespace perpgyro
+
+namespace {
+
+template <int N>
+void check_cold_routes(unsigned seed, std::array<int, 3>& accepted, int& points) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> u(0.2, 5);
+  for (int n = 0; n < 30; ++n) {
+    Eigen::Matrix<double, N, N> X;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) X(i, j) = n01(g);
+    const Eigen::Matrix<double, N, N> K =
+        X * X.transpose() + 0.1 * Eigen::Matrix<double, N, N>::Identity();
+    Eigen::Matrix<double, N, 1> m;
+    for (int i = 0; i < N; ++i) m(i) = u(g);
+    const int a = n % N, b = (a + 1 + n % (N - 1)) % N;
+    m(b) = m(a);
+    const double I1 = m(a) * u(g) / 2;
+    const GyroscopicSolver<double, N> solver(
+        gyroscopic_spectral_data<double, N, long double>(
+            K.template cast<long double>().inverse(), m.template cast<long double>(), a, b, I1),
+        SolverOptions{});
+    for (double Omega : {0.03, 0.3, 3.0, 30.0, 300.0}) {
+      const auto w = direct(K, m, a, b, I1, Omega);
+      ++points;
+      for (int route = 0; route < 3; ++route) {
+        Spectrum<double, N> s;
+        if (!ColdRoutes<GyroscopicSolver<double, N>>::run(solver, Omega, route, s)) continue;
+        ++accepted[static_cast<std::size_t>(route)];
+        INFO("N = " << N << " sample " << n << " Omega " << Omega << " route " << route);
+        for (int k = 0; k < N; ++k) {
+          REQUIRE(usable(s.roots[k].status));
+          REQUIRE(s.roots[k].omega == Approx(w[k]).epsilon(1e-13 * w[N - 1] / w[k] + 1e-12));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("each cold-start route alone matches a direct Hermitian eigensolve", "[gyroscopic]") {
+  // solve() takes the first route that the count accepts, so the fallbacks are rarely reached
+  // through it: each is run here on its own (docs/equations.md §12.5).
+  std::array<int, 3> accepted{};
+  int points = 0;
+  check_cold_routes<3>(11, accepted, points);
+  check_cold_routes<4>(12, accepted, points);
+  check_cold_routes<5>(13, accepted, points);
+  check_cold_routes<6>(14, accepted, points);
+  WARN("of " << points << " points, all at once accepted " << accepted[0] << ", Laguerre "
+             << accepted[1] << ", bisection " << accepted[2]);
+  CHECK(accepted[2] == points);
+  CHECK(accepted[0] * 10 >= points * 9);  // the first route serves nearly every point
+  CHECK(accepted[1] * 10 >= points * 9);
+}
+
 TEST_CASE("repeated frequencies of a symmetric system", "[gyroscopic]") {
   // Two identical uncoupled 2-DOF oscillators (DOFs 0, 2 and 1, 3), spinner pair (2, 3): at
   // Ω = 0 every frequency is double; any Ω splits the pairs.

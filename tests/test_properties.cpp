@@ -392,8 +392,8 @@ void check_point(const Solver<double>& solver, const Matrix6<double>& K, const P
 }
 
 // A sweep continues each point from the previous ones (Halley steps from extrapolated roots);
-// a single solve starts cold (Laguerre, or bisection): two routes to the same roots. Both must
-// flag the same points or agree to what their statuses promise.
+// a single solve starts cold (all roots at once, else Laguerre, else bisection): two routes to
+// the same roots. Both must flag the same points or agree to what their statuses promise.
 void check_continued(const Solver<double>& solver, double omax, const P& p,
                      const std::string& where, Tally& t) {
   const Grid<double> grid{0, omax, omax / 63};

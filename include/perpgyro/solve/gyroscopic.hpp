@@ -33,6 +33,11 @@ struct Continuation {
   std::array<std::array<T, N>, depth> s{};
 };
 
+/// The cold start's routes one at a time, whichever `solve` would take: defined by the tests,
+/// so that each fallback is checked on its own.
+template <class Solver>
+struct ColdRoutes;
+
 /// Eigenfrequencies of an N-DOF gyroscopic system at any gyricity, from its spectral data.
 /// `solve` is const, allocation-free and safe to call from many threads.
 template <class T, int N>
@@ -64,6 +69,9 @@ class GyroscopicSolver {
   }
 
  private:
+  template <class Solver>
+  friend struct ColdRoutes;
+
   // Defined out of the class, so that `extern template` (PERPGYRO_EXTERN_TEMPLATES) keeps
   // the solver's instantiation out of every translation unit that only calls it.
   Spectrum<T, N> solve(T gyricity, Continuation<T, N>* c) const noexcept;

@@ -119,11 +119,12 @@ class GyroscopicSolver {
   // other factors of f frozen, then Aberth's steps side by side and the certificate.
   // Laguerre's iteration, one root after the other, is the fallback. Not inlined: in `solve`
   // it moved the continuation's loop and slowed swept points by a few per cent.
-  [[gnu::noinline]] bool guessed(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out) const {
+  [[gnu::noinline]] bool guessed(const CharacteristicFunction<T, N>& f,
+                                 Spectrum<T, N>& out) const {
     const int n = f.degree();
     if (n < 2) return false;
     std::array<T, N> x;
-    f.guesses(x, 4);
+    f.guesses(x, Tolerances<T>::guess_passes);
     for (int k = 0; k < n; ++k)
       if (!(x[k] > (k ? x[k - 1] : T(0)))) return false;
     return polish<true>(f, x, out);
@@ -154,7 +155,8 @@ class GyroscopicSolver {
           if (!(std::abs(fin[k].f) <= tol * x[k] * std::abs(fin[k].df))) done[k] = false, ++left;
         if (left == 0) break;
       }
-      if (it > (Aberth ? 16 : 8) || it > opt_.max_iterations) return false;  // not converging: cold start
+      const int most = Aberth ? Tolerances<T>::max_aberth_steps : 8;
+      if (it > most || it > opt_.max_iterations) return false;  // not converging: cold start
       f.with_curvature(x, v);
       std::array<T, N> before;  // Aberth: the approximations the steps deflate by
       if constexpr (Aberth) before = x;
@@ -173,8 +175,7 @@ class GyroscopicSolver {
           for (int j = 0; j < n; ++j)
             if (j != k) g -= 1 / (before[k] - before[j]);
           step = 1 / g;
-        }
-        if constexpr (Aberth) {  // a step past 0 is halved: the simultaneous steps recover
+          // a step past 0 is halved: the simultaneous steps recover
           if (std::isfinite(step) && !(x[k] - step > 0)) step = x[k] / 2;
         }
         if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
@@ -538,7 +539,8 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
     // the roots of f (the modes that move with Ω), then the decoupled ones merged in
     Spectrum<T, N> moving;
     const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
-    if (!warm && !guessed(f, moving) && !laguerre(f, moving)) bisection(f, moving, std::abs(gyricity));
+    if (!warm && !guessed(f, moving) && !laguerre(f, moving))
+      bisection(f, moving, std::abs(gyricity));
     std::array<Status, N> fixed_status{};
     check_decoupled(f, moving, fixed_status);
     merge(moving, f.degree(), fixed_status, out);

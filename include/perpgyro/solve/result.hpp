@@ -50,6 +50,10 @@ struct Tolerances {
   static constexpr int max_doublings = 4096;
   /// Depth of the bisection tree that isolates the roots.
   static constexpr int max_bisection_depth = 400;
+  /// The cold start's estimates of all roots (docs/equations.md §12.5): each solved this many
+  /// times with the other factors of f frozen, then at most this many Aberth steps.
+  static constexpr int guess_passes = 4;
+  static constexpr int max_aberth_steps = 16;
 
   explicit Tolerances(const SolverOptions& o)
       : request(T(o.rel_tol)),

@@ -35,8 +35,8 @@ namespace detail {
 /// bisects unless the last four halved the bracket. Stops at b − a ≤ tol·b, adjacent numbers
 /// or max_iterations; returns the steps taken. `eval(ω)` returns a FrameCount; `seen(ω, count)`
 /// is told every count taken. With `settled`, it also stops once two successive interpolated
-/// points lie within tol/8 of each other, the last of them in *settled (else left alone): an
-/// estimate, not a certified bracket (§26.6).
+/// points lie within tol/8 of each other, the last of them (not evaluated) in *settled (else
+/// left alone): an estimate, not a certified bracket (§26.6).
 template <class W, class Eval, class Seen>
 int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W& b, W fa, W fb,
                            W tol, int max_iterations, W* settled = nullptr) {
@@ -59,15 +59,15 @@ int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W
       if (s > a && s < b) x = s, interpolated = true;
     }
     if (!(x > a && x < b)) break;  // adjacent numbers
-    const auto e = eval(x);
-    seen(x, e.count);
-    if (settled && interpolated) {
+    if (settled && interpolated) {  // settled: the estimate needs no evaluation at x
       if (previous > 0 && abs(x - previous) <= tol * x / 8) {
         *settled = x;
-        return it + 1;
+        return it;
       }
       previous = x;
     }
+    const auto e = eval(x);
+    seen(x, e.count);
     if (e.count >= want + 1) {
       b = x, fb = e.det;
       if (side == 1) fa /= 2;

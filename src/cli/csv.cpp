@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <utility>
 
 #include "shortest.hpp"
@@ -32,10 +31,6 @@ void append_number(std::string& out, double x) {
   out.append(buf, put_number(buf, x));
 }
 
-void append_root(std::string& out, const Root<double>& r) {
-  append_number(out, usable(r.status) ? r.omega : std::numeric_limits<double>::quiet_NaN());
-}
-
 std::string shortest(double x) {
   std::string s;
   append_number(s, x);
@@ -57,10 +52,6 @@ CsvTable::CsvTable(Format format, std::vector<Family> families,
       labels_(std::move(labels)),
       lead_(std::move(lead)),
       named_(families_.size() > 1) {}
-
-void CsvTable::append_omega(std::string& out, const Root<double>& r) const {
-  append_number(out, usable(r.status) ? value(r.omega) : std::numeric_limits<double>::quiet_NaN());
-}
 
 std::string CsvTable::header() const {
   const std::string unit = units_suffix(units_);
@@ -105,7 +96,7 @@ void CsvTable::format(std::string& out, double gyricity, const RootsView* views,
         out += ',';
         out += std::to_string(k + 1);
         out += ',';
-        append_omega(out, views[f].roots[k]);
+        append_number(out, omega_value(views[f].roots[k]));
         (out += ',') += to_string(views[f].roots[k].status);
         for (std::size_t p = 0; p < np; ++p) {
           out += ',';
@@ -133,8 +124,7 @@ void CsvTable::format(std::string& out, double gyricity, const RootsView* views,
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < views[f].branches; ++k) {
       *p++ = ',';
-      const Root<double>& r = views[f].roots[k];
-      p = put_number(p, usable(r.status) ? value(r.omega) : std::numeric_limits<double>::quiet_NaN());
+      p = put_number(p, omega_value(views[f].roots[k]));
     }
   for (std::size_t f = 0; f < n; ++f) {
     *p++ = ',';

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <perpgyro/solve/sweep.hpp>
 #include <string>
 #include <vector>
@@ -14,9 +15,6 @@ namespace perpgyro::cli {
 
 /// Appends the shortest decimal text that reads back to exactly `x` ("nan" for any NaN).
 void append_number(std::string& out, double x);
-/// Appends a root's ω, or "nan" when its status is not usable (failed, not_converged): the
-/// value a failed solve leaves is no eigenfrequency.
-void append_root(std::string& out, const Root<double>& r);
 std::string shortest(double x);
 /// `x` to six significant digits ("%.6g"): a label on a plot, not a value to read back.
 std::string six_digits(double x);
@@ -60,7 +58,11 @@ class CsvTable {
   std::string lead_value_;  // the lead column's value and its comma, or nothing
   Units units_ = Units::rad_s;
   double value(double rad_per_s) const { return in_units(rad_per_s, units_); }
-  void append_omega(std::string& out, const Root<double>& r) const;
+  // A root's ω in the unit, or NaN ("nan") when its status is not usable (failed,
+  // not_converged): the value a failed solve leaves is no eigenfrequency.
+  double omega_value(const Root<double>& r) const {
+    return usable(r.status) ? value(r.omega) : std::numeric_limits<double>::quiet_NaN();
+  }
   // dω/dp in the unit; the slope dω/dΩ (sensitivity "Omega") has none
   double sensitivity(std::size_t p, double x) const {
     return sensitivities_[p] == "Omega" ? x : value(x);

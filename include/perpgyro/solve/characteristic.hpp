@@ -112,27 +112,6 @@ class CharacteristicFunction {
     for (std::size_t k = 0; k < M; ++k) out[k] = count_from(n_mu[k], n_nu[k], p[k] - c2_ * q[k]);
   }
 
-  /// A starting point for root k (0 < k < N − 1), which lies between λ_k and μ_{k−1}: with every
-  /// factor but (1 − s/λ_k) and (1 − s/μ_{k−1}) frozen, f is linear in s; freezing them at the
-  /// bracket's end and then at that first estimate gives a close second estimate.
-  T middle_guess(int k) const {
-    const T a = std::min(d_.lambda_r[k], d_.mu_r[k - 1]);
-    const T b = std::max(d_.lambda_r[k], d_.mu_r[k - 1]);
-    T x = a;
-    for (int pass = 0; pass < 2; ++pass) {
-      T A = 1, B = c2_ * x;
-      for (int i = 0; i < nl_; ++i)
-        if (i != k) A *= 1 - x * inv_lambda_[i];
-      for (int j = 0; j < nm_; ++j)
-        if (j != k - 1) B *= 1 - x * inv_mu_[j];
-      // A (1 − s/λ_k) = B (1 − s/μ_{k−1})
-      const T s = (B - A) / (B * inv_mu_[k - 1] - A * inv_lambda_[k]);
-      if (!(s > a && s < b)) break;
-      x = s;
-    }
-    return x;
-  }
-
   /// A starting point for the lowest root: f ≈ (1 − s/λ_0) − cΩ² s near s = 0.
   T lowest_guess() const { return 1 / (inv_lambda_[0] + c2_); }
   /// Estimates of all the roots at once, into x[0 .. degree), for a cold start: root k lies

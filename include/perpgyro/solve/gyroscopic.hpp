@@ -168,8 +168,8 @@ class GyroscopicSolver {
           done[k] = true, --left;
           continue;
         }
-        const T newton = e.f / e.df, den = 2 * e.df * e.df - e.f * e.d2f;
-        T step = den > 0 ? 2 * e.f * e.df / den : newton;  // Halley, else Newton
+        const T newton = e.f / e.df;
+        T step;
         if constexpr (Aberth) {
           T g = e.df / e.f;
           for (int j = 0; j < n; ++j)
@@ -177,6 +177,9 @@ class GyroscopicSolver {
           step = 1 / g;
           // a step past 0 is halved: the simultaneous steps recover
           if (std::isfinite(step) && !(x[k] - step > 0)) step = x[k] / 2;
+        } else {
+          const T den = 2 * e.df * e.df - e.f * e.d2f;
+          step = den > 0 ? 2 * e.f * e.df / den : newton;  // Halley, else Newton
         }
         if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
         x[k] -= step;
@@ -346,6 +349,8 @@ class GyroscopicSolver {
     std::array<T, branches> s{};
     std::array<int, branches> its{};
     std::array<Status, branches> st{};
+    std::array<T, N> guess;  // the middle roots' estimates of §12.5, two passes
+    f.guesses(guess, 2);
     for (int k = 0; k < n; ++k) {
       // Start left of root k: root k moves from λ_k (Ω = 0) towards μ_{k−1} (Ω → ∞), so it is
       // not below min(λ_k, μ_{k−1}) (a heuristic; the certificate below does not rely on it).
@@ -353,7 +358,7 @@ class GyroscopicSolver {
       T x = f.lowest_guess();
       if (k > 0) {
         x = s[k - 1] * (1 + T(1e-3));
-        if (k < n - 1) x = std::max(x, f.middle_guess(k));
+        if (k < n - 1) x = std::max(x, guess[k]);
         else x = std::max(x, d_.lambda_r[k]);
       }
       const T degree = T(n - k);

@@ -119,11 +119,11 @@ struct BendingCoefficients {
 };
 
 /// The power series of bending_coefficients for λ < 1, in t = λ⁴, as polynomial
-/// coefficients: term j of each series (the loop below) over t^j, formed at compile time.
+/// coefficients (f, ss, g, sp, cm, sm and δ, each reduced by its leading power): term j over
+/// t^j.
 template <class T>
 struct BendingSeries {
   static constexpr int terms = 12;
-  // f, ss, g, sp, cm, sm, delta
   T c[7][terms] = {};
   constexpr BendingSeries() {
     T fact = 1, sj = 1;  // (4j)!, (−4)^j
@@ -136,12 +136,25 @@ struct BendingSeries {
       c[3][j] = 2 / f1;
       c[4][j] = 2 / f2;
       c[5][j] = 2 / f3;
-      c[6][j] = 4 * sj / f4;
+      c[6][j] = 4 * sj / f4;  // −(−4)^{j+1} / (4j+4)!
       sj *= -4;
       fact = f4;
     }
   }
 };
+
+/// The series' coefficients, formed once per type: at compile time for the built-in floating
+/// types, at first use for the multiprecision and dual ones.
+template <class T>
+const BendingSeries<T>& bending_series() {
+  if constexpr (std::is_floating_point_v<T>) {
+    static constexpr BendingSeries<T> series{};
+    return series;
+  } else {
+    static const BendingSeries<T> series{};
+    return series;
+  }
+}
 
 /// `delta`, when given, receives sech λ − cos λ for λ ≥ 1 (the sign bending_count reads).
 template <class T>
@@ -149,39 +162,17 @@ BendingCoefficients<T> bending_coefficients(T lambda, T* delta_out = nullptr) {
   using std::cos;
   using std::exp;
   using std::sin;
-  if constexpr (std::is_floating_point_v<T>) {
-    if (lambda < 1) {  // the series below, by Horner's rule on coefficients formed once
-      static constexpr BendingSeries<T> series{};
-      const T t = lambda * lambda * lambda * lambda;
-      T v[7];
-      for (int i = 0; i < 7; ++i) v[i] = series.c[i][BendingSeries<T>::terms - 1];
-      for (int j = BendingSeries<T>::terms - 2; j >= 0; --j)
-        for (int i = 0; i < 7; ++i) v[i] = v[i] * t + series.c[i][j];
-      const T delta = v[6];
-      return {v[0] / delta, v[1] / delta, v[3] / delta, v[4] / delta, v[2] / delta, v[5] / delta};
-    }
-  }
   if (lambda < 1) {
-    // Power series reduced by their leading powers: no 0/0 and no cancellation for small λ.
+    // Power series reduced by their leading powers: no 0/0 and no cancellation for small λ;
+    // by Horner's rule, with no division but the last ones.
+    const BendingSeries<T>& series = bending_series<T>();
     const T t = lambda * lambda * lambda * lambda;
-    T delta = 0, f = 0, ss = 0, g = 0, sp = 0, cm = 0, sm = 0;
-    T tj = 1, sj = 1;  // t^j and (−4)^j
-    T fact = 1;        // (4j)!
-    for (int j = 0; j < 12; ++j) {
-      const T f1 = fact * (4 * j + 1), f2 = f1 * (4 * j + 2), f3 = f2 * (4 * j + 3);
-      const T f4 = f3 * (4 * j + 4);
-      f += 2 * sj * tj / f1;
-      ss += 2 * sj * tj / f2;
-      g += 4 * sj * tj / f3;
-      sp += 2 * tj / f1;
-      cm += 2 * tj / f2;
-      sm += 2 * tj / f3;
-      delta += 4 * sj * tj / f4;  // −(−4)^{j+1} t^j / (4j+4)!
-      tj *= t;
-      sj *= -4;
-      fact = f4;
-    }
-    return {f / delta, ss / delta, sp / delta, cm / delta, g / delta, sm / delta};
+    T v[7];
+    for (int i = 0; i < 7; ++i) v[i] = series.c[i][BendingSeries<T>::terms - 1];
+    for (int j = BendingSeries<T>::terms - 2; j >= 0; --j)
+      for (int i = 0; i < 7; ++i) v[i] = v[i] * t + series.c[i][j];
+    const T delta = v[6];
+    return {v[0] / delta, v[1] / delta, v[3] / delta, v[4] / delta, v[2] / delta, v[5] / delta};
   }
   // Everything divided by cosh λ, formed from e^{−λ}: no overflow at large λ.
   const T e = exp(-lambda), e2 = e * e;

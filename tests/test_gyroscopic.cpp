@@ -40,29 +40,57 @@ std::vector<double> direct(const Eigen::MatrixXd& K, const Eigen::VectorXd& m, i
   return w;
 }
 
+// Random systems from one seed: sample n has K = XXᵀ + 0.1 I, masses in [0.2, 5] and a
+// symmetric spinner (equal transverse inertias) at DOFs a, b.
 template <int N>
-void check_random_systems(unsigned seed) {
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> n01;
-  std::uniform_real_distribution<double> u(0.2, 5);
-  for (int n = 0; n < 30; ++n) {
-    Eigen::Matrix<double, N, N> X;
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) X(i, j) = n01(g);
-    const Eigen::Matrix<double, N, N> K =
-        X * X.transpose() + 0.1 * Eigen::Matrix<double, N, N>::Identity();
-    Eigen::Matrix<double, N, 1> m;
-    for (int i = 0; i < N; ++i) m(i) = u(g);
-    const int a = n % N, b = (n + 1 + n % (N - 1)) % N == a ? (a + 1) % N : (n + 1 + n % (N - 1)) % N;
-    m(b) = m(a);  // a symmetric spinner: equal transverse inertias
-    const double I1 = m(a) * u(g) / 2;
-    const GyroscopicSolver<double, N> solver(
+struct RandomSystem {
+  Eigen::Matrix<double, N, N> K;
+  Eigen::Matrix<double, N, 1> m;
+  int a = 0, b = 0;
+  double I1 = 0;
+  GyroscopicSolver<double, N> solver() const {
+    return GyroscopicSolver<double, N>(
         gyroscopic_spectral_data<double, N, long double>(
             K.template cast<long double>().inverse(), m.template cast<long double>(), a, b, I1),
         SolverOptions{});
+  }
+  std::vector<double> direct(double Omega) const { return ::direct(K, m, a, b, I1, Omega); }
+};
+
+template <int N>
+class RandomSystems {
+ public:
+  explicit RandomSystems(unsigned seed) : g_(seed) {}
+  RandomSystem<N> next(int n) {
+    RandomSystem<N> s;
+    Eigen::Matrix<double, N, N> X;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) X(i, j) = n01_(g_);
+    s.K = X * X.transpose() + 0.1 * Eigen::Matrix<double, N, N>::Identity();
+    for (int i = 0; i < N; ++i) s.m(i) = u_(g_);
+    s.a = n % N;
+    const int b = (n + 1 + n % (N - 1)) % N;
+    s.b = b == s.a ? (s.a + 1) % N : b;
+    s.m(s.b) = s.m(s.a);
+    s.I1 = s.m(s.a) * u_(g_) / 2;
+    return s;
+  }
+
+ private:
+  std::mt19937_64 g_;
+  std::normal_distribution<double> n01_;
+  std::uniform_real_distribution<double> u_{0.2, 5};
+};
+
+template <int N>
+void check_random_systems(unsigned seed) {
+  RandomSystems<N> systems(seed);
+  for (int n = 0; n < 30; ++n) {
+    const RandomSystem<N> sys = systems.next(n);
+    const GyroscopicSolver<double, N> solver = sys.solver();
     for (double Omega : {0.0, 0.3, 3.0, 30.0, 300.0}) {
       const auto s = solver.solve(Omega);
-      const auto w = direct(K, m, a, b, I1, Omega);
+      const auto w = sys.direct(Omega);
       INFO("N = " << N << " sample " << n << " Omega " << Omega);
       REQUIRE(usable(s.status));
       for (int k = 0; k < N; ++k)
@@ -99,26 +127,12 @@ namespace {
 
 template <int N>
 void check_cold_routes(unsigned seed, std::array<int, 3>& accepted, int& points) {
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> n01;
-  std::uniform_real_distribution<double> u(0.2, 5);
+  RandomSystems<N> systems(seed);
   for (int n = 0; n < 30; ++n) {
-    Eigen::Matrix<double, N, N> X;
-    for (int i = 0; i < N; ++i)
-      for (int j = 0; j < N; ++j) X(i, j) = n01(g);
-    const Eigen::Matrix<double, N, N> K =
-        X * X.transpose() + 0.1 * Eigen::Matrix<double, N, N>::Identity();
-    Eigen::Matrix<double, N, 1> m;
-    for (int i = 0; i < N; ++i) m(i) = u(g);
-    const int a = n % N, b = (a + 1 + n % (N - 1)) % N;
-    m(b) = m(a);
-    const double I1 = m(a) * u(g) / 2;
-    const GyroscopicSolver<double, N> solver(
-        gyroscopic_spectral_data<double, N, long double>(
-            K.template cast<long double>().inverse(), m.template cast<long double>(), a, b, I1),
-        SolverOptions{});
+    const RandomSystem<N> sys = systems.next(n);
+    const GyroscopicSolver<double, N> solver = sys.solver();
     for (double Omega : {0.03, 0.3, 3.0, 30.0, 300.0}) {
-      const auto w = direct(K, m, a, b, I1, Omega);
+      const auto w = sys.direct(Omega);
       ++points;
       for (int route = 0; route < 3; ++route) {
         Spectrum<double, N> s;

@@ -101,6 +101,46 @@ void check_random_systems(unsigned seed) {
 
 }  // namespace
 
+// The count at many points at once (merged with the ascending poles when the points ascend,
+// point by point otherwise) against the count at one point at a time, points on poles included.
+template <int N>
+void check_counts_side_by_side(unsigned seed) {
+  RandomSystems<N> systems(seed);
+  std::mt19937_64 g(seed + 100);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n = 0; n < 30; ++n) {
+    const RandomSystem<N> sys = systems.next(n);
+    const GyroscopicSolver<double, N> solver = sys.solver();
+    const SpectralData<double, N>& d = solver.spectral();
+    REQUIRE(d.decoupled == 0);  // random systems: every mode reached
+    for (double Omega : {0.3, 3.0, 30.0}) {
+      const CharacteristicFunction<double, N> f(d, Omega);
+      const double top = 2 * d.lambda[N - 1];
+      std::array<double, 9> s;
+      for (double& x : s) x = top * u(g);
+      s[0] = d.mu_r[n % (N - 2)];  // exactly on a pole
+      s[1] = d.nu_r[n % (N - 1)];
+      for (int order = 0; order < 2; ++order) {
+        if (order == 0) std::sort(s.begin(), s.end());
+        else std::shuffle(s.begin(), s.end(), g);
+        std::array<int, 9> together;
+        f.count_moving(s, together);
+        for (std::size_t k = 0; k < s.size(); ++k) {
+          INFO("N = " << N << " sample " << n << " Omega " << Omega << " s " << s[k]);
+          REQUIRE(together[k] == f.count_moving(s[k]));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("counts at many points at once agree with one point at a time", "[gyroscopic]") {
+  check_counts_side_by_side<3>(11);
+  check_counts_side_by_side<4>(12);
+  check_counts_side_by_side<5>(13);
+  check_counts_side_by_side<6>(14);
+}
+
 TEST_CASE("generic solver matches a direct Hermitian eigensolve", "[gyroscopic]") {
   check_random_systems<3>(1);
   check_random_systems<4>(2);

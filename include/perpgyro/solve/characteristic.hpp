@@ -21,7 +21,10 @@ class CharacteristicFunction {
     explicit Inverses(const SpectralData<T, N>& d) {
       for (int i = 0; i < N - d.decoupled; ++i) lambda[i] = 1 / d.lambda_r[i];
       for (int j = 0; j < N - 2 - d.decoupled; ++j) mu[j] = 1 / d.mu_r[j];
+      for (int j = 1; j < N - 2 - d.decoupled; ++j) poles_ascending &= d.mu_r[j - 1] <= d.mu_r[j];
+      for (int j = 1; j < N - 1 - d.decoupled; ++j) poles_ascending &= d.nu_r[j - 1] <= d.nu_r[j];
     }
+    bool poles_ascending = true;  ///< μ and ν in order (count_moving merges them with points)
   };
 
   CharacteristicFunction(const SpectralData<T, N>& d, T gyricity)
@@ -34,7 +37,8 @@ class CharacteristicFunction {
   /// The same with the inverses of `d` computed beforehand.
   CharacteristicFunction(const SpectralData<T, N>& d, T gyricity, const Inverses& inv)
       : d_(d), c2_(d.c * gyricity * gyricity), nl_(N - d.decoupled), nm_(N - 2 - d.decoupled),
-        nn_(N - 1 - d.decoupled), inv_lambda_(inv.lambda), inv_mu_(inv.mu) {}
+        nn_(N - 1 - d.decoupled), inv_lambda_(inv.lambda), inv_mu_(inv.mu),
+        poles_ascending_(inv.poles_ascending) {}
 
   /// Degree of f in s: the branches that move with Ω.
   int degree() const { return nl_; }
@@ -106,7 +110,22 @@ class CharacteristicFunction {
   void count_moving(std::array<T, M> s, std::array<int, M>& out) const {
     std::array<int, M> n_mu, n_nu;
     std::array<T, M> p, q, unused;
-    for (std::size_t k = 0; k < M; ++k) poles_below(s[k], n_mu[k], n_nu[k]);
+    bool ascending = true;
+    for (std::size_t k = 1; k < M; ++k) ascending &= s[k - 1] <= s[k];
+    if (ascending && poles_ascending_) {
+      // one merge of the ascending points with the ascending poles; a point on a pole (rare)
+      // is moved off it and counted again by poles_below
+      int jm = 0, jn = 0;
+      for (std::size_t k = 0; k < M; ++k) {
+        while (jm < nm_ && d_.mu_r[jm] < s[k]) ++jm;
+        while (jn < nn_ && d_.nu_r[jn] < s[k]) ++jn;
+        n_mu[k] = jm, n_nu[k] = jn;
+        if ((jm < nm_ && d_.mu_r[jm] == s[k]) || (jn < nn_ && d_.nu_r[jn] == s[k]))
+          poles_below(s[k], n_mu[k], n_nu[k]);
+      }
+    } else {
+      for (std::size_t k = 0; k < M; ++k) poles_below(s[k], n_mu[k], n_nu[k]);
+    }
     chain<0>(inv_lambda_, nl_, s, false, p, unused, unused);
     chain<0>(inv_mu_, nm_, s, true, q, unused, unused);
     for (std::size_t k = 0; k < M; ++k) out[k] = count_from(n_mu[k], n_nu[k], p[k] - c2_ * q[k]);
@@ -273,6 +292,7 @@ class CharacteristicFunction {
   int nl_, nm_, nn_;  // sizes of the reduced sets
   std::array<T, N> inv_lambda_;
   std::array<T, N> inv_mu_;
+  bool poles_ascending_;
 };
 
 }  // namespace perpgyro

@@ -27,8 +27,11 @@ namespace perpgyro {
 /// default-constructed one; a point whose roots are not all simple and certified resets it.
 template <class T, int N>
 struct Continuation {
-  static constexpr int depth = 3;  ///< quadratic extrapolation in Ω
+  static constexpr int depth = 4;  ///< cubic extrapolation in Ω
   int points = 0;                  ///< filled entries below (0 .. depth)
+  /// The last point's roots all lay within the tolerance of their extrapolated guesses: the
+  /// next point is tried at its guesses first, before any Halley step (§12.5).
+  bool settled = false;
   std::array<T, depth> gyricity{};
   std::array<std::array<T, N>, depth> s{};
 };
@@ -77,7 +80,8 @@ class GyroscopicSolver {
   Spectrum<T, N> solve(T gyricity, Continuation<T, N>* c) const noexcept;
 
   static void record(Continuation<T, N>& c, T gyricity, const std::array<T, N>& s, int n,
-                     bool simple) {
+                     bool simple, bool settled) {
+    c.settled = settled;
     if (!simple || n < 1) {
       c.points = 0;
       return;
@@ -91,17 +95,15 @@ class GyroscopicSolver {
   // Continuation path: guesses extrapolated (Lagrange, in Ω) from the recorded points, all
   // roots refined side by side by Halley's method, then the count certificate.
   bool continued(const CharacteristicFunction<T, N>& f, const Continuation<T, N>& c, T gyricity,
-                 Spectrum<T, N>& out) const {
+                 Spectrum<T, N>& out, bool& settled) const {
     const int n = f.degree();
-    std::array<T, N> w{};  // Lagrange weights of the recorded points at `gyricity`
+    std::array<T, Continuation<T, N>::depth> w{};  // Lagrange weights at `gyricity`
     for (int i = 0; i < c.points; ++i) {
-      w[i] = 1;
+      T num = 1, den = 1;
       for (int j = 0; j < c.points; ++j)
-        if (j != i) {
-          const T den = c.gyricity[i] - c.gyricity[j];
-          if (den == 0) return false;
-          w[i] *= (gyricity - c.gyricity[j]) / den;
-        }
+        if (j != i) num *= gyricity - c.gyricity[j], den *= c.gyricity[i] - c.gyricity[j];
+      if (den == 0) return false;
+      w[i] = num / den;
     }
     std::array<T, N> x{};
     for (int k = 0; k < n; ++k) {
@@ -112,7 +114,29 @@ class GyroscopicSolver {
       if (!(g > 0) || (k > 0 && !(g > x[k - 1]))) return false;
       x[k] = g;
     }
-    return polish(f, x, out);
+    // a settled sweep (§12.5): the guesses may be the roots already, to the tolerance; the
+    // evaluation the certificate needs is then the only one
+    if (c.settled && at_guesses(f, x, out)) return settled = true;
+    const std::array<T, N> guess = x;
+    if (!polish(f, x, out)) return false;
+    settled = true;
+    for (int k = 0; k < n; ++k) settled &= std::abs(x[k] - guess[k]) <= tol_.polish * x[k];
+    return true;
+  }
+
+  // The guesses x accepted as they are when f's Newton step there is within the tolerance for
+  // every root, and the certificate holds: polish's final test and its output, without a step.
+  bool at_guesses(const CharacteristicFunction<T, N>& f, std::array<T, N>& x,
+                  Spectrum<T, N>& out) const {
+    const int n = f.degree();
+    for (int k = n; k < N; ++k) x[k] = x[n - 1];
+    std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
+    f.values(x, fin);
+    for (int k = 0; k < n; ++k)
+      if (!(std::abs(fin[k].f) <= tol_.polish * x[k] * std::abs(fin[k].df))) return false;
+    if (!certified(f, x, fin, n)) return false;
+    accept(x, fin, out, {}, n);
+    return true;
   }
 
   // Cold start, all roots at once (docs/equations.md §12.5): each root's estimate with the
@@ -168,7 +192,6 @@ class GyroscopicSolver {
           done[k] = true, --left;
           continue;
         }
-        const T newton = e.f / e.df;
         T step;
         if constexpr (Aberth) {
           T g = e.df / e.f;
@@ -179,12 +202,12 @@ class GyroscopicSolver {
           if (std::isfinite(step) && !(x[k] - step > 0)) step = x[k] / 2;
         } else {
           const T den = 2 * e.df * e.df - e.f * e.d2f;
-          step = den > 0 ? 2 * e.f * e.df / den : newton;  // Halley, else Newton
+          step = den > 0 ? 2 * e.f * e.df / den : e.f / e.df;  // Halley, else Newton
         }
         if (!std::isfinite(step) || !(x[k] - step > 0)) return false;
         x[k] -= step;
-        // judged by the Newton step: Halley's also vanishes at an extremum of f, not a root
-        if (std::abs(newton) <= tol_.halley_done * x[k]) done[k] = true, --left;
+        // judged by the Newton step f/f′: Halley's also vanishes at an extremum of f, not a root
+        if (std::abs(e.f) <= tol_.halley_done * x[k] * std::abs(e.df)) done[k] = true, --left;
       }
     }
     if constexpr (Aberth) {  // found in any order: sorted (insertion, n <= N), with their values
@@ -198,13 +221,19 @@ class GyroscopicSolver {
     for (int k = 1; k < n; ++k)
       if (!(x[k] > x[k - 1])) return false;
     if (!certified(f, x, fin, n)) return false;
-    // the Newton step from the final evaluation, for free: it stays inside the certified
-    // neighbourhood (within |f/f′| ≤ tol · s); the residual reported is the one before it
-    for (int k = 0; k < n; ++k) {
-      finish(out.roots[k], x[k], fin[k], Status::ok, its[k] + 1);
-      if (fin[k].df != 0) out.roots[k].omega = std::sqrt(x[k] - fin[k].f / fin[k].df);
-    }
+    accept(x, fin, out, its, n);
     return true;
+  }
+
+  // Certified roots x (f there: fin) into out, with the Newton step from the final evaluation,
+  // for free: it stays inside the certified neighbourhood (within |f/f′| ≤ tol · s); the
+  // residual reported is the one before it.
+  void accept(const std::array<T, N>& x,
+              const std::array<typename CharacteristicFunction<T, N>::Value, N>& fin,
+              Spectrum<T, N>& out, const std::array<int, N>& its, int n) const {
+    for (int k = 0; k < n; ++k)
+      finish(out.roots[k], x[k], fin[k], Status::ok, its[k] + 1,
+             fin[k].df != 0 ? x[k] - fin[k].f / fin[k].df : x[k]);
   }
 
   // The certificate of n increasing approximations s with f and f′ there (fin). The count
@@ -219,9 +248,10 @@ class GyroscopicSolver {
     probe[0] = s[0] / 2;
     for (int k = 0; k + 1 < n; ++k) probe[k + 1] = split(s[k], s[k + 1]);
     for (int k = n; k <= N; ++k) probe[k] = 2 * s[n - 1];
-    for (int k = 0; k < n; ++k) {
-      const T reach = n * (std::abs(fin[k].f) + 8 * eps() * fin[k].scale) / std::abs(fin[k].df);
-      if (!(s[k] - reach > probe[k] && s[k] + reach < probe[k + 1])) return false;
+    for (int k = 0; k < n; ++k) {  // reach < the distance to either probe, times |f′|
+      const T reach = n * (std::abs(fin[k].f) + 8 * eps() * fin[k].scale);
+      const T df = std::abs(fin[k].df);
+      if (!(reach < (s[k] - probe[k]) * df && reach < (probe[k + 1] - s[k]) * df)) return false;
     }
     std::array<int, N + 1> count;
     f.count_moving(probe, count);
@@ -238,28 +268,12 @@ class GyroscopicSolver {
 
   static constexpr T eps() { return std::numeric_limits<T>::epsilon(); }
 
-  // Robust path: counts at the Ω = 0 frequencies split the axis; clusters are bisected further.
-  void bisection(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out, T gyricity) const {
-    const int n = f.degree();
-    Work work{f, out, 0};
-    T top = d_.lambda_r[n - 1];
-    if (n > 2) top = std::max(top, d_.mu_r[n - 3]);
-    top = std::max(top, std::pow(d_.I1_over_I0 * gyricity, 2)) * 2;
-    int n_top = f.count_moving(top);
-    for (int i = 0; n_top < n && i < Tolerances<T>::max_doublings && std::isfinite(top); ++i)
-      n_top = f.count_moving(top *= 2);
-    if (n_top != n) return;  // status failed
-    T lo = 0;
-    int n_lo = 0;
-    for (int i = 0; i <= n; ++i) {
-      const T hi = (i < n) ? f.off_pole(d_.lambda_r[i]) : top;
-      if (hi <= lo) continue;
-      const int n_hi = (i < n) ? f.count_moving_if_clear(hi) : n_top;
-      if (n_hi < 0) continue;  // λ_i within rounding of a root: the next split point serves
-      isolate(work, lo, n_lo, hi, std::max(n_lo, n_hi), 0);
-      if (n_hi >= n_lo) lo = hi, n_lo = n_hi;
-    }
-  }
+  // The robust path (solve/gyroscopic_bisection.hpp): bisection on the count, then
+  // safeguarded Newton in each isolating bracket.
+  void bisection(const CharacteristicFunction<T, N>& f, Spectrum<T, N>& out, T gyricity) const;
+  void isolate(Work& work, T lo, int n_lo, T hi, int n_hi, int depth) const;
+  void cluster(Work& work, T lo, T hi, int n_lo, int n_hi, Status st) const;
+  void refine(Work& work, T lo, T hi, int k) const;
 
   // A mode taken out as decoupled had λ and μ equal to rounding (fixed_gap = 1/μ − 1/λ). Where
   // the gap is not zero, f differs from (1 − s/λ) f_r, f_r the reduced f, by
@@ -413,112 +427,30 @@ class GyroscopicSolver {
     finish(r, x, f(x), st, iterations);
   }
 
-  // The same with f evaluated at x already.
+  // The same with f evaluated at x already; the root reported is √reported (x, or the Newton
+  // step from it).
   void finish(Root<T>& r, T x, const typename CharacteristicFunction<T, N>::Value& v, Status st,
               int iterations) const {
-    const T tol = tol_.request;
-    r.omega = std::sqrt(x);
+    finish(r, x, v, st, iterations, x);
+  }
+  void finish(Root<T>& r, T x, const typename CharacteristicFunction<T, N>::Value& v, Status st,
+              int iterations, T reported) const {
+    r.omega = std::sqrt(reported);
     r.iterations = iterations;
     r.multiplicity = 1;
     const T slope = std::max(std::abs(v.df * x), std::numeric_limits<T>::min());
     r.residual = std::abs(v.f) / slope;
-    // rounding in f bounds the attainable relative accuracy in s by about 8 ε scale / |s f'|
-    const T attainable = 8 * eps() * v.scale / slope;
-    if (st == Status::ok && attainable / 2 > tol) st = Status::ill_conditioned;
-    if (st == Status::ill_conditioned && attainable / 2 <= tol) st = Status::ok;
+    // rounding in f bounds the attainable relative accuracy in s by about 8 ε scale / |s f'|,
+    // in ω by half that: compared with the request as 8 ε scale against 2 tol |s f'|
+    const bool attainable = 8 * eps() * v.scale <= 2 * tol_.request * slope;
+    if (st == Status::ok && !attainable) st = Status::ill_conditioned;
+    if (st == Status::ill_conditioned && attainable) st = Status::ok;
     r.status = st;
   }
 
   static T split(T lo, T hi) {
     if (lo > 0 && hi > 4 * lo) return std::sqrt(lo * hi);
     return lo + (hi - lo) / 2;
-  }
-
-  // Splits (lo, hi], holding roots n_lo+1 .. n_hi, until each part holds one root.
-  void isolate(Work& work, T lo, int n_lo, T hi, int n_hi, int depth) const {
-    if (n_hi <= n_lo) return;
-    if (n_hi - n_lo == 1) {
-      refine(work, lo, hi, n_lo);
-      return;
-    }
-    const T width_floor = std::max(tol_.request, 16 * eps()) * hi;
-    const bool splittable = hi - lo > width_floor && depth < Tolerances<T>::max_bisection_depth;
-    T mid = split(lo, hi);
-    int n_mid = -1;
-    // a point within rounding of a root gives no count: two more beside it
-    for (int attempt = 0; splittable && n_mid < 0 && attempt < 3; ++attempt) {
-      if (attempt > 0) mid = lo + (hi - lo) * (attempt == 1 ? T(0.375) : T(0.625));
-      n_mid = work.f.count_moving_if_clear(mid);
-      ++work.bisections;
-    }
-    if (n_mid < n_lo || n_mid > n_hi) {
-      // Unresolvable cluster: too close to separate, or counts inconsistent through rounding.
-      cluster(work, lo, hi, n_lo, n_hi, !splittable ? Status::multiple : Status::ill_conditioned);
-      return;
-    }
-    isolate(work, lo, n_lo, mid, n_mid, depth + 1);
-    isolate(work, mid, n_mid, hi, n_hi, depth + 1);
-  }
-
-  void cluster(Work& work, T lo, T hi, int n_lo, int n_hi, Status st) const {
-    const T s = lo + (hi - lo) / 2;
-    const auto v = work.f(s);
-    for (int k = n_lo; k < n_hi; ++k) {
-      Root<T>& r = work.out.roots[k];
-      r.omega = std::sqrt(s);
-      r.multiplicity = n_hi - n_lo;
-      r.status = st;
-      r.iterations = work.bisections;
-      r.residual = std::abs(v.f) / std::max(std::abs(v.df * s), v.scale * eps());
-    }
-    work.bisections = 0;
-  }
-
-  // One simple root in (lo, hi): f has sign (−1)^k at lo and (−1)^(k+1) at hi.
-  void refine(Work& work, T lo, T hi, int k) const {
-    const T sign_lo = (k % 2) ? T(-1) : T(1);
-    const T tol = tol_.request;
-    int it = work.bisections;
-    work.bisections = 0;
-    // first iterate: a Newton step from whichever end lands inside the bracket
-    T x = split(lo, hi);
-    {
-      const auto vl = work.f(lo), vh = work.f(hi);
-      const T xl = lo - vl.f / vl.df, xh = hi - vh.f / vh.df;
-      const bool l_in = xl > lo && xl < hi, h_in = xh > lo && xh < hi;
-      if (l_in && (!h_in || xl - lo < hi - xh)) x = xl;
-      else if (h_in) x = xh;
-      it += 2;
-    }
-    T step = hi - lo, step_before = step;
-    typename CharacteristicFunction<T, N>::Value v{};
-    Status st = Status::not_converged;
-    for (; it < opt_.max_iterations; ++it) {
-      v = work.f(x);
-      if (v.f == 0) {
-        st = Status::ok;
-        step = 0;
-        break;
-      }
-      if ((v.f > 0) == (sign_lo > 0)) lo = x; else hi = x;
-      T xn = x - v.f / v.df;
-      const bool outside = !(xn > lo && xn < hi);
-      const bool slow = std::abs(xn - x) > step_before / 2;
-      if (outside || slow) xn = split(lo, hi);
-      step_before = step;
-      step = std::abs(xn - x);
-      x = xn;
-      if (step <= tol * x || hi - lo <= tol * x) {
-        st = Status::ok;
-        break;
-      }
-      if (hi - lo <= 4 * eps() * x) {  // the bracket cannot shrink further in this precision
-        st = Status::ill_conditioned;
-        break;
-      }
-    }
-    if (st == Status::not_converged) x = split(lo, hi);
-    finish(work.f, work.out.roots[k], x, st, it + 1);
   }
 
   SolverOptions opt_;
@@ -539,11 +471,12 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
   const CharacteristicFunction<T, N> f(d_, std::abs(gyricity), inv_);
   if (gyricity == 0) {
     at_rest(out);
-    if (c) record(*c, gyricity, d_.lambda_r, f.degree(), d_.lambda_r[0] > 0);
+    if (c) record(*c, gyricity, d_.lambda_r, f.degree(), d_.lambda_r[0] > 0, false);
   } else {
     // the roots of f (the modes that move with Ω), then the decoupled ones merged in
     Spectrum<T, N> moving;
-    const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving);
+    bool settled = false;
+    const bool warm = c && c->points > 0 && continued(f, *c, gyricity, moving, settled);
     if (!warm && !guessed(f, moving) && !laguerre(f, moving))
       bisection(f, moving, std::abs(gyricity));
     std::array<Status, N> fixed_status{};
@@ -557,7 +490,7 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
         s[k] = r.omega * r.omega;
         simple &= r.multiplicity == 1 && usable(r.status);
       }
-      record(*c, gyricity, s, f.degree(), simple);
+      record(*c, gyricity, s, f.degree(), simple, warm && settled);
     }
   }
   // Data at the edge of the floating-point range (overflowed or underflowed spectral data)
@@ -598,3 +531,5 @@ Spectrum<T, N> GyroscopicSolver<T, N>::solve(T gyricity,
 }
 
 }  // namespace perpgyro
+
+#include <perpgyro/solve/gyroscopic_bisection.hpp>

@@ -13,13 +13,12 @@
 #include <mutex>
 #include <perpgyro/sweep.hpp>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
 
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 
 #include "csv.hpp"
 #include "options.hpp"
@@ -278,10 +277,16 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
       freed.notify_all();
     }
   };
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(threads) if (threads > 1)
-#endif
+  // Plain threads, not an OpenMP team: the team's closing barrier and its idle workers spin
+  // (OMP_WAIT_POLICY cannot be set once the runtime has started), while a join blocks.
+  std::vector<std::thread> helpers;
+  try {
+    for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
+  } catch (const std::system_error&) {
+    // no more threads to be had: those started and this one share the chunks
+  }
   work();
+  for (std::thread& h : helpers) h.join();
   if (error) std::rethrow_exception(error);
 }
 

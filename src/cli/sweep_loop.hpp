@@ -185,8 +185,9 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
       1, std::min<std::size_t>(static_cast<std::size_t>(worker_threads(threads_option)), chunks)));
   const GridPoints<double> gyricities = grid.points();  // written as solved
   // chunks in flight: enough that a thread held up for a few time slices does not stop the
-  // others, few enough that memory stays flat in the number of points
-  const std::size_t window = 8 * static_cast<std::size_t>(threads);
+  // others, few enough that memory stays flat in the number of points (each slot's first use
+  // faults its pages in: with 8 per thread, a 10^5-point sweep took twice the page faults)
+  const std::size_t window = 3 * static_cast<std::size_t>(threads);
   struct Slot {
     typename Sources::Buffers buffers;
     std::vector<const char*> labels;  // label_width per point

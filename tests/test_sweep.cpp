@@ -136,12 +136,19 @@ TEST_CASE("branch k is the k-th eigenfrequency in increasing order", "[sweep]") 
 
 // The sweep continues each run of points from the previous ones; every point must still agree
 // with an independent cold solve of the same Ω, to the requested accuracy, with the same status.
+// Returns how many points took every root at its extrapolated guess, without a Halley step (a
+// settled sweep, docs/equations.md §12.5: one evaluation, reported as one iteration).
 template <class SolverT>
-void check_continuation(const SolverT& solver, const Grid<double>& grid, const std::string& what) {
+std::size_t check_continuation(const SolverT& solver, const Grid<double>& grid,
+                               const std::string& what) {
   constexpr int N = SolverT::branches;
   const auto swept = sweep(solver, grid, 1);
   REQUIRE(swept.size() == grid.size());
+  std::size_t at_guesses = 0;
   for (std::size_t i = 0; i < swept.size(); ++i) {
+    bool all = true;
+    for (int k = 0; k < N; ++k) all &= swept[i].roots[k].iterations == 1;
+    at_guesses += all;
     const auto cold = solver.solve(grid.at(i));
     INFO(what << ", Omega = " << grid.at(i));
     REQUIRE(swept[i].status == cold.status);
@@ -152,6 +159,7 @@ void check_continuation(const SolverT& solver, const Grid<double>& grid, const s
       REQUIRE(swept[i].roots[k].omega == Approx(cold.roots[k].omega).epsilon(tol).margin(0));
     }
   }
+  return at_guesses;
 }
 
 TEST_CASE("continued sweeps agree with independent solves at every point", "[sweep]") {
@@ -170,6 +178,23 @@ TEST_CASE("continued sweeps agree with independent solves at every point", "[swe
     check_continuation(ParallelSolver<double>(p), grids[0], "parallel, set " + std::to_string(set));
     check_continuation(ExCtbcSolver<double>(p), grids[2], "ex-ctbc, set " + std::to_string(set));
   }
+}
+
+TEST_CASE("a settled sweep: points taken at their guesses agree with independent solves",
+          "[sweep]") {
+  // fine steps at high spin, where the branches are smooth on the grid's scale: most points
+  // take no Halley step, and each must still agree with a cold solve and carry its status
+  std::mt19937_64 g(20261224);
+  const Grid<double> grid{3e4, 3.02e4, 0.02};
+  std::size_t settled = 0, points = 0;
+  for (int set = 0; set < 6; ++set) {
+    const Parameters<double> p =
+        set == 0 ? Parameters<double>{} : perpgyro_test::random_parameters(g, BaseKind::clamped);
+    settled += check_continuation(Solver<double>(p), grid, "set " + std::to_string(set));
+    points += grid.size();
+  }
+  INFO(settled << " of " << points << " points taken at their guesses");
+  REQUIRE(settled * 2 > points);
 }
 
 TEST_CASE("a point's sweep value depends on its grid index only", "[sweep]") {

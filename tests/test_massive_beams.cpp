@@ -569,6 +569,38 @@ TEST_CASE("massless routes refuse beams with mass, naming the density", "[massiv
   }
 }
 
+TEST_CASE("massive sweep: settled roots go straight to the long double confirmation",
+          "[massive]") {
+  // Fine steps: most roots lie within an eighth of the tolerance of their extrapolation, so the
+  // double search is skipped and the two long double counts alone certify them (§26.6). Each
+  // is checked against the cold solve and by the count a little off it, as a swept root is.
+  Parameters<double> p = massive(Parameters<double>{}, Densities{2700, 2700});
+  const MassiveBranches<double> b(p, 8);
+  const MassiveSolver<double>& solver = b.solver();
+  const Grid<double> grid{100, 110, 0.01};
+  const std::vector<MassiveSpectrum<double>> s = sweep(b, grid, 2);
+  long settled = 0, roots = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double Om = grid.at(i);
+    REQUIRE(s[i].status == Status::ok);
+    const bool compare = i % 10 == 0;
+    const MassiveSpectrum<double> one = compare ? solver.solve(Om, 8) : MassiveSpectrum<double>{};
+    for (int k = 0; k < 8; ++k) {
+      const double w = s[i].roots[k].omega;
+      INFO("Omega " << Om << " branch " << k + 1);
+      CHECK(solver.count(w * (1 - 1e-11), Om) == k);
+      CHECK(solver.count(w * (1 + 1e-11), Om) == k + 1);
+      if (compare) worst = std::max(worst, std::abs(w - one.roots[k].omega) / one.roots[k].omega);
+      settled += s[i].roots[k].iterations == 2;  // the confirmation's two counts, nothing else
+      ++roots;
+    }
+  }
+  CHECK(worst <= 2e-12);
+  INFO(settled << " of " << roots << " roots settled");
+  CHECK(settled * 2 > roots);
+}
+
 TEST_CASE("massive sweep: continued from point to point, every root certified by the count",
           "[massive]") {
   // The sweep brackets each root about its extrapolation and keeps the bracket only where the

@@ -86,10 +86,14 @@ int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W
 /// The roots at the last points of a sweep, for MassiveBranches::solve(Ω, c).
 template <class T>
 struct MassiveContinuation {
-  static constexpr int depth = 3;  ///< quadratic extrapolation in Ω
+  static constexpr int depth = 4;  ///< cubic extrapolation in Ω
   int points = 0;                  ///< filled entries below (0 .. depth)
   std::array<T, depth> gyricity{};
   std::array<std::vector<T>, depth> roots;
+  /// Per root: at the last point it lay within an eighth of the tolerance of its
+  /// extrapolation, so the next point takes its extrapolation straight to the long double
+  /// confirmation, without the double search (docs/equations.md §26.6).
+  std::vector<char> settled;
 };
 
 /// Largest number of branches one solve may ask for.
@@ -151,8 +155,10 @@ class MassiveSolver {
   MassiveSpectrum<T> solve(T gyricity, int branches, MassiveContinuation<T>& c) const {
     check_branches(branches);
     MassiveSpectrum<T> out;
-    if (!continued(gyricity, branches, c, out)) out = cold(gyricity, branches);
-    record(c, out);
+    std::vector<T> guess;
+    const bool warm = continued(gyricity, branches, c, out, guess);
+    if (!warm) out = cold(gyricity, branches);
+    record(c, out, warm ? &guess : nullptr, options_.rel_tol);
     return floored(std::move(out));
   }
 
@@ -197,11 +203,19 @@ class MassiveSolver {
 
  private:
   // Every root with status ok is kept for the extrapolation; anything else starts afresh.
-  static void record(MassiveContinuation<T>& c, const MassiveSpectrum<T>& s) {
+  // guess: the extrapolations the point started from (null after a cold solve), which say
+  // which roots are settled.
+  static void record(MassiveContinuation<T>& c, const MassiveSpectrum<T>& s,
+                     const std::vector<T>* guess, double rel_tol) {
+    using std::abs;
+    c.settled.assign(s.roots.size(), 0);
     if (s.status != Status::ok) {
       c.points = 0;
       return;
     }
+    if (guess && guess->size() == s.roots.size())
+      for (std::size_t k = 0; k < s.roots.size(); ++k)
+        c.settled[k] = abs(s.roots[k].omega - (*guess)[k]) <= T(rel_tol / 8) * s.roots[k].omega;
     for (int j = MassiveContinuation<T>::depth - 1; j > 0; --j) {
       c.gyricity[j] = c.gyricity[j - 1];
       std::swap(c.roots[j], c.roots[j - 1]);
@@ -213,15 +227,18 @@ class MassiveSolver {
   }
 
   // Root k is sought in (a_k, b_k] about its extrapolation p_k, of half-width a quarter of the
-  // change from the lower-order extrapolation (quadratic against linear, linear against
+  // change from the extrapolation one order lower (cubic against quadratic, ... linear against
   // constant), four times wider while the root lies outside: the bracket holds root k alone
   // when count(a_k) = k and count(b_k) = k + 1, which is all the certificate of the cold solve
-  // asks. In double when mixed, then confirmed(). False on any doubt: the caller solves cold.
+  // asks. In double when mixed, then confirmed(). A settled root (mixed only) skips the double
+  // search: its extrapolation goes to confirmed() as it is. False on any doubt: the caller
+  // solves cold. guess: the extrapolations p_k.
   bool continued(T gyricity, int branches, const MassiveContinuation<T>& c,
-                 MassiveSpectrum<T>& out) const;
+                 MassiveSpectrum<T>& out, std::vector<T>& guess) const;
   template <class V>
   bool continued_in(const MassiveFrame<V>& frame, T gyricity, int branches,
-                    const MassiveContinuation<T>& c, V tol, MassiveSpectrum<T>& out) const;
+                    const MassiveContinuation<T>& c, V tol, MassiveSpectrum<T>& out,
+                    std::vector<T>& guess) const;
 
   // A frequency of the order of the lowest branches: √(k/m) of the static tip.
   work_type initial_scale() const;
@@ -347,23 +364,23 @@ MassiveSpectrum<T> MassiveSolver<T, W>::cold_in(const MassiveFrame<V>& frame, T 
 
 template <class T, class W>
 bool MassiveSolver<T, W>::continued(T gyricity, int branches, const MassiveContinuation<T>& c,
-                                    MassiveSpectrum<T>& out) const {
+                                    MassiveSpectrum<T>& out, std::vector<T>& guess) const {
   const std::size_t n = static_cast<std::size_t>(branches);
   if (c.points < 2 || !std::isfinite(static_cast<double>(gyricity))) return false;
   for (int i = 0; i < c.points; ++i)
     if (c.roots[static_cast<std::size_t>(i)].size() != n) return false;
   if constexpr (mixed)
-    return continued_in(fast_, gyricity, branches, c, fast_tolerance(), out) &&
+    return continued_in(fast_, gyricity, branches, c, fast_tolerance(), out, guess) &&
            confirmed(gyricity, out);
   else
-    return continued_in(frame_, gyricity, branches, c, W(options_.rel_tol), out);
+    return continued_in(frame_, gyricity, branches, c, W(options_.rel_tol), out, guess);
 }
 
 template <class T, class W>
 template <class V>
 bool MassiveSolver<T, W>::continued_in(const MassiveFrame<V>& frame, T gyricity, int branches,
                                        const MassiveContinuation<T>& c, V tol,
-                                       MassiveSpectrum<T>& out) const {
+                                       MassiveSpectrum<T>& out, std::vector<T>& guess) const {
   using std::abs;  // and the multiprecision types' own, by argument lookup
   const std::size_t n = static_cast<std::size_t>(branches);
   const V Om = V(gyricity);
@@ -386,12 +403,26 @@ bool MassiveSolver<T, W>::continued_in(const MassiveFrame<V>& frame, T gyricity,
   if (!weights(m, hi_w) || !weights(m - 1, lo_w)) return false;
   out.gyricity = gyricity;
   out.roots.resize(n);
+  guess.resize(n);
+  const bool skip = mixed && std::is_same_v<V, double> && c.settled.size() == n;
   V previous_b = 0;
   Status worst_status = Status::ok;
   for (std::size_t k = 0; k < n; ++k) {
     V p = 0, q = 0;
     for (int i = 0; i < m; ++i) p += hi_w[i] * V(c.roots[i][k]);
     for (int i = 0; i < m - 1; ++i) q += lo_w[i] * V(c.roots[i][k]);
+    guess[k] = T(p);
+    if (skip && c.settled[k]) {  // to confirmed() as it is: its counts certify or refuse it
+      if (!(p > previous_b) || !std::isfinite(static_cast<double>(p))) return false;
+      Root<T>& r = out.roots[k];
+      r.omega = T(p);
+      r.iterations = 0;
+      r.multiplicity = 1;
+      r.residual = 0;
+      r.status = Status::ok;
+      previous_b = p;
+      continue;
+    }
     // a quarter of the change first, four times wider while the root lies outside
     V half = std::max(V(abs(p - q) / 4), V(8 * tol * abs(p)));
     V a = p - half, b = p + half;

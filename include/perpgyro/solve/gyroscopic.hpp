@@ -133,7 +133,7 @@ class GyroscopicSolver {
     std::array<typename CharacteristicFunction<T, N>::Value, N> fin;
     f.values(x, fin);
     for (int k = 0; k < n; ++k)
-      if (!(std::abs(fin[k].f) <= tol_.polish * x[k] * std::abs(fin[k].df))) return false;
+      if (!converged(fin[k], x[k])) return false;
     if (!certified(f, x, fin, n)) return false;
     accept(x, fin, out, {}, n);
     return true;
@@ -166,7 +166,6 @@ class GyroscopicSolver {
               Spectrum<T, N>& out) const {
     const int n = f.degree();
     for (int k = n; k < N; ++k) x[k] = x[n - 1];  // unused lanes: harmless copies
-    const T tol = tol_.polish;
     std::array<bool, N> done{};
     std::array<int, N> its{};
     std::array<typename CharacteristicFunction<T, N>::Value2, N> v;
@@ -176,7 +175,7 @@ class GyroscopicSolver {
       if (left == 0) {
         f.values(x, fin);
         for (int k = 0; k < n; ++k)
-          if (!(std::abs(fin[k].f) <= tol * x[k] * std::abs(fin[k].df))) done[k] = false, ++left;
+          if (!converged(fin[k], x[k])) done[k] = false, ++left;
         if (left == 0) break;
       }
       const int most = Aberth ? Tolerances<T>::max_aberth_steps : 8;
@@ -223,6 +222,11 @@ class GyroscopicSolver {
     if (!certified(f, x, fin, n)) return false;
     accept(x, fin, out, its, n);
     return true;
+  }
+
+  // polish's final test, and at_guesses': f's Newton step |f/f′| at s within the tolerance.
+  bool converged(const typename CharacteristicFunction<T, N>::Value& v, T s) const {
+    return std::abs(v.f) <= tol_.polish * s * std::abs(v.df);
   }
 
   // Certified roots x (f there: fin) into out, with the Newton step from the final evaluation,

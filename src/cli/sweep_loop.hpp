@@ -281,6 +281,8 @@ void sweep_blocks(const Grid<double>& grid, int threads_option, Sources& sources
   // Plain threads, not an OpenMP team: the team's closing barrier and its idle workers spin
   // (OMP_WAIT_POLICY cannot be set once the runtime has started), while a join blocks.
   std::vector<std::thread> helpers;
+  // reserved first: a vector that grew would throw with threads running, never joined
+  helpers.reserve(static_cast<std::size_t>(threads - 1));
   try {
     for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
   } catch (const std::system_error&) {

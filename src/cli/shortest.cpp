@@ -73,6 +73,17 @@ char* fast_shortest(char* out, double x) {
   const u64 fraction = bits & ((u64{1} << 52) - 1);
   const int b = biased - 1023;  // 2^b <= x < 2^(b+1)
   if (b < -10 || b > 52) return nullptr;
+  if (b >= 0) {  // 1 <= x < 2^53: an integer is its own digits (a sweep's Omega column)
+    const auto u = static_cast<u64>(x);
+    // x is exact, its neighbours at most 1 away: no shorter text reads back to it, and with
+    // at most four trailing zeros the fixed form is no longer than the scientific
+    if (static_cast<double>(u) == x && u % 100000 != 0) {
+      int n = ((64 - __builtin_clzll(u)) * 1233) >> 12;  // floor(log10 2^bits)
+      n += int{u >= ten_to(n)};                         // u's digit count
+      write_digits(out, u, n);
+      return out + n;
+    }
+  }
   const u64 m = fraction | (u64{1} << 52);  // x = m 2^(b-52)
   // in units of 2^(b-54): x = 4m, the rounding interval [4m - lower, 4m + 2]; below a power
   // of two the spacing halves

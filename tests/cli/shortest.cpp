@@ -69,6 +69,14 @@ TEST_CASE("write_shortest writes what std::to_chars writes, at random and at the
     t(i / 7.0);
     t(1e6 + i * 1e-3);
   }
+  // integers of every length up to 2^53 (their own route), with 0 .. 15 trailing zeros
+  for (int i = 0; i < 100000; ++i) {
+    std::uint64_t p = 1;
+    for (int k = static_cast<int>(rng() % 16); k > 0; --k) p *= 10;
+    const std::uint64_t u = (rng() >> (rng() % 64)) & ((std::uint64_t{1} << 53) - 1);
+    t(static_cast<double>(u / p * p));
+    t(-static_cast<double>(u / p * p));
+  }
   // powers of two (the rounding interval halves below them) and of ten, with neighbours
   for (int e = -14; e <= 56; ++e)
     for (double x = std::ldexp(1.0, e), k = 0; k < 8; ++k, x = std::nextafter(x, 1e300)) {
@@ -103,4 +111,7 @@ TEST_CASE("write_shortest picks fixed or scientific notation as the standard say
   CHECK(ours(0.0009) == "9e-04");     // 5 against 0.0009's 6
   CHECK(ours(0.1 + 0.2) == "0.30000000000000004");
   CHECK(ours(-2.5) == "-2.5");
+  CHECK(ours(123450000) == "123450000");    // 9 against 1.2345e+08's 10
+  CHECK(ours(1234500000) == "1234500000");   // 10 against 10: %f
+  CHECK(ours(12345000000) == "1.2345e+10");  // 11 against 10
 }

@@ -1,13 +1,17 @@
 // The plate-stiffness solver (Trefftz/Michell series): appendix B's exact circle, convergence,
 // the published point-load coefficient of a clamped square, the 1/|ln a| tilt asymptote, the
-// mirror symmetries, and which tilt is stiffer on an elongated plate; and what the springs'
-// error does to the roots (docs/equations.md §6.7).
+// mirror symmetries, and which tilt is stiffer on an elongated plate; what the springs' error
+// does to the roots (docs/equations.md §6.7); and the fits' least-squares solver against
+// Eigen's own column-pivoted QR (§6.3).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include <Eigen/QR>
+
+#include <perpgyro/plate/least_squares.hpp>
 #include <perpgyro/plate/stiffness.hpp>
 #include <perpgyro/solve/massive.hpp>
 #include <perpgyro/solve/model_solver.hpp>
@@ -290,4 +294,33 @@ TEST_CASE("a root moves by at most the springs' largest relative change (first o
   }
   WARN("largest root change over the springs' largest relative change: " << worst_ratio);
   CHECK(worst_ratio > 0.05);  // the springs do reach the roots: the bound is not vacuous
+}
+
+TEST_CASE("the fits' pivoted least squares: Eigen's column-pivoted QR's solution, normal equations",
+          "[plate_stiffness]") {
+  using Matrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 40), m = n + static_cast<int>(rng() % 50);
+    Matrix A(m, n);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < n; ++j) A(i, j) = u(rng);
+    // every third trial rank-deficient (a column repeated, scaled), every third graded
+    if (trial % 3 == 1 && n > 2) A.col(n - 1) = 3 * A.col(0);
+    if (trial % 3 == 2)
+      for (int j = 0; j < n; ++j) A.col(j) *= std::pow(10.0L, -j / 4.0L);
+    Vector b(m);
+    for (int i = 0; i < m; ++i) b(i) = u(rng);
+    const Vector x = detail::pivoted_least_squares<long double>(A, b);
+    const Vector y = A.colPivHouseholderQr().solve(b);
+    const long double scale = A.norm() * A.norm() * std::max(x.norm(), 1.0L);
+    INFO("trial " << trial << ", " << m << " x " << n);
+    // the residual is orthogonal to A's columns, and as short as Eigen's
+    CHECK(static_cast<double>((A.transpose() * (A * x - b)).norm() / scale) < 1e-15);
+    CHECK(static_cast<double>(std::abs((A * x - b).norm() - (A * y - b).norm())) < 1e-15);
+    // the same basic solution: the same pivots, the same columns left at zero
+    CHECK(static_cast<double>((x - y).norm() / std::max(y.norm(), 1.0L)) < 1e-12);
+  }
 }

@@ -26,11 +26,12 @@
 #include <exception>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/QR>
 
+#include <perpgyro/plate/least_squares.hpp>
 #include <perpgyro/solve/status.hpp>
 
 namespace perpgyro {
@@ -215,7 +216,7 @@ R trefftz_stiffness(const std::vector<EdgePoint>& edge, R a, R D, PlateProblem p
     scale(j) = nrm > 0 ? 1 / nrm : 1;
     A.col(j) *= scale(j);
   }
-  const Vector x = A.colPivHouseholderQr().solve(b);
+  const Vector x = pivoted_least_squares<R>(std::move(A), b);
   // x(0) multiplies g1 (axial: r² ln r coefficient x/a²) or h1 (tilt: r ln r coefficient x/a)
   const plate_real c1 = x(0) * scale(0);
   return axial ? 8 * pi * D * std::abs(c1) / (a * a) : 4 * pi * D * std::abs(c1) / a;

@@ -17,6 +17,7 @@
 #include <limits>
 
 #include <perpgyro/solve/characteristic.hpp>
+#include <perpgyro/solve/extrapolation.hpp>
 #include <perpgyro/solve/result.hpp>
 #include <perpgyro/solve/spectral_data.hpp>
 
@@ -27,7 +28,7 @@ namespace perpgyro {
 /// default-constructed one; a point whose roots are not all simple and certified resets it.
 template <class T, int N>
 struct Continuation {
-  static constexpr int depth = 4;  ///< cubic extrapolation in Ω
+  static constexpr int depth = 8;  ///< extrapolation in Ω over 8 points (degree 7)
   int points = 0;                  ///< filled entries below (0 .. depth)
   /// The last point's roots all lay within the tolerance of their extrapolated guesses: the
   /// next point is tried at its guesses first, before any Halley step (§12.5).
@@ -98,13 +99,7 @@ class GyroscopicSolver {
                  Spectrum<T, N>& out, bool& settled) const {
     const int n = f.degree();
     std::array<T, Continuation<T, N>::depth> w{};  // Lagrange weights at `gyricity`
-    for (int i = 0; i < c.points; ++i) {
-      T num = 1, den = 1;
-      for (int j = 0; j < c.points; ++j)
-        if (j != i) num *= gyricity - c.gyricity[j], den *= c.gyricity[i] - c.gyricity[j];
-      if (den == 0) return false;
-      w[i] = num / den;
-    }
+    if (!detail::lagrange_weights(c.gyricity, c.points, gyricity, w)) return false;
     std::array<T, N> x{};
     for (int k = 0; k < n; ++k) {
       T g = 0;

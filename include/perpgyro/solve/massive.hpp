@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <perpgyro/model/massive_frame.hpp>
+#include <perpgyro/solve/extrapolation.hpp>
 #include <perpgyro/solve/result.hpp>
 
 namespace perpgyro {
@@ -86,7 +87,7 @@ int certified_regula_falsi(const Eval& eval, const Seen& seen, int want, W& a, W
 /// The roots at the last points of a sweep, for MassiveBranches::solve(Ω, c).
 template <class T>
 struct MassiveContinuation {
-  static constexpr int depth = 4;  ///< cubic extrapolation in Ω
+  static constexpr int depth = 8;  ///< extrapolation in Ω over 8 points (degree 7)
   int points = 0;                  ///< filled entries below (0 .. depth)
   std::array<T, depth> gyricity{};
   std::array<std::vector<T>, depth> roots;
@@ -227,7 +228,7 @@ class MassiveSolver {
   }
 
   // Root k is sought in (a_k, b_k] about its extrapolation p_k, of half-width a quarter of the
-  // change from the extrapolation one order lower (cubic against quadratic, ... linear against
+  // change from the extrapolation one order lower (degree 7 against 6, ... linear against
   // constant), four times wider while the root lies outside: the bracket holds root k alone
   // when count(a_k) = k and count(b_k) = k + 1, which is all the certificate of the cold solve
   // asks. In double when mixed, then confirmed(). A settled root (mixed only) skips the double
@@ -385,22 +386,13 @@ bool MassiveSolver<T, W>::continued_in(const MassiveFrame<V>& frame, T gyricity,
   const std::size_t n = static_cast<std::size_t>(branches);
   const V Om = V(gyricity);
   const auto eval = [&](V w) { return frame_count(frame, w, Om); };
-  // Lagrange weights of the last m points at Ω
-  const auto weights = [&](int m, std::array<V, MassiveContinuation<T>::depth>& w) {
-    for (int i = 0; i < m; ++i) {
-      w[i] = 1;
-      for (int j = 0; j < m; ++j)
-        if (j != i) {
-          const V den = V(c.gyricity[i]) - V(c.gyricity[j]);
-          if (den == 0) return false;
-          w[i] *= (Om - V(c.gyricity[j])) / den;
-        }
-    }
-    return true;
-  };
-  std::array<V, MassiveContinuation<T>::depth> hi_w{}, lo_w{};
+  // Lagrange weights of the last m and m − 1 points at Ω
+  constexpr std::size_t depth = MassiveContinuation<T>::depth;
+  std::array<V, depth> g{}, hi_w{}, lo_w{};
+  for (std::size_t i = 0; i < depth; ++i) g[i] = V(c.gyricity[i]);
   const int m = c.points;
-  if (!weights(m, hi_w) || !weights(m - 1, lo_w)) return false;
+  if (!detail::lagrange_weights(g, m, Om, hi_w) || !detail::lagrange_weights(g, m - 1, Om, lo_w))
+    return false;
   out.gyricity = gyricity;
   out.roots.resize(n);
   guess.resize(n);

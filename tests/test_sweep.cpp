@@ -11,6 +11,7 @@
 
 #include <perpgyro/model/ex_ctbc.hpp>
 #include <perpgyro/model/parallel.hpp>
+#include <perpgyro/solve/extrapolation.hpp>
 #include <perpgyro/solve/sweep.hpp>
 
 #include "random_parameters.hpp"
@@ -235,4 +236,41 @@ TEST_CASE("solve_points: a grid's points give its sweep, any order its branches"
   CHECK(out[0].status == Status::ok);
   CHECK(out[1].status == Status::failed);
   CHECK(out[2].status == Status::ok);
+}
+
+TEST_CASE("continuation weights reproduce every polynomial of degree below their count",
+          "[sweep]") {
+  // The guesses' weights (docs/equations.md §12.5): exact for polynomials of degree < m, on a
+  // uniform grid (the table) and an uneven one (the products); both against Lagrange's
+  // products.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int m = 1; m <= 8; ++m)
+    for (int uneven = 0; uneven < 2; ++uneven) {
+      std::array<double, 8> g{}, w{};
+      const double x = 37;
+      for (int i = 0; i < m; ++i) g[i] = x - (i + 1) - (uneven ? 0.3 * (i % 3) + 0.1 * i * i : 0);
+      REQUIRE(perpgyro::detail::lagrange_weights(g, m, x, w));
+      for (int degree = 0; degree < m; ++degree) {
+        std::vector<double> c(static_cast<std::size_t>(degree) + 1);
+        for (double& ci : c) ci = u(rng);
+        const auto poly = [&](double t) {  // in powers of (t − x), so that p(x) = c_0
+          double v = 0;
+          for (std::size_t k = c.size(); k-- > 0;) v = v * (t - x) + c[k];
+          return v;
+        };
+        double sum = 0, scale = 0;
+        for (int i = 0; i < m; ++i) sum += w[i] * poly(g[i]), scale += std::abs(w[i] * poly(g[i]));
+        INFO("m " << m << (uneven ? " uneven" : " uniform") << ", degree " << degree);
+        CHECK(std::abs(sum - c[0]) <= 1e-13 * std::max(1.0, scale));
+      }
+      for (int i = 0; i < m; ++i) {  // Lagrange's products, written out here
+        double l = 1;
+        for (int j = 0; j < m; ++j)
+          if (j != i) l *= (x - g[j]) / (g[i] - g[j]);
+        CHECK(std::abs(l - w[i]) <= 1e-12 * std::abs(l));
+      }
+    }
+  std::array<double, 8> g{5, 5}, w{};
+  CHECK_FALSE(perpgyro::detail::lagrange_weights(g, 2, 6.0, w));  // two points at one Ω
 }

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace perpgyro::detail {
 
@@ -24,17 +26,21 @@ struct UniformWeights {
 
 /// Weights w (Σ_i w_i y_i is the polynomial through (g_i, y_i), i < m ≤ D, at x), for points g
 /// newest first; false when two g_i coincide. On a uniform grid continued by one step
-/// (x − g_0 = g_i − g_{i+1} for every i, exactly: integer steps, halves, ...) they are
+/// (x − g_0 = g_i − g_{i+1} for every i, to a few roundings of the g) they are
 /// (−1)^i C(m, i + 1), from a table; otherwise w_i = Π_{j≠i} (x − g_j)/(g_i − g_j), one
 /// division each.
 template <class T, std::size_t D>
 bool lagrange_weights(const std::array<T, D>& g, int m, T x, std::array<T, D>& w) {
   static constexpr UniformWeights<D> uniform_weights{};
+  using std::abs;
   if (m < 1) return true;
   const auto n = static_cast<std::size_t>(m);
   const T h = x - g[0];
+  // uniform to the rounding of the grid's own values (Ω_i = Ω_0 + i h, each rounded): the
+  // table's weights then move a guess by at most 255 such roundings times the branch's slope
+  const T slack = 4 * std::numeric_limits<T>::epsilon() * (abs(x) + abs(g[n - 1]));
   bool uniform = h != 0;
-  for (std::size_t i = 0; i + 1 < n && uniform; ++i) uniform = g[i] - g[i + 1] == h;
+  for (std::size_t i = 0; i + 1 < n && uniform; ++i) uniform = abs(g[i] - g[i + 1] - h) <= slack;
   if (uniform) {
     for (std::size_t i = 0; i < n; ++i) w[i] = T(uniform_weights.w[n][i]);
     return true;

@@ -1,7 +1,7 @@
 // Least squares by Householder QR with column pivoting (docs/equations.md §6.3), for the plate's
-// Trefftz fits in long double: each reflector meets each column of the trailing block in one
-// pass (its dot product, then its update, while the column is in cache), and b rides along as
-// one more column, so neither Q nor a second sweep over the matrix is needed.
+// Trefftz fits in long double: each reflector meets the trailing columns two at a time (their
+// dot products in one pass, their updates in the next), and b rides along as one more column,
+// so Q is never formed nor applied afterwards.
 #pragma once
 
 #include <algorithm>
@@ -14,7 +14,7 @@
 
 namespace perpgyro::detail {
 
-/// The minimum-norm-in-spirit basic solution of min ‖A x − b‖ (rows ≥ cols): A = Q R P ᵀ with
+/// The basic solution of min ‖A x − b‖ (rows ≥ cols): A = Q R Pᵀ with
 /// the column of largest remaining norm pivoted first (Businger–Golub; the norms downdated as
 /// LAPACK's xGEQPF does, recomputed when the downdate has lost half the digits). Columns after
 /// the numerical rank (remaining norm² below (ε max norm)² (rows − k)/rows) get x = 0.

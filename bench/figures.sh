@@ -1,7 +1,9 @@
 #!/bin/sh
-# Every figure of bench/README.md in one run: the solver benchmarks (bench_solver), the NumPy
-# peer and its ratio (compare_peer.sh), and the whole `perpgyro sweep` process with its CSV
-# (wall clock, CPU and peak memory from /usr/bin/time). Run it on an otherwise idle machine.
+# Every figure of bench/README.md in one run: the solver benchmarks (bench_solver), the least
+# cost of the certificate with mass (massive_floor), the NumPy peer and its ratio
+# (compare_peer.sh), one CSV number (csv_format), and the whole `perpgyro sweep` process with
+# its CSV (wall clock, CPU and peak memory from /usr/bin/time). Run it on an otherwise idle
+# machine.
 # Usage: bench/figures.sh BUILD_DIR   (a Release build with the benchmarks and the tool)
 set -eu
 build=${1:-build}
@@ -11,8 +13,12 @@ date -u
 uptime
 echo "== bench_solver"
 "$build/bench/bench_solver" --benchmark_min_time=0.3 2>/dev/null | sed -n '/^base/,$p'
+echo "== the certificate with mass at the least (massive_floor)"
+"$build/bench/massive_floor"
 echo "== NumPy peer"
 "$here/compare_peer.sh" "$build" | grep -v '^ *[0-9.]* *]$'
+echo "== one CSV number (csv_format)"
+"$build/bench/csv_format"
 echo "== whole process: perpgyro sweep -q --omax N --threads T"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"; [ -z "${load:-}" ] || kill "$load" 2>/dev/null; true' EXIT

@@ -43,9 +43,8 @@ int main() {
   const Grid<double> grid{0, 1023, 1};
   const auto points = sweep(solver, grid, 1);
   const double offset = 0.49 * solver.options().rel_tol;
-  const Parameters<long double> pl = detail::cast_parameters<long double>(p);
   const MassiveFrame<double> fast(p, base_springs(p));
-  const MassiveFrame<long double> exact(pl, base_springs(pl));
+  const MassiveFrame<long double>& exact = solver.solver().frame();  // the certificate's own
   std::vector<int> differ(branches, 0);
   long roots = 0, probes = 0, differing = 0, need_long = 0;
   for (const auto& s : points) {
